@@ -1,0 +1,57 @@
+cmake_minimum_required(VERSION 3.25)
+project(polycrack VERSION 0.1.0 LANGUAGES CXX)
+
+# --- options (all prefixed) -------------------------------------------------------------------
+option(POLYCRACK_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(POLYCRACK_BUILD_BENCH "Build the Google Benchmark cases" ON)
+option(POLYCRACK_WERROR "Treat compiler warnings as errors (CI)" OFF)
+option(POLYCRACK_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(POLYCRACK_OPENMP "Parallelise the time step with OpenMP" ON)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+# -O3 for the hot path; NDEBUG stays off in RelWithDebInfo so the cheap asserts remain active.
+set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O3 -g")
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+
+# --- dependencies: Debian 12 packages only (scripts/install-deps) -----------------------------
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+find_package(CGAL REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+if(POLYCRACK_OPENMP)
+  find_package(OpenMP REQUIRED)
+endif()
+
+# Compile options shared by every target of the project.
+add_library(polycrack_options INTERFACE)
+target_compile_options(polycrack_options INTERFACE
+  -Wall -Wextra -pedantic
+  # Results must not change with FMA contraction (STYLE.md: deterministic on every build).
+  -ffp-contract=off)
+if(POLYCRACK_WERROR)
+  target_compile_options(polycrack_options INTERFACE -Werror)
+endif()
+if(POLYCRACK_SANITIZE)
+  target_compile_options(polycrack_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(polycrack_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+add_subdirectory(src/polycrack)
+add_subdirectory(apps/polycrack)
+
+if(POLYCRACK_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(POLYCRACK_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

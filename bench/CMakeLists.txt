@@ -1,0 +1,7 @@
+find_package(benchmark REQUIRED)
+file(GLOB POLYCRACK_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+foreach(bench_source ${POLYCRACK_BENCH_SOURCES})
+  get_filename_component(bench_name ${bench_source} NAME_WE)
+  add_executable(${bench_name} ${bench_source})
+  target_link_libraries(${bench_name} PRIVATE polycrack benchmark::benchmark benchmark::benchmark_main)
+endforeach()

@@ -1,0 +1,29 @@
+#pragma once
+// Two assertion levels (STYLE.md):
+//  POLYCRACK_ASSERT    cheap invariant, active unless NDEBUG (on in RelWithDebInfo builds);
+//  POLYCRACK_VALIDATE  costly validation, active only in Debug builds (POLYCRACK_DEBUG_VALIDATE).
+// A failed assertion is a bug in polycrack, never a user error: user input is validated at the
+// boundary (io/config) with messages that name the key.
+#include <cstdio>
+#include <cstdlib>
+
+namespace polycrack::detail {
+[[noreturn]] inline void assertFailed(const char* expr, const char* file, int line, const char* msg) {
+  std::fprintf(stderr, "polycrack: internal error: %s (%s) at %s:%d\n", msg, expr, file, line);
+  std::abort();
+}
+}  // namespace polycrack::detail
+
+#ifndef NDEBUG
+#define POLYCRACK_ASSERT(cond, msg) \
+  ((cond) ? (void)0 : ::polycrack::detail::assertFailed(#cond, __FILE__, __LINE__, msg))
+#else
+#define POLYCRACK_ASSERT(cond, msg) ((void)0)
+#endif
+
+#if defined(POLYCRACK_DEBUG_VALIDATE)
+#define POLYCRACK_VALIDATE(cond, msg) \
+  ((cond) ? (void)0 : ::polycrack::detail::assertFailed(#cond, __FILE__, __LINE__, msg))
+#else
+#define POLYCRACK_VALIDATE(cond, msg) ((void)0)
+#endif

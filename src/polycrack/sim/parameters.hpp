@@ -1,0 +1,86 @@
+#pragma once
+// The physical and numerical parameters of a simulation, as plain values in SI units.
+// io/config reads them from TOML (docs/config.md) and validates them; below that boundary they
+// are trusted (asserts only). Defaults are the documented defaults of the config keys.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "polycrack/core/vec2.hpp"
+
+namespace polycrack {
+
+// [specimen]
+struct SpecimenParameters {
+  double width = 0.1;              // [m] (0, inf), used when `outline` is empty
+  double height = 0.1;             // [m] (0, inf)
+  double thickness = 0.1;          // d [m] (0, inf): constant thickness of the 2D body
+  std::vector<Vec2> outline;       // [m] simple polygon, CCW or CW; empty = width x height box
+  double particleSize = 1.4e-3;    // a [m] (0, min(width, height)]: VRL cell size
+  double disorder = 1.0;           // xi [-] (0, 1]: side of the point sub-square / a
+  std::uint64_t seed = 1;          // random stream of the VRL points
+};
+
+// [material]: contact law, MODEL.md section 4.
+struct MaterialParameters {
+  double density = 2400.0;            // rho [kg/m^3] (0, inf)
+  double contactStiffness = 30.0e9;   // k [Pa] (0, inf): F_n = k d A / l
+  double normalDamping = 0.0;         // gamma_n [1/s] [0, inf)
+  double tangentialDamping = 0.0;     // gamma_t [1/s] [0, inf)
+  double friction = 0.3;              // mu [-] [0, inf): particle-particle Coulomb coefficient
+};
+
+enum class BondModel { None, Bar, Beam };
+
+// [bonds]: MODEL.md section 3.
+struct BondParameters {
+  BondModel model = BondModel::Bar;
+  double stiffness = 30.0e9;          // E_b [Pa] (0, inf): bar axial stiffness E_b A_b / L0
+  double maxStrain = 0.003;           // eps_max [-] (0, inf): tensile break strain
+  double maxRotation = 0.01;          // th_max [rad] (0, inf): beam break rotation
+  double damping = 0.0;               // axial damping rate [1/s] [0, inf): F = m_red * c * dL/dt
+};
+
+// [loading]
+struct LoadingParameters {
+  double velocity = 0.1;              // [m/s] (0, inf): upper platen, downwards
+  double platenFriction = 0.1;        // [-] [0, inf): platen-particle Coulomb coefficient
+};
+
+// [world]
+struct WorldParameters {
+  Vec2 gravity{0.0, 0.0};             // [m/s^2]
+};
+
+// [run]
+struct RunParameters {
+  double timeStepSafety = 0.2;        // c [-] (0, 1]: dt = c * min sqrt(m / k)
+  double endLoadFraction = 0.2;       // [-] (0, 1): stop after the peak below this * peak load
+  double maxDisplacement = 0.005;     // [m] (0, inf): stop at this platen travel
+  std::int64_t maxSteps = 10'000'000; // [-] (0, inf)
+  int threads = 0;                    // [-] 0 = OpenMP default
+};
+
+// [output]
+struct OutputParameters {
+  std::int64_t every = 500;           // [time steps] (0, inf): one series row per interval
+  std::int64_t vtkEvery = 20;         // [output rows] [0, inf): a VTK frame every n rows, 0 = off
+};
+
+// [analysis]
+struct AnalysisParameters {
+  double rveRadius = 0.0;             // [m] [0, inf): 0 = 4 x particle_size
+};
+
+struct SimulationParameters {
+  SpecimenParameters specimen;
+  MaterialParameters material;
+  BondParameters bonds;
+  LoadingParameters loading;
+  WorldParameters world;
+  RunParameters run;
+  OutputParameters output;
+  AnalysisParameters analysis;
+};
+
+}  // namespace polycrack
