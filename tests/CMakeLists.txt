@@ -11,6 +11,7 @@ foreach(test_source ${POLYCRACK_TEST_SOURCES})
   get_filename_component(test_group ${test_dir} NAME)
   set(target ${test_group}_${test_name})
   add_executable(${target} ${test_source})
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${target} PRIVATE polycrack GTest::gtest GTest::gtest_main Boost::headers
     CGAL::CGAL nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
   target_compile_definitions(${target} PRIVATE

@@ -65,6 +65,7 @@ struct RunParameters {
 struct OutputParameters {
   std::int64_t every = 500;           // [time steps] (0, inf): one series row per interval
   std::int64_t vtkEvery = 20;         // [output rows] [0, inf): a VTK frame every n rows, 0 = off
+  std::int64_t checkpointEvery = 100; // [output rows] [0, inf): a checkpoint every n rows, 0 = off
 };
 
 // [analysis]

@@ -1,0 +1,46 @@
+#pragma once
+// Candidate pairs (from the broad phase) and the per-pair contact slots (from the narrow phase
+// and the contact law). Slot k belongs to candidate k, so every pair writes only its own slot and
+// the gather sums the slots in candidate order: the same result for any thread count.
+#include <cstdint>
+#include <vector>
+
+#include "polycrack/core/vec2.hpp"
+
+namespace polycrack {
+
+struct CandidatePairs {
+  std::vector<std::uint32_t> first;   // particle index i < j
+  std::vector<std::uint32_t> second;  // particle index j
+  std::size_t size() const { return first.size(); }
+  void clear() { first.clear(); second.clear(); }
+  void reserve(std::size_t n) { first.reserve(n); second.reserve(n); }
+};
+
+// Particle-wall candidates: wall index and particle index.
+struct WallCandidates {
+  std::vector<std::uint32_t> wall;
+  std::vector<std::uint32_t> particle;
+  std::size_t size() const { return wall.size(); }
+  void clear() { wall.clear(); particle.clear(); }
+};
+
+// Result of one pair's contact: geometry and the force it exerts.
+struct ContactSlot {
+  bool active = false;     // overlap area > 0
+  double area = 0.0;       // overlap area [m^2]
+  Vec2 normal{};           // unit, from the first body to the second
+  Vec2 point{};            // force point: midpoint of the contact line [m]
+  Vec2 force{};            // force on the second body; the first gets -force [N]
+  double torqueFirst = 0.0;   // torque on the first body about its centroid [N m]
+  double torqueSecond = 0.0;  // torque on the second body [N m]
+};
+
+struct ContactList {
+  std::vector<ContactSlot> particlePairs;  // slot k <-> CandidatePairs entry k
+  WallCandidates wallCandidates;
+  std::vector<ContactSlot> wallPairs;      // first = wall, second = particle
+  std::size_t activeCount = 0;             // active particle-particle + particle-wall contacts
+};
+
+}  // namespace polycrack

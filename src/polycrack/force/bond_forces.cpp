@@ -1,0 +1,125 @@
+#include "polycrack/force/bond_forces.hpp"
+
+#include <cmath>
+
+#include "polycrack/sim/system.hpp"
+
+namespace polycrack {
+namespace {
+
+// Wraps an angle difference into (-pi, pi].
+inline double wrapAngle(double a) {
+  while (a > M_PI) a -= 2.0 * M_PI;
+  while (a <= -M_PI) a += 2.0 * M_PI;
+  return a;
+}
+
+}  // namespace
+
+std::uint32_t addBond(System& s, std::uint32_t i, std::uint32_t j, double h, double bondModulus) {
+  POLYCRACK_ASSERT(i != j && i < s.particleCount() && j < s.particleCount(), "bond ends must be two particles");
+  if (i > j) std::swap(i, j);
+  BondArrays& b = s.bonds;
+  const Vec2 d = s.position[j] - s.position[i];
+  const double restLength = length(d);
+  POLYCRACK_ASSERT(restLength > 0.0, "bonded centroids must differ");
+  const double area = h * s.thickness;                    // A_b = h d
+  const double secondMoment = s.thickness * h * h * h / 12.0;  // I_b = d h^3 / 12
+  b.first.push_back(i);
+  b.second.push_back(j);
+  b.restLength.push_back(restLength);
+  b.axialStiffness.push_back(bondModulus * area / restLength);
+  b.bendingStiffness.push_back(bondModulus * secondMoment / restLength);
+  b.restChordAngle.push_back(std::atan2(d.y, d.x));
+  b.reducedMass.push_back(s.mass[i] * s.mass[j] / (s.mass[i] + s.mass[j]));
+  b.broken.push_back(0);
+  b.justBroken.push_back(0);
+  b.strain.push_back(0.0);
+  b.forceOnFirst.push_back({});
+  b.torqueFirst.push_back(0.0);
+  b.torqueSecond.push_back(0.0);
+  return static_cast<std::uint32_t>(b.size() - 1);
+}
+
+void evaluateBonds(System& s) {
+  BondArrays& b = s.bonds;
+  const BondLaw& law = s.bondLaw;
+  const bool beams = law.model == BondModel::Beam;
+  const std::int64_t bondCount = static_cast<std::int64_t>(b.size());
+  int newBreaks = 0;
+#pragma omp parallel for schedule(static) reduction(+ : newBreaks)
+  for (std::int64_t kk = 0; kk < bondCount; ++kk) {
+    const std::size_t k = static_cast<std::size_t>(kk);
+    if (b.broken[k]) continue;
+    const std::uint32_t i = b.first[k], j = b.second[k];
+    const Vec2 d = s.position[j] - s.position[i];
+    const double L = length(d);
+    const Vec2 e = (1.0 / L) * d;
+    const double L0 = b.restLength[k];
+    const double strain = (L - L0) / L0;
+    b.strain[k] = strain;
+
+    // end rotations relative to the chord (co-rotational frame), beams only
+    double thetaI = 0.0, thetaJ = 0.0;
+    if (beams) {
+      const double chordRotation = wrapAngle(std::atan2(d.y, d.x) - b.restChordAngle[k]);
+      thetaI = wrapAngle(s.angle[i] - chordRotation);
+      thetaJ = wrapAngle(s.angle[j] - chordRotation);
+    }
+
+    // break rule: bars eps > eps_max; beams (max(eps,0)/eps_max)^2 + max|theta|/theta_max >= 1
+    // (Herrmann, Hansen & Roux 1989)
+    bool breaks;
+    if (beams) {
+      const double tension = strain > 0.0 ? strain / law.maxStrain : 0.0;
+      breaks = tension * tension + std::max(std::abs(thetaI), std::abs(thetaJ)) / law.maxRotation >= 1.0;
+    } else {
+      breaks = strain > law.maxStrain;
+    }
+    if (breaks) {
+      b.broken[k] = 1;
+      b.justBroken[k] = 1;
+      b.forceOnFirst[k] = {};
+      b.torqueFirst[k] = b.torqueSecond[k] = 0.0;
+      ++newBreaks;
+      continue;
+    }
+
+    // axial force N (positive in tension) with optional damping of the elongation rate
+    const double elongationRate = dot(s.velocity[j] - s.velocity[i], e);
+    const double axial = b.axialStiffness[k] * (L - L0) + b.reducedMass[k] * law.damping * elongationRate;
+    Vec2 onFirst = axial * e;
+    double torqueI = 0.0, torqueJ = 0.0;
+    if (beams) {
+      // Euler-Bernoulli frame element in the chord frame, with b = E I / L0:
+      //   end moments on the nodes  tau_i = -b (4 th_i + 2 th_j),  tau_j = -b (2 th_i + 4 th_j)
+      //   shear pair  -f y on i, +f y on j,  f = 6 b (th_i + th_j) / L0,  y = perp(e)
+      const double stiffness = b.bendingStiffness[k];
+      torqueI = -stiffness * (4.0 * thetaI + 2.0 * thetaJ);
+      torqueJ = -stiffness * (2.0 * thetaI + 4.0 * thetaJ);
+      const double shear = 6.0 * stiffness * (thetaI + thetaJ) / L0;
+      onFirst -= shear * perp(e);
+    }
+    b.forceOnFirst[k] = onFirst;
+    b.torqueFirst[k] = torqueI;
+    b.torqueSecond[k] = torqueJ;
+  }
+  if (newBreaks == 0) return;
+  // Records in bond order, so that they do not depend on the thread count.
+  for (std::size_t k = 0; k < b.size(); ++k) {
+    if (!b.justBroken[k]) continue;
+    b.justBroken[k] = 0;
+    const std::uint32_t i = b.first[k], j = b.second[k];
+    const Vec2 d = s.position[j] - s.position[i];
+    BondBreak record;
+    record.bond = static_cast<std::uint32_t>(k);
+    record.step = s.stepCount;
+    record.time = s.time;
+    record.midpoint = 0.5 * (s.position[i] + s.position[j]);
+    record.angle = std::atan2(d.y, d.x);
+    record.strain = b.strain[k];
+    s.breaks.push_back(record);
+  }
+}
+
+}  // namespace polycrack

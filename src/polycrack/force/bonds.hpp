@@ -1,0 +1,52 @@
+#pragma once
+// The cohesive bond lattice, MODEL.md section 3: bars (axial only) or beams (Euler-Bernoulli
+// frame elements) between the centroids of particles that share a tessellation edge. A bond
+// breaks for the rest of the run at its break rule and is flagged, never erased.
+#include <cstdint>
+#include <vector>
+
+#include "polycrack/core/vec2.hpp"
+#include "polycrack/sim/parameters.hpp"
+
+namespace polycrack {
+
+struct BondLaw {
+  BondModel model = BondModel::Bar;
+  double maxStrain = 0.003;     // eps_max [-]
+  double maxRotation = 0.01;    // th_max [rad] (beams)
+  double damping = 0.0;         // axial damping rate c [1/s]: F_d = m_red c dL/dt
+};
+
+// Flat arrays, one entry per bond (STYLE.md). Index k is stable for the whole run.
+struct BondArrays {
+  std::vector<std::uint32_t> first;        // particle i
+  std::vector<std::uint32_t> second;       // particle j (i < j)
+  std::vector<double> restLength;          // L0 = initial centroid distance [m]
+  std::vector<double> axialStiffness;      // E_b A_b / L0, A_b = shared edge * d [N/m]
+  std::vector<double> bendingStiffness;    // E_b I_b / L0, I_b = d h^3 / 12 [N m]
+  std::vector<double> restChordAngle;      // angle of x_j - x_i at the start [rad]
+  std::vector<double> reducedMass;         // m_i m_j / (m_i + m_j) [kg]
+  std::vector<std::uint8_t> broken;        // 1 once broken
+  std::vector<std::uint8_t> justBroken;    // scratch: broken in the current evaluation
+  std::vector<double> strain;              // (L - L0) / L0 of the last evaluation [-]
+  // Force slots of the last evaluation (gathered in bond order).
+  std::vector<Vec2> forceOnFirst;          // [N]; the second particle gets the opposite
+  std::vector<double> torqueFirst;         // [N m] (beams)
+  std::vector<double> torqueSecond;        // [N m]
+
+  std::size_t size() const { return first.size(); }
+  std::size_t brokenCount() const;
+};
+
+// One break, recorded when it happens (these records make the crack pattern).
+struct BondBreak {
+  std::uint32_t bond = 0;
+  std::int64_t step = 0;
+  double time = 0.0;        // [s]
+  Vec2 midpoint{};          // bar midpoint at the break [m]
+  double angle = 0.0;       // orientation of the bar, atan2 of x_j - x_i, in (-pi, pi] [rad]
+  double strain = 0.0;      // strain at the break [-]
+  double load = 0.0;        // load of the test at that moment [N] (set by the test driver)
+};
+
+}  // namespace polycrack

@@ -1,0 +1,47 @@
+#pragma once
+// Overlap-area contact law, MODEL.md section 4 and paper eq. 4 (Kohring et al. 1995,
+// Tillemans & Herrmann 1995, D'Addetta et al. 2002):
+//   F_n = ( k d A / l  -  m_red gamma_n v_n ) n
+//   F_t = -sign(v_t) min( m_red gamma_t |v_t| , mu |F_n| ) t
+// n from p to q, t = perp(n), v_n and v_t the components of the velocity of q relative to p at
+// the force point, m_red = m_p m_q / (m_p + m_q) (the particle mass against a wall).
+// As in the paper, F_n is not clipped at zero: while a pair separates quickly the damping term
+// may make it slightly attractive (the contact ends when the overlap area vanishes).
+// No tangential spring: the law has no static friction (MODEL.md).
+#include "polycrack/core/vec2.hpp"
+
+namespace polycrack {
+
+struct ContactLaw {
+  double stiffness = 0.0;          // k [Pa]
+  double thickness = 0.0;          // d [m]
+  double normalDamping = 0.0;      // gamma_n [1/s]
+  double tangentialDamping = 0.0;  // gamma_t [1/s]
+  double friction = 0.0;           // mu between particles [-]
+};
+
+// Characteristic contact length l [m] (MODEL.md's choice, kept in this one function):
+// l = r_p + r_q with r = sqrt(area / pi), so that k d A / l reads as "stiffness times overlap
+// depth over centre distance". Against a wall the wall is mirrored: l = 2 r_p.
+inline double characteristicLength(double radiusP, double radiusQ) { return radiusP + radiusQ; }
+inline double characteristicLengthWall(double radiusP) { return 2.0 * radiusP; }
+
+// Force on q [N] for an overlap of area A [m^2], normal n, characteristic length l [m], reduced
+// mass [kg], velocity of q relative to p at the force point [m/s], and friction coefficient.
+inline Vec2 contactForce(const ContactLaw& law, double area, Vec2 normal, double characteristicLength,
+                         double reducedMass, Vec2 relativeVelocity, double friction) {
+  // normal: elastic overlap term and viscous damping
+  const double vn = dot(relativeVelocity, normal);
+  const double fn = law.stiffness * law.thickness * area / characteristicLength -
+                    reducedMass * law.normalDamping * vn;
+  // tangential: viscous, capped by Coulomb friction
+  const Vec2 tangent = perp(normal);
+  const double vt = dot(relativeVelocity, tangent);
+  const double viscous = reducedMass * law.tangentialDamping * (vt < 0.0 ? -vt : vt);
+  const double cap = friction * (fn < 0.0 ? -fn : fn);
+  const double ftMagnitude = viscous < cap ? viscous : cap;
+  const double ft = vt > 0.0 ? -ftMagnitude : (vt < 0.0 ? ftMagnitude : 0.0);
+  return fn * normal + ft * tangent;
+}
+
+}  // namespace polycrack

@@ -1,0 +1,80 @@
+#pragma once
+// The System owns every array of a simulation (STYLE.md: plain arrays addressed by uint32_t
+// index, hot state apart from cold reference data, scratch buffers reused by every step).
+// The step pipeline (sim/step) reads and writes it; analysis only reads it.
+#include <cstdint>
+#include <vector>
+
+#include "polycrack/contact/contact_list.hpp"
+#include "polycrack/contact/linked_cells.hpp"
+#include "polycrack/contact/narrow_phase.hpp"
+#include "polycrack/contact/separation_cache.hpp"
+#include "polycrack/force/bonds.hpp"
+#include "polycrack/force/contact_law.hpp"
+#include "polycrack/geometry/convex_polygon.hpp"
+
+namespace polycrack {
+
+// Rigid wall or platen: a convex polygon of infinite mass moving with a prescribed velocity.
+struct Wall {
+  ConvexPolygon polygon;        // current world polygon [m]
+  Vec2 velocity{};              // prescribed [m/s]
+  double friction = 0.0;        // Coulomb coefficient against particles [-]
+  Vec2 displacement{};          // travel since the start [m]
+  Vec2 reaction{};              // force the particles exert on the wall in the last step [N]
+};
+
+struct System {
+  // --- particles: hot state (read/written every step) ---
+  std::vector<Vec2> position;         // centroid [m]
+  std::vector<Vec2> velocity;         // [m/s]
+  std::vector<double> angle;          // rotation since the reference shape [rad]
+  std::vector<double> angularVelocity;  // [rad/s]
+  std::vector<Vec2> force;            // total force of the last evaluation [N]
+  std::vector<double> torque;         // about the centroid [N m]
+  std::vector<ConvexPolygon> worldPolygon;  // cached world vertices of the current positions
+
+  // --- particles: constants ---
+  std::vector<double> mass;           // m = rho A d [kg]
+  std::vector<double> inverseMass;    // [1/kg]
+  std::vector<double> inverseInertia; // 1 / (rho d J_z) [1/(kg m^2)]
+  std::vector<double> equivalentRadius;  // r = sqrt(A / pi) [m]
+  std::vector<double> boundingRadius;    // [m]
+  std::vector<ParticleShape> shape;      // reference shape about the centroid (cold)
+  std::vector<Vec2> initialPosition;     // [m] (cold, for displacements)
+
+  // --- rigid walls and platens ---
+  std::vector<Wall> walls;
+
+  // --- bonds (bars or beams), flagged when broken, never erased ---
+  BondArrays bonds;
+  std::vector<BondBreak> breaks;      // every break in the order it happened
+
+  // --- models and constants ---
+  ContactLaw contactLaw;
+  BondLaw bondLaw;
+  double thickness = 0.1;             // d [m]
+  Vec2 gravity{};                     // [m/s^2]
+  double timeStep = 0.0;              // dt [s]
+  double time = 0.0;                  // [s]
+  std::int64_t stepCount = 0;
+
+  // --- scratch of the step pipeline (sized once, reused) ---
+  LinkedCells cells;
+  CandidatePairs candidates;
+  ContactList contacts;
+  SeparationCache separationCache;
+  std::vector<PairMemory> pairMemoryScratch;
+  NarrowPhaseStatistics narrowPhaseStatistics;  // of the last force evaluation
+
+  std::uint32_t particleCount() const { return static_cast<std::uint32_t>(position.size()); }
+};
+
+// Appends a particle with the given world polygon (convex, CCW) and density rho [kg/m^3];
+// the System's thickness must be set before. Returns its index.
+std::uint32_t addParticle(System& system, const ConvexPolygon& worldPolygon, double density);
+
+// Total kinetic energy, translational plus rotational [J].
+double kineticEnergy(const System& system);
+
+}  // namespace polycrack

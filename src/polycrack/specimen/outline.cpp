@@ -1,0 +1,93 @@
+#include "polycrack/specimen/outline.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "polycrack/geometry/convex_polygon.hpp"
+
+namespace polycrack {
+namespace {
+
+// Orientation of c relative to the line a->b: > 0 left, < 0 right, 0 collinear (exact for the
+// inputs up to round-off of one cross product; tolerance relative to the outline size).
+int orientation(Vec2 a, Vec2 b, Vec2 c, double tolerance) {
+  const double v = cross(b - a, c - a);
+  return v > tolerance ? 1 : (v < -tolerance ? -1 : 0);
+}
+
+bool onSegment(Vec2 a, Vec2 b, Vec2 c) {  // c collinear with a-b: is it within the segment?
+  return std::min(a.x, b.x) <= c.x && c.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= c.y &&
+         c.y <= std::max(a.y, b.y);
+}
+
+bool segmentsTouch(Vec2 a, Vec2 b, Vec2 c, Vec2 d, double tolerance) {
+  const int o1 = orientation(a, b, c, tolerance), o2 = orientation(a, b, d, tolerance);
+  const int o3 = orientation(c, d, a, tolerance), o4 = orientation(c, d, b, tolerance);
+  if (o1 != o2 && o3 != o4 && o1 * o2 <= 0 && o3 * o4 <= 0) return true;
+  return (o1 == 0 && onSegment(a, b, c)) || (o2 == 0 && onSegment(a, b, d)) ||
+         (o3 == 0 && onSegment(c, d, a)) || (o4 == 0 && onSegment(c, d, b));
+}
+
+std::string format(const char* fmt, double a, double b) {
+  char buffer[160];
+  std::snprintf(buffer, sizeof buffer, fmt, a, b);
+  return buffer;
+}
+
+}  // namespace
+
+std::string outlineProblem(const std::vector<Vec2>& outline) {
+  const int n = static_cast<int>(outline.size());
+  if (n < 3) return "needs at least 3 vertices, got " + std::to_string(n);
+  for (const Vec2& v : outline) {
+    if (!std::isfinite(v.x) || !std::isfinite(v.y)) return "vertices must be finite numbers";
+  }
+  double size = 0.0;
+  for (const Vec2& v : outline) size = std::max({size, std::abs(v.x - outline[0].x), std::abs(v.y - outline[0].y)});
+  const double tolerance = 1e-12 * size * size;
+  for (int i = 0; i < n; ++i) {
+    for (int j = i + 1; j < n; ++j) {
+      if (length(outline[i] - outline[j]) <= 1e-12 * size) {
+        return "vertices " + std::to_string(i) + " and " + std::to_string(j) + " repeat the point" +
+               format(" (%g, %g)", outline[i].x, outline[i].y);
+      }
+    }
+  }
+  const double area = signedArea(outline.data(), n);
+  if (!(std::abs(area) > 1e-12 * size * size)) return "has zero area";
+  for (int i = 0; i < n; ++i) {
+    const Vec2 a = outline[i], b = outline[(i + 1) % n];
+    for (int j = i + 1; j < n; ++j) {
+      const bool neighbours = j == i + 1 || (i == 0 && j == n - 1);
+      const Vec2 c = outline[j], d = outline[(j + 1) % n];
+      if (neighbours) {
+        // Adjacent edges share a vertex; they must not fold back onto each other.
+        const Vec2 shared = j == i + 1 ? b : a;
+        const Vec2 other1 = j == i + 1 ? a : b;
+        const Vec2 other2 = j == i + 1 ? d : c;
+        if (orientation(other1, shared, other2, tolerance) == 0 &&
+            dot(other1 - shared, other2 - shared) > 0.0) {
+          return "edges " + std::to_string(i) + " and " + std::to_string(j) + " fold back onto each other";
+        }
+        continue;
+      }
+      if (segmentsTouch(a, b, c, d, tolerance)) {
+        return "is not a simple polygon: edges " + std::to_string(i) + " and " + std::to_string(j) +
+               " intersect";
+      }
+    }
+  }
+  return "";
+}
+
+std::vector<Vec2> counterClockwise(std::vector<Vec2> outline) {
+  if (signedArea(outline.data(), static_cast<int>(outline.size())) < 0.0) std::reverse(outline.begin(), outline.end());
+  return outline;
+}
+
+std::vector<Vec2> rectangleOutline(double width, double height) {
+  return {{0.0, 0.0}, {width, 0.0}, {width, height}, {0.0, height}};
+}
+
+}  // namespace polycrack
