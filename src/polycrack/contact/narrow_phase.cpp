@@ -4,6 +4,7 @@
 
 #include "polycrack/geometry/convex_intersection.hpp"
 #include "polycrack/geometry/separating_vector.hpp"
+#include "polycrack/core/parallel.hpp"
 
 namespace polycrack {
 
@@ -15,7 +16,7 @@ void narrowPhase(const std::vector<ConvexPolygon>& worldPolygon, const std::vect
   memoryScratch->resize(n);
   std::size_t byVector = 0, byAxis = 0, clipped = 0;
   const std::int64_t count = static_cast<std::int64_t>(n);
-#pragma omp parallel for schedule(static) reduction(+ : byVector, byAxis, clipped)
+#pragma omp parallel for schedule(static) if (count >= kParallelMinimumItems) reduction(+ : byVector, byAxis, clipped)
   for (std::int64_t kk = 0; kk < count; ++kk) {
     const std::size_t k = static_cast<std::size_t>(kk);
     const std::uint32_t i = candidates.first[k], j = candidates.second[k];

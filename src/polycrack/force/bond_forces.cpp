@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "polycrack/sim/system.hpp"
+#include "polycrack/core/parallel.hpp"
 
 namespace polycrack {
 namespace {
@@ -47,7 +48,7 @@ void evaluateBonds(System& s) {
   const bool beams = law.model == BondModel::Beam;
   const std::int64_t bondCount = static_cast<std::int64_t>(b.size());
   int newBreaks = 0;
-#pragma omp parallel for schedule(static) reduction(+ : newBreaks)
+#pragma omp parallel for schedule(static) if (bondCount >= kParallelMinimumItems) reduction(+ : newBreaks)
   for (std::int64_t kk = 0; kk < bondCount; ++kk) {
     const std::size_t k = static_cast<std::size_t>(kk);
     if (b.broken[k]) continue;

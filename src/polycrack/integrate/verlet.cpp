@@ -3,13 +3,14 @@
 #include <cstdint>
 
 #include "polycrack/sim/system.hpp"
+#include "polycrack/core/parallel.hpp"
 
 namespace polycrack {
 
 void halfKick(System& s) {
   const double h = 0.5 * s.timeStep;
   const std::int64_t n = s.particleCount();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelMinimumItems)
   for (std::int64_t ii = 0; ii < n; ++ii) {
     const std::size_t i = static_cast<std::size_t>(ii);
     s.velocity[i] += h * (s.inverseMass[i] * s.force[i] + s.gravity);
@@ -20,7 +21,7 @@ void halfKick(System& s) {
 void drift(System& s) {
   const double dt = s.timeStep;
   const std::int64_t n = s.particleCount();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelMinimumItems)
   for (std::int64_t ii = 0; ii < n; ++ii) {
     const std::size_t i = static_cast<std::size_t>(ii);
     s.position[i] += dt * s.velocity[i];

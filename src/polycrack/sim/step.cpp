@@ -7,6 +7,7 @@
 #include "polycrack/geometry/convex_intersection.hpp"
 #include "polycrack/integrate/verlet.hpp"
 #include "polycrack/sim/system.hpp"
+#include "polycrack/core/parallel.hpp"
 
 namespace polycrack {
 namespace {
@@ -14,7 +15,7 @@ namespace {
 // Stage "world polygons": reads positions and angles, writes the cached world vertices.
 void updateWorldPolygons(System& s) {
   const std::int64_t n = s.particleCount();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelMinimumItems)
   for (std::int64_t ii = 0; ii < n; ++ii) {
     const std::size_t i = static_cast<std::size_t>(ii);
     placeShape(s.shape[i], s.position[i], Rotation::fromAngle(s.angle[i]), &s.worldPolygon[i]);
@@ -37,7 +38,7 @@ inline Vec2 pointVelocity(const System& s, std::uint32_t i, Vec2 x) {
 void evaluateParticleContacts(System& s) {
   std::vector<ContactSlot>& slots = s.contacts.particlePairs;
   const std::int64_t n = static_cast<std::int64_t>(slots.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelMinimumItems)
   for (std::int64_t kk = 0; kk < n; ++kk) {
     const std::size_t k = static_cast<std::size_t>(kk);
     ContactSlot& c = slots[k];
@@ -75,7 +76,7 @@ void evaluateWallContacts(System& s) {
   std::vector<ContactSlot>& slots = s.contacts.wallPairs;
   slots.resize(candidates.size());
   const std::int64_t n = static_cast<std::int64_t>(candidates.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelMinimumItems)
   for (std::int64_t kk = 0; kk < n; ++kk) {
     const std::size_t k = static_cast<std::size_t>(kk);
     const Wall& wall = s.walls[candidates.wall[k]];
@@ -95,10 +96,10 @@ void evaluateWallContacts(System& s) {
   }
 }
 
-// Stage "gather": sums every slot into the particles' force and torque, in slot order (the same
+// Stage "gather": starts from the external point loads and sums every slot into the particles' force and torque, in slot order (the same
 // order for any thread count), and the walls' reactions.
 void gather(System& s) {
-  std::fill(s.force.begin(), s.force.end(), Vec2{});
+  std::copy(s.externalForce.begin(), s.externalForce.end(), s.force.begin());
   std::fill(s.torque.begin(), s.torque.end(), 0.0);
   std::size_t active = 0;
   const std::vector<ContactSlot>& pairs = s.contacts.particlePairs;

@@ -22,6 +22,7 @@ std::uint32_t addParticle(System& system, const ConvexPolygon& worldPolygon, dou
   system.velocity.push_back({});
   system.angle.push_back(0.0);
   system.angularVelocity.push_back(0.0);
+  system.externalForce.push_back({});
   system.force.push_back({});
   system.torque.push_back(0.0);
   system.worldPolygon.push_back(worldPolygon);

@@ -30,6 +30,7 @@ struct System {
   std::vector<Vec2> velocity;         // [m/s]
   std::vector<double> angle;          // rotation since the reference shape [rad]
   std::vector<double> angularVelocity;  // [rad/s]
+  std::vector<Vec2> externalForce;    // prescribed point load at the centroid [N], usually 0
   std::vector<Vec2> force;            // total force of the last evaluation [N]
   std::vector<double> torque;         // about the centroid [N m]
   std::vector<ConvexPolygon> worldPolygon;  // cached world vertices of the current positions
