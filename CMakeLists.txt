@@ -35,6 +35,8 @@ endif()
 add_library(polycrack_options INTERFACE)
 target_compile_options(polycrack_options INTERFACE
   -Wall -Wextra -pedantic
+  # GCC 12 reports false -Wrestrict positives inside std::string at -O3 (GCC bug 105329).
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>
   # Results must not change with FMA contraction (STYLE.md: deterministic on every build).
   -ffp-contract=off)
 if(POLYCRACK_WERROR)

@@ -4,7 +4,9 @@ add_library(polycrack STATIC ${POLYCRACK_SOURCES})
 target_include_directories(polycrack PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(polycrack
   PUBLIC polycrack_options
-  PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json CGAL::CGAL PkgConfig::CAIRO)
+  PRIVATE tomlplusplus::tomlplusplus CGAL::CGAL PkgConfig::CAIRO
+  PUBLIC nlohmann_json::nlohmann_json)
+target_compile_definitions(polycrack PRIVATE POLYCRACK_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
 if(POLYCRACK_OPENMP)
   target_link_libraries(polycrack PUBLIC OpenMP::OpenMP_CXX)
 endif()

@@ -1,0 +1,35 @@
+#pragma once
+// Live progress of a run: a one-line bar redrawn in place on a terminal (displacement, load,
+// broken bars, steps/s, time left), plain periodic lines when stdout is not a terminal (logs),
+// nothing when quiet.
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+
+namespace polycrack::app {
+
+struct ProgressSample {
+  double fraction = 0.0;        // 0..1
+  double displacement = 0.0;    // [m]
+  double load = 0.0;            // [N]
+  std::size_t brokenBars = 0;
+  std::int64_t steps = 0;
+  std::size_t particles = 0;
+};
+
+class ProgressReporter {
+ public:
+  enum class Mode { Terminal, Lines, Quiet };
+  explicit ProgressReporter(Mode mode);
+  static Mode detectMode(bool quiet);
+
+  void update(const ProgressSample& sample);
+  void finish();  // ends the bar's line
+
+ private:
+  Mode mode_;
+  std::chrono::steady_clock::time_point start_, lastPrint_;
+  bool printed_ = false;
+};
+
+}  // namespace polycrack::app

@@ -1,0 +1,44 @@
+// One full time step of the paper's specimen (VRL, bar lattice, both platens) under compression,
+// and its stages. Reports particle-steps per second. The specimen is preloaded by running the
+// compression test to about 40 % of its elastic range first, so every neighbour pair is in
+// contact as in a real run.
+#include <benchmark/benchmark.h>
+
+#include "polycrack/sim/compression_test.hpp"
+#include "polycrack/sim/step.hpp"
+#include "polycrack/specimen/generator.hpp"
+
+namespace polycrack {
+namespace {
+
+// The paper's cube: 10 cm, d = 0.1 m, a given by the benchmark argument in micrometres.
+CompressionTest preloadedCube(double particleSize) {
+  SimulationParameters p;
+  p.specimen.particleSize = particleSize;
+  p.material.normalDamping = 1.0e5;
+  p.material.tangentialDamping = 1.0e5;
+  p.bonds.damping = 1.0e5;
+  p.output.every = 100;
+  CompressionTest test(p, generateSpecimen(p.specimen));
+  // Preload: about 0.4 per mille of platen strain (elastic, no breaks yet).
+  const double target = 0.4e-3 * test.initialHeight();
+  while (test.series().empty() || test.series().back().displacement < target) test.advance();
+  return test;
+}
+
+void BM_CompressionStep(benchmark::State& state) {
+  const double particleSize = static_cast<double>(state.range(0)) * 1e-6;
+  CompressionTest test = preloadedCube(particleSize);
+  System& s = test.system();
+  for (auto _ : state) step(s);
+  const double particles = s.particleCount();
+  state.counters["particles"] = particles;
+  state.counters["contacts"] = static_cast<double>(s.contacts.activeCount);
+  state.counters["particle_steps_per_s"] =
+      benchmark::Counter(particles * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+// 5 mm (400 particles), 2 mm (2,500), 1.4 mm (the paper's cube, about 5,100).
+BENCHMARK(BM_CompressionStep)->Arg(5000)->Arg(2000)->Arg(1400)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace polycrack

@@ -1,0 +1,163 @@
+#include "polycrack/io/run_visuals.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+
+#include "polycrack/io/picture.hpp"
+#include "polycrack/io/vtk_writer.hpp"
+
+#ifndef POLYCRACK_SCRIPTS_DIR
+#define POLYCRACK_SCRIPTS_DIR "scripts"
+#endif
+
+namespace polycrack {
+namespace fs = std::filesystem;
+namespace {
+
+// World polygons of a state given by positions and angles.
+std::vector<ConvexPolygon> placedPolygons(const System& s, const std::vector<Vec2>& position,
+                                          const std::vector<double>& angle) {
+  std::vector<ConvexPolygon> polygons(s.particleCount());
+  for (std::uint32_t i = 0; i < s.particleCount(); ++i) {
+    placeShape(s.shape[i], position[i], Rotation::fromAngle(angle[i]), &polygons[i]);
+  }
+  return polygons;
+}
+
+std::vector<WorldBox> platenBoxes(const std::vector<ConvexPolygon>& platens) {
+  std::vector<WorldBox> boxes;
+  for (const ConvexPolygon& p : platens) {
+    WorldBox b{p[0], p[0]};
+    for (int v = 1; v < p.count; ++v) {
+      b.min.x = std::min(b.min.x, p[v].x); b.min.y = std::min(b.min.y, p[v].y);
+      b.max.x = std::max(b.max.x, p[v].x); b.max.y = std::max(b.max.y, p[v].y);
+    }
+    boxes.push_back(b);
+  }
+  return boxes;
+}
+
+// Platen boxes cut to a band just outside the specimen, so that the picture shows the
+// specimen large and the platens as bars above and below it.
+std::vector<WorldBox> visiblePlatens(const std::vector<ConvexPolygon>& platens, const System& s) {
+  std::vector<WorldBox> boxes = platenBoxes(platens);
+  double x0 = INFINITY, x1 = -INFINITY;
+  for (const Vec2& x : s.initialPosition) { x0 = std::min(x0, x.x); x1 = std::max(x1, x.x); }
+  const double margin = 0.15 * (x1 - x0);
+  for (WorldBox& b : boxes) {
+    const bool below = b.max.y < 0.5 * (b.min.y + b.max.y) + 1e300 && b.min.y < s.initialPosition[0].y;
+    b.min.x = std::max(b.min.x, x0 - margin);
+    b.max.x = std::min(b.max.x, x1 + margin);
+    const double band = 0.04 * (x1 - x0);
+    if (below) b.min.y = b.max.y - band; else b.max.y = b.min.y + band;
+  }
+  return boxes;
+}
+
+}  // namespace
+
+std::vector<double> particleDamage(const System& s, const std::vector<std::uint8_t>& broken) {
+  std::vector<double> total(s.particleCount(), 0.0), damaged(s.particleCount(), 0.0);
+  for (std::size_t k = 0; k < s.bonds.size(); ++k) {
+    for (std::uint32_t i : {s.bonds.first[k], s.bonds.second[k]}) {
+      total[i] += 1.0;
+      damaged[i] += broken[k];
+    }
+  }
+  for (std::size_t i = 0; i < total.size(); ++i) damaged[i] = total[i] > 0.0 ? damaged[i] / total[i] : 0.0;
+  return damaged;
+}
+
+RunVisuals::RunVisuals(fs::path dir, const Specimen&, const SimulationParameters&)
+    : dir_(std::move(dir)), collection_(dir_ / "vtk" / "run.pvd") {}
+
+void RunVisuals::writeSpecimen(const System& s) {
+  writeParticlesVtp(dir_ / "vtk" / "specimen.vtp", s.worldPolygon, {});
+  writeBarsVtp(dir_ / "vtk" / "specimen_bars.vtp", s.position, s.bonds.first, s.bonds.second, s.bonds.broken, {});
+  PictureScene scene;
+  scene.title = "specimen: " + std::to_string(s.particleCount()) + " particles, " + std::to_string(s.bonds.size()) +
+                " bars";
+  scene.polygons = s.worldPolygon;
+  scene.centroids = s.position;
+  scene.barFirst = s.bonds.first;
+  scene.barSecond = s.bonds.second;
+  scene.barBroken = s.bonds.broken;
+  writePicture(dir_ / "pictures" / "specimen.png", scene);
+}
+
+void RunVisuals::writeFrame(const System& s, double time_s, const std::string& tag) {
+  char name[64];
+  if (tag.empty()) std::snprintf(name, sizeof name, "%09lld", static_cast<long long>(s.stepCount));
+  else std::snprintf(name, sizeof name, "%s", tag.c_str());
+  const std::string particles = std::string("particles_") + name + ".vtp";
+  const std::string bars = std::string("bars_") + name + ".vtp";
+  const std::uint32_t n = s.particleCount();
+  std::vector<double> velocity(2 * n), displacement(2 * n), rotation(n);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    velocity[2 * i] = s.velocity[i].x;
+    velocity[2 * i + 1] = s.velocity[i].y;
+    displacement[2 * i] = s.position[i].x - s.initialPosition[i].x;
+    displacement[2 * i + 1] = s.position[i].y - s.initialPosition[i].y;
+    rotation[i] = s.angle[i];
+  }
+  const std::vector<double> damage = particleDamage(s, s.bonds.broken);
+  const CellField fields[] = {{"velocity", 2, velocity}, {"displacement", 2, displacement},
+                              {"rotation", 1, rotation}, {"damage", 1, damage}};
+  VtkOptions options;
+  options.time_s = time_s;
+  writeParticlesVtp(dir_ / "vtk" / particles, s.worldPolygon, fields, options);
+  const CellField barFields[] = {{"strain", 1, s.bonds.strain}};
+  writeBarsVtp(dir_ / "vtk" / bars, s.position, s.bonds.first, s.bonds.second, s.bonds.broken, barFields, options);
+  collection_.add(time_s, particles, 0);
+  collection_.add(time_s, bars, 1);
+}
+
+void RunVisuals::writeCrackPicture(const System& s, const StateSnapshot& snap, const std::string& file,
+                                   const std::string& title) {
+  const std::vector<ConvexPolygon> polygons = placedPolygons(s, snap.position, snap.angle);
+  const std::vector<double> damage = particleDamage(s, snap.broken);
+  const std::vector<WorldBox> platens = visiblePlatens(snap.platens, s);
+  PictureScene scene;
+  scene.title = title;
+  scene.polygons = polygons;
+  scene.values = damage;
+  scene.valueMin = 0.0;
+  scene.valueMax = 1.0;
+  scene.valueName = "damage (broken fraction of bars)";
+  scene.valueUnit = "-";
+  scene.centroids = snap.position;
+  scene.barFirst = s.bonds.first;
+  scene.barSecond = s.bonds.second;
+  scene.barBroken = snap.broken;
+  scene.drawIntactBars = false;
+  scene.platens = platens;
+  writePicture(dir_ / "pictures" / file, scene);
+}
+
+void RunVisuals::writeCrackPictures(const CompressionTest& test) {
+  const System& s = test.system();
+  const auto describe = [&](const char* what, const StateSnapshot& snap) {
+    char b[200];
+    std::size_t broken = 0;
+    for (std::uint8_t x : snap.broken) broken += x;
+    std::snprintf(b, sizeof b, "%s: load %.1f kN, %zu broken bars, t = %.3g ms", what, snap.load * 1e-3, broken,
+                  snap.time * 1e3);
+    return std::string(b);
+  };
+  if (test.peakSnapshot().valid()) writeCrackPicture(s, test.peakSnapshot(), "crack_peak.png", describe("peak", test.peakSnapshot()));
+  if (test.postPeakSnapshot().valid()) {
+    writeCrackPicture(s, test.postPeakSnapshot(), "crack_post_peak.png", describe("post-peak", test.postPeakSnapshot()));
+  }
+  const StateSnapshot end = test.snapshot("end");
+  writeCrackPicture(s, end, "crack_collapse.png", describe("end", end));
+}
+
+void RunVisuals::writePlots() {
+  const std::string command = "/usr/bin/python3 '" POLYCRACK_SCRIPTS_DIR "/plot_run.py' '" + dir_.string() + "'";
+  if (std::system(command.c_str()) != 0) {
+    std::fprintf(stderr, "polycrack: warning: the plots were not drawn (%s failed; is python3-matplotlib installed?)\n",
+                 command.c_str());
+  }
+}
+
+}  // namespace polycrack

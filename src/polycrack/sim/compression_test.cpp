@@ -1,0 +1,214 @@
+#include "polycrack/sim/compression_test.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "polycrack/sim/step.hpp"
+#include "polycrack/sim/system_builder.hpp"
+#include "polycrack/sim/time_step.hpp"
+
+namespace polycrack {
+
+const char* endReasonName(EndReason reason) {
+  switch (reason) {
+    case EndReason::Running: return "running";
+    case EndReason::Collapse: return "collapse";
+    case EndReason::MaxDisplacement: return "max_displacement";
+    case EndReason::MaxSteps: return "max_steps";
+    case EndReason::Unstable: return "unstable";
+  }
+  return "unknown";
+}
+
+namespace {
+
+// Platen: a rectangle three specimen widths wide (the specimen may spread sideways) and half a
+// specimen height thick, its inner face on the line y = face.
+ConvexPolygon platenPolygon(double xCentre, double width, double face, double thickness, bool below) {
+  const double x0 = xCentre - 1.5 * width, x1 = xCentre + 1.5 * width;
+  const double y0 = below ? face - thickness : face, y1 = below ? face : face + thickness;
+  ConvexPolygon p;
+  p.push({x0, y0});
+  p.push({x1, y0});
+  p.push({x1, y1});
+  p.push({x0, y1});
+  return p;
+}
+
+}  // namespace
+
+CompressionTest::CompressionTest(const SimulationParameters& parameters, const Specimen& specimen)
+    : parameters_(parameters), system_(buildSystem(specimen, parameters)) {
+  Vec2 lo = specimen.outline[0], hi = specimen.outline[0];
+  for (const Vec2& v : specimen.outline) {
+    lo.x = std::min(lo.x, v.x); lo.y = std::min(lo.y, v.y);
+    hi.x = std::max(hi.x, v.x); hi.y = std::max(hi.y, v.y);
+  }
+  width_ = hi.x - lo.x;
+  initialHeight_ = hi.y - lo.y;
+  const double xCentre = 0.5 * (lo.x + hi.x);
+  const double platenThickness = 0.5 * initialHeight_;
+  Wall lower, upper;
+  lower.polygon = platenPolygon(xCentre, width_, lo.y, platenThickness, true);
+  lower.friction = parameters.loading.platenFriction;
+  upper.polygon = platenPolygon(xCentre, width_, hi.y, platenThickness, false);
+  upper.friction = parameters.loading.platenFriction;
+  upper.velocity = {0.0, -parameters.loading.velocity};
+  system_.walls = {lower, upper};
+  // Gauge bands two particle sizes deep (at least 5 % of the specimen size).
+  const double band = std::max(2.0 * parameters.specimen.particleSize, 0.05 * std::min(width_, initialHeight_));
+  gauges_ = makeGaugeBands(system_, lo, hi, band);
+  system_.timeStep = stableTimeStep(system_, parameters.run.timeStepSafety);
+  computeForces(system_);
+  lastGood_ = snapshot("last good state");
+}
+
+StateSnapshot CompressionTest::snapshot(const std::string& label) const {
+  StateSnapshot s;
+  s.label = label;
+  s.step = system_.stepCount;
+  s.time = system_.time;
+  s.load = system_.walls[wallUpper()].reaction.y;
+  s.position = system_.position;
+  s.angle = system_.angle;
+  s.velocity = system_.velocity;
+  s.angularVelocity = system_.angularVelocity;
+  s.broken = system_.bonds.broken;
+  for (const Wall& w : system_.walls) s.platens.push_back(w.polygon);
+  return s;
+}
+
+void CompressionTest::restore(const StateSnapshot& s) {
+  system_.position = s.position;
+  system_.angle = s.angle;
+  system_.velocity = s.velocity;
+  system_.angularVelocity = s.angularVelocity;
+  system_.bonds.broken = s.broken;
+  for (std::size_t w = 0; w < system_.walls.size(); ++w) system_.walls[w].polygon = s.platens[w];
+  system_.time = s.time;
+  system_.stepCount = s.step;
+  computeForces(system_);
+}
+
+SeriesRow CompressionTest::measure() const {
+  const System& s = system_;
+  SeriesRow row;
+  row.step = s.stepCount;
+  row.time = s.time;
+  row.displacement = -s.walls[wallUpper()].displacement.y;
+  row.load = s.walls[wallUpper()].reaction.y;
+  row.loadLower = -s.walls[wallLower()].reaction.y;
+  row.stress = row.load / (width_ * s.thickness);
+  const GaugeStrains g = measureGauges(s, gauges_);
+  row.strainLong = g.longitudinal;
+  row.strainLat = g.lateral;
+  row.strainRatio = g.ratio;
+  row.strainLongPlaten = -row.displacement / initialHeight_;
+  row.brokenBars = s.breaks.size();
+  row.kineticEnergy = kineticEnergy(s);
+  row.contacts = s.contacts.activeCount;
+  return row;
+}
+
+bool CompressionTest::checkStability() {
+  const System& s = system_;
+  char buffer[400];
+  for (std::uint32_t i = 0; i < s.particleCount(); ++i) {
+    const bool finite = std::isfinite(s.position[i].x) && std::isfinite(s.position[i].y) &&
+                        std::isfinite(s.velocity[i].x) && std::isfinite(s.velocity[i].y) &&
+                        std::isfinite(s.angularVelocity[i]);
+    if (!finite) {
+      std::snprintf(buffer, sizeof buffer,
+                    "particle %u has a non-finite position or velocity at step %lld: reduce "
+                    "run.time_step_safety (now %g) or material.contact_stiffness / bonds.stiffness",
+                    i, static_cast<long long>(s.stepCount), parameters_.run.timeStepSafety);
+      instability_ = {s.stepCount, i, buffer};
+      return false;
+    }
+  }
+  // Runaway overlap: any contact deeper than kMaxOverlapFraction of the smaller particle.
+  const auto tooDeep = [&](double area, std::uint32_t i, double smallerArea) {
+    if (area <= kMaxOverlapFraction * smallerArea) return false;
+    std::snprintf(buffer, sizeof buffer,
+                  "particle %u overlaps by %.0f %% of its area at step %lld (limit %.0f %%): reduce "
+                  "run.time_step_safety (now %g) or loading.velocity, or raise material.normal_damping",
+                  i, 100.0 * area / smallerArea, static_cast<long long>(s.stepCount), 100.0 * kMaxOverlapFraction,
+                  parameters_.run.timeStepSafety);
+    instability_ = {s.stepCount, i, buffer};
+    return true;
+  };
+  const auto& pairs = s.contacts.particlePairs;
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    if (!pairs[k].active) continue;
+    const std::uint32_t i = s.candidates.first[k], j = s.candidates.second[k];
+    const std::uint32_t smaller = s.shape[i].area < s.shape[j].area ? i : j;
+    if (tooDeep(pairs[k].area, smaller, s.shape[smaller].area)) return false;
+  }
+  const auto& wallPairs = s.contacts.wallPairs;
+  for (std::size_t k = 0; k < wallPairs.size(); ++k) {
+    if (!wallPairs[k].active) continue;
+    const std::uint32_t i = s.contacts.wallCandidates.particle[k];
+    if (tooDeep(wallPairs[k].area, i, s.shape[i].area)) return false;
+  }
+  return true;
+}
+
+double CompressionTest::progress() const {
+  if (series_.empty()) return 0.0;
+  const SeriesRow& last = series_.back();
+  double p = std::max(last.displacement / parameters_.run.maxDisplacement,
+                      static_cast<double>(last.step) / static_cast<double>(parameters_.run.maxSteps));
+  const double peakLoad = peak().load;
+  if (peakLoad > 0.0 && peakRow_ + 1 < series_.size()) {
+    // Past the peak: the load falls from the peak towards end_load_fraction of it.
+    const double fall = (peakLoad - last.load) / ((1.0 - parameters_.run.endLoadFraction) * peakLoad);
+    p = std::max(p, std::clamp(fall, 0.0, 1.0));
+  }
+  return std::clamp(p, 0.0, 1.0);
+}
+
+bool CompressionTest::advance() {
+  if (endReason_ != EndReason::Running) return false;
+  const RunParameters& run = parameters_.run;
+  const std::int64_t steps = std::min(parameters_.output.every, run.maxSteps - system_.stepCount);
+  for (std::int64_t n = 0; n < steps; ++n) {
+    const std::size_t breaksBefore = system_.breaks.size();
+    step(system_);
+    // Breaks of this step happened under the load of this step.
+    for (std::size_t b = breaksBefore; b < system_.breaks.size(); ++b) {
+      system_.breaks[b].load = system_.walls[wallUpper()].reaction.y;
+    }
+  }
+  if (!checkStability()) {
+    endReason_ = EndReason::Unstable;
+    return false;
+  }
+  series_.push_back(measure());
+  const SeriesRow& row = series_.back();
+  const std::size_t rowIndex = series_.size() - 1;
+  if (row.load > series_[peakRow_].load || rowIndex == 0) {
+    peakRow_ = rowIndex;
+    peakSnapshot_ = snapshot("peak");
+    postPeakSnapshot_ = {};
+  }
+  const double peakLoad = series_[peakRow_].load;
+  const bool pastPeak = rowIndex > peakRow_ && peakLoad > 0.0;
+  if (pastPeak && !postPeakSnapshot_.valid() && row.load < kPostPeakFraction * peakLoad) {
+    postPeakSnapshot_ = snapshot("post-peak");
+  }
+  // Collapse: past the peak, below end_load_fraction of it, and damaged (a load dip from a
+  // stress wave before any bond has broken is not a collapse).
+  const bool damaged = system_.bonds.size() == 0 || row.brokenBars > 0;
+  lastGood_ = snapshot("last good state");
+  if (pastPeak && damaged && row.load < run.endLoadFraction * peakLoad) {
+    endReason_ = EndReason::Collapse;
+  } else if (row.displacement >= run.maxDisplacement) {
+    endReason_ = EndReason::MaxDisplacement;
+  } else if (system_.stepCount >= run.maxSteps) {
+    endReason_ = EndReason::MaxSteps;
+  }
+  return endReason_ == EndReason::Running;
+}
+
+}  // namespace polycrack

@@ -1,0 +1,13 @@
+#pragma once
+// Builds a System from a generated specimen and the parameters: particles (mass from density
+// and thickness), the bond lattice of the chosen model, the contact and bond laws, gravity.
+// Walls and the time step are the caller's (the test driver adds its platens first).
+#include "polycrack/sim/parameters.hpp"
+#include "polycrack/sim/system.hpp"
+#include "polycrack/specimen/specimen.hpp"
+
+namespace polycrack {
+
+System buildSystem(const Specimen& specimen, const SimulationParameters& parameters);
+
+}  // namespace polycrack
