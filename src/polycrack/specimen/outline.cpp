@@ -54,8 +54,6 @@ std::string outlineProblem(const std::vector<Vec2>& outline) {
       }
     }
   }
-  const double area = signedArea(outline.data(), n);
-  if (!(std::abs(area) > 1e-12 * size * size)) return "has zero area";
   for (int i = 0; i < n; ++i) {
     const Vec2 a = outline[i], b = outline[(i + 1) % n];
     for (int j = i + 1; j < n; ++j) {
@@ -78,12 +76,40 @@ std::string outlineProblem(const std::vector<Vec2>& outline) {
       }
     }
   }
+  // Checked after the crossings, so that a bow-tie is reported as such rather than by its
+  // (possibly cancelling) signed area.
+  const double area = signedArea(outline.data(), n);
+  if (!(std::abs(area) > 1e-12 * size * size)) return "has zero area";
   return "";
 }
 
 std::vector<Vec2> counterClockwise(std::vector<Vec2> outline) {
   if (signedArea(outline.data(), static_cast<int>(outline.size())) < 0.0) std::reverse(outline.begin(), outline.end());
   return outline;
+}
+
+bool outlineContains(const std::vector<Vec2>& outline, Vec2 point) {
+  bool inside = false;
+  const std::size_t n = outline.size();
+  for (std::size_t i = 0, k = n - 1; i < n; k = i++) {
+    const Vec2 a = outline[k], b = outline[i];
+    if ((a.y > point.y) != (b.y > point.y)) {
+      // x of the edge at the point's height; the point is left of the edge when x > point.x.
+      const double x = a.x + (point.y - a.y) / (b.y - a.y) * (b.x - a.x);
+      if (x > point.x) inside = !inside;
+    }
+  }
+  return inside;
+}
+
+void outlineBounds(const std::vector<Vec2>& outline, Vec2* boxMin, Vec2* boxMax) {
+  Vec2 lo = outline.front(), hi = outline.front();
+  for (const Vec2& v : outline) {
+    lo = {std::min(lo.x, v.x), std::min(lo.y, v.y)};
+    hi = {std::max(hi.x, v.x), std::max(hi.y, v.y)};
+  }
+  *boxMin = lo;
+  *boxMax = hi;
 }
 
 std::vector<Vec2> rectangleOutline(double width, double height) {

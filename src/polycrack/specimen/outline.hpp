@@ -9,11 +9,20 @@ namespace polycrack {
 
 // Returns an empty string when `outline` is a simple polygon (at least 3 vertices, no repeated
 // vertices, no two edges that cross or touch other than neighbours at their common vertex, and
-// non-zero area); otherwise a one-line reason, e.g. "edges 0 and 2 cross at (0.5, 0.5)".
+// non-zero area); otherwise a one-line reason, e.g. "is not a simple polygon: edges 0 and 2
+// intersect". Tolerances are relative to the outline's size (1e-12).
 std::string outlineProblem(const std::vector<Vec2>& outline);
 
 // The outline in counter-clockwise order (reversed if it was clockwise). Must be simple.
 std::vector<Vec2> counterClockwise(std::vector<Vec2> outline);
+
+// Whether `point` lies inside the simple polygon `outline` (either orientation): crossing number
+// of a ray towards +x, with the half-open rule for vertices (an edge counts when exactly one end
+// lies strictly above the ray's height). A point on the boundary may count either way.
+bool outlineContains(const std::vector<Vec2>& outline, Vec2 point);
+
+// The axis-aligned bounding box of the outline [m].
+void outlineBounds(const std::vector<Vec2>& outline, Vec2* boxMin, Vec2* boxMax);
 
 // The axis-aligned rectangle [0, width] x [0, height], CCW.
 std::vector<Vec2> rectangleOutline(double width, double height);

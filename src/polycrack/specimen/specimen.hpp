@@ -25,6 +25,13 @@ struct Specimen {
   std::vector<BondSite> bonds;              // sorted by (i, j), i < j
   std::vector<Vec2> outline;                // the outline, CCW [m]
   std::size_t subParticleCount = 0;         // particles that are pieces of a split cell
+  // The lattice the particles were cut from (specimen/random_lattice.hpp): cell (column, row)
+  // is [origin + a (column, row), origin + a (column + 1, row + 1)], latticeCell = row *
+  // latticeColumns + column.
+  double particleSize = 0.0;                // a [m]
+  Vec2 latticeOrigin{};                     // the outline's bounding box minimum [m]
+  std::int32_t latticeColumns = 0;
+  std::int32_t latticeRows = 0;
 };
 
 }  // namespace polycrack

@@ -1,0 +1,126 @@
+#include "polycrack/specimen/generator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "polycrack/core/assert.hpp"
+#include "polycrack/specimen/bond_topology.hpp"
+#include "polycrack/specimen/outline.hpp"
+#include "polycrack/specimen/outline_partition.hpp"
+#include "polycrack/specimen/random_lattice.hpp"
+#include "polycrack/specimen/trim.hpp"
+
+namespace polycrack {
+namespace {
+
+// The largest lattice the generator accepts (memory: ~300 bytes per particle).
+constexpr double kMaxLatticeCells = 1e7;
+
+std::string number(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.6g", value);
+  return buffer;
+}
+
+[[noreturn]] void fail(const std::string& key, const std::string& message) {
+  throw SpecimenError("specimen." + key + ": " + message);
+}
+
+std::vector<Vec2> validatedOutline(const SpecimenParameters& parameters) {
+  if (!parameters.outline.empty()) {
+    const std::string problem = outlineProblem(parameters.outline);
+    if (!problem.empty()) fail("outline", problem);
+    return counterClockwise(parameters.outline);
+  }
+  if (!(std::isfinite(parameters.width) && parameters.width > 0.0)) {
+    fail("width", number(parameters.width) + " m must be a positive length (used when specimen.outline is empty)");
+  }
+  if (!(std::isfinite(parameters.height) && parameters.height > 0.0)) {
+    fail("height", number(parameters.height) + " m must be a positive length (used when specimen.outline is empty)");
+  }
+  return rectangleOutline(parameters.width, parameters.height);
+}
+
+void validateLattice(const SpecimenParameters& parameters, Vec2 boxMin, Vec2 boxMax) {
+  const double a = parameters.particleSize;
+  if (!(std::isfinite(a) && a > 0.0)) fail("particle_size", number(a) + " m must be a positive length");
+  const double smallerSide = std::min(boxMax.x - boxMin.x, boxMax.y - boxMin.y);
+  if (a > smallerSide) {
+    fail("particle_size", number(a) + " m is larger than the specimen (" + number(smallerSide) +
+                              " m, the smaller side of its bounding box)");
+  }
+  // latticeCellsAlong's rule, in doubles so that it cannot overflow.
+  const double cells = std::ceil((boxMax.x - boxMin.x) / a - 1e-9) * std::ceil((boxMax.y - boxMin.y) / a - 1e-9);
+  if (cells > kMaxLatticeCells) {
+    fail("particle_size", number(a) + " m gives " + number(cells) + " lattice cells, more than the " +
+                              number(kMaxLatticeCells) + " the generator accepts");
+  }
+  const double xi = parameters.disorder;
+  if (!(xi > 0.0 && xi <= 1.0)) fail("disorder", number(xi) + " must lie in (0, 1]");
+}
+
+[[maybe_unused]] double outlineArea(const Specimen& s) { return signedArea(s.outline.data(), static_cast<int>(s.outline.size())); }
+
+[[maybe_unused]] double particleArea(const Specimen& s) {
+  double sum = 0.0;
+  for (const ConvexPolygon& p : s.particles) sum += signedArea(p);
+  return sum;
+}
+
+}  // namespace
+
+Specimen generateSpecimen(const SpecimenParameters& parameters) {
+  // 1. The outline and the lattice parameters.
+  Specimen specimen;
+  specimen.outline = validatedOutline(parameters);
+  Vec2 boxMin, boxMax;
+  outlineBounds(specimen.outline, &boxMin, &boxMax);
+  validateLattice(parameters, boxMin, boxMax);
+  const double a = parameters.particleSize;
+
+  // 2. VRL points; those outside the outline generate no particle. (The alternative, keeping
+  // them and trimming their cells, would add slivers of any size along every edge that does not
+  // fall on a lattice line; switching them off keeps each particle around its own point and the
+  // expected particle count at area / a^2.)
+  RandomLattice lattice = makeRandomLattice(boxMin, boxMax, a, parameters.disorder, parameters.seed);
+  int activeCount = 0;
+  for (std::size_t k = 0; k < lattice.points.size(); ++k) {
+    lattice.active[k] = outlineContains(specimen.outline, lattice.points[k]) ? 1 : 0;
+    activeCount += lattice.active[k];
+  }
+  if (activeCount == 0) {
+    fail("particle_size", number(a) + " m leaves no lattice point inside the outline; choose a smaller particle size");
+  }
+  specimen.particleSize = a;
+  specimen.latticeOrigin = lattice.origin;
+  specimen.latticeColumns = lattice.columns;
+  specimen.latticeRows = lattice.rows;
+
+  // 3. Voronoi cells, trimmed to the outline's convex pieces.
+  const std::vector<OutlinePiece> pieces = convexPartition(specimen.outline);
+  specimen.particles.reserve(static_cast<std::size_t>(activeCount) + activeCount / 8);
+  CellPolygon cell;
+  for (int k = 0; k < lattice.cellCount(); ++k) {
+    if (lattice.active[static_cast<std::size_t>(k)] == 0) continue;
+    voronoiCell(lattice, k, boxMin, boxMax, &cell);
+    const int added = trimCell(cell, pieces, a, &specimen.particles);
+    for (int i = 0; i < added; ++i) {
+      specimen.latticeCell.push_back(k);
+      specimen.seedPoints.push_back(lattice.points[static_cast<std::size_t>(k)]);
+    }
+    if (added > 1) specimen.subParticleCount += static_cast<std::size_t>(added);
+  }
+
+  // Invariant of steps 2-3: the particles tile the outline (dropped round-off slivers and merged
+  // hulls change the total by ~1e-12 a^2 each; the tests hold it to 1e-12 relative).
+  POLYCRACK_ASSERT(std::abs(particleArea(specimen) - outlineArea(specimen)) <= 1e-10 * outlineArea(specimen),
+                     "specimen particles do not tile the outline");
+
+  // 4. Bond sites.
+  specimen.bonds = findBondSites(specimen.particles, boxMin, boxMax, a);
+  return specimen;
+}
+
+}  // namespace polycrack
