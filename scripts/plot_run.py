@@ -1,0 +1,206 @@
+#!/usr/bin/python3
+"""Plots of one polycrack run: plot_run.py RUN_DIR
+
+Reads RUN_DIR/series.csv (time_s, displacement_m, load_N, stress_Pa, strain_long, strain_lat,
+strain_ratio, broken_bars, kinetic_energy_J, contacts, optional strain_ratio_rve) and
+RUN_DIR/breaks.csv (time_s, x_m, y_m, angle_rad, load_N), and writes into RUN_DIR/pictures/:
+
+  stress_strain.png  compressive stress [MPa] against longitudinal strain [per mille], peak marked
+  strain_ratio.png   lateral / longitudinal strain ratio against load / peak load (paper Fig. 4),
+                     laboratory band 0.15-0.22 shaded, pre-peak and post-peak branches
+  damage.png         broken bars against load / peak load and against time (paper Fig. 5)
+
+Runs with Debian's /usr/bin/python3 (matplotlib, numpy). Each PNG is written to a temporary name
+and renamed into place. Exit status 0 on success, 2 with a one-line message for bad input.
+"""
+import csv
+import os
+import sys
+
+try:
+    import numpy as np
+except ImportError:  # reported by main()
+    np = None
+
+SERIES_COLUMNS = ["time_s", "displacement_m", "load_N", "stress_Pa", "strain_long", "strain_lat",
+                  "strain_ratio", "broken_bars", "kinetic_energy_J", "contacts"]
+BREAKS_COLUMNS = ["time_s", "x_m", "y_m", "angle_rad", "load_N"]
+LAB_RATIO_BAND = (0.15, 0.22)  # lateral/longitudinal strain ratio of normal concrete (MODEL.md 8)
+
+
+class InputError(Exception):
+    pass
+
+
+def read_table(path, required):
+    """Columns of a numeric CSV as {name: numpy array}; InputError names the file and the problem."""
+    if not os.path.isfile(path):
+        raise InputError(f"{path}: missing")
+    try:
+        with open(path, newline="") as stream:
+            rows = list(csv.reader(stream))
+    except (OSError, UnicodeDecodeError) as error:
+        raise InputError(f"{path}: cannot read: {error}")
+    if not rows:
+        raise InputError(f"{path}: empty, expected a header row")
+    header = [name.strip() for name in rows[0]]
+    missing = [name for name in required if name not in header]
+    if missing:
+        raise InputError(f"{path}: missing column(s) {', '.join(missing)}")
+    data = [row for row in rows[1:] if row]
+    values = {}
+    for c, name in enumerate(header):
+        try:
+            values[name] = np.array([float(row[c]) for row in data], dtype=float)
+        except (ValueError, IndexError):
+            raise InputError(f"{path}: column {name}: not a number in every row")
+    return values
+
+
+def save(figure, path):
+    """Writes the figure as PNG to a temporary name, then renames it into place."""
+    temporary = os.path.join(os.path.dirname(path), f".{os.path.basename(path)}.tmp.{os.getpid()}")
+    try:
+        figure.savefig(temporary, format="png", dpi=150)
+        os.replace(temporary, path)
+    finally:
+        if os.path.exists(temporary):
+            os.remove(temporary)
+
+
+def oriented(values, at):
+    """values with the sign that makes values[at] non-negative (compression shown positive)."""
+    return -values if values[at] < 0 else values
+
+
+def plot_stress_strain(plt, series, peak, path):
+    stress = oriented(series["stress_Pa"], peak) / 1e6          # [MPa]
+    strain = oriented(series["strain_long"], peak) * 1e3        # [per mille]
+    figure, axes = plt.subplots(figsize=(6, 4.5))
+    axes.plot(strain, stress, color="tab:blue", lw=1.5, label="simulation")
+    axes.plot([strain[peak]], [stress[peak]], "o", color="tab:red",
+              label=f"peak {stress[peak]:.3g} MPa at {strain[peak]:.3g} \u2030")
+    axes.set_xlabel("longitudinal strain [\u2030]")
+    axes.set_ylabel("compressive stress [MPa]")
+    axes.set_title("Stress-strain curve")
+    axes.set_xlim(left=min(0.0, float(min(strain))))
+    axes.set_ylim(bottom=min(0.0, float(min(stress))))
+    axes.grid(True, alpha=0.3)
+    axes.legend(loc="best")
+    figure.tight_layout()
+    save(figure, path)
+    plt.close(figure)
+
+
+def plot_strain_ratio(plt, series, peak, load_fraction, path):
+    figure, axes = plt.subplots(figsize=(6, 4.5))
+    axes.axhspan(*LAB_RATIO_BAND, color="tab:green", alpha=0.15,
+                 label=f"laboratory {LAB_RATIO_BAND[0]}-{LAB_RATIO_BAND[1]}")
+    pre, post = slice(0, peak + 1), slice(peak, None)
+    ratio = series["strain_ratio"]
+    axes.plot(load_fraction[pre], ratio[pre], color="tab:blue", lw=1.5, label="pre-peak (gauges)")
+    axes.plot(load_fraction[post], ratio[post], color="tab:orange", lw=1.5, ls="--", label="post-peak (gauges)")
+    shown = [ratio]
+    if "strain_ratio_rve" in series:
+        rve = series["strain_ratio_rve"]
+        axes.plot(load_fraction[pre], rve[pre], color="tab:purple", lw=1.0, label="pre-peak (RVE)")
+        axes.plot(load_fraction[post], rve[post], color="tab:purple", lw=1.0, ls=":", label="post-peak (RVE)")
+        shown.append(rve)
+    finite = np.concatenate([r[np.isfinite(r)] for r in shown])
+    top = float(np.percentile(finite, 98)) * 1.1 if finite.size else 1.0
+    axes.set_ylim(0.0, min(max(top, 0.5), 2.0))
+    axes.set_xlim(0.0, 1.02)
+    axes.set_xlabel("load / peak load [-]")
+    axes.set_ylabel("lateral / longitudinal strain [-]")
+    axes.set_title("Strain ratio (paper Fig. 4)")
+    axes.grid(True, alpha=0.3)
+    axes.legend(loc="upper left")
+    figure.tight_layout()
+    save(figure, path)
+    plt.close(figure)
+
+
+def plot_damage(plt, series, breaks, peak, peak_load, path):
+    peak_time = series["time_s"][peak]
+    figure, (by_load, by_time) = plt.subplots(1, 2, figsize=(11, 4.5))
+    if breaks["time_s"].size:
+        # One step per broken bar, in time order.
+        order = np.argsort(breaks["time_s"], kind="stable")
+        time = breaks["time_s"][order]
+        fraction = np.abs(breaks["load_N"][order]) / peak_load
+        count = np.arange(1, time.size + 1)
+    else:
+        time = series["time_s"]
+        fraction = np.abs(series["load_N"]) / peak_load
+        count = series["broken_bars"]
+    pre = time <= peak_time
+    by_load.plot(fraction[pre], count[pre], color="tab:blue", lw=1.5, label="pre-peak")
+    by_load.plot(fraction[~pre], count[~pre], color="tab:orange", lw=1.5, ls="--", label="post-peak")
+    by_load.set_xlim(0.0, 1.02)
+    by_load.set_xlabel("load / peak load [-]")
+    by_load.set_ylabel("broken bars [-]")
+    by_load.set_title("Damage against load")
+    by_load.legend(loc="upper left")
+    by_load.grid(True, alpha=0.3)
+    by_time.step(time * 1e3, count, where="post", color="tab:red", lw=1.5, label="broken bars")
+    by_time.axvline(peak_time * 1e3, color="0.4", ls=":", label="peak load")
+    by_time.set_xlabel("time [ms]")
+    by_time.set_ylabel("broken bars [-]")
+    by_time.set_title("Damage against time")
+    load_axes = by_time.twinx()
+    load_axes.plot(series["time_s"] * 1e3, np.abs(series["load_N"]) / 1e3, color="tab:blue", lw=1.0, alpha=0.6,
+                   label="load")
+    load_axes.set_ylabel("load [kN]")
+    lines = by_time.get_legend_handles_labels()
+    more = load_axes.get_legend_handles_labels()
+    by_time.legend(lines[0] + more[0], lines[1] + more[1], loc="upper left")
+    by_time.grid(True, alpha=0.3)
+    figure.suptitle("Damage evolution (paper Fig. 5)")
+    figure.tight_layout()
+    save(figure, path)
+    plt.close(figure)
+
+
+def main(argv):
+    if len(argv) != 2 or argv[1] in ("-h", "--help"):
+        print("usage: plot_run.py RUN_DIR", file=sys.stderr)
+        return 2
+    run_dir = argv[1]
+    if np is None:
+        print("plot_run.py: numpy is missing; run with /usr/bin/python3", file=sys.stderr)
+        return 2
+    try:
+        if not os.path.isdir(run_dir):
+            raise InputError(f"{run_dir}: not a directory")
+        series = read_table(os.path.join(run_dir, "series.csv"), SERIES_COLUMNS)
+        breaks = read_table(os.path.join(run_dir, "breaks.csv"), BREAKS_COLUMNS)
+        if series["time_s"].size < 2:
+            raise InputError(f"{os.path.join(run_dir, 'series.csv')}: needs at least 2 rows")
+        load = series["load_N"]
+        magnitude = np.where(np.isfinite(load), np.abs(load), -1.0)
+        peak = int(np.argmax(magnitude))
+        peak_load = float(magnitude[peak])
+        if not peak_load > 0.0:
+            raise InputError(f"{os.path.join(run_dir, 'series.csv')}: load_N is never above zero")
+    except InputError as error:
+        print(f"plot_run.py: {error}", file=sys.stderr)
+        return 2
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError as error:
+        print(f"plot_run.py: matplotlib is missing ({error}); run with /usr/bin/python3", file=sys.stderr)
+        return 2
+
+    pictures = os.path.join(run_dir, "pictures")
+    os.makedirs(pictures, exist_ok=True)
+    load_fraction = magnitude / peak_load
+    plot_stress_strain(plt, series, peak, os.path.join(pictures, "stress_strain.png"))
+    plot_strain_ratio(plt, series, peak, load_fraction, os.path.join(pictures, "strain_ratio.png"))
+    plot_damage(plt, series, breaks, peak, peak_load, os.path.join(pictures, "damage.png"))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))

@@ -1,0 +1,46 @@
+#pragma once
+// VTK XML PolyData (.vtp) frames for ParaView, from plain arrays (no dependency on the engine):
+//  - particles as polygons (one cell per particle) with named cell fields;
+//  - bars as lines between particle centroids (one cell per bar) with `broken` and named fields.
+// Files are written through AtomicFileWriter (never half-written in place).
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <span>
+#include <string_view>
+
+#include "polycrack/core/vec2.hpp"
+#include "polycrack/geometry/convex_polygon.hpp"
+
+namespace polycrack {
+
+// A named per-cell field, `components` values per cell, interleaved (cell 0: v0 v1 ..., cell 1:
+// ...). 1 = scalar; 2 = a 2D vector, written as a 3-component vector with z = 0 so that ParaView's
+// vector filters (Glyph) take it; any other count is written as is (e.g. 4 for a 2x2 tensor).
+struct CellField {
+  std::string_view name;
+  int components = 1;
+  std::span<const double> values;  // cellCount * components
+};
+
+// Ascii: numbers as round-trip exact text (readable, larger). Base64: raw little/big-endian
+// (the machine's) Float64/Int64 in base64 with a UInt64 byte-count header (exact, smaller).
+enum class VtkEncoding { Ascii, Base64 };
+
+struct VtkOptions {
+  VtkEncoding encoding = VtkEncoding::Base64;
+  std::optional<double> time_s;  // written as the field data TimeValue [s] when set
+};
+
+// One polygon cell per particle, vertices in world coordinates (z = 0) [m].
+void writeParticlesVtp(const std::filesystem::path& file, std::span<const ConvexPolygon> polygons,
+                       std::span<const CellField> fields, const VtkOptions& options = {});
+
+// One line cell per bar from centroid firstParticle[b] to centroid secondParticle[b]; the points
+// are the particle centroids [m]. Cell data: `broken` (UInt8, 0 or 1) and the fields.
+void writeBarsVtp(const std::filesystem::path& file, std::span<const Vec2> centroids,
+                  std::span<const std::uint32_t> firstParticle, std::span<const std::uint32_t> secondParticle,
+                  std::span<const std::uint8_t> broken, std::span<const CellField> fields,
+                  const VtkOptions& options = {});
+
+}  // namespace polycrack
