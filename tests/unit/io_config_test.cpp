@@ -1,7 +1,6 @@
 // Config reading (io/config): every key read, defaults, --set, validation messages, the text
 // and JSON forms, and the documentation of every key in docs/config.md.
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <filesystem>
@@ -26,7 +25,8 @@ class TempDir {
  public:
   TempDir() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() / ("polycrack_io_config_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
+    path_ = fs::temp_directory_path() /
+            ("polycrack_io_config_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
     fs::remove_all(path_);
     fs::create_directories(path_);
   }
@@ -78,74 +78,236 @@ std::vector<BadInput> badInputs() {
       {"DuplicateKey", "[specimen]\nwidth = 0.1\nwidth = 0.2\n", {}, "TOML syntax error"},
       {"UnterminatedString", "[bonds]\nmodel = \"bar\n", {}, "TOML syntax error"},
       {"IntegerOverflow", "[specimen]\nseed = 99999999999999999999\n", {}, "cube.toml:2:"},
-      {"StringForNumber", "[specimen]\nwidth = \"abc\"\n", {}, "cube.toml:2: specimen.width: expected a number (m), got a string \"abc\""},
-      {"BooleanForNumber", "[material]\ndensity = true\n", {}, "material.density: expected a number (kg/m^3), got a boolean"},
-      {"ArrayForNumber", "[specimen]\nheight = [0.1]\n", {}, "specimen.height: expected a number (m), got an array"},
-      {"DateForNumber", "[specimen]\nthickness = 1979-05-27\n", {}, "specimen.thickness: expected a number (m), got a date"},
-      {"TableForNumber", "[specimen]\nwidth = { x = 1 }\n", {}, "specimen.width: expected a number (m), got a table"},
-      {"NegativeWidth", "[specimen]\nwidth = -0.1\n", {}, "cube.toml:2: specimen.width = -0.1 m: must be > 0"},
-      {"LineNumber", "[specimen]\n\n# a comment\nheight = -1\n", {}, "cube.toml:4: specimen.height = -1 m: must be > 0"},
+      {"StringForNumber",
+       "[specimen]\nwidth = \"abc\"\n",
+       {},
+       "cube.toml:2: specimen.width: expected a number (m), got a string \"abc\""},
+      {"BooleanForNumber",
+       "[material]\ndensity = true\n",
+       {},
+       "material.density: expected a number (kg/m^3), got a boolean"},
+      {"ArrayForNumber",
+       "[specimen]\nheight = [0.1]\n",
+       {},
+       "specimen.height: expected a number (m), got an array"},
+      {"DateForNumber",
+       "[specimen]\nthickness = 1979-05-27\n",
+       {},
+       "specimen.thickness: expected a number (m), got a date"},
+      {"TableForNumber",
+       "[specimen]\nwidth = { x = 1 }\n",
+       {},
+       "specimen.width: expected a number (m), got a table"},
+      {"NegativeWidth",
+       "[specimen]\nwidth = -0.1\n",
+       {},
+       "cube.toml:2: specimen.width = -0.1 m: must be > 0"},
+      {"LineNumber",
+       "[specimen]\n\n# a comment\nheight = -1\n",
+       {},
+       "cube.toml:4: specimen.height = -1 m: must be > 0"},
       {"ZeroDensity", "[material]\ndensity = 0\n", {}, "material.density = 0 kg/m^3: must be > 0"},
-      {"ZeroContactStiffness", "[material]\ncontact_stiffness = 0.0\n", {}, "material.contact_stiffness = 0.0 Pa: must be > 0"},
-      {"NegativeBondStiffness", "[bonds]\nstiffness = -3e10\n", {}, "bonds.stiffness = -3e+10 Pa: must be > 0"},
+      {"ZeroContactStiffness",
+       "[material]\ncontact_stiffness = 0.0\n",
+       {},
+       "material.contact_stiffness = 0.0 Pa: must be > 0"},
+      {"NegativeBondStiffness",
+       "[bonds]\nstiffness = -3e10\n",
+       {},
+       "bonds.stiffness = -3e+10 Pa: must be > 0"},
       {"ZeroThickness", "[specimen]\nthickness = 0\n", {}, "specimen.thickness = 0 m: must be > 0"},
-      {"NegativeDamping", "[material]\nnormal_damping = -1.0\n", {}, "material.normal_damping = -1.0 1/s: must be >= 0"},
+      {"NegativeDamping",
+       "[material]\nnormal_damping = -1.0\n",
+       {},
+       "material.normal_damping = -1.0 1/s: must be >= 0"},
       {"NanWidth", "[specimen]\nwidth = nan\n", {}, "specimen.width = nan m: must be a finite number"},
-      {"InfStiffness", "[material]\ncontact_stiffness = inf\n", {}, "material.contact_stiffness = inf Pa: must be a finite number"},
-      {"MinusInfFriction", "[material]\nfriction = -inf\n", {}, "material.friction = -inf: must be a finite number"},
-      {"HugeDensity", "[material]\ndensity = 1e300\n", {}, "material.density = 1e+300 kg/m^3: must be <= 100000"},
+      {"InfStiffness",
+       "[material]\ncontact_stiffness = inf\n",
+       {},
+       "material.contact_stiffness = inf Pa: must be a finite number"},
+      {"MinusInfFriction",
+       "[material]\nfriction = -inf\n",
+       {},
+       "material.friction = -inf: must be a finite number"},
+      {"HugeDensity",
+       "[material]\ndensity = 1e300\n",
+       {},
+       "material.density = 1e+300 kg/m^3: must be <= 100000"},
       {"HugeVelocity", "[loading]\nvelocity = 1e9\n", {}, "loading.velocity = 1e+09 m/s: must be <= 1000"},
       {"DisorderAboveOne", "[specimen]\ndisorder = 1.5\n", {}, "specimen.disorder = 1.5: must be <= 1"},
       {"DisorderZero", "[specimen]\ndisorder = 0\n", {}, "specimen.disorder = 0: must be > 0"},
       {"EndLoadFractionOne", "[run]\nend_load_fraction = 1\n", {}, "run.end_load_fraction = 1: must be < 1"},
-      {"MaxRotationAbovePi", "[bonds]\nmax_rotation = 4\n", {}, "bonds.max_rotation = 4 rad: must be <= 3.14159"},
+      {"MaxRotationAbovePi",
+       "[bonds]\nmax_rotation = 4\n",
+       {},
+       "bonds.max_rotation = 4 rad: must be <= 3.14159"},
       {"NegativeSeed", "[specimen]\nseed = -1\n", {}, "specimen.seed = -1: must be >= 0"},
-      {"FractionalSeed", "[specimen]\nseed = 1.5\n", {}, "specimen.seed: expected an integer (-), got a float 1.5"},
+      {"FractionalSeed",
+       "[specimen]\nseed = 1.5\n",
+       {},
+       "specimen.seed: expected an integer (-), got a float 1.5"},
       {"ZeroMaxSteps", "[run]\nmax_steps = 0\n", {}, "run.max_steps = 0: must be >= 1"},
       {"NanMaxSteps", "[run]\nmax_steps = nan\n", {}, "run.max_steps = nan: must be a finite integer"},
-      {"StringEvery", "[output]\nevery = \"ten\"\n", {}, "output.every: expected an integer (time steps), got a string \"ten\""},
-      {"NegativeVtkEvery", "[output]\nvtk_every = -1\n", {}, "output.vtk_every = -1 output rows: must be >= 0"},
+      {"HugeFloatMaxSteps",
+       "[run]\nmax_steps = 1e20\n",
+       {},
+       "run.max_steps = 1e+20: too large for an integer written as a float"},
+      {"StringEvery",
+       "[output]\nevery = \"ten\"\n",
+       {},
+       "output.every: expected an integer (time steps), got a string \"ten\""},
+      {"NegativeVtkEvery",
+       "[output]\nvtk_every = -1\n",
+       {},
+       "output.vtk_every = -1 output rows: must be >= 0"},
       {"TooManyThreads", "[run]\nthreads = 5000\n", {}, "run.threads = 5000: must be <= 1024"},
-      {"MisspeltKey", "[specimen]\nwidht = 0.1\n", {}, "cube.toml:2: unknown key 'specimen.widht' (did you mean 'specimen.width'?)"},
-      {"KeyInWrongSection", "[material]\nseed = 3\n", {}, "unknown key 'material.seed' (did you mean 'specimen.seed'?)"},
+      {"MisspeltKey",
+       "[specimen]\nwidht = 0.1\n",
+       {},
+       "cube.toml:2: unknown key 'specimen.widht' (did you mean 'specimen.width'?)"},
+      {"KeyInWrongSection",
+       "[material]\nseed = 3\n",
+       {},
+       "unknown key 'material.seed' (did you mean 'specimen.seed'?)"},
       {"UnrelatedKey", "[run]\nzzzzzzzz = 3\n", {}, "unknown key 'run.zzzzzzzz' (no similar key"},
-      {"UnknownSection", "[specimn]\nwidth = 0.1\n", {}, "cube.toml:1: unknown section [specimn] (did you mean [specimen]?)"},
+      {"UnknownSection",
+       "[specimn]\nwidth = 0.1\n",
+       {},
+       "cube.toml:1: unknown section [specimn] (did you mean [specimen]?)"},
       {"KeyOutsideSection", "width = 0.1\n", {}, "unknown key 'width' (did you mean 'specimen.width'?)"},
       {"SectionNotTable", "specimen = 3\n", {}, "specimen: expected a section [specimen], got an integer"},
-      {"ArrayOfSections", "[[specimen]]\nwidth = 0.1\n", {}, "specimen: expected a section [specimen], got an array"},
-      {"SpringModel", "[bonds]\nmodel = \"spring\"\n", {}, "bonds.model = \"spring\": must be one of \"bar\" | \"beam\" | \"none\""},
-      {"NumberModel", "[bonds]\nmodel = 3\n", {}, "bonds.model: expected a string, one of \"bar\", \"beam\", \"none\", got an integer 3"},
-      {"EmptyGravity", "[world]\ngravity = []\n", {}, "world.gravity: expected an array [x, y] of two numbers (m/s^2), got an empty array"},
-      {"ThreeComponentGravity", "[world]\ngravity = [0, -9.81, 0]\n", {}, "world.gravity: expected an array [x, y] of two numbers (m/s^2)"},
-      {"NanGravity", "[world]\ngravity = [0, nan]\n", {}, "world.gravity = [0, nan] m/s^2: each component must be a finite number"},
+      {"ArrayOfSections",
+       "[[specimen]]\nwidth = 0.1\n",
+       {},
+       "specimen: expected a section [specimen], got an array"},
+      {"SpringModel",
+       "[bonds]\nmodel = \"spring\"\n",
+       {},
+       "bonds.model = \"spring\": must be one of \"bar\" | \"beam\" | \"none\""},
+      {"NumberModel",
+       "[bonds]\nmodel = 3\n",
+       {},
+       "bonds.model: expected a string, one of \"bar\", \"beam\", \"none\", got an integer 3"},
+      {"EmptyGravity",
+       "[world]\ngravity = []\n",
+       {},
+       "world.gravity: expected an array [x, y] of two numbers (m/s^2), got an empty array"},
+      {"ThreeComponentGravity",
+       "[world]\ngravity = [0, -9.81, 0]\n",
+       {},
+       "world.gravity: expected an array [x, y] of two numbers (m/s^2)"},
+      {"NanGravity",
+       "[world]\ngravity = [0, nan]\n",
+       {},
+       "world.gravity = [0, nan] m/s^2: each component must be a finite number"},
       // The reason comes from specimen/outlineProblem; the fragment stops at the value.
-      {"SelfIntersectingOutline", "[specimen]\noutline = [[0, 0], [0.1, 0], [0, 0.1], [0.1, 0.15]]\n", {}, "cube.toml:2: specimen.outline = [[0.0, 0.0], [0.1, 0.0], [0.0, 0.1], [0.1, 0.15]] m: "},
-      {"BowTieOutline", "[specimen]\noutline = [[0, 0], [0.1, 0.1], [0.1, 0], [0, 0.1]]\n", {}, "specimen.outline = [[0.0, 0.0], [0.1, 0.1], [0.1, 0.0], [0.0, 0.1]] m: "},
-      {"RepeatedVertex", "[specimen]\noutline = [[0, 0], [0.1, 0], [0.1, 0.1], [0.1, 0], [0, 0.1]]\n", {}, "specimen.outline = [[0.0, 0.0], [0.1, 0.0], [0.1, 0.1], [0.1, 0.0], [0.0, 0.1]] m: "},
-      {"CollinearOutline", "[specimen]\noutline = [[0, 0], [0.05, 0], [0.1, 0]]\n", {}, "specimen.outline = [[0.0, 0.0], [0.05, 0.0], [0.1, 0.0]] m: "},
-      {"TwoPointOutline", "[specimen]\noutline = [[0, 0], [0.1, 0]]\n", {}, "specimen.outline = [[0, 0], [0.1, 0]] m: needs 3 to 10000 vertices"},
-      {"EmptyOutline", "[specimen]\noutline = []\n", {}, "specimen.outline = [] m: needs 3 to 10000 vertices [x, y], got 0"},
-      {"HugeCoordinate", "[specimen]\noutline = [[0, 0], [1e6, 0], [0, 1]]\n", {}, "cube.toml:2: specimen.outline: vertex 1 = [1e+06, 0] m: each coordinate must be <= 1000"},
-      {"ShortVertex", "[specimen]\noutline = [[0, 0], [0.1], [0.1, 0.1]]\n", {}, "specimen.outline: expected every vertex to be an array [x, y] of two numbers (m), got an array [0.1]"},
-      {"OutlineConflictsWithWidth", "[specimen]\nwidth = 0.2\noutline = [[0, 0], [0.1, 0], [0.1, 0.1], [0, 0.1]]\n", {}, "cube.toml:2: specimen.width = 0.2 m: must equal the width of the bounding box of specimen.outline (0.1 m)"},
-      {"ParticleLargerThanSpecimen", "[specimen]\nwidth = 0.01\nheight = 0.02\nparticle_size = 0.015\n", {}, "cube.toml:4: specimen.particle_size = 0.015 m: must be <= 0.01 m, the smaller side of the specimen"},
-      {"DefaultParticleLargerThanSpecimen", "[specimen]\nwidth = 0.001\n", {}, "cube.toml: specimen.particle_size = 0.0014 m (default): must be <= 0.001 m"},
-      {"TooManyParticles", "[specimen]\nparticle_size = 1e-6\n", {}, "specimen.particle_size = 1e-06 m: gives 1e+10 lattice cells (particles), at most 1e+07 allowed"},
-      {"RveTooLarge", "[analysis]\nrve_radius = 0.06\n", {}, "analysis.rve_radius = 0.06 m: must be < 0.05 m, half the smaller side of the specimen"},
+      {"SelfIntersectingOutline",
+       "[specimen]\noutline = [[0, 0], [0.1, 0], [0, 0.1], [0.1, 0.15]]\n",
+       {},
+       "cube.toml:2: specimen.outline = [[0.0, 0.0], [0.1, 0.0], [0.0, 0.1], [0.1, 0.15]] m: "},
+      {"BowTieOutline",
+       "[specimen]\noutline = [[0, 0], [0.1, 0.1], [0.1, 0], [0, 0.1]]\n",
+       {},
+       "specimen.outline = [[0.0, 0.0], [0.1, 0.1], [0.1, 0.0], [0.0, 0.1]] m: "},
+      {"RepeatedVertex",
+       "[specimen]\noutline = [[0, 0], [0.1, 0], [0.1, 0.1], [0.1, 0], [0, 0.1]]\n",
+       {},
+       "specimen.outline = [[0.0, 0.0], [0.1, 0.0], [0.1, 0.1], [0.1, 0.0], [0.0, 0.1]] m: "},
+      {"CollinearOutline",
+       "[specimen]\noutline = [[0, 0], [0.05, 0], [0.1, 0]]\n",
+       {},
+       "specimen.outline = [[0.0, 0.0], [0.05, 0.0], [0.1, 0.0]] m: "},
+      {"TwoPointOutline",
+       "[specimen]\noutline = [[0, 0], [0.1, 0]]\n",
+       {},
+       "specimen.outline = [[0, 0], [0.1, 0]] m: needs 3 to 10000 vertices"},
+      {"EmptyOutline",
+       "[specimen]\noutline = []\n",
+       {},
+       "specimen.outline = [] m: needs 3 to 10000 vertices [x, y], got 0"},
+      {"HugeCoordinate",
+       "[specimen]\noutline = [[0, 0], [1e6, 0], [0, 1]]\n",
+       {},
+       "cube.toml:2: specimen.outline: vertex 1 = [1e+06, 0] m: each coordinate must be <= 1000"},
+      {"ShortVertex",
+       "[specimen]\noutline = [[0, 0], [0.1], [0.1, 0.1]]\n",
+       {},
+       "specimen.outline: expected every vertex to be an array [x, y] of two numbers (m), got an array "
+       "[0.1]"},
+      {"OutlineConflictsWithWidth",
+       "[specimen]\nwidth = 0.2\noutline = [[0, 0], [0.1, 0], [0.1, 0.1], [0, 0.1]]\n",
+       {},
+       "cube.toml:2: specimen.width = 0.2 m: must equal the width of the bounding box of specimen.outline "
+       "(0.1 m)"},
+      {"ParticleLargerThanSpecimen",
+       "[specimen]\nwidth = 0.01\nheight = 0.02\nparticle_size = 0.015\n",
+       {},
+       "cube.toml:4: specimen.particle_size = 0.015 m: must be <= 0.01 m, the smaller side of the specimen"},
+      {"DefaultParticleLargerThanSpecimen",
+       "[specimen]\nwidth = 0.001\n",
+       {},
+       "cube.toml: specimen.particle_size = 0.0014 m (default): must be <= 0.001 m"},
+      {"TooManyParticles",
+       "[specimen]\nparticle_size = 1e-6\n",
+       {},
+       "specimen.particle_size = 1e-06 m: gives 1e+10 lattice cells (particles), at most 1e+07 allowed"},
+      {"RveTooLarge",
+       "[analysis]\nrve_radius = 0.06\n",
+       {},
+       "analysis.rve_radius = 0.06 m: must be < 0.05 m, half the smaller side of the specimen"},
+      {"DeeplyNestedArray",
+       "[world]\ngravity = " + std::string(400, '[') + std::string(400, ']') + "\n",
+       {},
+       "cube.toml:2:"},
+      {"VeryLongKey",
+       "[run]\n" + std::string(100000, 'k') + " = 1\n",
+       {},
+       "cube.toml:2: unknown key 'run.kkkkk"},
+      {"VeryLongString",
+       "[bonds]\nmodel = \"" + std::string(100000, 'b') + "\"\n",
+       {},
+       "bonds.model = \"bbbbbbbb"},
       {"EmptyFile", "", {}, "cube.toml: the file has no settings"},
       {"OnlyComments", "# nothing here\n\n", {}, "cube.toml: the file has no settings"},
-      {"BinaryGarbage", "\x89PNG\r\n\x1a\n\0\0\0\rIHDR"s, {}, "cube.toml: not a text file (a zero byte at offset 8)"},
+      {"BinaryGarbage",
+       "\x89PNG\r\n\x1a\n\0\0\0\rIHDR"s,
+       {},
+       "cube.toml: not a text file (a zero byte at offset 8)"},
       {"InvalidUtf8", "\xff\xfe\x80\x81 garbage = 1\n", {}, "cube.toml:1:1: TOML syntax error"},
-      {"SetMisspeltKey", "[specimen]\n", {"specimen.widht=0.1"}, "--set specimen.widht=0.1: unknown key 'specimen.widht' (did you mean 'specimen.width'?)"},
-      {"SetWithoutEquals", "[specimen]\n", {"specimen.seed"}, "--set specimen.seed: expected section.key=value"},
-      {"SetWithoutSection", "[specimen]\n", {"seed=4"}, "--set seed=4: expected section.key=value, got the key 'seed' (did you mean 'specimen.seed'?)"},
-      {"SetNotANumber", "[specimen]\n", {"specimen.width=abc"}, "--set specimen.width=abc: specimen.width: expected a number (m), got a string \"abc\""},
-      {"SetNegativeSeed", "[specimen]\n", {"specimen.seed=-3"}, "--set specimen.seed=-3: specimen.seed = -3: must be >= 0"},
+      {"SetMisspeltKey",
+       "[specimen]\n",
+       {"specimen.widht=0.1"},
+       "--set specimen.widht=0.1: unknown key 'specimen.widht' (did you mean 'specimen.width'?)"},
+      {"SetWithoutEquals",
+       "[specimen]\n",
+       {"specimen.seed"},
+       "--set specimen.seed: expected section.key=value"},
+      {"SetWithoutSection",
+       "[specimen]\n",
+       {"seed=4"},
+       "--set seed=4: expected section.key=value, got the key 'seed' (did you mean 'specimen.seed'?)"},
+      {"SetNotANumber",
+       "[specimen]\n",
+       {"specimen.width=abc"},
+       "--set specimen.width=abc: specimen.width: expected a number (m), got a string \"abc\""},
+      {"SetNegativeSeed",
+       "[specimen]\n",
+       {"specimen.seed=-3"},
+       "--set specimen.seed=-3: specimen.seed = -3: must be >= 0"},
       {"SetBrokenArray", "[specimen]\n", {"world.gravity=[0,"}, "--set world.gravity=[0,: not a TOML value"},
-      {"SetEmptyValue", "[specimen]\n", {"run.threads="}, "--set run.threads=: run.threads: missing value, expected an integer (-)"},
-      {"SetSpringModel", "[specimen]\n", {"bonds.model=spring"}, "--set bonds.model=spring: bonds.model = \"spring\": must be one of"},
+      {"SetEmptyValue",
+       "[specimen]\n",
+       {"run.threads="},
+       "--set run.threads=: run.threads: missing value, expected an integer (-)"},
+      {"SetSpringModel",
+       "[specimen]\n",
+       {"bonds.model=spring"},
+       "--set bonds.model=spring: bonds.model = \"spring\": must be one of"},
       {"SetTwoValues", "[specimen]\n", {"specimen.seed=7\nwidth = 3"}, "the value must be on one line"},
-      {"SetBlamedForRule", "[specimen]\n", {"specimen.particle_size=0.5"}, "--set specimen.particle_size=0.5: specimen.particle_size = 0.5 m: must be <= 0.1 m"},
+      {"SetBlamedForRule",
+       "[specimen]\n",
+       {"specimen.particle_size=0.5"},
+       "--set specimen.particle_size=0.5: specimen.particle_size = 0.5 m: must be <= 0.1 m"},
   };
 }
 
@@ -154,12 +316,15 @@ class ConfigBadInput : public ::testing::TestWithParam<BadInput> {};
 TEST_P(ConfigBadInput, ThrowsOneLineNamingTheKey) {
   const BadInput& input = GetParam();
   const std::string message = messageOf(input.toml, input.overrides);
-  EXPECT_NE(message.find(input.expected), std::string::npos) << "message:  " << message << "\nexpected: " << input.expected;
+  EXPECT_NE(message.find(input.expected), std::string::npos)
+      << "message:  " << message << "\nexpected: " << input.expected;
   EXPECT_EQ(message.find('\n'), std::string::npos) << message;
 }
 
 INSTANTIATE_TEST_SUITE_P(io, ConfigBadInput, ::testing::ValuesIn(badInputs()),
-                         [](const ::testing::TestParamInfo<BadInput>& info) { return std::string(info.param.name); });
+                         [](const ::testing::TestParamInfo<BadInput>& info) {
+                           return std::string(info.param.name);
+                         });
 
 TEST(ioConfig, BadInputTableIsLarge) { EXPECT_GE(badInputs().size(), 30u); }
 
@@ -174,17 +339,22 @@ TEST(ioConfig, FileProblemsNameTheFile) {
     return std::string("(no error)");
   };
   const fs::path missing = dir.path() / "missing.toml";
-  EXPECT_EQ(messageOfFile(missing), missing.string() + ": cannot open the config file: No such file or directory");
+  EXPECT_EQ(messageOfFile(missing),
+            missing.string() + ": cannot open the config file: No such file or directory");
   EXPECT_EQ(messageOfFile(dir.path()), dir.path().string() + ": is a directory, expected a TOML config file");
 
   std::string garbage;
   std::mt19937 random(12345);
   for (int i = 0; i < 4096; ++i) garbage += static_cast<char>(random() & 0xff);
   const fs::path binary = dir.write("garbage.toml", garbage);
-  EXPECT_NE(messageOfFile(binary).find(binary.string() + ": not a text file"), std::string::npos) << messageOfFile(binary);
+  EXPECT_NE(messageOfFile(binary).find(binary.string() + ": not a text file"), std::string::npos)
+      << messageOfFile(binary);
 
   const fs::path empty = dir.write("empty.toml", "");
-  EXPECT_EQ(messageOfFile(empty), empty.string() + ": the file has no settings; to run with every default, write a section header such as [specimen]");
+  EXPECT_EQ(
+      messageOfFile(empty),
+      empty.string() +
+          ": the file has no settings; to run with every default, write a section header such as [specimen]");
 }
 
 // Random corruptions of a valid config: each is either read or refused with a ConfigError.
@@ -200,9 +370,15 @@ TEST(ioConfig, CorruptedConfigsNeverCrash) {
     for (int e = 0; e < edits; ++e) {
       const std::size_t at = random() % text.size();
       switch (random() % 3) {
-        case 0: text[at] = static_cast<char>(random() & 0xff); break;
-        case 1: text.erase(at, 1 + random() % 8); break;
-        default: text.insert(at, 1, "[]{}=\".,0e-#\n"[random() % 13]); break;
+        case 0:
+          text[at] = static_cast<char>(random() & 0xff);
+          break;
+        case 1:
+          text.erase(at, 1 + random() % 8);
+          break;
+        default:
+          text.insert(at, 1, "[]{}=\".,0e-#\n"[random() % 13]);
+          break;
       }
       if (text.empty()) text.assign(1, 'x');
     }
@@ -301,7 +477,8 @@ TEST(ioConfig, ReadsEveryKey) {
   // The config above covers the whole table: every key differs from its default.
   const SimulationParameters defaults;
   for (const ConfigKey& key : configKeys()) {
-    EXPECT_NE(formatKeyValue(key, p), formatKeyValue(key, defaults)) << key.name << " is not covered by the test config";
+    EXPECT_NE(formatKeyValue(key, p), formatKeyValue(key, defaults))
+        << key.name << " is not covered by the test config";
   }
 }
 
@@ -322,7 +499,8 @@ TEST(ioConfig, OutlineSetsWidthAndHeightToItsBoundingBox) {
 
 TEST(ioConfig, SetOverridesWinOverTheFile) {
   TempDir dir;
-  const fs::path file = dir.write("cube.toml", "[specimen]\nseed = 3\nwidth = -1\n[bonds]\nmodel = \"bar\"\n");
+  const fs::path file =
+      dir.write("cube.toml", "[specimen]\nseed = 3\nwidth = -1\n[bonds]\nmodel = \"bar\"\n");
   // The bad file value of specimen.width is replaced by the --set value before validation.
   const SimulationParameters p = loadConfig(
       file, {"specimen.seed=7", "specimen.width=0.05", "bonds.model=beam", "world.gravity=[0,-9.81]",
@@ -364,7 +542,8 @@ TEST(ioConfig, DescribeListsEveryKeyWithUnitAndMeaning) {
   EXPECT_NE(text.find("bonds.model = \"beam\" "), std::string::npos) << text;
   EXPECT_NE(text.find("world.gravity = [0.5, -9.81] m/s^2 "), std::string::npos) << text;
   // Without an outline the resolved rectangle is shown.
-  EXPECT_NE(describeParameters(SimulationParameters{}).find("specimen.outline = [[0.0, 0.0], [0.1, 0.0], [0.1, 0.1], [0.0, 0.1]] m"),
+  EXPECT_NE(describeParameters(SimulationParameters{})
+                .find("specimen.outline = [[0.0, 0.0], [0.1, 0.0], [0.1, 0.1], [0.0, 0.1]] m"),
             std::string::npos);
 }
 
@@ -379,7 +558,8 @@ std::string jsonToToml(const nlohmann::json& json) {
 }
 
 TEST(ioConfig, JsonRoundTripsThroughTheReader) {
-  for (const char* config : {kEveryKey, "[specimen]\n", "[specimen]\nwidth = 0.1000000000000001\nseed = 18446744073\n"}) {
+  for (const char* config :
+       {kEveryKey, "[specimen]\n", "[specimen]\nwidth = 0.1000000000000001\nseed = 18446744073\n"}) {
     const SimulationParameters p = parseConfig(config, "a.toml", {});
     const nlohmann::json json = parametersToJson(p);
     EXPECT_EQ(json.size(), 8u);
@@ -439,9 +619,10 @@ TEST(ioConfig, DocsDocumentEveryKey) {
   std::string expectedRows;
   for (const ConfigKey& key : configKeys()) {
     std::string range = rangeText(key);
-    for (std::size_t at = range.find('|'); at != std::string::npos; at = range.find('|', at + 2)) range.replace(at, 1, "\\|");
-    expectedRows += "| `" + std::string(key.name) + "` | " + std::string(key.unit) + " | `" + defaultText(key) + "` | " +
-                    range + " | " + std::string(key.meaning) + " |\n";
+    for (std::size_t at = range.find('|'); at != std::string::npos; at = range.find('|', at + 2))
+      range.replace(at, 1, "\\|");
+    expectedRows += "| `" + std::string(key.name) + "` | " + std::string(key.unit) + " | `" +
+                    defaultText(key) + "` | " + range + " | " + std::string(key.meaning) + " |\n";
   }
   for (const ConfigKey& key : configKeys()) {
     const auto it = documented.find(std::string(key.name));
@@ -455,7 +636,8 @@ TEST(ioConfig, DocsDocumentEveryKey) {
     EXPECT_FALSE(it->second[3].empty()) << key.name;
     documented.erase(it);
   }
-  for (const auto& [name, cells] : documented) ADD_FAILURE() << "docs/config.md documents '" << name << "', which is not a key";
+  for (const auto& [name, cells] : documented)
+    ADD_FAILURE() << "docs/config.md documents '" << name << "', which is not a key";
   if (HasFailure()) std::cout << "The rows of the key table, from the code:\n" << expectedRows;
 }
 

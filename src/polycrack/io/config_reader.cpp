@@ -66,22 +66,34 @@ std::string nodeText(const toml::node& node, int depth = 0) {
   }
   if (node.is_table()) return "{...}";
   std::string text;  // dates and times
-  if (const auto* d = node.as_date()) text = std::to_string(d->get().year) + "-" + std::to_string(d->get().month) + "-" + std::to_string(d->get().day);
+  if (const auto* d = node.as_date())
+    text = std::to_string(d->get().year) + "-" + std::to_string(d->get().month) + "-" +
+           std::to_string(d->get().day);
   return text.empty() ? std::string("a date/time") : text;
 }
 
 std::string typeName(const toml::node& node) {
   switch (node.type()) {
-    case toml::node_type::string: return "a string";
-    case toml::node_type::integer: return "an integer";
-    case toml::node_type::floating_point: return "a float";
-    case toml::node_type::boolean: return "a boolean";
-    case toml::node_type::array: return node.as_array()->empty() ? "an empty array" : "an array";
-    case toml::node_type::table: return "a table";
-    case toml::node_type::date: return "a date";
-    case toml::node_type::time: return "a time";
-    case toml::node_type::date_time: return "a date-time";
-    default: return "nothing";
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::integer:
+      return "an integer";
+    case toml::node_type::floating_point:
+      return "a float";
+    case toml::node_type::boolean:
+      return "a boolean";
+    case toml::node_type::array:
+      return node.as_array()->empty() ? "an empty array" : "an array";
+    case toml::node_type::table:
+      return "a table";
+    case toml::node_type::date:
+      return "a date";
+    case toml::node_type::time:
+      return "a time";
+    case toml::node_type::date_time:
+      return "a date-time";
+    default:
+      return "nothing";
   }
 }
 
@@ -123,7 +135,8 @@ std::string suggestKey(std::string_view name) {
       }
     }
   }
-  if (best.empty()) return " (no similar key; every key is listed in docs/config.md and by `polycrack check`)";
+  if (best.empty())
+    return " (no similar key; every key is listed in docs/config.md and by `polycrack check`)";
   return " (did you mean '" + std::string(best) + "'?)";
 }
 
@@ -159,7 +172,8 @@ std::string rangeViolation(const ConfigRange& range, double value) {
 double readNumber(const ConfigKey& key, const toml::node& node, const std::string& origin) {
   const std::optional<double> value = numberOf(node);
   if (!value) failType(origin, key, node);
-  if (std::string problem = rangeViolation(key.range, *value); !problem.empty()) failValue(origin, key, nodeText(node), problem);
+  if (std::string problem = rangeViolation(key.range, *value); !problem.empty())
+    failValue(origin, key, nodeText(node), problem);
   return *value;
 }
 
@@ -170,8 +184,14 @@ std::int64_t readInteger(const ConfigKey& key, const toml::node& node, const std
   } else if (const auto* f = node.as_floating_point()) {
     const double x = f->get();
     if (!std::isfinite(x)) failValue(origin, key, nodeText(node), "must be a finite integer");
-    if (x != std::floor(x) || std::abs(x) > kMaxExactInteger) {
-      fail(origin + ": " + std::string(key.name) + ": expected " + expectedText(key) + ", got a float " + nodeText(node));
+    if (x != std::floor(x)) {
+      fail(origin + ": " + std::string(key.name) + ": expected " + expectedText(key) + ", got a float " +
+           nodeText(node));
+    }
+    if (std::abs(x) > kMaxExactInteger) {
+      failValue(
+          origin, key, nodeText(node),
+          "too large for an integer written as a float (at most 2^53); write the digits, e.g. 1_000_000");
     }
     value = static_cast<std::int64_t>(x);
   } else {
@@ -186,8 +206,8 @@ std::int64_t readInteger(const ConfigKey& key, const toml::node& node, const std
 
 // An array [x, y]. `what` describes it for the type error; `label` names it in range errors
 // ("world.gravity", "specimen.outline: vertex 3"), `part` names x and y ("each component").
-Vec2 readPoint(const ConfigKey& key, const toml::node& node, const std::string& origin, const std::string& what,
-               const std::string& label, const char* part) {
+Vec2 readPoint(const ConfigKey& key, const toml::node& node, const std::string& origin,
+               const std::string& what, const std::string& label, const char* part) {
   const toml::array* array = node.as_array();
   if (array == nullptr || array->size() != 2 || !numberOf(*array->get(0)) || !numberOf(*array->get(1))) {
     fail(origin + ": " + std::string(key.name) + ": expected " + what + ", got " + typeName(node) +
@@ -202,43 +222,50 @@ Vec2 readPoint(const ConfigKey& key, const toml::node& node, const std::string& 
   return point;
 }
 
-void readValue(const ConfigKey& key, const toml::node& node, const std::string& origin, SimulationParameters& p) {
-  std::visit(Overloaded{
-                 [&](double* field) { *field = readNumber(key, node, origin); },
-                 [&](std::int64_t* field) { *field = readInteger(key, node, origin); },
-                 [&](std::uint64_t* field) { *field = static_cast<std::uint64_t>(readInteger(key, node, origin)); },
-                 [&](int* field) { *field = static_cast<int>(readInteger(key, node, origin)); },
-                 [&](BondModel* field) {
-                   const auto* text = node.as_string();
-                   if (text == nullptr) failType(origin, key, node);
-                   const std::string& name = text->get();
-                   if (name == "bar") *field = BondModel::Bar;
-                   else if (name == "beam") *field = BondModel::Beam;
-                   else if (name == "none") *field = BondModel::None;
-                   else failValue(origin, key, quotedText(name), "must be one of " + rangeText(key));
-                 },
-                 [&](Vec2* field) {
-                   const std::string what = "an array [x, y] of two numbers (" + std::string(key.unit) + ")";
-                   *field = readPoint(key, node, origin, what, std::string(key.name), "each component");
-                 },
-                 [&](std::vector<Vec2>* field) {
-                   const toml::array* array = node.as_array();
-                   if (array == nullptr) failType(origin, key, node);
-                   if (array->size() < 3 || array->size() > kMaxOutlineVertices) {
-                     failValue(origin, key, nodeText(node),
-                               "needs 3 to " + std::to_string(kMaxOutlineVertices) + " vertices [x, y], got " +
-                                   std::to_string(array->size()));
-                   }
-                   std::vector<Vec2> outline;
-                   outline.reserve(array->size());
-                   for (std::size_t i = 0; i < array->size(); ++i) {
-                     outline.push_back(readPoint(key, *array->get(i), origin, "every vertex to be an array [x, y] of two numbers (m)",
-                                                 std::string(key.name) + ": vertex " + std::to_string(i), "each coordinate"));
-                   }
-                   *field = std::move(outline);
-                 },
-             },
-             key.field(p));
+void readValue(const ConfigKey& key, const toml::node& node, const std::string& origin,
+               SimulationParameters& p) {
+  std::visit(
+      Overloaded{
+          [&](double* field) { *field = readNumber(key, node, origin); },
+          [&](std::int64_t* field) { *field = readInteger(key, node, origin); },
+          [&](std::uint64_t* field) { *field = static_cast<std::uint64_t>(readInteger(key, node, origin)); },
+          [&](int* field) { *field = static_cast<int>(readInteger(key, node, origin)); },
+          [&](BondModel* field) {
+            const auto* text = node.as_string();
+            if (text == nullptr) failType(origin, key, node);
+            const std::string& name = text->get();
+            if (name == "bar")
+              *field = BondModel::Bar;
+            else if (name == "beam")
+              *field = BondModel::Beam;
+            else if (name == "none")
+              *field = BondModel::None;
+            else
+              failValue(origin, key, quotedText(name), "must be one of " + rangeText(key));
+          },
+          [&](Vec2* field) {
+            const std::string what = "an array [x, y] of two numbers (" + std::string(key.unit) + ")";
+            *field = readPoint(key, node, origin, what, std::string(key.name), "each component");
+          },
+          [&](std::vector<Vec2>* field) {
+            const toml::array* array = node.as_array();
+            if (array == nullptr) failType(origin, key, node);
+            if (array->size() < 3 || array->size() > kMaxOutlineVertices) {
+              failValue(origin, key, nodeText(node),
+                        "needs 3 to " + std::to_string(kMaxOutlineVertices) + " vertices [x, y], got " +
+                            std::to_string(array->size()));
+            }
+            std::vector<Vec2> outline;
+            outline.reserve(array->size());
+            for (std::size_t i = 0; i < array->size(); ++i) {
+              outline.push_back(readPoint(
+                  key, *array->get(i), origin, "every vertex to be an array [x, y] of two numbers (m)",
+                  std::string(key.name) + ": vertex " + std::to_string(i), "each coordinate"));
+            }
+            *field = std::move(outline);
+          },
+      },
+      key.field(p));
 }
 
 // --- the file and the overrides --------------------------------------------------------------
@@ -246,7 +273,8 @@ void readValue(const ConfigKey& key, const toml::node& node, const std::string& 
 std::string readFile(const std::filesystem::path& file) {
   const std::string name = file.string();
   std::error_code error;
-  if (std::filesystem::is_directory(file, error)) fail(name + ": is a directory, expected a TOML config file");
+  if (std::filesystem::is_directory(file, error))
+    fail(name + ": is a directory, expected a TOML config file");
   std::FILE* stream = std::fopen(file.c_str(), "rb");
   if (stream == nullptr) fail(name + ": cannot open the config file: " + std::strerror(errno));
   std::string content;
@@ -268,7 +296,7 @@ std::string readFile(const std::filesystem::path& file) {
 struct Override {
   const ConfigKey* key = nullptr;
   const toml::node* value = nullptr;  // in `documents`
-  std::string origin;                  // "--set specimen.seed=7"
+  std::string origin;                 // "--set specimen.seed=7"
 };
 
 std::string trim(std::string_view text) {
@@ -283,16 +311,21 @@ Override parseOverride(const std::string& argument, std::vector<toml::table>& do
   Override result;
   result.origin = "--set " + shorten(argument, 80);
   const std::size_t equals = argument.find('=');
-  if (equals == std::string::npos) fail(result.origin + ": expected section.key=value, e.g. --set specimen.seed=7");
+  if (equals == std::string::npos)
+    fail(result.origin + ": expected section.key=value, e.g. --set specimen.seed=7");
   const std::string name = trim(std::string_view(argument).substr(0, equals));
   const std::string text = trim(std::string_view(argument).substr(equals + 1));
   result.key = findConfigKey(name);
   if (result.key == nullptr) {
-    if (name.find('.') == std::string::npos) fail(result.origin + ": expected section.key=value, got the key '" + shorten(name) + "'" + suggestKey(name));
+    if (name.find('.') == std::string::npos)
+      fail(result.origin + ": expected section.key=value, got the key '" + shorten(name) + "'" +
+           suggestKey(name));
     fail(result.origin + ": unknown key '" + shorten(name) + "'" + suggestKey(name));
   }
-  if (text.empty()) fail(result.origin + ": " + name + ": missing value, expected " + expectedText(*result.key));
-  if (text.find_first_of("\r\n") != std::string::npos) fail(result.origin + ": the value must be on one line");
+  if (text.empty())
+    fail(result.origin + ": " + name + ": missing value, expected " + expectedText(*result.key));
+  if (text.find_first_of("\r\n") != std::string::npos)
+    fail(result.origin + ": the value must be on one line");
   toml::table document;
   try {
     document = toml::parse("value = " + text, result.origin);
@@ -305,7 +338,8 @@ Override parseOverride(const std::string& argument, std::vector<toml::table>& do
     document = toml::table{};
     document.insert("value", text);
   }
-  if (document.size() != 1 || document.get("value") == nullptr) fail(result.origin + ": not a single TOML value");
+  if (document.size() != 1 || document.get("value") == nullptr)
+    fail(result.origin + ": not a single TOML value");
   documents.push_back(std::move(document));
   result.value = documents.back().get("value");
   return result;
@@ -314,9 +348,9 @@ Override parseOverride(const std::string& argument, std::vector<toml::table>& do
 // One key = value of the file, or a problem at a position.
 struct FileEntry {
   toml::source_position position;
-  std::string name;                // "specimen.width"
+  std::string name;  // "specimen.width"
   const toml::node* value = nullptr;
-  std::string problem;             // non-empty: the error message (without the position)
+  std::string problem;  // non-empty: the error message (without the position)
 };
 
 std::vector<FileEntry> fileEntries(const toml::table& document) {
@@ -327,8 +361,9 @@ std::vector<FileEntry> fileEntries(const toml::table& document) {
     const bool knownSection = std::find(sections.begin(), sections.end(), section) != sections.end();
     FileEntry entry{sectionKey.source().begin, section, &sectionNode, {}};
     if (!knownSection) {
-      entry.problem = sectionNode.is_table() ? "unknown section [" + shorten(section) + "]" + suggestSection(section)
-                                             : "unknown key '" + shorten(section) + "'" + suggestKey(section);
+      entry.problem = sectionNode.is_table()
+                          ? "unknown section [" + shorten(section) + "]" + suggestSection(section)
+                          : "unknown key '" + shorten(section) + "'" + suggestKey(section);
       entries.push_back(std::move(entry));
       continue;
     }
@@ -340,12 +375,14 @@ std::vector<FileEntry> fileEntries(const toml::table& document) {
     }
     for (auto&& [key, value] : *table) {
       FileEntry item{key.source().begin, section + "." + std::string(key.str()), &value, {}};
-      if (findConfigKey(item.name) == nullptr) item.problem = "unknown key '" + shorten(item.name) + "'" + suggestKey(item.name);
+      if (findConfigKey(item.name) == nullptr)
+        item.problem = "unknown key '" + shorten(item.name) + "'" + suggestKey(item.name);
       entries.push_back(std::move(item));
     }
   }
   std::stable_sort(entries.begin(), entries.end(), [](const FileEntry& a, const FileEntry& b) {
-    return a.position.line != b.position.line ? a.position.line < b.position.line : a.position.column < b.position.column;
+    return a.position.line != b.position.line ? a.position.line < b.position.line
+                                              : a.position.column < b.position.column;
   });
   return entries;
 }
@@ -353,8 +390,8 @@ std::vector<FileEntry> fileEntries(const toml::table& document) {
 // --- rules between keys ----------------------------------------------------------------------
 
 struct Provenance {
-  std::string source;                                 // the file name, for defaults
-  std::map<const ConfigKey*, std::string> originOf;   // keys that were given
+  std::string source;                                // the file name, for defaults
+  std::map<const ConfigKey*, std::string> originOf;  // keys that were given
   std::string origin(const ConfigKey* key) const {
     const auto it = originOf.find(key);
     return it == originOf.end() ? source : it->second;
@@ -396,12 +433,14 @@ void checkRules(SimulationParameters& p, const Provenance& from) {
     for (int k = 0; k < 2; ++k) {
       if (std::string problem = rangeViolation(sideKey[k]->range, boxSide[k]); !problem.empty()) {
         failKey(outlineKey, std::string("its bounding box is ") + formatRoundTrip(boxSide[k]) + " m " +
-                      (k == 0 ? "wide" : "high") + ", the " + std::string(sideKey[k]->leaf()) + " " + problem);
+                                (k == 0 ? "wide" : "high") + ", the " + std::string(sideKey[k]->leaf()) +
+                                " " + problem);
       }
       const bool agrees = std::abs(*side[k] - boxSide[k]) <= 1e-9 * std::max(std::abs(*side[k]), boxSide[k]);
       if (from.given(sideKey[k]) && !agrees) {
-        failKey(*sideKey[k], "must equal the " + std::string(k == 0 ? "width" : "height") + " of the bounding box of specimen.outline (" +
-                      formatRoundTrip(boxSide[k]) + " m), or be left out");
+        failKey(*sideKey[k], "must equal the " + std::string(k == 0 ? "width" : "height") +
+                                 " of the bounding box of specimen.outline (" + formatRoundTrip(boxSide[k]) +
+                                 " m), or be left out");
       }
       *side[k] = boxSide[k];
     }
@@ -417,14 +456,16 @@ void checkRules(SimulationParameters& p, const Provenance& from) {
   if (cells > kMaxLatticeCells) {
     const double smallest = std::sqrt(p.specimen.width * p.specimen.height / kMaxLatticeCells);
     char text[160];
-    std::snprintf(text, sizeof text, "gives %.3g lattice cells (particles), at most %.3g allowed: use >= %.3g m", cells,
+    std::snprintf(text, sizeof text,
+                  "gives %.3g lattice cells (particles), at most %.3g allowed: use >= %.3g m", cells,
                   kMaxLatticeCells, smallest * 1.001);
     failKey(sizeKey, text);
   }
 
   // A representative volume element must fit inside the specimen.
   if (p.analysis.rveRadius > 0.0 && !(p.analysis.rveRadius < 0.5 * smallerSide)) {
-    failKey(rveKey, "must be < " + formatRoundTrip(0.5 * smallerSide) + " m, half the smaller side of the specimen");
+    failKey(rveKey,
+            "must be < " + formatRoundTrip(0.5 * smallerSide) + " m, half the smaller side of the specimen");
   }
 }
 
@@ -434,29 +475,33 @@ SimulationParameters parseConfig(std::string_view tomlText, std::string_view sou
                                  const std::vector<std::string>& overrides) {
   const std::string source(sourceName);
   if (const std::size_t nul = tomlText.find('\0'); nul != std::string_view::npos) {
-    fail(source + ": not a text file (a zero byte at offset " + std::to_string(nul) + "), expected a TOML config");
+    fail(source + ": not a text file (a zero byte at offset " + std::to_string(nul) +
+         "), expected a TOML config");
   }
   toml::table document;
   try {
     document = toml::parse(tomlText, source);
   } catch (const toml::parse_error& error) {
     const toml::source_position at = error.source().begin;
-    fail(source + ":" + std::to_string(at.line) + ":" + std::to_string(at.column) + ": TOML syntax error: " +
-         shorten(error.description(), 160));
+    fail(source + ":" + std::to_string(at.line) + ":" + std::to_string(at.column) +
+         ": TOML syntax error: " + shorten(error.description(), 160));
   }
   if (document.empty()) {
-    fail(source + ": the file has no settings; to run with every default, write a section header such as [specimen]");
+    fail(source +
+         ": the file has no settings; to run with every default, write a section header such as [specimen]");
   }
 
   std::vector<toml::table> overrideDocuments;
   overrideDocuments.reserve(overrides.size());
   std::vector<Override> parsedOverrides;
-  for (const std::string& argument : overrides) parsedOverrides.push_back(parseOverride(argument, overrideDocuments));
+  for (const std::string& argument : overrides)
+    parsedOverrides.push_back(parseOverride(argument, overrideDocuments));
 
   SimulationParameters parameters;
   Provenance provenance{source, {}};
   for (const FileEntry& entry : fileEntries(document)) {
-    const std::string origin = entry.position.line ? source + ":" + std::to_string(entry.position.line) : source;
+    const std::string origin =
+        entry.position.line ? source + ":" + std::to_string(entry.position.line) : source;
     if (!entry.problem.empty()) fail(origin + ": " + entry.problem);
     const ConfigKey* key = findConfigKey(entry.name);
     const bool overridden = std::any_of(parsedOverrides.begin(), parsedOverrides.end(),
@@ -473,7 +518,8 @@ SimulationParameters parseConfig(std::string_view tomlText, std::string_view sou
   return parameters;
 }
 
-SimulationParameters loadConfig(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+SimulationParameters loadConfig(const std::filesystem::path& file,
+                                const std::vector<std::string>& overrides) {
   const std::string content = readFile(file);
   return parseConfig(content, file.string(), overrides);
 }

@@ -31,7 +31,8 @@ std::string describedValue(const ConfigKey& key, const SimulationParameters& p) 
   const auto* outlineField = std::get_if<std::vector<Vec2>*>(&field);
   if (outlineField == nullptr) return formatKeyValue(key, p);
   SimulationParameters shown = p;
-  if (shown.specimen.outline.empty()) shown.specimen.outline = rectangleOutline(p.specimen.width, p.specimen.height);
+  if (shown.specimen.outline.empty())
+    shown.specimen.outline = rectangleOutline(p.specimen.width, p.specimen.height);
   constexpr std::size_t kShown = 8;
   const std::size_t count = shown.specimen.outline.size();
   if (count <= kShown) return formatKeyValue(key, shown);
@@ -56,8 +57,10 @@ std::string describeParameters(const SimulationParameters& parameters) {
   std::size_t k = 0;
   for (const ConfigKey& key : configKeys()) {
     const std::string& line = settings[k++];
-    out += line + std::string(width > line.size() ? width - line.size() : 0, ' ') + "  # " + std::string(key.meaning);
-    if (key.name == "specimen.outline" && parameters.specimen.outline.empty()) out += " (here: width x height)";
+    out += line + std::string(width > line.size() ? width - line.size() : 0, ' ') + "  # " +
+           std::string(key.meaning);
+    if (key.name == "specimen.outline" && parameters.specimen.outline.empty())
+      out += " (none given: the width x height rectangle)";
     out += '\n';
   }
   return out;

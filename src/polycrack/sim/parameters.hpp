@@ -25,8 +25,8 @@ struct SpecimenParameters {
 struct MaterialParameters {
   double density = 2400.0;            // rho [kg/m^3] (0, inf)
   double contactStiffness = 30.0e9;   // k [Pa] (0, inf): F_n = k d A / l
-  double normalDamping = 0.0;         // gamma_n [1/s] [0, inf)
-  double tangentialDamping = 0.0;     // gamma_t [1/s] [0, inf)
+  double normalDamping = 1.0e5;       // gamma_n [1/s] [0, inf)
+  double tangentialDamping = 1.0e5;   // gamma_t [1/s] [0, inf)
   double friction = 0.3;              // mu [-] [0, inf): particle-particle Coulomb coefficient
 };
 
@@ -38,7 +38,7 @@ struct BondParameters {
   double stiffness = 30.0e9;          // E_b [Pa] (0, inf): bar axial stiffness E_b A_b / L0
   double maxStrain = 0.003;           // eps_max [-] (0, inf): tensile break strain
   double maxRotation = 0.01;          // th_max [rad] (0, inf): beam break rotation
-  double damping = 0.0;               // axial damping rate [1/s] [0, inf): F = m_red * c * dL/dt
+  double damping = 1.0e5;             // axial damping rate [1/s] [0, inf): F = m_red * c * dL/dt
 };
 
 // [loading]
