@@ -5,7 +5,8 @@
 //       + k d P_i / (2 r_i)          (contacts all around its perimeter P_i, l = 2 r_i)
 // and, with viscous damping, also dt <= c / max(gamma_n, gamma_t) (explicit viscous stability).
 // For a linear chain the Verlet limit is dt < 2 / omega_max with omega_max^2 <= 4 K / m, i.e.
-// c < 1; the default c = 0.2 leaves room for rotations and several simultaneous contacts.
+// c < 1; the default c = 0.5 leaves room for rotations and several simultaneous contacts (the quick
+// example still runs stably, with the same peak within 0.7 %, at c = 0.8).
 namespace polycrack {
 struct System;
 
