@@ -7,10 +7,15 @@ namespace {
 
 // Overlap polygon under construction: vertices and, per vertex, whether the edge that leaves
 // it lies on q's outline (true) or on p's outline (false).
+// Plain coordinates, no default member initialisers: Vec2's would zero the whole buffer on every
+// call (a measured third of the clipping time).
 struct LabelledPolygon {
-  Vec2 v[2 * kMaxPolygonVertices];
+  double x[2 * kMaxPolygonVertices];
+  double y[2 * kMaxPolygonVertices];
   bool onQ[2 * kMaxPolygonVertices];
-  int count = 0;
+  int count;
+  Vec2 vertex(int k) const { return {x[k], y[k]}; }
+  void set(int k, Vec2 v, bool q) { x[k] = v.x; y[k] = v.y; onQ[k] = q; }
 };
 
 // Right-hand normal of an edge vector e of a CCW polygon: the outward normal times |e|.
@@ -18,24 +23,39 @@ inline Vec2 rightPerp(Vec2 e) { return {e.y, -e.x}; }
 
 // Sutherland-Hodgman clip of p by every edge line of q. A vertex with side value s >= 0 is
 // inside (points exactly on a line count as inside, so shared and collinear edges are kept, with
-// the label of the polygon they came from). Returns the number of vertices (0 = empty).
-int clipLabelled(const ConvexPolygon& p, const ConvexPolygon& q, LabelledPolygon* result) {
-  LabelledPolygon buffers[2];
+// the label of the polygon they came from). The half-planes are taken starting from the edge of
+// q that faces p (largest outward normal . (mean of p - mean of q)): for neighbours in a packing
+// that first cut already leaves a small sliver, so the remaining edges test few vertices. The
+// intersection does not depend on the order mathematically; the order is fixed by the inputs, so
+// results stay deterministic. `buffers` are two scratch polygons; returns the one holding the
+// result (count 0 = empty).
+const LabelledPolygon* clipLabelled(const ConvexPolygon& p, const ConvexPolygon& q, LabelledPolygon buffers[2]) {
   LabelledPolygon* cur = &buffers[0];
   LabelledPolygon* next = &buffers[1];
   cur->count = p.count;
+  Vec2 meanP{}, meanQ{};
   for (int i = 0; i < p.count; ++i) {
-    cur->v[i] = p[i];
-    cur->onQ[i] = false;
+    cur->set(i, p[i], false);
+    meanP += p[i];
+  }
+  for (int j = 0; j < q.count; ++j) meanQ += q[j];
+  const Vec2 towardsP = (1.0 / p.count) * meanP - (1.0 / q.count) * meanQ;
+  int first = 0;
+  double best = -INFINITY;
+  for (int j = 0; j < q.count; ++j) {
+    const Vec2 e = q[j + 1 == q.count ? 0 : j + 1] - q[j];
+    const double facing = dot(rightPerp(e), towardsP);
+    if (facing > best) { best = facing; first = j; }
   }
   double side[2 * kMaxPolygonVertices];
-  for (int j = 0; j < q.count && cur->count > 0; ++j) {
+  for (int jj = 0; jj < q.count && cur->count > 0; ++jj) {
+    const int j = first + jj < q.count ? first + jj : first + jj - q.count;
     const Vec2 a = q[j];
     const Vec2 e = q[j + 1 == q.count ? 0 : j + 1] - a;
     // Side of each vertex: cross(e, v - a) > 0 on the interior (left) side of the CCW edge.
     bool anyOutside = false;
     for (int k = 0; k < cur->count; ++k) {
-      side[k] = cross(e, cur->v[k] - a);
+      side[k] = e.x * (cur->y[k] - a.y) - e.y * (cur->x[k] - a.x);
       anyOutside |= side[k] < 0.0;
     }
     if (!anyOutside) continue;  // this line clips nothing
@@ -44,48 +64,57 @@ int clipLabelled(const ConvexPolygon& p, const ConvexPolygon& q, LabelledPolygon
       const int k1 = k + 1 == cur->count ? 0 : k + 1;
       const double sc = side[k];
       const double sn = side[k1];
+      const Vec2 vk = cur->vertex(k);
       if (sc >= 0.0) {
-        next->v[next->count] = cur->v[k];
-        next->onQ[next->count++] = cur->onQ[k];
+        next->set(next->count++, vk, cur->onQ[k]);
         if (sn < 0.0) {  // leaves the half-plane: exit point, then the edge runs along q's line j
           const double t = sc / (sc - sn);
-          next->v[next->count] = cur->v[k] + t * (cur->v[k1] - cur->v[k]);
-          next->onQ[next->count++] = true;
+          next->set(next->count++, vk + t * (cur->vertex(k1) - vk), true);
         }
       } else if (sn >= 0.0) {  // enters the half-plane: entry point on the original edge
         const double t = sc / (sc - sn);
-        next->v[next->count] = cur->v[k] + t * (cur->v[k1] - cur->v[k]);
-        next->onQ[next->count++] = cur->onQ[k];
+        next->set(next->count++, vk + t * (cur->vertex(k1) - vk), cur->onQ[k]);
       }
     }
     LabelledPolygon* swap = cur;
     cur = next;
     next = swap;
   }
-  *result = *cur;
-  return result->count;
+  return cur;
 }
 
-double shoelace(const Vec2* v, int n) {
+// Shoelace about vertex 0.
+double shoelace(const LabelledPolygon& o) {
   double twice = 0.0;
-  for (int i = 1; i + 1 < n; ++i) twice += cross(v[i] - v[0], v[i + 1] - v[0]);
+  for (int i = 1; i + 1 < o.count; ++i) {
+    twice += (o.x[i] - o.x[0]) * (o.y[i + 1] - o.y[0]) - (o.y[i] - o.y[0]) * (o.x[i + 1] - o.x[0]);
+  }
   return 0.5 * twice;
+}
+
+// Centroid of the overlap (for the degenerate containment case).
+Vec2 overlapCentroid(const LabelledPolygon& o) {
+  Vec2 v[2 * kMaxPolygonVertices];
+  for (int k = 0; k < o.count; ++k) v[k] = o.vertex(k);
+  return centroid(v, o.count);
 }
 
 }  // namespace
 
 double overlapArea(const ConvexPolygon& p, const ConvexPolygon& q) {
-  LabelledPolygon o;
-  if (clipLabelled(p, q, &o) < 3) return 0.0;
-  const double area = shoelace(o.v, o.count);
+  LabelledPolygon buffers[2];
+  const LabelledPolygon& o = *clipLabelled(p, q, buffers);
+  if (o.count < 3) return 0.0;
+  const double area = shoelace(o);
   return area > 0.0 ? area : 0.0;
 }
 
 bool intersectConvex(const ConvexPolygon& p, const ConvexPolygon& q, ContactGeometry* out,
                      OverlapPolygon* overlapOut) {
-  LabelledPolygon o;
-  if (clipLabelled(p, q, &o) < 3) return false;
-  const double area = shoelace(o.v, o.count);
+  LabelledPolygon buffers[2];
+  const LabelledPolygon& o = *clipLabelled(p, q, buffers);
+  if (o.count < 3) return false;
+  const double area = shoelace(o);
   if (!(area > 0.0)) return false;  // touching: a segment or a point, no overlap area
 
   // S_q: summed outward normals (times length) of the overlap edges on q's outline; number of
@@ -97,7 +126,7 @@ bool intersectConvex(const ConvexPolygon& p, const ConvexPolygon& q, ContactGeom
   for (int k = 0; k < o.count; ++k) {
     const int k1 = k + 1 == o.count ? 0 : k + 1;
     if (o.onQ[k]) {
-      sQ += rightPerp(o.v[k1] - o.v[k]);
+      sQ += rightPerp(o.vertex(k1) - o.vertex(k));
       const int kPrev = k == 0 ? o.count - 1 : k - 1;
       if (!o.onQ[kPrev]) {
         ++runs;
@@ -114,8 +143,8 @@ bool intersectConvex(const ConvexPolygon& p, const ConvexPolygon& q, ContactGeom
   const double scale = std::sqrt(area);
   if (runs == 1 && sLength > 1e-12 * scale) {
     // Generic case: the q-chain runs from one crossing point to the other.
-    g.lineStart = o.v[runStart];
-    g.lineEnd = o.v[runEnd];
+    g.lineStart = o.vertex(runStart);
+    g.lineEnd = o.vertex(runEnd);
     g.normal = (-1.0 / sLength) * sQ;
   } else if (sLength > 1e-12 * scale) {
     // Several runs (collinear edges split the chain, or round-off on a shared edge): the normal
@@ -127,9 +156,9 @@ bool intersectConvex(const ConvexPolygon& p, const ConvexPolygon& q, ContactGeom
     for (int k = 0; k < o.count; ++k) {
       const int kPrev = k == 0 ? o.count - 1 : k - 1;
       if (o.onQ[k] == o.onQ[kPrev]) continue;  // not a crossing between the two outlines
-      const double s = dot(t, o.v[k]);
-      if (s < lo) { lo = s; g.lineStart = o.v[k]; }
-      if (s > hi) { hi = s; g.lineEnd = o.v[k]; }
+      const double s = dot(t, o.vertex(k));
+      if (s < lo) { lo = s; g.lineStart = o.vertex(k); }
+      if (s > hi) { hi = s; g.lineEnd = o.vertex(k); }
     }
   } else {
     // One polygon contains the other (no crossing, S_q = 0): no contact line exists. The normal
@@ -138,14 +167,14 @@ bool intersectConvex(const ConvexPolygon& p, const ConvexPolygon& q, ContactGeom
     const Vec2 d = centroid(q) - centroid(p);
     const double dl = length(d);
     g.normal = dl > 0.0 ? (1.0 / dl) * d : Vec2{1.0, 0.0};
-    g.lineStart = g.lineEnd = centroid(o.v, o.count);
+    g.lineStart = g.lineEnd = overlapCentroid(o);
   }
   g.point = 0.5 * (g.lineStart + g.lineEnd);
   g.lineLength = length(g.lineEnd - g.lineStart);
   *out = g;
   if (overlapOut != nullptr) {
     overlapOut->count = o.count;
-    for (int k = 0; k < o.count; ++k) (*overlapOut)[k] = o.v[k];
+    for (int k = 0; k < o.count; ++k) (*overlapOut)[k] = o.vertex(k);
   }
   return true;
 }
