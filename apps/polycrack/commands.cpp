@@ -1,12 +1,16 @@
 #include "commands.hpp"
 
 #include <omp.h>
+#include <signal.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
 
+#include "polycrack/io/atomic_file.hpp"
+#include "polycrack/io/checkpoint.hpp"
 #include "polycrack/io/config.hpp"
 #include "polycrack/io/run_directory.hpp"
 #include "polycrack/io/run_visuals.hpp"
@@ -19,8 +23,39 @@ namespace polycrack::app {
 namespace fs = std::filesystem;
 namespace {
 
+// --- signals ------------------------------------------------------------------------------------
+// The first SIGINT or SIGTERM asks the run loop to stop after the current output interval; the
+// loop then writes a checkpoint and every output and exits with 130. A second one ends the
+// process at once with the signal's default action (every file already in place is complete:
+// each is written to a temporary name and renamed).
 volatile std::sig_atomic_t gInterrupted = 0;
-extern "C" void onSignal(int) { gInterrupted = 1; }
+volatile std::sig_atomic_t gQuiet = 0;
+
+extern "C" void onSignal(int signal) {
+  if (gInterrupted) {
+    std::signal(signal, SIG_DFL);
+    std::raise(signal);  // delivered when this handler returns
+    return;
+  }
+  gInterrupted = 1;
+  if (!gQuiet) {
+    static const char message[] =
+        "\npolycrack: interrupted: finishing the current output interval, then writing a checkpoint and the "
+        "outputs (signal again to stop at once)\n";
+    const ssize_t ignored = ::write(STDERR_FILENO, message, sizeof message - 1);
+    (void)ignored;
+  }
+}
+
+void installSignalHandlers(bool quiet) {
+  gQuiet = quiet ? 1 : 0;
+  struct sigaction action {};
+  action.sa_handler = onSignal;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = SA_RESTART;  // file writes in progress are not cut short by EINTR
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
 
 fs::path outputDirectory(const RunOptions& o) {
   if (!o.out.empty()) return o.out;
@@ -47,15 +82,126 @@ void printSpecimen(const Specimen& specimen) {
               specimen.particles.size(), specimen.subParticleCount, specimen.bonds.size());
 }
 
+int applyThreads(SimulationParameters& parameters, int threadsOption) {
+  if (threadsOption > 0) parameters.run.threads = threadsOption;
+  if (parameters.run.threads > 0) omp_set_num_threads(parameters.run.threads);
+  return omp_get_max_threads();
+}
+
 // Writes every output of the run as it stands (also after an interruption or instability).
 void writeRunOutputs(const fs::path& dir, const CompressionTest& test, const SimulationParameters& parameters,
-                     const Specimen& specimen, const RunFigures& figures, RunVisuals& visuals) {
+                     const Specimen& specimen, const RunFigures& figures, RunVisuals& visuals, bool plots) {
   writeSeries(dir / "series.csv", test.series());
   writeBreaks(dir / "breaks.csv", test.system().breaks);
   visuals.writeFrame(test.system(), test.system().time, "final");
   visuals.writeCrackPictures(test);
   writeJson(dir / "summary.json", makeSummary(test, figures, parametersToJson(parameters), specimen.subParticleCount));
-  visuals.writePlots();
+  if (plots) visuals.writePlots();
+}
+
+// The run loop shared by `run` and `resume`: advances the test to its end or to an interruption,
+// keeps the last good state for an instability, writes frames and checkpoints, then every output.
+struct RunContext {
+  fs::path dir;
+  const SimulationParameters& parameters;
+  const Specimen& specimen;
+  CompressionTest& test;
+  RunVisuals& visuals;
+  bool quiet = false;
+  bool plots = true;
+  int threads = 1;
+  double wallSecondsBefore = 0.0;  // of the runs before a resume [s]
+};
+
+int runToEnd(RunContext& c) {
+  const fs::path checkpointFile = c.dir / kCheckpointFileName;
+  const std::int64_t vtkEvery = c.parameters.output.vtkEvery;
+  const std::int64_t checkpointEvery = c.parameters.output.checkpointEvery;
+  const auto start = std::chrono::steady_clock::now();
+  const auto wallSeconds = [&] {
+    return c.wallSecondsBefore + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  // The state after the last good output row, encoded (a few ms for thousands of particles).
+  std::string lastGood;
+  const auto keepLastGood = [&] {
+    encodeCheckpointPayload(c.test, c.parameters, {wallSeconds(), c.visuals.frames()}, &lastGood);
+  };
+  keepLastGood();
+
+  installSignalHandlers(c.quiet);
+  ProgressReporter progress(ProgressReporter::detectMode(c.quiet));
+  while (!gInterrupted && c.test.advance()) {
+    const std::size_t rows = c.test.series().size();
+    const SeriesRow& r = c.test.series().back();
+    progress.update({c.test.progress(), r.displacement, r.load, r.brokenBars, r.step, c.test.system().particleCount()});
+    if (vtkEvery > 0 && rows % static_cast<std::size_t>(vtkEvery) == 0) {
+      c.visuals.writeFrame(c.test.system(), r.time, "");
+      writeSeries(c.dir / "series.csv", c.test.series());
+    }
+    keepLastGood();
+    if (checkpointEvery > 0 && rows % static_cast<std::size_t>(checkpointEvery) == 0) {
+      writeCheckpointFile(checkpointFile, sealCheckpoint(lastGood));
+      writeSeries(c.dir / "series.csv", c.test.series());
+      writeBreaks(c.dir / "breaks.csv", c.test.system().breaks);
+    }
+  }
+  progress.finish();
+
+  RunFigures figures;
+  figures.threads = c.threads;
+  int status = kExitDone;
+  const EndReason reason = c.test.endReason();
+  if (reason == EndReason::Unstable) {
+    figures.endReason = endReasonName(reason);
+    figures.message = c.test.instability().message;
+    // Back to the last good state, exactly: its outputs are written and its checkpoint kept.
+    restoreCheckpointPayload(lastGood, "the last good state", c.test);
+    writeCheckpointFile(checkpointFile, sealCheckpoint(lastGood));
+    status = kExitUnstable;
+  } else if (reason != EndReason::Running) {
+    figures.endReason = endReasonName(reason);
+    // The run is complete: its final state replaces the last checkpoint (resume then has nothing
+    // to do); with checkpoints off, an older checkpoint (of an interruption) is removed.
+    if (checkpointEvery > 0) {
+      keepLastGood();
+      writeCheckpointFile(checkpointFile, sealCheckpoint(lastGood));
+    } else {
+      std::error_code ignored;
+      fs::remove(checkpointFile, ignored);
+    }
+  } else {
+    figures.endReason = "interrupted";
+    figures.message = "interrupted by a signal; outputs hold the state at the interruption; continue with "
+                      "`polycrack resume " + c.dir.string() + "`";
+    writeCheckpointFile(checkpointFile, sealCheckpoint(lastGood));
+    status = kExitInterrupted;
+  }
+  figures.wallSeconds = wallSeconds();
+  writeRunOutputs(c.dir, c.test, c.parameters, c.specimen, figures, c.visuals, c.plots);
+
+  if (status == kExitUnstable) {
+    std::fprintf(stderr,
+                 "polycrack: unstable simulation: %s (the last good state, step %lld, is in %s/ and in %s)\n",
+                 figures.message.c_str(), static_cast<long long>(c.test.system().stepCount), c.dir.c_str(),
+                 checkpointFile.c_str());
+  }
+  if (status == kExitInterrupted && !c.quiet) {
+    std::fprintf(stderr, "polycrack: stopped at step %lld; checkpoint %s; continue with: polycrack resume %s\n",
+                 static_cast<long long>(c.test.system().stepCount), checkpointFile.c_str(), c.dir.c_str());
+  }
+  if (!c.quiet) {
+    const SeriesRow* peak = c.test.hasPeak() ? &c.test.peak() : nullptr;
+    std::printf("end: %s after %lld steps, %.1f s (%.3g particle-steps/s)\n", figures.endReason.c_str(),
+                static_cast<long long>(c.test.system().stepCount), figures.wallSeconds,
+                static_cast<double>(c.test.system().stepCount) * c.test.system().particleCount() / figures.wallSeconds);
+    if (peak != nullptr) {
+      std::printf("peak: %.1f kN = %.2f MPa at longitudinal strain %.3g per mille; broken bars %zu at peak, %zu at end\n",
+                  peak->load * 1e-3, peak->stress * 1e-6, -1e3 * peak->strainLong, peak->brokenBars,
+                  c.test.system().breaks.size());
+    }
+    std::printf("outputs: %s/{summary.json,series.csv,breaks.csv,vtk/,pictures/}\n", c.dir.c_str());
+  }
+  return status;
 }
 
 }  // namespace
@@ -90,75 +236,93 @@ int runCompressionTest(const RunOptions& o) {
   SimulationParameters parameters;
   Specimen specimen;
   if (!loadInput(o, &parameters, &specimen)) return kExitBadInput;
-  if (o.threads > 0) parameters.run.threads = o.threads;
-  if (parameters.run.threads > 0) omp_set_num_threads(parameters.run.threads);
-  const int threads = omp_get_max_threads();
+  const int threads = applyThreads(parameters, o.threads);
   const fs::path dir = outputDirectory(o);
   try {
     prepareOutputDirectory(dir, o.force);
   } catch (const OutputDirectoryError& e) {
-    std::fprintf(stderr, "polycrack: %s\n", e.what());
+    std::error_code ec;
+    const bool resumable = fs::exists(dir / kCheckpointFileName, ec) && !fs::exists(dir / "summary.json", ec);
+    std::fprintf(stderr, "polycrack: %s%s%s\n", e.what(),
+                 resumable ? "; to continue its interrupted run: polycrack resume " : "",
+                 resumable ? dir.c_str() : "");
     return kExitBadInput;
   }
-  std::signal(SIGINT, onSignal);
-  std::signal(SIGTERM, onSignal);
+  writeFileAtomically(dir / "config.toml", parametersToToml(parameters));
 
-  const bool quiet = o.quiet;
   CompressionTest test(parameters, specimen);
-  if (!quiet) {
+  if (!o.quiet) {
     printSpecimen(specimen);
     std::printf("time step dt = %.4g s (safety factor %.3g), %d thread%s, output in %s/\n", test.system().timeStep,
                 parameters.run.timeStepSafety, threads, threads == 1 ? "" : "s", dir.c_str());
   }
   RunVisuals visuals(dir, specimen, parameters);
   visuals.writeSpecimen(test.system());
-  ProgressReporter progress(ProgressReporter::detectMode(quiet));
-  const auto start = std::chrono::steady_clock::now();
-  std::size_t rows = 0;
-  while (!gInterrupted && test.advance()) {
-    ++rows;
-    const SeriesRow& r = test.series().back();
-    progress.update({test.progress(), r.displacement, r.load, r.brokenBars, r.step, test.system().particleCount()});
-    if (parameters.output.vtkEvery > 0 && rows % static_cast<std::size_t>(parameters.output.vtkEvery) == 0) {
-      visuals.writeFrame(test.system(), r.time, "");
-      writeSeries(dir / "series.csv", test.series());
+  RunContext context{dir, parameters, specimen, test, visuals, o.quiet, !o.noPlots, threads, 0.0};
+  return runToEnd(context);
+}
+
+int resumeCompressionTest(const RunOptions& o) {
+  const fs::path dir = o.out;
+  const fs::path file = dir / kCheckpointFileName;
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) {
+    std::fprintf(stderr, "polycrack: %s: no such run directory\n", dir.c_str());
+    return kExitBadInput;
+  }
+  if (!fs::exists(file, ec)) {
+    std::fprintf(stderr, "polycrack: %s: no checkpoint to resume from (the run is complete, or it ran with "
+                 "output.checkpoint_every = 0 and was not interrupted)\n", file.c_str());
+    return kExitBadInput;
+  }
+  Checkpoint checkpoint;
+  SimulationParameters parameters;
+  Specimen specimen;
+  try {
+    checkpoint = readCheckpointFile(file);
+    parameters = parseConfig(checkpoint.configToml, file.string() + " (its config)", {});
+    specimen = generateSpecimen(parameters.specimen);
+  } catch (const CheckpointError& e) {
+    std::fprintf(stderr, "polycrack: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "polycrack: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const SpecimenError& e) {
+    std::fprintf(stderr, "polycrack: %s: %s\n", file.c_str(), e.what());
+    return kExitBadInput;
+  }
+  const int threads = applyThreads(parameters, o.threads);
+  CompressionTest test(parameters, specimen);
+  CheckpointRunInfo info;
+  try {
+    info = restoreCheckpoint(checkpoint, test);
+  } catch (const CheckpointError& e) {
+    std::fprintf(stderr, "polycrack: %s\n", e.what());
+    return kExitBadInput;
+  }
+  if (test.endReason() != EndReason::Running) {
+    std::printf("%s: the run has already ended (%s at step %lld); nothing to resume\n", dir.c_str(),
+                endReasonName(test.endReason()), static_cast<long long>(test.system().stepCount));
+    return kExitDone;
+  }
+  for (const fs::path& d : {dir / "vtk", dir / "pictures"}) {
+    fs::create_directories(d, ec);
+    if (ec) {
+      std::fprintf(stderr, "polycrack: cannot create output directory '%s': %s\n", d.c_str(), ec.message().c_str());
+      return kExitBadInput;
     }
   }
-  progress.finish();
-  RunFigures figures;
-  figures.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  figures.threads = threads;
-  int status = kExitDone;
-  if (gInterrupted) {
-    figures.endReason = "interrupted";
-    figures.message = "interrupted by a signal; outputs hold the state at the interruption";
-    status = kExitInterrupted;
-  } else if (test.endReason() == EndReason::Unstable) {
-    figures.endReason = endReasonName(test.endReason());
-    figures.message = test.instability().message;
-    test.restore(test.lastGoodSnapshot());
-    status = kExitUnstable;
-  } else {
-    figures.endReason = endReasonName(test.endReason());
+  if (!o.quiet) {
+    std::printf("resuming %s at step %lld (t = %.6g s, %zu series rows, %zu broken bars), %d thread%s\n", dir.c_str(),
+                static_cast<long long>(test.system().stepCount), test.system().time, test.series().size(),
+                test.system().breaks.size(), threads, threads == 1 ? "" : "s");
+    std::fflush(stdout);
   }
-  writeRunOutputs(dir, test, parameters, specimen, figures, visuals);
-  if (status == kExitUnstable) {
-    std::fprintf(stderr, "polycrack: unstable simulation: %s (the last good state is in %s/)\n",
-                 figures.message.c_str(), dir.c_str());
-  }
-  if (!quiet) {
-    const SeriesRow* peak = test.hasPeak() ? &test.peak() : nullptr;
-    std::printf("end: %s after %lld steps, %.1f s (%.3g particle-steps/s)\n", figures.endReason.c_str(),
-                static_cast<long long>(test.system().stepCount), figures.wallSeconds,
-                static_cast<double>(test.system().stepCount) * test.system().particleCount() / figures.wallSeconds);
-    if (peak != nullptr) {
-      std::printf("peak: %.1f kN = %.2f MPa at longitudinal strain %.3g per mille; broken bars %zu at peak, %zu at end\n",
-                  peak->load * 1e-3, peak->stress * 1e-6, -1e3 * peak->strainLong, peak->brokenBars,
-                  test.system().breaks.size());
-    }
-    std::printf("outputs: %s/{summary.json,series.csv,breaks.csv,vtk/,pictures/}\n", dir.c_str());
-  }
-  return status;
+  RunVisuals visuals(dir, specimen, parameters);
+  visuals.restoreFrames(std::move(info.frames));
+  RunContext context{dir, parameters, specimen, test, visuals, o.quiet, !o.noPlots, threads, info.wallSeconds};
+  return runToEnd(context);
 }
 
 }  // namespace polycrack::app

@@ -1,15 +1,21 @@
 // polycrack: the command line. Thin on purpose: parse, validate, hand over to the library.
-//   polycrack run CONFIG.toml [--out DIR] [--set section.key=value]... [--threads N] [--quiet] [--force]
+//   polycrack run CONFIG.toml [--out DIR] [--set section.key=value]... [--threads N] [--quiet] [--force] [--no-plots]
 //   polycrack generate CONFIG.toml [--out DIR] [--set ...]
 //   polycrack check CONFIG.toml [--set ...]
-// Exit status: 0 done, 2 bad input, 3 unstable simulation, 130 interrupted.
+//   polycrack resume DIR [--threads N] [--quiet] [--no-plots]
+// Exit status: 0 done, 1 an output could not be written, 2 bad input (config, command line,
+// checkpoint), 3 unstable simulation, 130 interrupted (docs/reliability.md).
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cstdio>
+#include <exception>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "commands.hpp"
+#include "polycrack/io/nearest_name.hpp"
 
 int main(int argc, char** argv) {
   using namespace polycrack::app;
@@ -25,6 +31,7 @@ int main(int argc, char** argv) {
   runCommand->add_option("--threads", run.threads, "OpenMP threads (default: all cores)")->check(CLI::Range(1, 1024));
   runCommand->add_flag("--quiet", run.quiet, "no progress output");
   runCommand->add_flag("--force", run.force, "overwrite an output directory of another run");
+  runCommand->add_flag("--no-plots", run.noPlots, "skip the matplotlib plots (scripts/plot_run.py DIR draws them later)");
 
   RunOptions generate;
   CLI::App* generateCommand = app.add_subcommand("generate", "generate the specimen: picture, VTK and counts");
@@ -38,6 +45,28 @@ int main(int argc, char** argv) {
   checkCommand->add_option("config", check.config, "TOML config")->required();
   checkCommand->add_option("--set", check.overrides, "override a key: section.key=value (repeatable)");
 
+  RunOptions resume;
+  CLI::App* resumeCommand =
+      app.add_subcommand("resume", "continue the run in DIR from DIR/checkpoint.bin (same outputs, bit for bit)");
+  resumeCommand->add_option("dir", resume.out, "run directory of `polycrack run` holding checkpoint.bin")->required();
+  resumeCommand->add_option("--threads", resume.threads, "OpenMP threads (default: as the run)")->check(CLI::Range(1, 1024));
+  resumeCommand->add_flag("--quiet", resume.quiet, "no progress output");
+  resumeCommand->add_flag("--no-plots", resume.noPlots, "skip the matplotlib plots");
+
+  // A first word that is no subcommand (CLI11 would only say that one is required).
+  if (argc > 1 && argv[1][0] != '-') {
+    const std::string_view word = argv[1];
+    const std::string_view subcommands[] = {"run", "generate", "check", "resume"};
+    if (std::find(std::begin(subcommands), std::end(subcommands), word) == std::end(subcommands)) {
+      const std::string_view nearest = polycrack::nearestName(word.substr(0, 100), subcommands);
+      std::fprintf(stderr, "polycrack: unknown subcommand '%.100s'%s%s%s (the subcommands are run, generate, check, resume; "
+                   "see polycrack --help)\n",
+                   argv[1], nearest.empty() ? "" : " (did you mean '", std::string(nearest).c_str(),
+                   nearest.empty() ? "" : "'?)");
+      return kExitBadInput;
+    }
+  }
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -50,8 +79,16 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "polycrack: %s (see polycrack --help)\n", e.what());
     return kExitBadInput;
   }
-  if (runCommand->parsed()) return runCompressionTest(run);
-  if (generateCommand->parsed()) return generateSpecimenFiles(generate);
-  if (checkCommand->parsed()) return checkConfig(check);
+  try {
+    if (runCommand->parsed()) return runCompressionTest(run);
+    if (generateCommand->parsed()) return generateSpecimenFiles(generate);
+    if (checkCommand->parsed()) return checkConfig(check);
+    if (resumeCommand->parsed()) return resumeCompressionTest(resume);
+  } catch (const std::exception& e) {
+    // Input errors are handled in the commands; what reaches here is an output that could not be
+    // written (disk full, permissions) or memory exhaustion.
+    std::fprintf(stderr, "polycrack: error: %s\n", e.what());
+    return kExitFailure;
+  }
   return kExitBadInput;
 }

@@ -15,7 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
+#include <sstream>
 #include <vector>
 
 #include "geometry_oracle.hpp"
@@ -24,6 +24,14 @@ namespace polycrack {
 namespace {
 
 using test::kUnitRoundoff;
+
+// Records a figure in the test's XML output (--gtest_output=xml), for the report.
+void recordFigure(const char* key, double value) {
+  std::ostringstream text;
+  text.precision(3);
+  text << value;
+  ::testing::Test::RecordProperty(key, text.str());
+}
 
 constexpr int kRandomPairs = 10000;
 constexpr double kCell = 1.4e-3;  // nominal particle size of the paper [m]
@@ -119,7 +127,7 @@ TEST(ConvexIntersectionRandom, OverlapAreaMatchesBoostGeometry) {
   // The placement covers both regimes in bulk (t uniform in [0, 1.1] of the radius sum).
   EXPECT_GT(overlapping, kRandomPairs / 4);
   EXPECT_GT(disjoint, kRandomPairs / 10);
-  RecordProperty("worst_relative_area_error", std::to_string(worstRelative));
+  recordFigure("worst_relative_area_error", worstRelative);
 }
 
 // Contact line end points against the crossing points of the outlines.
@@ -189,6 +197,9 @@ TEST(ConvexIntersectionRandom, ContactLineJoinsTheOutlineCrossings) {
   EXPECT_GT(multi, 50);
   EXPECT_GT(contained, 50);
   EXPECT_EQ(other, 0);
+  recordFigure("generic_pairs", generic);
+  recordFigure("multi_crossing_pairs", multi);
+  recordFigure("contained_pairs", contained);
 }
 
 // Roundoff of a chain sum S = sum of run chords: each of the n crossing points carries
@@ -248,6 +259,9 @@ TEST(ConvexIntersectionRandom, NormalIsTheAreaGradientDirection) {
   EXPECT_GT(checked, kRandomPairs / 4);
   EXPECT_GT(multi, 50);
   EXPECT_LT(tooSmallForDifferences + illConditioned, checked / 20);
+  recordFigure("gradient_sign_checked", checked);
+  recordFigure("too_small_for_differences", tooSmallForDifferences);
+  recordFigure("ill_conditioned_chain_sum", illConditioned);
 }
 
 // Swapping p and q: same area (1e-12 relative to the smaller polygon + 2 * 64 u X R), opposite
@@ -292,15 +306,21 @@ TEST(ConvexIntersectionRandom, SwappingPAndQFlipsTheNormalOnly) {
 // (c) continuity
 // =================================================================================================
 
-// Moving q by delta = 1e-9 R in a random direction (pairs with two crossings before and after):
-//   |dA|     <= L delta + 2 * 64 u X R          (|grad_q A| = |S_q| = L);
-//   |dpoint| <= delta / sin + 2 * 64 u X / sin   (each crossing slides along the fixed edge at a
-//                                                 rate 1 / sin, the midpoint at most so fast);
-//   |dn|     <= 2 (delta + 2 * 64 u X) / (sin L) (the chord changes by twice that, over L).
+// Moving q by delta = 1e-9 R in a random direction, pairs with the same number n of crossings
+// before and after (each crossing slides along the fixed edge at a rate <= 1 / sin, so the
+// chain sum S_q = sum of run chords changes by <= n (delta + 2 * 64 u X) / sin =: dS):
+//   |dA|     <= |S_q| delta + dS delta + 2 * 64 u X R      (|grad_q A| = |S_q|, = L if n = 2);
+//   |dn|     <= 2 dS / |S_q|                               (n = -S_q / |S_q|);
+//   n = 2: |dpoint| <= (delta + 2 * 64 u X) / sin          (the chord midpoint moves at most as
+//                                                           fast as the crossings).
 // sin is the smaller crossing sine of the two configurations (a crossing may change edges).
+// For n > 2 the force point is the midpoint of the two extreme crossings along the tangent
+// (convex_intersection.cpp); it jumps where two crossings swap their order along the tangent
+// (and where crossings appear or vanish), so it is not asserted here; the figure
+// multi_crossing_point_jumps counts the moves that exceeded the two-crossing bound.
 TEST(ConvexIntersectionContinuity, SmallMoveOfQGivesSmallChanges) {
   Rng rng(31337);
-  int compared = 0;
+  int generic = 0, multi = 0, multiPointJumps = 0;
   for (int i = 0; i < kRandomPairs / 2; ++i) {
     const test::RandomPair pair = test::randomPair(rng, 0.9);
     const Scales s = scalesOf(pair.p, pair.q);
@@ -309,18 +329,30 @@ TEST(ConvexIntersectionContinuity, SmallMoveOfQGivesSmallChanges) {
     const ConvexPolygon moved = test::translated(pair.q, delta * Vec2{std::cos(phi), std::sin(phi)});
     const auto c0 = test::properCrossings(pair.p, pair.q);
     const auto c1 = test::properCrossings(pair.p, moved);
-    if (c0.size() != 2 || c1.size() != 2) continue;
+    if (c0.size() < 2 || c0.size() != c1.size() || c0.size() % 2 != 0) continue;
     ContactGeometry a, b;
     ASSERT_TRUE(intersectConvex(pair.p, pair.q, &a));
     ASSERT_TRUE(intersectConvex(pair.p, moved, &b));
-    ++compared;
     const double sine = std::min(minSine(c0), minSine(c1));
     const double round = 64.0 * kUnitRoundoff * s.x;
-    EXPECT_LE(std::abs(b.area - a.area), a.lineLength * delta + 2.0 * s.areaRound) << "pair " << i;
-    EXPECT_LE(length(b.point - a.point), (delta + 2.0 * round) / sine) << "pair " << i;
-    EXPECT_LE(length(b.normal - a.normal), 2.0 * (delta + 2.0 * round) / (sine * a.lineLength)) << "pair " << i;
+    const double sQ = length(test::chainNormalSum(pair.p, pair.q));
+    const double dS = static_cast<double>(c0.size()) * (delta + 2.0 * round) / sine;
+    if (sQ <= 8.0 * chainSumRoundoff(s, c0)) continue;  // direction lost in roundoff (see above)
+    EXPECT_LE(std::abs(b.area - a.area), (sQ + dS) * delta + 2.0 * s.areaRound) << "pair " << i;
+    EXPECT_LE(length(b.normal - a.normal), 2.0 * dS / sQ) << "pair " << i;
+    const double pointBound = (delta + 2.0 * round) / sine;
+    if (c0.size() == 2) {
+      ++generic;
+      EXPECT_LE(length(b.point - a.point), pointBound) << "pair " << i;
+    } else {
+      ++multi;
+      multiPointJumps += length(b.point - a.point) > pointBound;
+    }
   }
-  EXPECT_GT(compared, kRandomPairs / 10);
+  EXPECT_GT(generic, kRandomPairs / 10);
+  EXPECT_GT(multi, 50);
+  recordFigure("multi_crossing_point_jumps", multiPointJumps);
+  recordFigure("multi_crossing_pairs_moved", multi);
 }
 
 // Sweep of q straight across p (from disjoint through the deepest overlap to disjoint again) in

@@ -19,6 +19,11 @@
 #ifndef BOOST_GEOMETRY_NO_ROBUSTNESS
 #define BOOST_GEOMETRY_NO_ROBUSTNESS
 #endif
+// Boost 1.74's own headers include deprecated Boost headers, which print a #pragma message in
+// every build; this is Boost's documented switch to silence those messages.
+#ifndef BOOST_ALLOW_DEPRECATED_HEADERS
+#define BOOST_ALLOW_DEPRECATED_HEADERS
+#endif
 #include <boost/geometry.hpp>
 #include <boost/geometry/geometries/linestring.hpp>
 #include <boost/geometry/geometries/point_xy.hpp>

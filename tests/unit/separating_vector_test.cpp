@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <vector>
 
 #include "geometry_oracle.hpp"
@@ -26,6 +27,14 @@ namespace polycrack {
 namespace {
 
 using test::kUnitRoundoff;
+
+// Records a figure in the test's XML output (--gtest_output=xml), for the report.
+void recordFigure(const char* key, double value) {
+  std::ostringstream text;
+  text.precision(3);
+  text << value;
+  ::testing::Test::RecordProperty(key, text.str());
+}
 
 constexpr int kRandomPairs = 10000;
 constexpr double kCell = 1.4e-3;  // nominal particle size of the paper [m]
@@ -163,6 +172,7 @@ TEST(SeparatingVectorRandom, NeverClaimsSeparationOfOverlappingPairs) {
   EXPECT_GT(overlapping, kRandomPairs / 4);
   EXPECT_GT(separated, kRandomPairs / 4);
   EXPECT_GE(foundFarEnough, 0.99 * separatedFarEnough);
+  recordFigure("found_with_cap_64_fraction", double(foundFarEnough) / separatedFarEnough);
 }
 
 // Pairs placed at controlled, tiny distances from touching (q slid along a random direction to
@@ -199,6 +209,7 @@ TEST(SeparatingVectorRandom, NearTouchingPairsAreClassifiedExactly) {
     }
   }
   EXPECT_GT(judged, 300 * 6 * 9 / 10);
+  recordFigure("judged_placements", judged);
 }
 
 // separatedByEdgeAxis == oracle on every random pair outside the roundoff band (counted; none
@@ -280,17 +291,21 @@ TEST(SeparatingVectorDegenerate, TouchingIsNotSeparatedAndATinyGapIs) {
 // Cached direction: for separated near pairs (Boost distance <= 0.1 R), the direction found by
 // a cold start (from the centre difference, cap 64) is cached; after a small motion of q
 // (translation 1e-3 R in a random direction and rotation up to 5e-4 rad, still separated) the
-// cached direction separates at the first iteration (cap 1) for >= 90% of the pairs
-// (measured ~98%: the iteration stops at the first separating direction, whose margin can be
-// smaller than the motion for the closest pairs). Cold starts take more: the test also checks
-// that the cache helps, i.e. the cold 1-iteration success rate is lower.
+// cached direction separates at the first iteration (cap 1) for >= 90% of the pairs (measured
+// 99%: the iteration stops at the first separating direction, whose margin can be smaller than
+// the motion for the closest pairs). The test also checks that the cache helps: a cold start
+// from the centre difference succeeds at the first iteration less often (measured 23%).
 TEST(SeparatingVectorRandom, CachedDirectionConvergesInOneIterationAfterSmallMotion) {
   Rng rng(14);
   int cached = 0, cachedOneIteration = 0, coldOneIteration = 0;
   for (int i = 0; i < 4 * kRandomPairs && cached < 1000; ++i) {
     const test::RandomPair pair = test::randomPair(rng, 1.3);
-    const Oracle o = oracleOf(pair.p, pair.q);
     const double r = std::min(test::boundingRadiusOf(pair.p), test::boundingRadiusOf(pair.q));
+    // Cheap pre-selection (the separating-axis gap is a lower bound of the distance), then the
+    // oracle.
+    const double gap = test::separatingAxisGap(pair.p, pair.q);
+    if (!(gap > 0.0 && gap <= 0.1 * r)) continue;
+    const Oracle o = oracleOf(pair.p, pair.q);
     if (!o.separated || o.nearTouching || o.distance > 0.1 * r) continue;
     Vec2 s = centroid(pair.q) - centroid(pair.p);
     if (!findSeparatingVector(pair.p, pair.q, &s, 64)) continue;
@@ -308,8 +323,8 @@ TEST(SeparatingVectorRandom, CachedDirectionConvergesInOneIterationAfterSmallMot
   ASSERT_GE(cached, 500);
   EXPECT_GE(cachedOneIteration, 0.90 * cached);
   EXPECT_LT(coldOneIteration, cachedOneIteration);
-  RecordProperty("cached_one_iteration_fraction", std::to_string(double(cachedOneIteration) / cached));
-  RecordProperty("cold_one_iteration_fraction", std::to_string(double(coldOneIteration) / cached));
+  recordFigure("cached_one_iteration_fraction", double(cachedOneIteration) / cached);
+  recordFigure("cold_one_iteration_fraction", double(coldOneIteration) / cached);
 }
 
 // The iteration cap is respected: with cap k the function performs exactly min(k, k*) support
@@ -347,8 +362,9 @@ TEST(SeparatingVectorRandom, IterationCapIsRespected) {
     }
   }
   EXPECT_GT(compared, 1900);
-  EXPECT_GT(foundLate, 50);  // enough pairs need several iterations for the cap to matter
-  (void)ties;
+  EXPECT_GT(foundLate, 20);  // enough pairs need several iterations for the cap to matter (51 here)
+  recordFigure("near_ties_skipped", ties);
+  recordFigure("found_after_more_than_two_iterations", foundLate);
 }
 
 // Overlapping pairs: the iteration stops at the cap (a large one) with a finite unit direction

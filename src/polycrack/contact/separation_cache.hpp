@@ -43,6 +43,20 @@ class SeparationCache {
     std::uint8_t& count = currentCount_[i];
     if (count < kSlotsPerParticle) current_[static_cast<std::size_t>(i) * kSlotsPerParticle + count++] = memory;
   }
+  // Checkpoints (sim/system_state): between steps the current generation is empty, so the
+  // previous one is the whole state. Records of particle i: previousRecords(i, &n), n of them.
+  const PairMemory* previousRecords(std::uint32_t i, int* n) const {
+    *n = previousCount_[i];
+    return &previous_[static_cast<std::size_t>(i) * kSlotsPerParticle];
+  }
+  // Replaces the previous generation of particle i (at most kSlotsPerParticle records) and
+  // empties its current one.
+  void restorePrevious(std::uint32_t i, const PairMemory* records, int n) {
+    std::copy(records, records + n, &previous_[static_cast<std::size_t>(i) * kSlotsPerParticle]);
+    previousCount_[i] = static_cast<std::uint8_t>(n);
+    currentCount_[i] = 0;
+  }
+
   // Makes this step's records the previous generation and starts an empty one.
   void advance() {
     previous_.swap(current_);

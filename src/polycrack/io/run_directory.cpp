@@ -11,13 +11,13 @@ namespace fs = std::filesystem;
 void prepareOutputDirectory(const fs::path& dir, bool force) {
   std::error_code ec;
   const bool holdsRun = fs::exists(dir / "summary.json", ec) || fs::exists(dir / "series.csv", ec) ||
-                        fs::exists(dir / "vtk", ec);
+                        fs::exists(dir / "vtk", ec) || fs::exists(dir / "checkpoint.bin", ec);
   if (holdsRun && !force) {
     throw OutputDirectoryError("output directory '" + dir.string() +
                                "' holds another run: choose another --out or add --force to overwrite it");
   }
   if (holdsRun) {
-    for (const char* name : {"summary.json", "series.csv", "breaks.csv", "config.toml"}) fs::remove(dir / name, ec);
+    for (const char* name : {"summary.json", "series.csv", "breaks.csv", "config.toml", "checkpoint.bin"}) fs::remove(dir / name, ec);
     for (const char* name : {"vtk", "pictures"}) fs::remove_all(dir / name, ec);
   }
   for (const fs::path& d : {dir, dir / "vtk", dir / "pictures"}) {
@@ -28,11 +28,12 @@ void prepareOutputDirectory(const fs::path& dir, bool force) {
 
 void writeSeries(const fs::path& file, const std::vector<SeriesRow>& rows) {
   CsvTable table({"time_s", "displacement_m", "load_N", "stress_Pa", "strain_long", "strain_lat", "strain_ratio",
-                  "broken_bars", "kinetic_energy_J", "contacts", "step", "load_lower_N", "strain_long_platen"});
+                  "broken_bars", "kinetic_energy_J", "contacts", "step", "load_lower_N", "strain_long_platen",
+                  "strain_ratio_rve"});
   for (const SeriesRow& r : rows) {
     table.addRow({r.time, r.displacement, r.load, r.stress, r.strainLong, r.strainLat, r.strainRatio,
                   static_cast<double>(r.brokenBars), r.kineticEnergy, static_cast<double>(r.contacts),
-                  static_cast<double>(r.step), r.loadLower, r.strainLongPlaten});
+                  static_cast<double>(r.step), r.loadLower, r.strainLongPlaten, r.strainRatioRve});
   }
   table.writeAtomically(file);
 }

@@ -1,5 +1,7 @@
 #include "polycrack/io/run_visuals.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
@@ -54,6 +56,20 @@ std::vector<WorldBox> visiblePlatens(const std::vector<ConvexPolygon>& platens, 
   return boxes;
 }
 
+// The 98th percentile of |value| over the finite values (0 when there is none): the half range
+// of a diverging colour map that a few extreme values next to cracks do not dominate.
+double robustMagnitude(const std::vector<double>& values) {
+  std::vector<double> magnitudes;
+  magnitudes.reserve(values.size());
+  for (double v : values) {
+    if (std::isfinite(v)) magnitudes.push_back(std::abs(v));
+  }
+  if (magnitudes.empty()) return 0.0;
+  const std::size_t k = static_cast<std::size_t>(0.98 * static_cast<double>(magnitudes.size() - 1));
+  std::nth_element(magnitudes.begin(), magnitudes.begin() + static_cast<std::ptrdiff_t>(k), magnitudes.end());
+  return magnitudes[k];
+}
+
 }  // namespace
 
 std::vector<double> particleDamage(const System& s, const std::vector<std::uint8_t>& broken) {
@@ -68,8 +84,11 @@ std::vector<double> particleDamage(const System& s, const std::vector<std::uint8
   return damaged;
 }
 
-RunVisuals::RunVisuals(fs::path dir, const Specimen&, const SimulationParameters&)
-    : dir_(std::move(dir)), collection_(dir_ / "vtk" / "run.pvd") {}
+RunVisuals::RunVisuals(fs::path dir, const Specimen& specimen, const SimulationParameters& parameters)
+    : dir_(std::move(dir)),
+      collection_(dir_ / "vtk" / "run.pvd"),
+      outline_(specimen.outline),
+      rveRadius_(rveRadius(parameters)) {}
 
 void RunVisuals::writeSpecimen(const System& s) {
   writeParticlesVtp(dir_ / "vtk" / "specimen.vtp", s.worldPolygon, {});
@@ -101,8 +120,14 @@ void RunVisuals::writeFrame(const System& s, double time_s, const std::string& t
     rotation[i] = s.angle[i];
   }
   const std::vector<double> damage = particleDamage(s, s.bonds.broken);
+  if (rve_.particleCount() != n) rve_ = RveAnalysis(s, outline_, rveRadius_);
+  rve_.evaluate(s, &frameFields_);
+  const RveFields& f = frameFields_;
   const CellField fields[] = {{"velocity", 2, velocity}, {"displacement", 2, displacement},
-                              {"rotation", 1, rotation}, {"damage", 1, damage}};
+                              {"rotation", 1, rotation}, {"damage", 1, damage},
+                              {"sigma_xx", 1, f.stressXx}, {"sigma_yy", 1, f.stressYy},
+                              {"sigma_xy", 1, f.stressXy}, {"eps_xx", 1, f.strainXx},
+                              {"eps_yy", 1, f.strainYy}, {"eps_xy", 1, f.strainXy}};
   VtkOptions options;
   options.time_s = time_s;
   writeParticlesVtp(dir_ / "vtk" / particles, s.worldPolygon, fields, options);
@@ -150,6 +175,50 @@ void RunVisuals::writeCrackPictures(const CompressionTest& test) {
   }
   const StateSnapshot end = test.snapshot("end");
   writeCrackPicture(s, end, "crack_collapse.png", describe("end", end));
+  writeFieldPictures(test);
+}
+
+void RunVisuals::writeFieldPicture(const System& s, const StateSnapshot& snap, const std::string& suffix,
+                                   const std::string& when) {
+  if (snap.fields.size() != s.particleCount()) return;  // a snapshot without RVE fields
+  const std::vector<ConvexPolygon> polygons = placedPolygons(s, snap.position, snap.angle);
+  const std::vector<WorldBox> platens = visiblePlatens(snap.platens, s);
+  std::vector<double> strainPerMille(snap.fields.strainXx.size());
+  for (std::size_t i = 0; i < strainPerMille.size(); ++i) strainPerMille[i] = 1e3 * snap.fields.strainXx[i];
+  struct Map {
+    const char* field;  // file name prefix and title
+    const char* name;   // colour bar label
+    const char* unit;
+    const std::vector<double>* values;
+  };
+  const Map maps[] = {{"sigma_yy", "sigma_yy", "Pa", &snap.fields.stressYy},
+                      {"eps_xx", "eps_xx [per mille]", "-", &strainPerMille}};
+  for (const Map& map : maps) {
+    char title[200];
+    std::snprintf(title, sizeof title, "%s %s: load %.1f kN, t = %.3g ms (RVE r = %.3g mm)", map.field,
+                  when.c_str(), snap.load * 1e-3, snap.time * 1e3, rveRadius_ * 1e3);
+    PictureScene scene;
+    scene.title = title;
+    scene.polygons = polygons;
+    scene.values = *map.values;
+    scene.colormap = Colormap::Diverging;
+    const double half = robustMagnitude(*map.values);
+    if (half > 0.0) {
+      scene.valueMin = -half;
+      scene.valueMax = half;
+    }
+    scene.valueName = map.name;
+    scene.valueUnit = map.unit;
+    scene.platens = platens;
+    writePicture(dir_ / "pictures" / (std::string(map.field) + "_" + suffix + ".png"), scene);
+  }
+}
+
+void RunVisuals::writeFieldPictures(const CompressionTest& test) {
+  const System& s = test.system();
+  if (test.peakSnapshot().valid()) writeFieldPicture(s, test.peakSnapshot(), "peak", "at the peak");
+  if (test.postPeakSnapshot().valid()) writeFieldPicture(s, test.postPeakSnapshot(), "post_peak", "post-peak");
+  writeFieldPicture(s, test.snapshot("end"), "collapse", "at the end");
 }
 
 void RunVisuals::writePlots() {

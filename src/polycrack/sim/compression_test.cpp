@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "polycrack/sim/energy_balance.hpp"
 #include "polycrack/sim/step.hpp"
 #include "polycrack/sim/system_builder.hpp"
 #include "polycrack/sim/time_step.hpp"
@@ -59,8 +60,11 @@ CompressionTest::CompressionTest(const SimulationParameters& parameters, const S
   // Gauge bands two particle sizes deep (at least 5 % of the specimen size).
   const double band = std::max(2.0 * parameters.specimen.particleSize, 0.05 * std::min(width_, initialHeight_));
   gauges_ = makeGaugeBands(system_, lo, hi, band);
+  rve_ = RveAnalysis(system_, specimen.outline, rveRadius(parameters));
+  rveGauge_ = centralParticles(system_, lo, hi, 0.5);
   system_.timeStep = stableTimeStep(system_, parameters.run.timeStepSafety);
   computeForces(system_);
+  rve_.evaluate(system_, &fields_);
   lastGood_ = snapshot("last good state");
 }
 
@@ -76,6 +80,7 @@ StateSnapshot CompressionTest::snapshot(const std::string& label) const {
   s.angularVelocity = system_.angularVelocity;
   s.broken = system_.bonds.broken;
   for (const Wall& w : system_.walls) s.platens.push_back(w.polygon);
+  s.fields = fields_;
   return s;
 }
 
@@ -89,6 +94,8 @@ void CompressionTest::restore(const StateSnapshot& s) {
   system_.time = s.time;
   system_.stepCount = s.step;
   computeForces(system_);
+  if (s.fields.size() == system_.particleCount()) fields_ = s.fields;
+  else rve_.evaluate(system_, &fields_);
 }
 
 SeriesRow CompressionTest::measure() const {
@@ -108,6 +115,7 @@ SeriesRow CompressionTest::measure() const {
   row.brokenBars = s.breaks.size();
   row.kineticEnergy = kineticEnergy(s);
   row.contacts = s.contacts.activeCount;
+  row.strainRatioRve = rveStrainRatio(fields_, rveGauge_);
   return row;
 }
 
@@ -126,6 +134,22 @@ bool CompressionTest::checkStability() {
       instability_ = {s.stepCount, i, buffer};
       return false;
     }
+  }
+  // Runaway kinetic energy: far above the energy put in (energy_balance.hpp).
+  const double kinetic = kineticEnergy(s);
+  const double startFloor = 0.5 * totalMass(s) * parameters_.loading.velocity * parameters_.loading.velocity;
+  const double input = platenWork_ + externalLoadWork(s);
+  if (!(kinetic <= kMaxKineticEnergyRatio * (std::max(input, 0.0) + startFloor))) {
+    double speed = 0.0;
+    const std::uint32_t i = mostEnergeticParticle(s, &speed);
+    std::snprintf(buffer, sizeof buffer,
+                  "kinetic energy %.3g J exceeds %g x the energy put in (%.3g J) at step %lld, particle %u the "
+                  "fastest (%.3g m/s): reduce run.time_step_safety (now %g), or raise material.normal_damping / "
+                  "bonds.damping",
+                  kinetic, kMaxKineticEnergyRatio, std::max(input, 0.0) + startFloor, static_cast<long long>(s.stepCount),
+                  i, speed, parameters_.run.timeStepSafety);
+    instability_ = {s.stepCount, i, buffer};
+    return false;
   }
   // Runaway overlap: any contact deeper than kMaxOverlapFraction of the smaller particle.
   const auto tooDeep = [&](double area, std::uint32_t i, double smallerArea) {
@@ -174,7 +198,16 @@ bool CompressionTest::advance() {
   const std::int64_t steps = std::min(parameters_.output.every, run.maxSteps - system_.stepCount);
   for (std::int64_t n = 0; n < steps; ++n) {
     const std::size_t breaksBefore = system_.breaks.size();
+    Vec2 reactionBefore[2], displacementBefore[2];
+    for (std::size_t w = 0; w < 2 && w < system_.walls.size(); ++w) {
+      reactionBefore[w] = system_.walls[w].reaction;
+      displacementBefore[w] = system_.walls[w].displacement;
+    }
     step(system_);
+    for (std::size_t w = 0; w < 2 && w < system_.walls.size(); ++w) {
+      const Wall& wall = system_.walls[w];
+      platenWork_ += wallStepWork(reactionBefore[w], wall.reaction, displacementBefore[w], wall.displacement);
+    }
     // Breaks of this step happened under the load of this step.
     for (std::size_t b = breaksBefore; b < system_.breaks.size(); ++b) {
       system_.breaks[b].load = system_.walls[wallUpper()].reaction.y;
@@ -184,6 +217,7 @@ bool CompressionTest::advance() {
     endReason_ = EndReason::Unstable;
     return false;
   }
+  rve_.evaluate(system_, &fields_);
   series_.push_back(measure());
   const SeriesRow& row = series_.back();
   const std::size_t rowIndex = series_.size() - 1;

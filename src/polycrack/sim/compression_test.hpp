@@ -8,11 +8,15 @@
 #include <vector>
 
 #include "polycrack/analysis/gauges.hpp"
+#include "polycrack/analysis/rve_fields.hpp"
 #include "polycrack/sim/parameters.hpp"
 #include "polycrack/sim/system.hpp"
 #include "polycrack/specimen/specimen.hpp"
 
 namespace polycrack {
+
+class BinaryWriter;
+class BinaryReader;
 
 enum class EndReason { Running, Collapse, MaxDisplacement, MaxSteps, Unstable };
 const char* endReasonName(EndReason reason);
@@ -32,6 +36,8 @@ struct SeriesRow {
   std::size_t brokenBars = 0;
   double kineticEnergy = 0.0;     // [J]
   std::size_t contacts = 0;       // active particle-particle and particle-platen contacts
+  double strainRatioRve = 0.0;    // -<eps_xx> / <eps_yy> of the RVE strains over the central
+                                  // gauge region [-] (analysis/rve_fields), NaN when none there
 };
 
 // Positions and damage at one moment, enough to draw the crack pattern.
@@ -46,6 +52,7 @@ struct StateSnapshot {
   std::vector<double> angularVelocity;
   std::vector<std::uint8_t> broken;
   std::vector<ConvexPolygon> platens;
+  RveFields fields;  // RVE stress and strain of this state (analysis/rve_fields)
   bool valid() const { return !position.empty(); }
 };
 
@@ -78,8 +85,18 @@ class CompressionTest {
   double progress() const;  // 0..1 of the nearest end criterion (for the progress bar)
   const InstabilityReport& instability() const { return instability_; }
 
+  // RVE stress and strain (analysis/rve_fields), evaluated at every series row (and at the
+  // start) from the state of that row; the strain ratio of the row averages the central gauge
+  // region: the particles whose initial centroid lies in the middle half of the specimen in x
+  // and in y. Post-processing only: the run does not read them.
+  const RveAnalysis& rveAnalysis() const { return rve_; }
+  const RveFields& fields() const { return fields_; }
+  const std::vector<std::uint32_t>& rveGaugeParticles() const { return rveGauge_; }
+
   // Snapshots for the pictures: at the peak, in the post-peak branch (first row below
   // kPostPeakFraction of the peak), and the last good state (at the end, or before instability).
+  // A snapshot carries the RVE fields of the last series row (of the current state whenever no
+  // step has run since; the System is not to be changed by hand in between).
   static constexpr double kPostPeakFraction = 0.7;
   const StateSnapshot& peakSnapshot() const { return peakSnapshot_; }
   const StateSnapshot& postPeakSnapshot() const { return postPeakSnapshot_; }
@@ -87,6 +104,22 @@ class CompressionTest {
   StateSnapshot snapshot(const std::string& label) const;
   // Restores the state of a snapshot into the System (after instability: the last good state).
   void restore(const StateSnapshot& snapshot);
+
+  // Checkpoints (sim/compression_test_state.cpp): every member that changes during a run, the
+  // System included (sim/system_state). loadState expects a test constructed from the same
+  // parameters and specimen; it throws BinaryFormatError on malformed or mismatching bytes (the
+  // test is then partly overwritten and must be discarded). A new member that changes during a
+  // run must be added to both.
+  void saveState(BinaryWriter& out) const;
+  void loadState(BinaryReader& in);
+
+  // Kinetic-energy guard: the run is unstable when the kinetic energy exceeds this multiple of
+  // the energy put in (work of the platens and of gravity and point loads, plus the kinetic
+  // energy 1/2 M v^2 of the whole specimen at the platen speed, a floor for the start). Energy
+  // conservation gives KE <= work put in, up to the integrator's small error.
+  static constexpr double kMaxKineticEnergyRatio = 10.0;
+  // Work done by the platens on the particles since the start [J] (trapezoidal in the reaction).
+  double platenWork() const { return platenWork_; }
 
   std::size_t wallUpper() const { return 1; }
   std::size_t wallLower() const { return 0; }
@@ -98,6 +131,9 @@ class CompressionTest {
   SimulationParameters parameters_;
   System system_;
   GaugeBands gauges_;
+  RveAnalysis rve_;
+  RveFields fields_;                      // of the last series row
+  std::vector<std::uint32_t> rveGauge_;   // central gauge region of strainRatioRve
   double initialHeight_ = 0.0;
   double width_ = 0.0;
   std::vector<SeriesRow> series_;
@@ -105,6 +141,7 @@ class CompressionTest {
   EndReason endReason_ = EndReason::Running;
   InstabilityReport instability_;
   StateSnapshot peakSnapshot_, postPeakSnapshot_, lastGood_;
+  double platenWork_ = 0.0;  // [J]
 };
 
 }  // namespace polycrack

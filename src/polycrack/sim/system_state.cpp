@@ -1,0 +1,252 @@
+#include "polycrack/sim/system_state.hpp"
+
+#include <string>
+
+namespace polycrack {
+namespace {
+
+constexpr std::uint32_t kSystemTag = sectionTag("SYST");
+
+void savePolygon(BinaryWriter& out, const ConvexPolygon& p) {
+  out.u32(static_cast<std::uint32_t>(p.count));
+  for (int v = 0; v < p.count; ++v) out.vec2(p[v]);
+}
+
+ConvexPolygon loadPolygon(BinaryReader& in) {
+  const std::uint32_t count = in.u32();
+  if (count > static_cast<std::uint32_t>(kMaxPolygonVertices)) in.fail("a wall polygon has too many vertices");
+  ConvexPolygon p;
+  for (std::uint32_t v = 0; v < count; ++v) p.push(in.vec2());
+  return p;
+}
+
+// A contact slot: the flag, and the geometry and force when active (an inactive slot's other
+// fields are never read: the narrow phase rewrites them before they are used).
+void saveSlots(BinaryWriter& out, const std::vector<ContactSlot>& slots) {
+  out.size(slots.size());
+  for (const ContactSlot& c : slots) {
+    out.boolean(c.active);
+    if (!c.active) continue;
+    out.f64(c.area);
+    out.vec2(c.normal);
+    out.vec2(c.point);
+    out.vec2(c.force);
+    out.f64(c.torqueFirst);
+    out.f64(c.torqueSecond);
+  }
+}
+
+void loadSlots(BinaryReader& in, std::vector<ContactSlot>* slots, std::size_t expected, const char* name) {
+  const std::size_t n = in.count(1);
+  if (n != expected) in.fail(std::string(name) + ": slot count differs from the candidate count");
+  slots->assign(n, ContactSlot{});
+  for (ContactSlot& c : *slots) {
+    c.active = in.boolean();
+    if (!c.active) continue;
+    c.area = in.f64();
+    c.normal = in.vec2();
+    c.point = in.vec2();
+    c.force = in.vec2();
+    c.torqueFirst = in.f64();
+    c.torqueSecond = in.f64();
+  }
+}
+
+void checkIndices(const BinaryReader& in, const std::vector<std::uint32_t>& v, std::size_t limit, const char* name) {
+  for (std::uint32_t x : v) {
+    if (x >= limit) in.fail(std::string(name) + " holds an index out of range");
+  }
+}
+
+}  // namespace
+
+void saveSystemState(BinaryWriter& out, const System& s) {
+  const std::size_t section = out.beginSection(kSystemTag);
+  out.size(s.particleCount());
+  out.size(s.bonds.size());
+  out.size(s.walls.size());
+  // particles
+  out.array(s.position);
+  out.array(s.velocity);
+  out.array(s.angle);
+  out.array(s.angularVelocity);
+  out.array(s.externalForce);
+  out.array(s.force);
+  out.array(s.torque);
+  // walls
+  for (const Wall& w : s.walls) {
+    savePolygon(out, w.polygon);
+    out.vec2(w.velocity);
+    out.f64(w.friction);
+    out.vec2(w.displacement);
+    out.vec2(w.reaction);
+  }
+  // bonds and breaks
+  out.array(s.bonds.broken);
+  out.array(s.bonds.strain);
+  out.array(s.bonds.forceOnFirst);
+  out.array(s.bonds.torqueFirst);
+  out.array(s.bonds.torqueSecond);
+  out.size(s.breaks.size());
+  for (const BondBreak& b : s.breaks) {
+    out.u32(b.bond);
+    out.i64(b.step);
+    out.f64(b.time);
+    out.vec2(b.midpoint);
+    out.f64(b.angle);
+    out.f64(b.strain);
+    out.f64(b.load);
+  }
+  // clock
+  out.f64(s.timeStep);
+  out.f64(s.time);
+  out.i64(s.stepCount);
+  // the last force evaluation: candidates and contact slots
+  out.array(s.candidates.first);
+  out.array(s.candidates.second);
+  saveSlots(out, s.contacts.particlePairs);
+  out.array(s.contacts.wallCandidates.wall);
+  out.array(s.contacts.wallCandidates.particle);
+  saveSlots(out, s.contacts.wallPairs);
+  out.size(s.contacts.activeCount);
+  // separation cache, previous generation (the current one is empty between steps)
+  const bool cacheSized = s.separationCache.size() == s.particleCount();
+  out.boolean(cacheSized);
+  if (cacheSized) {
+    for (std::uint32_t i = 0; i < s.particleCount(); ++i) {
+      int n = 0;
+      const PairMemory* records = s.separationCache.previousRecords(i, &n);
+      out.u8(static_cast<std::uint8_t>(n));
+      for (int k = 0; k < n; ++k) {
+        out.u32(records[k].partner);
+        out.boolean(records[k].overlapped);
+        // The direction of a pair that overlapped is never read (the narrow phase clips it
+        // directly) and holds whatever the scratch slot held: not state, not saved.
+        if (!records[k].overlapped) out.vec2(records[k].direction);
+      }
+    }
+  }
+  out.size(s.narrowPhaseStatistics.separatedByVector);
+  out.size(s.narrowPhaseStatistics.separatedByAxis);
+  out.size(s.narrowPhaseStatistics.clipped);
+  out.endSection(section);
+}
+
+void loadSystemState(BinaryReader& outer, System& s) {
+  BinaryReader in = outer.section(kSystemTag, "SYST");
+  const std::size_t n = s.particleCount(), bonds = s.bonds.size(), walls = s.walls.size();
+  if (in.u64() != n) in.fail("particle count differs from the regenerated specimen's " + std::to_string(n));
+  if (in.u64() != bonds) in.fail("bond count differs from the regenerated specimen's " + std::to_string(bonds));
+  if (in.u64() != walls) in.fail("wall count differs from the test's " + std::to_string(walls));
+  // particles
+  in.arrayOfSize(&s.position, n, "position");
+  in.arrayOfSize(&s.velocity, n, "velocity");
+  in.arrayOfSize(&s.angle, n, "angle");
+  in.arrayOfSize(&s.angularVelocity, n, "angular velocity");
+  in.arrayOfSize(&s.externalForce, n, "external force");
+  in.arrayOfSize(&s.force, n, "force");
+  in.arrayOfSize(&s.torque, n, "torque");
+  // walls
+  for (Wall& w : s.walls) {
+    w.polygon = loadPolygon(in);
+    w.velocity = in.vec2();
+    w.friction = in.f64();
+    w.displacement = in.vec2();
+    w.reaction = in.vec2();
+  }
+  // bonds and breaks
+  in.arrayOfSize(&s.bonds.broken, bonds, "bond broken flags");
+  for (std::uint8_t b : s.bonds.broken) {
+    if (b > 1) in.fail("a bond's broken flag is neither 0 nor 1");
+  }
+  in.arrayOfSize(&s.bonds.strain, bonds, "bond strain");
+  in.arrayOfSize(&s.bonds.forceOnFirst, bonds, "bond force");
+  in.arrayOfSize(&s.bonds.torqueFirst, bonds, "bond torque");
+  in.arrayOfSize(&s.bonds.torqueSecond, bonds, "bond torque");
+  s.bonds.justBroken.assign(bonds, 0);
+  const std::size_t breakCount = in.count(4 + 8 * 7);
+  s.breaks.resize(breakCount);
+  for (BondBreak& b : s.breaks) {
+    b.bond = in.u32();
+    if (b.bond >= bonds) in.fail("a break record names a bond out of range");
+    b.step = in.i64();
+    b.time = in.f64();
+    b.midpoint = in.vec2();
+    b.angle = in.f64();
+    b.strain = in.f64();
+    b.load = in.f64();
+  }
+  // clock
+  s.timeStep = in.f64();
+  s.time = in.f64();
+  s.stepCount = in.i64();
+  // the last force evaluation
+  in.array(&s.candidates.first);
+  in.arrayOfSize(&s.candidates.second, s.candidates.first.size(), "candidate pairs");
+  checkIndices(in, s.candidates.first, n, "candidate pairs");
+  checkIndices(in, s.candidates.second, n, "candidate pairs");
+  loadSlots(in, &s.contacts.particlePairs, s.candidates.size(), "particle contacts");
+  in.array(&s.contacts.wallCandidates.wall);
+  in.arrayOfSize(&s.contacts.wallCandidates.particle, s.contacts.wallCandidates.wall.size(), "wall candidates");
+  checkIndices(in, s.contacts.wallCandidates.wall, walls, "wall candidates");
+  checkIndices(in, s.contacts.wallCandidates.particle, n, "wall candidates");
+  loadSlots(in, &s.contacts.wallPairs, s.contacts.wallCandidates.size(), "wall contacts");
+  s.contacts.activeCount = static_cast<std::size_t>(in.u64());
+  // separation cache
+  if (s.separationCache.size() != n) s.separationCache.resize(n);
+  if (in.boolean()) {
+    PairMemory records[SeparationCache::kSlotsPerParticle];
+    for (std::uint32_t i = 0; i < n; ++i) {
+      const int count = in.u8();
+      if (count > SeparationCache::kSlotsPerParticle) in.fail("separation cache: too many records for a particle");
+      for (int k = 0; k < count; ++k) {
+        records[k].partner = in.u32();
+        if (records[k].partner >= n) in.fail("separation cache: partner out of range");
+        records[k].overlapped = in.boolean();
+        records[k].direction = records[k].overlapped ? Vec2{} : in.vec2();
+      }
+      s.separationCache.restorePrevious(i, records, count);
+    }
+  } else {
+    s.separationCache.resize(n);
+  }
+  s.narrowPhaseStatistics.separatedByVector = static_cast<std::size_t>(in.u64());
+  s.narrowPhaseStatistics.separatedByAxis = static_cast<std::size_t>(in.u64());
+  s.narrowPhaseStatistics.clipped = static_cast<std::size_t>(in.u64());
+  in.expectEnd();
+  // Derived: the world polygons, exactly as the step's "world polygons" stage computes them.
+  s.worldPolygon.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    placeShape(s.shape[i], s.position[i], Rotation::fromAngle(s.angle[i]), &s.worldPolygon[i]);
+  }
+}
+
+std::uint64_t systemFingerprint(const System& s) {
+  std::string bytes;
+  BinaryWriter out(&bytes);
+  out.size(s.particleCount());
+  out.size(s.bonds.size());
+  out.array(s.initialPosition);
+  out.array(s.mass);
+  out.array(s.inverseInertia);
+  out.array(s.boundingRadius);
+  for (const ParticleShape& shape : s.shape) savePolygon(out, shape.local);
+  out.array(s.bonds.first);
+  out.array(s.bonds.second);
+  out.array(s.bonds.restLength);
+  out.array(s.bonds.axialStiffness);
+  out.array(s.bonds.bendingStiffness);
+  out.f64(s.thickness);
+  out.vec2(s.gravity);
+  out.f64(s.contactLaw.stiffness);
+  out.f64(s.contactLaw.normalDamping);
+  out.f64(s.contactLaw.tangentialDamping);
+  out.f64(s.contactLaw.friction);
+  out.u32(static_cast<std::uint32_t>(s.bondLaw.model));
+  out.f64(s.bondLaw.maxStrain);
+  out.f64(s.bondLaw.maxRotation);
+  out.f64(s.bondLaw.damping);
+  return fnv1a64(bytes);
+}
+
+}  // namespace polycrack

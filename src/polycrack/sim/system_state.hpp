@@ -1,0 +1,36 @@
+#pragma once
+// The evolving state of a System in binary form (checkpoints, io/checkpoint): everything that a
+// step reads and that is not rebuilt from the specimen and the parameters.
+//   saved:   positions, velocities, angles, angular velocities, external loads, forces and
+//            torques of the last evaluation; walls (polygon, velocity, friction, displacement,
+//            reaction); bonds' broken flags, strains and force slots; every break record; dt,
+//            time, step count; the candidate pairs and contact slots of the last evaluation
+//            (read by analysis between steps); the previous generation of the separation cache
+//            (it decides the narrow-phase route of the next step); the narrow-phase counters.
+//   rebuilt: masses, shapes, radii, bond rest geometry and stiffness (from the specimen and the
+//            parameters, bit-reproducible), world polygons (placeShape of position and angle,
+//            exactly as the step computes them), the linked cells and the pair scratch
+//            (rebuilt from scratch by every step).
+// A System loaded into one built from the same specimen and parameters continues bit for bit as
+// the saved one would have.
+#include <cstdint>
+
+#include "polycrack/core/binary_stream.hpp"
+#include "polycrack/sim/system.hpp"
+
+namespace polycrack {
+
+void saveSystemState(BinaryWriter& out, const System& system);
+
+// Reads what saveSystemState wrote into `system`, which must have been built from the same
+// specimen and parameters (same particle, bond and wall counts). Every index read is checked.
+// Throws BinaryFormatError; `system` is then partly overwritten and must be discarded.
+void loadSystemState(BinaryReader& in, System& system);
+
+// FNV-1a hash of the constant data of a System (counts, initial positions, masses, inertia,
+// shapes, bond ends, rest lengths and stiffnesses): equal for two Systems built from the same
+// specimen and parameters, so a checkpoint can tell whether the regenerated specimen is the one
+// it was written from.
+std::uint64_t systemFingerprint(const System& system);
+
+}  // namespace polycrack

@@ -1,0 +1,145 @@
+// Bad input, end to end (issues 4 and 7): the real binary on bad configs, bad files and bad
+// command lines. Each gives status 2, one line on stderr with the expected fragment (which names
+// the file, the key, the value and what is allowed), and writes nothing: no output directory.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "support/process.hpp"
+
+namespace polycrack {
+namespace {
+namespace fs = std::filesystem;
+
+constexpr const char* kNoFile = "\x01no file";
+
+struct BadInput {
+  const char* name;
+  std::string file;               // content of bad.toml in the work directory (kNoFile: none)
+  std::vector<std::string> args;  // empty: run bad.toml --out out
+  const char* message;            // a fragment of the one-line message on stderr
+};
+
+std::string bytes(std::initializer_list<int> values) {
+  std::string s;
+  for (int v : values) s.push_back(static_cast<char>(v));
+  return s;
+}
+
+// 4 kB of a fixed pseudo-random stream (with zero bytes): binary garbage.
+std::string garbage() {
+  std::string s;
+  std::uint64_t x = 88172645463325252ull;
+  for (int i = 0; i < 4096; ++i) {
+    x ^= x << 13;
+    x ^= x >> 7;
+    x ^= x << 17;
+    s.push_back(static_cast<char>(x & 0xff));
+  }
+  return s;
+}
+
+using Args = std::vector<std::string>;
+
+const BadInput kCases[] = {
+    // TOML syntax
+    {"UnclosedSectionHeader", "[specimen\nwidth = 0.1\n", {}, "bad.toml:1:10: TOML syntax error"},
+    {"DoubleEquals", "[specimen]\nwidth = = 0.1\n", {}, "bad.toml:2:9: TOML syntax error"},
+    {"UnterminatedString", "[bonds]\nmodel = \"bar\n", {}, "bad.toml:2"},
+    {"RepeatedKey", "[specimen]\nwidth = 0.1\nwidth = 0.2\n", {}, "cannot redefine existing"},
+    {"IntegerTooLarge", "[run]\nmax_steps = 99999999999999999999\n", {}, "not representable in 64 bits"},
+    {"InvalidUtf8", bytes({0xc3, 0x28, ' ', '=', ' ', '1', '\n'}), {}, "invalid utf-8"},
+    // wrong types
+    {"StringForNumber", "[specimen]\nwidth = \"wide\"\n", {}, "specimen.width: expected a number (m), got a string \"wide\""},
+    {"FloatForInteger", "[specimen]\nseed = 1.5\n", {}, "specimen.seed: expected an integer (-), got a float 1.5"},
+    {"BooleanForNumber", "[material]\ndensity = true\n", {}, "material.density: expected a number (kg/m^3), got a boolean"},
+    {"TableForNumber", "[specimen]\nwidth = {a = 1}\n", {}, "specimen.width: expected a number (m), got a table"},
+    {"DateForNumber", "[specimen]\nheight = 1979-05-27\n", {}, "specimen.height: expected a number (m), got a date"},
+    {"ThreeComponentGravity", "[world]\ngravity = [0, 1, 2]\n", {}, "world.gravity: expected an array [x, y]"},
+    {"UnknownBondModel", "[bonds]\nmodel = \"spring\"\n", {}, "bonds.model = \"spring\": must be one of \"bar\" | \"beam\" | \"none\""},
+    {"SectionAsValue", "specimen = 3\n", {}, "specimen: expected a section [specimen], got an integer"},
+    // negative, zero, NaN, infinite and huge values
+    {"NegativeWidth", "[specimen]\nwidth = -0.1\n", {}, "bad.toml:2: specimen.width = -0.1 m: must be > 0"},
+    {"NegativeSeed", "[specimen]\nseed = -3\n", {}, "specimen.seed = -3: must be >= 0"},
+    {"NegativeFriction", "[material]\nfriction = -0.3\n", {}, "material.friction = -0.3: must be >= 0"},
+    {"ZeroDensity", "[material]\ndensity = 0\n", {}, "material.density = 0 kg/m^3: must be > 0"},
+    {"ZeroStiffness", "[bonds]\nstiffness = 0.0\n", {}, "bonds.stiffness = 0.0 Pa: must be > 0"},
+    {"ZeroMaxSteps", "[run]\nmax_steps = 0\n", {}, "run.max_steps = 0: must be >= 1"},
+    {"ZeroOutputInterval", "[output]\nevery = 0\n", {}, "output.every = 0 time steps: must be >= 1"},
+    {"NanStiffness", "[material]\ncontact_stiffness = nan\n", {}, "material.contact_stiffness = nan Pa: must be a finite number"},
+    {"InfiniteVelocity", "[loading]\nvelocity = inf\n", {}, "loading.velocity = inf m/s: must be a finite number"},
+    {"HugeWidth", "[specimen]\nwidth = 1e99\n", {}, "specimen.width = 1e+99 m: must be <= 1000"},
+    {"HugeVelocity", "[loading]\nvelocity = 1e4\n", {}, "loading.velocity = 10000.0 m/s: must be <= 1000"},
+    {"SafetyAboveOne", "[run]\ntime_step_safety = 2\n", {}, "run.time_step_safety = 2: must be <= 1"},
+    {"DisorderAboveOne", "[specimen]\ndisorder = 1.5\n", {}, "specimen.disorder = 1.5: must be <= 1"},
+    {"EndLoadFractionOne", "[run]\nend_load_fraction = 1.0\n", {}, "run.end_load_fraction = 1.0: must be < 1"},
+    {"TooManyParticles", "[specimen]\nparticle_size = 1e-6\n", {}, "lattice cells (particles), at most 1e+07 allowed"},
+    // unknown keys, with the nearest key
+    {"MisspelledKey", "[specimen]\nwidht = 0.1\n", {}, "unknown key 'specimen.widht' (did you mean 'specimen.width'?)"},
+    {"MisspelledSection", "[specimn]\nwidth = 0.1\n", {}, "unknown section [specimn] (did you mean [specimen]?)"},
+    {"KeyInWrongSection", "[material]\nseed = 7\n", {}, "unknown key 'material.seed' (did you mean 'specimen.seed'?)"},
+    // outlines and sizes
+    {"SelfIntersectingOutline", "[specimen]\noutline = [[0,0],[0.1,0.1],[0.1,0],[0,0.1]]\n", {}, "is not a simple polygon: edges 0 and 2 intersect"},
+    {"RepeatedOutlineVertex", "[specimen]\noutline = [[0,0],[0.1,0],[0.1,0],[0.1,0.1],[0,0.1]]\n", {}, "vertices 1 and 2 repeat the point (0.1, 0)"},
+    {"CollinearOutline", "[specimen]\noutline = [[0,0],[0.05,0],[0.1,0]]\n", {}, "fold back onto each other"},
+    {"TwoVertexOutline", "[specimen]\noutline = [[0,0],[0.1,0]]\n", {}, "needs 3 to 10000 vertices [x, y], got 2"},
+    {"OutlineDisagreesWithWidth", "[specimen]\nwidth = 0.2\noutline = [[0,0],[0.1,0],[0.1,0.1],[0,0.1]]\n", {}, "must equal the width of the bounding box"},
+    {"ParticleLargerThanSpecimen", "[specimen]\nwidth = 0.05\nheight = 0.05\nparticle_size = 0.06\n", {}, "specimen.particle_size = 0.06 m: must be <= 0.05 m, the smaller side of the specimen"},
+    {"NoParticleInsideSliver", "[specimen]\nparticle_size = 0.01\noutline = [[0,0],[0.1,0.1],[0.0999,0.1]]\n", {}, "leaves no lattice point inside the outline"},
+    {"RveLargerThanSpecimen", "[analysis]\nrve_radius = 0.06\n", {}, "analysis.rve_radius = 0.06 m: must be < 0.05 m"},
+    // files
+    {"EmptyFile", "", {}, "bad.toml: the file has no settings"},
+    {"OnlyComments", "# nothing here\n\n", {}, "the file has no settings"},
+    {"BinaryGarbage", garbage(), {}, "bad.toml: not a text file (a zero byte at offset"},
+    {"MissingFile", kNoFile, Args{"run", "bad.toml", "--out", "out"}, "bad.toml: cannot open the config file: No such file or directory"},
+    {"DirectoryAsConfig", kNoFile, Args{"run", ".", "--out", "out"}, ".: is a directory, expected a TOML config file"},
+    // --set
+    {"SetWithoutValue", "[specimen]\n", Args{"run", "bad.toml", "--out", "out", "--set", "specimen.width"}, "--set specimen.width: expected section.key=value"},
+    {"SetUnknownKey", "[specimen]\n", Args{"run", "bad.toml", "--out", "out", "--set", "specimen.colour=red"}, "unknown key 'specimen.colour'"},
+    {"SetWrongType", "[specimen]\n", Args{"run", "bad.toml", "--out", "out", "--set", "specimen.seed=abc"}, "specimen.seed: expected an integer (-), got a string \"abc\""},
+    {"SetNegative", "[specimen]\n", Args{"run", "bad.toml", "--out", "out", "--set", "material.friction=-1"}, "--set material.friction=-1: material.friction = -1: must be >= 0"},
+    // command line
+    {"ZeroThreads", "[specimen]\n", Args{"run", "bad.toml", "--out", "out", "--threads", "0"}, "--threads: Value 0 not in range 1 to 1024"},
+    {"WordThreads", "[specimen]\n", Args{"run", "bad.toml", "--out", "out", "--threads", "many"}, "--threads"},
+    {"UnknownOption", "[specimen]\n", Args{"run", "bad.toml", "--out", "out", "--fast"}, "--fast"},
+    {"UnknownSubcommand", "[specimen]\n", Args{"frobnicate", "bad.toml", "--out", "out"}, "unknown subcommand 'frobnicate'"},
+    {"MisspelledSubcommand", "[specimen]\n", Args{"rnu", "bad.toml", "--out", "out"}, "unknown subcommand 'rnu' (did you mean 'run'?)"},
+    {"NoSubcommand", kNoFile, Args{}, "A subcommand is required"},
+    {"RunWithoutConfig", kNoFile, Args{"run"}, "config is required"},
+    {"ResumeMissingDirectory", kNoFile, Args{"resume", "out"}, "out: no such run directory"},
+    {"ResumeZeroThreads", kNoFile, Args{"resume", "out", "--threads", "0"}, "--threads: Value 0 not in range"},
+    {"GenerateBadConfig", "[specimen]\nwidth = -1\n", Args{"generate", "bad.toml", "--out", "out"}, "specimen.width = -1 m: must be > 0"},
+    {"CheckBadConfig", "[bonds]\nmax_strain = 0\n", Args{"check", "bad.toml"}, "bonds.max_strain = 0: must be > 0"},
+};
+
+class BadInputTest : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(BadInputTest, Status2OneLineWithMessageAndNoOutput) {
+  const BadInput& c = GetParam();
+  const fs::path work = fs::temp_directory_path() / ("polycrack_bad_" + std::string(c.name) + "_" + std::to_string(::getpid()));
+  fs::remove_all(work);
+  fs::create_directories(work);
+  if (c.file != kNoFile) std::ofstream(work / "bad.toml", std::ios::binary) << c.file;
+  const Args args = c.args.empty() && c.file != kNoFile ? Args{"run", "bad.toml", "--out", "out"} : c.args;
+
+  const testing::ProcessResult r = testing::runPolycrack(args, work);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find(c.message), std::string::npos) << "expected '" << c.message << "' in: " << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
+  EXPECT_EQ(r.err.rfind("polycrack: ", 0), 0u) << r.err;
+  EXPECT_FALSE(fs::exists(work / "out")) << "an output directory was created";
+  EXPECT_FALSE(fs::exists(work / "out" / "checkpoint.bin"));
+  fs::remove_all(work);
+}
+
+INSTANTIATE_TEST_SUITE_P(Table, BadInputTest, ::testing::ValuesIn(kCases),
+                         [](const ::testing::TestParamInfo<BadInput>& info) { return std::string(info.param.name); });
+
+TEST(BadInputTable, HasAtLeastThirtyCases) { EXPECT_GE(std::size(kCases), 30u); }
+
+}  // namespace
+}  // namespace polycrack

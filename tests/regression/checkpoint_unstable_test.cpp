@@ -1,0 +1,122 @@
+// Runtime guards (issue 7): an unstable run stops with status 3, the step, the particle and a
+// hint, writes the outputs of the last good state and a checkpoint of it that `resume` accepts;
+// the kinetic-energy guard catches a blow-up and never fires in a sound run.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "polycrack/sim/compression_test.hpp"
+#include "polycrack/sim/energy_balance.hpp"
+#include "polycrack/specimen/generator.hpp"
+#include "support/process.hpp"
+
+namespace polycrack {
+namespace {
+namespace fs = std::filesystem;
+using testing::readTextFile;
+using testing::runPolycrack;
+
+// No bonds, no damping, the largest safety factor and a platen at 500 m/s: after four rows (40
+// steps) a top particle is pressed into its neighbour deeper than the 25 % overlap guard allows.
+const char* kUnstableConfig = R"(
+[specimen]
+width = 0.04
+height = 0.04
+particle_size = 0.005
+seed = 3
+[material]
+normal_damping = 0
+tangential_damping = 0
+[bonds]
+model = "none"
+[loading]
+velocity = 500.0
+[run]
+time_step_safety = 1.0
+max_displacement = 0.02
+[output]
+every = 10
+vtk_every = 2
+checkpoint_every = 0
+)";
+
+TEST(Unstable, StopsWithStatus3AndHintAndLeavesAResumableCheckpoint) {
+  const fs::path work = fs::temp_directory_path() / ("polycrack_unstable_" + std::to_string(::getpid()));
+  fs::remove_all(work);
+  fs::create_directories(work);
+  std::ofstream(work / "unstable.toml") << kUnstableConfig;
+
+  const testing::ProcessResult r = runPolycrack({"run", "unstable.toml", "--out", "run", "--quiet", "--no-plots"}, work);
+  ASSERT_EQ(r.status, 3) << r.err;
+  for (const char* fragment : {"unstable simulation", "particle ", "at step 50", "reduce run.time_step_safety",
+                               "loading.velocity", "the last good state, step 40"}) {
+    EXPECT_NE(r.err.find(fragment), std::string::npos) << "missing '" << fragment << "' in: " << r.err;
+  }
+  std::ifstream summaryFile(work / "run" / "summary.json");
+  const nlohmann::json summary = nlohmann::json::parse(summaryFile);
+  EXPECT_EQ(summary["end_reason"], "unstable");
+  EXPECT_EQ(summary["steps"], 40) << "the outputs hold the last good state";
+  const std::string series = readTextFile(work / "run" / "series.csv");
+  EXPECT_EQ(std::count(series.begin(), series.end(), '\n'), 1 + 4) << "header and the four good rows";
+  ASSERT_TRUE(fs::exists(work / "run" / "checkpoint.bin"));
+
+  // The checkpoint is accepted; the run is deterministic, so it meets the same instability.
+  const testing::ProcessResult resumed = runPolycrack({"resume", "run", "--quiet", "--no-plots"}, work);
+  EXPECT_EQ(resumed.status, 3) << resumed.err;
+  EXPECT_EQ(resumed.err.substr(resumed.err.find("polycrack: unstable")), r.err.substr(r.err.find("polycrack: unstable")));
+  EXPECT_EQ(readTextFile(work / "run" / "series.csv"), series);
+  if (!::testing::Test::HasFailure()) fs::remove_all(work);
+}
+
+SimulationParameters smallTest() {
+  SimulationParameters p;
+  p.specimen.width = p.specimen.height = 0.04;
+  p.specimen.particleSize = 0.005;
+  p.specimen.seed = 3;
+  p.loading.velocity = 0.2;
+  p.run.maxDisplacement = 0.002;
+  p.output.every = 50;
+  return p;
+}
+
+// A forced blow-up: one particle thrown at 50 m/s (kinetic energy about 8 J, the work put in
+// so far about 1e-3 J) trips the kinetic-energy guard at the next row.
+TEST(Unstable, KineticEnergyGuardNamesStepParticleAndHint) {
+  const SimulationParameters p = smallTest();
+  CompressionTest test(p, generateSpecimen(p.specimen));
+  for (int row = 0; row < 3; ++row) ASSERT_TRUE(test.advance());
+  const std::uint32_t thrown = 27;
+  test.system().velocity[thrown] = {50.0, 0.0};
+  EXPECT_FALSE(test.advance());
+  ASSERT_EQ(test.endReason(), EndReason::Unstable);
+  const InstabilityReport& report = test.instability();
+  EXPECT_EQ(report.step, 200);
+  EXPECT_NE(report.message.find("kinetic energy"), std::string::npos) << report.message;
+  EXPECT_NE(report.message.find("at step 200"), std::string::npos) << report.message;
+  EXPECT_NE(report.message.find("particle " + std::to_string(report.particle)), std::string::npos) << report.message;
+  EXPECT_NE(report.message.find("reduce run.time_step_safety"), std::string::npos) << report.message;
+  EXPECT_EQ(test.series().size(), 3u) << "no row of the unstable interval";
+}
+
+// The guard's margin in a sound run: the kinetic energy stays well below the energy put in.
+TEST(Unstable, KineticEnergyStaysFarBelowTheGuardInASoundRun) {
+  const SimulationParameters p = smallTest();
+  CompressionTest test(p, generateSpecimen(p.specimen));
+  const double floor = 0.5 * totalMass(test.system()) * p.loading.velocity * p.loading.velocity;
+  double worst = 0.0;
+  while (test.advance()) {
+    const double input = std::max(test.platenWork() + externalLoadWork(test.system()), 0.0) + floor;
+    worst = std::max(worst, kineticEnergy(test.system()) / input);
+  }
+  EXPECT_EQ(test.endReason(), EndReason::Collapse);
+  EXPECT_GT(test.platenWork(), 0.0);
+  EXPECT_LT(worst, 0.5) << "kinetic energy / energy put in";
+  std::printf("largest kinetic energy / energy put in: %.3g (guard at %g)\n", worst,
+              CompressionTest::kMaxKineticEnergyRatio);
+}
+
+}  // namespace
+}  // namespace polycrack

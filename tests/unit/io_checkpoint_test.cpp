@@ -1,0 +1,202 @@
+// Checkpoints in process (io/checkpoint, sim/system_state, sim/compression_test_state): a test
+// restored from a checkpoint re-encodes to the same bytes and continues bit for bit as the run
+// it was taken from; every kind of damage is refused with a message; malformed payloads with a
+// valid checksum throw and never crash.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <functional>
+#include <random>
+
+#include "polycrack/io/checkpoint.hpp"
+#include "polycrack/io/config.hpp"
+#include "polycrack/specimen/generator.hpp"
+
+namespace polycrack {
+namespace {
+namespace fs = std::filesystem;
+
+// 64 particles, collapse after 16 rows of 100 steps; bars break from about row 8.
+SimulationParameters smallParameters(std::uint64_t seed = 3) {
+  SimulationParameters p;
+  p.specimen.width = p.specimen.height = 0.04;
+  p.specimen.particleSize = 0.005;
+  p.specimen.seed = seed;
+  p.loading.velocity = 1.0;
+  p.run.maxDisplacement = 0.002;
+  p.output.every = 100;
+  return p;
+}
+
+std::string payloadOf(const CompressionTest& test, const SimulationParameters& p) {
+  std::string payload;
+  encodeCheckpointPayload(test, p, {1.5, {{0.25, "particles_000000100.vtp", 0}, {0.25, "bars_000000100.vtp", 1}}},
+                          &payload);
+  return payload;
+}
+
+std::string messageOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const CheckpointError& e) {
+    return e.what();
+  }
+  return "(no CheckpointError)";
+}
+
+class Checkpoints : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    parameters_ = new SimulationParameters(smallParameters());
+    specimen_ = new Specimen(generateSpecimen(parameters_->specimen));
+  }
+  static void TearDownTestSuite() {
+    delete parameters_;
+    delete specimen_;
+  }
+  static const SimulationParameters& parameters() { return *parameters_; }
+  static const Specimen& specimen() { return *specimen_; }
+
+  // The sealed checkpoint after `rows` rows.
+  static std::string checkpointAfter(std::size_t rows) {
+    CompressionTest test(parameters(), specimen());
+    for (std::size_t r = 0; r < rows; ++r) EXPECT_TRUE(test.advance());
+    return sealCheckpoint(payloadOf(test, parameters()));
+  }
+
+  static SimulationParameters* parameters_;
+  static Specimen* specimen_;
+};
+SimulationParameters* Checkpoints::parameters_ = nullptr;
+Specimen* Checkpoints::specimen_ = nullptr;
+
+TEST_F(Checkpoints, RestoredTestContinuesBitForBit) {
+  // Uninterrupted reference.
+  CompressionTest reference(parameters(), specimen());
+  while (reference.advance()) {
+  }
+  ASSERT_EQ(reference.endReason(), EndReason::Collapse);
+  ASSERT_GT(reference.system().breaks.size(), 0u);
+
+  // Checkpoints before any break, around the first breaks, and after the peak.
+  for (std::size_t rows : {0u, 3u, 9u, 13u}) {
+    SCOPED_TRACE("checkpoint after row " + std::to_string(rows));
+    const std::string sealed = checkpointAfter(rows);
+    const Checkpoint checkpoint = decodeCheckpoint(sealed, "test.bin");
+    EXPECT_EQ(checkpoint.version, kCheckpointFormatVersion);
+    EXPECT_EQ(checkpoint.configToml, parametersToToml(parameters()));
+    const SimulationParameters reread = parseConfig(checkpoint.configToml, "test.bin", {});
+    EXPECT_EQ(parametersToJson(reread), parametersToJson(parameters())) << "the config round-trips";
+
+    CompressionTest resumed(reread, generateSpecimen(reread.specimen));
+    const CheckpointRunInfo info = restoreCheckpoint(checkpoint, resumed);
+    EXPECT_EQ(info.wallSeconds, 1.5);
+    ASSERT_EQ(info.frames.size(), 2u);
+    EXPECT_EQ(info.frames[1].file, "bars_000000100.vtp");
+    EXPECT_EQ(info.frames[1].part, 1);
+    // Everything that was saved was restored: the restored test encodes to the same bytes.
+    EXPECT_TRUE(payloadOf(resumed, reread) == checkpoint.payload) << "restore is incomplete";
+
+    while (resumed.advance()) {
+    }
+    EXPECT_EQ(resumed.endReason(), reference.endReason());
+    EXPECT_EQ(resumed.series().size(), reference.series().size());
+    EXPECT_EQ(resumed.system().breaks.size(), reference.system().breaks.size());
+    // The whole state at the end, series rows, breaks, snapshots and RVE fields included.
+    EXPECT_TRUE(payloadOf(resumed, reread) == payloadOf(reference, parameters())) << "the continued run differs";
+  }
+}
+
+TEST_F(Checkpoints, FileRoundTripAndAtomicWrite) {
+  const fs::path dir = fs::temp_directory_path() / ("polycrack_checkpoint_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string sealed = checkpointAfter(2);
+  writeCheckpointFile(dir / kCheckpointFileName, sealed);
+  const Checkpoint c = readCheckpointFile(dir / kCheckpointFileName);
+  EXPECT_EQ(c.payload, sealed.substr(kCheckpointHeaderBytes));
+  EXPECT_EQ(c.writer.rfind("polycrack ", 0), 0u) << c.writer;
+  std::size_t files = 0;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    (void)entry;
+    ++files;
+  }
+  EXPECT_EQ(files, 1u) << "no temporary file left behind";
+  EXPECT_NE(messageOf([&] { (void)readCheckpointFile(dir / "missing.bin"); }).find("cannot open the checkpoint"),
+            std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST_F(Checkpoints, DamageIsRefusedWithAMessage) {
+  const std::string good = checkpointAfter(2);
+  const auto refuse = [](std::string bytes) { return messageOf([&] { (void)decodeCheckpoint(bytes, "cp.bin"); }); };
+  EXPECT_NE(refuse("").find("cp.bin: empty file"), std::string::npos);
+  EXPECT_NE(refuse("[specimen]\nwidth = 0.1\n").find("not a polycrack checkpoint"), std::string::npos);
+  // Every cut is detected: inside the magic, the header, the payload; one byte short.
+  for (std::size_t cut : {std::size_t{3}, std::size_t{8}, std::size_t{31}, std::size_t{32}, good.size() / 2,
+                          good.size() - 1}) {
+    EXPECT_NE(refuse(good.substr(0, cut)).find("truncated checkpoint"), std::string::npos) << "cut at " << cut;
+  }
+  EXPECT_NE(refuse(good + "x").find("trailing bytes"), std::string::npos);
+  // Any flipped byte of the payload breaks the checksum.
+  for (std::size_t at : {kCheckpointHeaderBytes, good.size() / 3, good.size() - 1}) {
+    std::string bad = good;
+    bad[at] = static_cast<char>(bad[at] ^ 0x01);
+    EXPECT_NE(refuse(bad).find("checksum mismatch"), std::string::npos) << "flip at " << at;
+  }
+  std::string checksum = good;
+  checksum[24] = static_cast<char>(checksum[24] ^ 0x80);
+  EXPECT_NE(refuse(checksum).find("checksum mismatch"), std::string::npos);
+  std::string newer = good;
+  newer[8] = static_cast<char>(kCheckpointFormatVersion + 1);
+  EXPECT_NE(refuse(newer).find("newer polycrack (checkpoint format version 2"), std::string::npos) << refuse(newer);
+  std::string zero = good;
+  zero[8] = 0;
+  EXPECT_NE(refuse(zero).find("version 0"), std::string::npos);
+}
+
+TEST_F(Checkpoints, AnotherSpecimenIsRefused) {
+  const Checkpoint checkpoint = decodeCheckpoint(checkpointAfter(2), "cp.bin");
+  // Same counts, other lattice: only the fingerprint can tell.
+  const SimulationParameters other = smallParameters(4);
+  CompressionTest test(other, generateSpecimen(other.specimen));
+  ASSERT_EQ(test.system().particleCount(), CompressionTest(parameters(), specimen()).system().particleCount());
+  EXPECT_NE(messageOf([&] { (void)restoreCheckpoint(checkpoint, test); }).find("differs from the one it was written from"),
+            std::string::npos);
+  SimulationParameters finer = smallParameters();
+  finer.specimen.particleSize = 0.004;
+  CompressionTest finerTest(finer, generateSpecimen(finer.specimen));
+  EXPECT_NE(messageOf([&] { (void)restoreCheckpoint(checkpoint, finerTest); }).find("cannot resume"), std::string::npos);
+}
+
+// Damage behind a valid checksum (a bug, or a crafted file): every cut of the payload and
+// random byte changes are refused with CheckpointError or load harmlessly; never a crash, and
+// nothing is allocated beyond the size of the payload (checked by the sanitizers in CI).
+TEST_F(Checkpoints, MalformedPayloadBehindAValidChecksumNeverCrashes) {
+  const std::string payload = decodeCheckpoint(checkpointAfter(9), "cp.bin").payload;
+  CompressionTest scratch(parameters(), specimen());
+  std::size_t refused = 0, tried = 0;
+  for (std::size_t cut = 0; cut < payload.size(); cut += 1 + payload.size() / 300) {
+    ++tried;
+    const std::string bytes = sealCheckpoint(payload.substr(0, cut));
+    try {
+      (void)restoreCheckpoint(decodeCheckpoint(bytes, "cut.bin"), scratch);
+    } catch (const CheckpointError&) {
+      ++refused;
+    }
+  }
+  EXPECT_EQ(refused, tried) << "every cut payload is refused";
+  std::mt19937_64 random(7);
+  for (int trial = 0; trial < 300; ++trial) {
+    std::string bytes = payload;
+    for (int k = 0; k < 4; ++k) {
+      bytes[random() % bytes.size()] = static_cast<char>(random() & 0xff);
+    }
+    try {
+      (void)restoreCheckpoint(decodeCheckpoint(sealCheckpoint(bytes), "mutated.bin"), scratch);
+    } catch (const CheckpointError&) {
+    }
+  }
+}
+
+}  // namespace
+}  // namespace polycrack
