@@ -18,7 +18,8 @@ namespace polycrack::detail {
 #define POLYCRACK_ASSERT(cond, msg) \
   ((cond) ? (void)0 : ::polycrack::detail::assertFailed(#cond, __FILE__, __LINE__, msg))
 #else
-#define POLYCRACK_ASSERT(cond, msg) ((void)0)
+// Unevaluated, but keeps variables used only in assertions "used" (no -Wunused in Release).
+#define POLYCRACK_ASSERT(cond, msg) ((void)sizeof((cond) ? 1 : 0))
 #endif
 
 #if defined(POLYCRACK_DEBUG_VALIDATE)

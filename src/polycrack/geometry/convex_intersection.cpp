@@ -15,7 +15,12 @@ struct LabelledPolygon {
   bool onQ[2 * kMaxPolygonVertices];
   int count;
   Vec2 vertex(int k) const { return {x[k], y[k]}; }
-  void set(int k, Vec2 v, bool q) { x[k] = v.x; y[k] = v.y; onQ[k] = q; }
+  // Each half-plane adds at most one vertex to a convex polygon, so n + m <= 32 holds in exact
+  // arithmetic; round-off could add more only when both polygons are near capacity.
+  void set(int k, Vec2 v, bool q) {
+    POLYCRACK_ASSERT(k < 2 * kMaxPolygonVertices, "overlap polygon capacity exceeded");
+    x[k] = v.x; y[k] = v.y; onQ[k] = q;
+  }
 };
 
 // Right-hand normal of an edge vector e of a CCW polygon: the outward normal times |e|.
