@@ -91,8 +91,7 @@ RunVisuals::RunVisuals(fs::path dir, const Specimen& specimen, const SimulationP
       rveRadius_(rveRadius(parameters)) {}
 
 void RunVisuals::writeSpecimen(const System& s) {
-  writeParticlesVtp(dir_ / "vtk" / "specimen.vtp", s.worldPolygon, {});
-  writeBarsVtp(dir_ / "vtk" / "specimen_bars.vtp", s.position, s.bonds.first, s.bonds.second, s.bonds.broken, {});
+  writeSpecimenVtp(dir_ / "vtk" / "specimen.vtp", s.worldPolygon, s.position, s.bonds.first, s.bonds.second);
   PictureScene scene;
   scene.title = "specimen: " + std::to_string(s.particleCount()) + " particles, " + std::to_string(s.bonds.size()) +
                 " bars";

@@ -1,6 +1,6 @@
 #pragma once
 // The ParaView files and pictures of a run directory (names are a contract, issues 3 and 4):
-//   vtk/specimen.vtp, vtk/specimen_bars.vtp        the specimen as generated
+//   vtk/specimen.vtp                               the specimen as generated (particles + bars)
 //   vtk/particles_NNNNNN.vtp, vtk/bars_NNNNNN.vtp  frames, collected over time in vtk/run.pvd
 //   pictures/specimen.png                          particles and bars as generated
 //   pictures/crack_peak.png, crack_post_peak.png, crack_collapse.png   crack patterns

@@ -195,4 +195,51 @@ void writeBarsVtp(const std::filesystem::path& file, std::span<const Vec2> centr
   out.finish();
 }
 
+void writeSpecimenVtp(const std::filesystem::path& file, std::span<const ConvexPolygon> polygons,
+                      std::span<const Vec2> centroids, std::span<const std::uint32_t> firstParticle,
+                      std::span<const std::uint32_t> secondParticle, const VtkOptions& options) {
+  const std::size_t particleCount = polygons.size(), barCount = firstParticle.size();
+  if (centroids.size() != particleCount || secondParticle.size() != barCount) {
+    throw std::invalid_argument("VTK specimen: one centroid per polygon and two ends per bar are needed");
+  }
+  // Points: every polygon's vertices, then the centroids (the bar ends).
+  std::vector<double> xyz;
+  std::vector<std::int64_t> polyConnectivity, polyOffsets, lineConnectivity, lineOffsets;
+  for (const ConvexPolygon& polygon : polygons) {
+    for (int v = 0; v < polygon.count; ++v) {
+      polyConnectivity.push_back(static_cast<std::int64_t>(xyz.size() / 3));
+      xyz.insert(xyz.end(), {polygon[v].x, polygon[v].y, 0.0});
+    }
+    polyOffsets.push_back(static_cast<std::int64_t>(polyConnectivity.size()));
+  }
+  const auto firstCentroid = static_cast<std::int64_t>(xyz.size() / 3);
+  for (Vec2 c : centroids) xyz.insert(xyz.end(), {c.x, c.y, 0.0});
+  // Cell order of VTK PolyData: lines (the bars) before polys (the particles).
+  std::vector<std::int64_t> particle(barCount + particleCount, -1), barFirst(barCount + particleCount, -1),
+      barSecond(barCount + particleCount, -1);
+  for (std::size_t b = 0; b < barCount; ++b) {
+    if (firstParticle[b] >= particleCount || secondParticle[b] >= particleCount) {
+      throw std::invalid_argument("VTK specimen: bar " + std::to_string(b) + " joins a particle beyond the " +
+                                  std::to_string(particleCount) + " particles");
+    }
+    lineConnectivity.push_back(firstCentroid + firstParticle[b]);
+    lineConnectivity.push_back(firstCentroid + secondParticle[b]);
+    lineOffsets.push_back(static_cast<std::int64_t>(lineConnectivity.size()));
+    barFirst[b] = firstParticle[b];
+    barSecond[b] = secondParticle[b];
+  }
+  for (std::size_t i = 0; i < particleCount; ++i) particle[barCount + i] = static_cast<std::int64_t>(i);
+  VtpStream out(file, options);
+  out.begin(xyz.size() / 3, barCount, particleCount);
+  out.points(xyz);
+  out.cells("Lines", lineConnectivity, lineOffsets);
+  out.cells("Polys", polyConnectivity, polyOffsets);
+  out.beginCellData();
+  out.dataArray<std::int64_t>("particle", 1, particle);
+  out.dataArray<std::int64_t>("bar_first", 1, barFirst);
+  out.dataArray<std::int64_t>("bar_second", 1, barSecond);
+  out.endCellData();
+  out.finish();
+}
+
 }  // namespace polycrack

@@ -43,4 +43,13 @@ void writeBarsVtp(const std::filesystem::path& file, std::span<const Vec2> centr
                   std::span<const std::uint8_t> broken, std::span<const CellField> fields,
                   const VtkOptions& options = {});
 
+// The specimen in one file: the particles as polygons and the bars as lines between the
+// particle centroids (points after the polygons' vertices). Cell data, over all cells (VTK
+// numbers the lines before the polys): `particle` (the particle index, -1 on bars), `bar_first`
+// and `bar_second` (the end particle indices of a bar, -1 on particles).
+void writeSpecimenVtp(const std::filesystem::path& file, std::span<const ConvexPolygon> polygons,
+                      std::span<const Vec2> centroids, std::span<const std::uint32_t> firstParticle,
+                      std::span<const std::uint32_t> secondParticle, const VtkOptions& options = {});
+
 }  // namespace polycrack
+
