@@ -128,8 +128,8 @@ int runToEnd(RunContext& c) {
   };
   keepLastGood();
 
-  installSignalHandlers(c.quiet);
   ProgressReporter progress(ProgressReporter::detectMode(c.quiet));
+  progress.setBaseline(c.test.progress(), c.test.system().stepCount);
   while (!gInterrupted && c.test.advance()) {
     const std::size_t rows = c.test.series().size();
     const SeriesRow& r = c.test.series().back();
@@ -248,6 +248,8 @@ int runCompressionTest(const RunOptions& o) {
                  resumable ? dir.c_str() : "");
     return kExitBadInput;
   }
+  // From here on a signal stops the run cleanly (at step 0 if it comes during the set-up).
+  installSignalHandlers(o.quiet);
   writeFileAtomically(dir / "config.toml", parametersToToml(parameters));
 
   CompressionTest test(parameters, specimen);
@@ -319,6 +321,7 @@ int resumeCompressionTest(const RunOptions& o) {
                 test.system().breaks.size(), threads, threads == 1 ? "" : "s");
     std::fflush(stdout);
   }
+  installSignalHandlers(o.quiet);
   RunVisuals visuals(dir, specimen, parameters);
   visuals.restoreFrames(std::move(info.frames));
   RunContext context{dir, parameters, specimen, test, visuals, o.quiet, !o.noPlots, threads, info.wallSeconds};

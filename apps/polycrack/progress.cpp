@@ -34,8 +34,9 @@ void ProgressReporter::update(const ProgressSample& p) {
   // Terminal: redraw at most 10 times a second; logs: a line every 10 s.
   if (sinceLast < (mode_ == Mode::Terminal ? 0.1 : 10.0) && p.fraction < 1.0) return;
   lastPrint_ = now;
-  const double stepsPerSecond = elapsed > 0.0 ? static_cast<double>(p.steps) / elapsed : 0.0;
-  const double left = p.fraction > 0.0 ? elapsed * (1.0 - p.fraction) / p.fraction : -1.0;
+  const double stepsPerSecond = elapsed > 0.0 ? static_cast<double>(p.steps - baseSteps_) / elapsed : 0.0;
+  const double done = p.fraction - baseFraction_;
+  const double left = done > 0.0 ? elapsed * (1.0 - p.fraction) / done : -1.0;
   char stats[200];
   std::snprintf(stats, sizeof stats, "u=%.3f mm  F=%.1f kN  broken=%zu  %.0f steps/s  left %s",
                 p.displacement * 1e3, p.load * 1e-3, p.brokenBars, stepsPerSecond, formatDuration(left).c_str());

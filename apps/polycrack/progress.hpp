@@ -23,6 +23,12 @@ class ProgressReporter {
   explicit ProgressReporter(Mode mode);
   static Mode detectMode(bool quiet);
 
+  // A resumed run: the progress and steps already done before this process started, so that
+  // steps/s and the time left count this process's work only.
+  void setBaseline(double fraction, std::int64_t steps) {
+    baseFraction_ = fraction;
+    baseSteps_ = steps;
+  }
   void update(const ProgressSample& sample);
   void finish();  // ends the bar's line
 
@@ -30,6 +36,8 @@ class ProgressReporter {
   Mode mode_;
   std::chrono::steady_clock::time_point start_, lastPrint_;
   bool printed_ = false;
+  double baseFraction_ = 0.0;
+  std::int64_t baseSteps_ = 0;
 };
 
 }  // namespace polycrack::app

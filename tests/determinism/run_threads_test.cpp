@@ -28,7 +28,7 @@ velocity = 5.0
 [run]
 max_steps = 300
 [output]
-every = 50
+every = 100
 vtk_every = 0
 checkpoint_every = 0
 )";

@@ -105,10 +105,10 @@ TEST(Unstable, KineticEnergyGuardNamesStepParticleAndHint) {
 TEST(Unstable, KineticEnergyStaysFarBelowTheGuardInASoundRun) {
   const SimulationParameters p = smallTest();
   CompressionTest test(p, generateSpecimen(p.specimen));
-  const double floor = 0.5 * totalMass(test.system()) * p.loading.velocity * p.loading.velocity;
+  const double startFloor = 0.5 * totalMass(test.system()) * p.loading.velocity * p.loading.velocity;
   double worst = 0.0;
   while (test.advance()) {
-    const double input = std::max(test.platenWork() + externalLoadWork(test.system()), 0.0) + floor;
+    const double input = std::max(test.platenWork() + externalLoadWork(test.system()), 0.0) + startFloor;
     worst = std::max(worst, kineticEnergy(test.system()) / input);
   }
   EXPECT_EQ(test.endReason(), EndReason::Collapse);

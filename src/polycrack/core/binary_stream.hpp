@@ -62,7 +62,7 @@ class BinaryWriter {
   void array(const std::vector<T>& v) {
     size(v.size());
     if constexpr (detail::kBulkCopyable<T>) {
-      out_->append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+      if (!v.empty()) out_->append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
     } else {
       for (const T& x : v) item(x);
     }
@@ -134,7 +134,7 @@ class BinaryReader {
     const std::size_t n = count(itemBytes<T>());
     if constexpr (detail::kBulkCopyable<T>) {
       v->resize(n);
-      std::memcpy(v->data(), bytes_.data() + at_, n * sizeof(T));
+      if (n > 0) std::memcpy(v->data(), bytes_.data() + at_, n * sizeof(T));  // data() may be null when empty
       at_ += n * sizeof(T);
     } else {
       v->resize(n);

@@ -1,0 +1,42 @@
+// libFuzzer target: the config reader on arbitrary bytes. parseConfig may reject the input with
+// ConfigError (one line, non-empty); anything else (a crash, a sanitizer report, another
+// exception, an accepted config that fails its own invariants) is a finding.
+// Input: TOML text, then optionally 0xFF-separated --set arguments.
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "polycrack/io/config.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string_view input(reinterpret_cast<const char*>(data), size);
+  const std::size_t split = input.find('\xff');
+  const std::string_view text = input.substr(0, split);
+  std::vector<std::string> overrides;
+  if (split != std::string_view::npos) {
+    std::string_view rest = input.substr(split + 1);
+    while (true) {
+      const std::size_t next = rest.find('\xff');
+      overrides.emplace_back(rest.substr(0, next));
+      if (next == std::string_view::npos) break;
+      rest = rest.substr(next + 1);
+    }
+  }
+  try {
+    const polycrack::SimulationParameters p = polycrack::parseConfig(text, "fuzz.toml", overrides);
+    // Accepted: the validated ranges hold, and the TOML written back is read back the same.
+    const bool sane = p.specimen.width > 0 && p.specimen.height > 0 && p.specimen.particleSize > 0 &&
+                      p.specimen.particleSize <= std::min(p.specimen.width, p.specimen.height) &&
+                      std::isfinite(p.material.contactStiffness) && p.output.every >= 1 && p.run.maxSteps >= 1;
+    if (!sane) std::abort();
+    const polycrack::SimulationParameters again = polycrack::parseConfig(polycrack::parametersToToml(p), "again", {});
+    if (polycrack::parametersToJson(again) != polycrack::parametersToJson(p)) std::abort();
+  } catch (const polycrack::ConfigError& e) {
+    const std::string_view message = e.what();
+    if (message.empty() || message.find('\n') != std::string_view::npos) std::abort();
+  }
+  return 0;
+}

@@ -1,0 +1,57 @@
+#include "polycrack/sim/foresight.hpp"
+
+#include <cmath>
+#include <vector>
+
+#include "polycrack/analysis/roc.hpp"
+#include "polycrack/sim/compression_test.hpp"
+
+namespace polycrack {
+
+ForesightResult foresightStudy(const SimulationParameters& parameters, const Specimen& specimen, double peakLoad,
+                               double loadFraction, std::span<const std::uint32_t> brokenBonds) {
+  ForesightResult result;
+  result.loadFraction = loadFraction;
+  CompressionTest test(parameters, specimen);
+  const double threshold = loadFraction * std::abs(peakLoad);
+  bool reached = false;
+  while (test.advance()) {
+    if (std::abs(test.series().back().load) >= threshold) {
+      reached = true;
+      break;
+    }
+  }
+  if (!reached && !test.series().empty() && std::abs(test.series().back().load) >= threshold) reached = true;
+  if (!reached) return result;
+  result.step = test.series().back().step;
+  result.load = test.series().back().load;
+
+  const System& system = test.system();
+  std::vector<std::uint8_t> nextToCrack(system.particleCount(), 0);
+  for (const std::uint32_t b : brokenBonds) {
+    if (b >= system.bonds.size()) continue;
+    nextToCrack[system.bonds.first[b]] = 1;
+    nextToCrack[system.bonds.second[b]] = 1;
+  }
+  // Particles with a bar broken already at this row are cracked, not foreseen: left out.
+  std::vector<std::uint8_t> crackedAlready(system.particleCount(), 0);
+  for (std::size_t b = 0; b < system.bonds.size(); ++b) {
+    if (system.bonds.broken[b] == 0) continue;
+    crackedAlready[system.bonds.first[b]] = 1;
+    crackedAlready[system.bonds.second[b]] = 1;
+  }
+  const RveFields& fields = test.fields();
+  std::vector<double> scores;
+  std::vector<std::uint8_t> labels;
+  for (std::uint32_t p = 0; p < fields.size(); ++p) {
+    if (!fields.hasValue(p) || !std::isfinite(fields.strainXx[p]) || crackedAlready[p] != 0) continue;
+    scores.push_back(fields.strainXx[p]);
+    labels.push_back(nextToCrack[p]);
+    result.positives += nextToCrack[p];
+  }
+  result.particles = scores.size();
+  result.auc = rocAuc(scores, labels);
+  return result;
+}
+
+}  // namespace polycrack

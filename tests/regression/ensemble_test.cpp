@@ -1,0 +1,239 @@
+// `polycrack ensemble` (issue 8): under `mpirun -n 2` the realisations equal the same runs made
+// one by one with `polycrack run`, bit for bit; a restarted ensemble skips what is done and ends
+// with the aggregates of an uninterrupted one; a failing realisation is recorded with its status;
+// statistics.csv agrees with realisations.csv; the crack map of an ensemble of one is that run's
+// broken-bar map; plot_ensemble.py draws its pictures. Small runs: a 4 cm specimen of 5 mm
+// particles (64), 0.15 mm of platen travel.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "polycrack/io/csv_writer.hpp"
+#include "support/process.hpp"
+
+namespace polycrack {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::readTextFile;
+using testing::runPolycrack;
+
+const char* kSmallConfig = R"([specimen]
+width = 0.04
+height = 0.04
+particle_size = 0.005
+seed = 1
+[run]
+max_displacement = 0.00015
+[output]
+every = 200
+vtk_every = 0
+checkpoint_every = 0
+)";
+
+class EnsembleTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    work_ = fs::temp_directory_path() / ("polycrack_ensemble_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
+    fs::remove_all(work_);
+    fs::create_directories(work_);
+    std::ofstream(work_ / "small.toml") << kSmallConfig;
+  }
+  void TearDown() override {
+    std::error_code ignored;
+    if (!HasFailure()) fs::remove_all(work_, ignored);
+  }
+  fs::path work_;
+};
+
+// Rows of a CSV as text cells (realisations.csv holds a text column).
+std::vector<std::vector<std::string>> readCells(const fs::path& file) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream text(readTextFile(file));
+  for (std::string line; std::getline(text, line);) {
+    std::vector<std::string> cells;
+    std::stringstream cellStream(line);
+    for (std::string cell; std::getline(cellStream, cell, ',');) cells.push_back(cell);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+// The summary without what depends on the machine (wall time, speed, thread count).
+nlohmann::json reproducibleSummary(const fs::path& runDir) {
+  nlohmann::json j = nlohmann::json::parse(readTextFile(runDir / "summary.json"));
+  for (const char* key : {"wall_s", "particle_steps_per_s", "threads"}) j.erase(key);
+  return j;
+}
+
+void expectSameRun(const fs::path& a, const fs::path& b) {
+  EXPECT_EQ(reproducibleSummary(a), reproducibleSummary(b)) << a << " vs " << b;
+  for (const char* file : {"series.csv", "breaks.csv", "config.toml"}) {
+    EXPECT_EQ(readTextFile(a / file), readTextFile(b / file)) << file << ": " << a << " vs " << b;
+  }
+}
+
+bool mpirunAvailable() { return std::system("command -v mpirun >/dev/null 2>&1") == 0; }
+
+TEST_F(EnsembleTest, UnderMpirunTwoRanksEqualsSeparateRunsBitForBit) {
+  if (!mpirunAvailable()) GTEST_SKIP() << "mpirun not found (openmpi-bin)";
+  // Root in CI; two ranks on a machine of fewer cores; OpenMPI's own leaks are no concern here.
+  const std::string command =
+      "cd '" + work_.string() + "' && OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "
+      "ASAN_OPTIONS=detect_leaks=0 OMPI_MCA_rmaps_base_oversubscribe=1 mpirun -n 2 --oversubscribe "
+      "-x ASAN_OPTIONS '" + std::string(testing::kPolycrackBinary) +
+      "' ensemble small.toml --seeds 1-4 --out ens --threads 1 --no-plots > mpirun.log 2>&1";
+  const int raw = std::system(command.c_str());
+  const std::string log = readTextFile(work_ / "mpirun.log");
+  if (log.find("built without MPI") != std::string::npos) GTEST_SKIP() << "polycrack built with POLYCRACK_MPI=OFF";
+  ASSERT_TRUE(WIFEXITED(raw) && WEXITSTATUS(raw) == 0) << log;
+  EXPECT_NE(log.find("MPI, 2 processes"), std::string::npos) << log;
+
+  for (int seed = 1; seed <= 4; ++seed) {
+    const std::string single = "single/seed" + std::to_string(seed);
+    const testing::ProcessResult r =
+        runPolycrack({"run", "small.toml", "--out", single, "--set", "specimen.seed=" + std::to_string(seed),
+                      "--quiet", "--no-plots", "--threads", "1"}, work_);
+    ASSERT_EQ(r.status, 0) << r.err;
+    expectSameRun(work_ / "ens" / "runs" / ("seed" + std::to_string(seed)), work_ / single);
+  }
+  const auto rows = readCells(work_ / "ens" / "realisations.csv");
+  ASSERT_EQ(rows.size(), 5u);
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    EXPECT_EQ(rows[i][0], std::to_string(i)) << "rows in seed order";
+    EXPECT_EQ(rows[i][6], "0") << "status";
+  }
+}
+
+TEST_F(EnsembleTest, RestartSkipsDoneRealisationsAndEndsWithTheSameAggregates) {
+  const std::vector<std::string> args{"ensemble", "small.toml", "--seeds", "1-3", "--out", "full", "--no-plots", "--quiet"};
+  const testing::ProcessResult full = runPolycrack(args, work_);
+  ASSERT_EQ(full.status, 0) << full.err;
+
+  // The state of an ensemble stopped after two realisations: seed3 not run, no aggregates yet.
+  fs::copy(work_ / "full", work_ / "stopped", fs::copy_options::recursive);
+  fs::remove_all(work_ / "stopped" / "runs" / "seed3");
+  for (const char* file : {"realisations.csv", "statistics.csv", "crack_probability.csv"}) fs::remove(work_ / "stopped" / file);
+  const fs::file_time_type before1 = fs::last_write_time(work_ / "stopped" / "runs" / "seed1" / "summary.json");
+  const fs::file_time_type before2 = fs::last_write_time(work_ / "stopped" / "runs" / "seed2" / "summary.json");
+
+  std::vector<std::string> restart = args;
+  restart[5] = "stopped";
+  const testing::ProcessResult resumed = runPolycrack(restart, work_);
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_EQ(fs::last_write_time(work_ / "stopped" / "runs" / "seed1" / "summary.json"), before1) << "seed1 was run again";
+  EXPECT_EQ(fs::last_write_time(work_ / "stopped" / "runs" / "seed2" / "summary.json"), before2) << "seed2 was run again";
+  expectSameRun(work_ / "full" / "runs" / "seed3", work_ / "stopped" / "runs" / "seed3");
+  for (const char* file : {"realisations.csv", "statistics.csv", "crack_probability.csv"}) {
+    EXPECT_EQ(readTextFile(work_ / "stopped" / file), readTextFile(work_ / "full" / file)) << file;
+  }
+
+  // statistics.csv against mean and standard deviation computed here from realisations.csv.
+  const auto realisations = readCells(work_ / "full" / "realisations.csv");  // has a text column: run
+  const CsvTable statistics = readCsvTable(work_ / "full" / "statistics.csv");
+  ASSERT_EQ(realisations.size(), 4u);
+  ASSERT_EQ(statistics.rowCount(), 1u);
+  EXPECT_EQ(statistics.value(0, statistics.columnIndex("realisations")), 3.0);
+  for (const char* quantity : {"peak_stress_Pa", "strain_at_peak", "broken_bars_final"}) {
+    const auto header = realisations[0];
+    const std::size_t column = static_cast<std::size_t>(std::find(header.begin(), header.end(), quantity) - header.begin());
+    ASSERT_LT(column, header.size()) << quantity;
+    std::vector<double> x;
+    for (std::size_t r = 1; r < realisations.size(); ++r) x.push_back(std::stod(realisations[r][column]));
+    long double sum = 0.0L, squares = 0.0L;
+    for (const double v : x) sum += v;
+    const double lo = *std::min_element(x.begin(), x.end()), hi = *std::max_element(x.begin(), x.end());
+    const long double mean = sum / 3.0L;
+    for (const double v : x) squares += (v - mean) * (v - mean);
+    const double std = static_cast<double>(std::sqrt(squares / 2.0L));
+    const auto value = [&](const char* suffix) {
+      const std::size_t c = statistics.columnIndex(std::string(quantity) + suffix);
+      EXPECT_LT(c, statistics.columnCount()) << quantity << suffix;
+      return c < statistics.columnCount() ? statistics.value(0, c) : NAN;
+    };
+    EXPECT_NEAR(value("_mean"), static_cast<double>(mean), 1e-12 * std::abs(static_cast<double>(mean))) << quantity;
+    EXPECT_NEAR(value("_std"), std, 1e-12 * std) << quantity;
+    EXPECT_NEAR(value("_cv"), std / std::abs(static_cast<double>(mean)), 1e-12 * std / std::abs(static_cast<double>(mean)))
+        << quantity;
+    EXPECT_EQ(value("_min"), lo) << quantity;
+    EXPECT_EQ(value("_max"), hi) << quantity;
+  }
+}
+
+TEST_F(EnsembleTest, FailingRealisationIsRecordedAndCrackMapOfOneIsItsBreakMap) {
+  // The second swept value is invalid: its realisation fails with status 2, the other runs. RVE
+  // circles of 8 mm (1.6 particles) leave the 4 cm specimen's central particles a strain.
+  const testing::ProcessResult r = runPolycrack({"ensemble", "small.toml", "--seeds", "5", "--sweep",
+                                                 "run.max_displacement=-1,0.0003", "--out", "ens", "--no-plots",
+                                                 "--foresight-load", "0.7", "--set", "analysis.rve_radius=0.008"},
+                                                work_);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("run.max_displacement = -1 m: must be > 0"), std::string::npos) << r.err;
+  const auto rows = readCells(work_ / "ens" / "realisations.csv");
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[0][1], "run.max_displacement");
+  EXPECT_EQ(rows[1][1], "-1");
+  EXPECT_EQ(rows[1][7], "2") << "status of the invalid realisation";
+  EXPECT_EQ(rows[1][2], "nan");
+  EXPECT_EQ(rows[2][1], "0.0003");
+  EXPECT_EQ(rows[2][7], "0");
+  const fs::path run = work_ / "ens" / "runs" / "0.0003_seed5";
+  ASSERT_TRUE(fs::exists(run / "summary.json"));
+
+  // The map of the one good realisation: 1 in every 5 mm cell holding a broken bar, else 0.
+  const CsvTable breaks = readCsvTable(run / "breaks.csv");
+  ASSERT_GT(breaks.rowCount(), 0u);
+  std::set<std::pair<int, int>> broken;
+  for (std::size_t b = 0; b < breaks.rowCount(); ++b) {
+    const auto cell = [](double v) { return std::clamp(static_cast<int>(std::floor(v / 0.005)), 0, 7); };
+    broken.insert({cell(breaks.value(b, breaks.columnIndex("x_m"))), cell(breaks.value(b, breaks.columnIndex("y_m")))});
+  }
+  const auto cells = readCells(work_ / "ens" / "crack_probability.csv");
+  ASSERT_EQ(cells[0], (std::vector<std::string>{"run.max_displacement", "ix", "iy", "x_m", "y_m", "runs", "fraction"}));
+  std::size_t good = 0;
+  for (std::size_t i = 1; i < cells.size(); ++i) {
+    if (cells[i][0] != "0.0003") continue;
+    ++good;
+    const bool hasBreak = broken.count({std::stoi(cells[i][1]), std::stoi(cells[i][2])}) > 0;
+    EXPECT_EQ(cells[i][6], hasBreak ? "1" : "0") << "cell " << cells[i][1] << "," << cells[i][2];
+  }
+  EXPECT_EQ(good, 64u) << "8 x 8 cells of 5 mm";
+
+  // The foresight study of the good realisation: the first row at 0.7 x peak, an AUC in [0, 1].
+  const auto foresight = readCells(work_ / "ens" / "foresight.csv");
+  ASSERT_EQ(foresight.size(), 2u);
+  EXPECT_EQ(foresight[0], (std::vector<std::string>{"seed", "run.max_displacement", "load_fraction", "step", "load_N",
+                                                    "particles", "positives", "auc_eps_xx", "run"}));
+  EXPECT_EQ(foresight[1][2], "0.7");
+  const nlohmann::json summary = nlohmann::json::parse(readTextFile(run / "summary.json"));
+  EXPECT_GE(std::abs(std::stod(foresight[1][4])), 0.7 * std::abs(summary["peak_load_N"].get<double>()));
+  EXPECT_LE(std::stoll(foresight[1][3]), summary["steps"].get<long long>());
+  const double auc = std::stod(foresight[1][7]);
+  EXPECT_TRUE(auc >= 0.0 && auc <= 1.0) << auc;
+  EXPECT_GT(std::stoi(foresight[1][5]), 0) << "particles with an RVE strain";
+
+  // The pictures (when /usr/bin/python3 has matplotlib).
+  if (std::system("/usr/bin/python3 -c 'import matplotlib, numpy' >/dev/null 2>&1") == 0) {
+    const std::string plot = "/usr/bin/python3 '" POLYCRACK_SOURCE_DIR "/scripts/plot_ensemble.py' '" + (work_ / "ens").string() + "'";
+    ASSERT_EQ(std::system(plot.c_str()), 0);
+    for (const char* picture : {"crack_probability.png", "stress_strain_overlay.png"}) {
+      EXPECT_GT(fs::file_size(work_ / "ens" / "pictures" / picture), 1000u) << picture;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace polycrack

@@ -1,0 +1,98 @@
+// io/ensemble_results: sample statistics against closed forms, run directory names, the CSV
+// layouts, and the crack-probability map of hand-made breaks.csv files.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "polycrack/io/ensemble_results.hpp"
+
+namespace polycrack {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(EnsembleStatistics, MeanStdCvMinMaxOfKnownSample) {
+  const std::vector<double> values{2.0, 4.0, 4.0, 4.0, 5.0, 5.0, 7.0, 9.0};  // mean 5, sum of squares 32
+  const SampleStatistics s = sampleStatistics(values);
+  EXPECT_EQ(s.count, 8u);
+  EXPECT_DOUBLE_EQ(s.mean, 5.0);
+  EXPECT_DOUBLE_EQ(s.standardDeviation, std::sqrt(32.0 / 7.0));
+  EXPECT_DOUBLE_EQ(s.coefficientOfVariation, std::sqrt(32.0 / 7.0) / 5.0);
+  EXPECT_EQ(s.min, 2.0);
+  EXPECT_EQ(s.max, 9.0);
+}
+
+TEST(EnsembleStatistics, OneValueHasZeroSpreadAndNoValueIsNan) {
+  const std::vector<double> one{-3.5};
+  const SampleStatistics s = sampleStatistics(one);
+  EXPECT_EQ(s.mean, -3.5);
+  EXPECT_EQ(s.standardDeviation, 0.0);
+  EXPECT_EQ(s.coefficientOfVariation, 0.0);
+  const SampleStatistics none = sampleStatistics({});
+  EXPECT_EQ(none.count, 0u);
+  EXPECT_TRUE(std::isnan(none.mean));
+  EXPECT_TRUE(std::isnan(none.standardDeviation));
+}
+
+TEST(EnsembleNames, RunDirectoryNames) {
+  EXPECT_EQ(realisationRunName("", 7), "seed7");
+  EXPECT_EQ(realisationRunName("0.005", 12), "0.005_seed12");
+  EXPECT_EQ(realisationRunName("\"beam\"", 1), "_beam__seed1");
+  EXPECT_EQ(realisationRunName("[0,-9.81]", 2), "_0_-9.81__seed2");
+}
+
+TEST(EnsembleCsv, RealisationsAndStatisticsLayout) {
+  std::vector<RealisationRecord> records(3);
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    records[i].seed = static_cast<std::int64_t>(i + 1);
+    records[i].sweepValue = "0.005";
+    records[i].runName = realisationRunName("0.005", records[i].seed);
+    records[i].status = 0;
+    records[i].particles = 64;
+    records[i].peakLoad = 1.0;
+    records[i].peakStress = 10.0 * static_cast<double>(i + 1);
+    records[i].strainAtPeak = -0.001;
+    records[i].brokenBarsFinal = 3;
+  }
+  records[2].status = 3;
+  const std::string csv = realisationsCsv(records, "specimen.particle_size");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "seed,specimen.particle_size,particles,peak_load_N,peak_stress_Pa,strain_at_peak,broken_bars_final,status,run");
+  EXPECT_NE(csv.find("\n3,0.005,64,1,30,-0.001,3,3,0.005_seed3\n"), std::string::npos) << csv;
+  const std::vector<std::string> values{"0.005", "0.004"};
+  const std::string stats = statisticsCsv(records, "specimen.particle_size", values);
+  // Realisations 1 and 2 (status 0): peak stress 10 and 20: mean 15, std sqrt(50), cv sqrt(50)/15.
+  const std::size_t line = stats.find('\n') + 1;
+  EXPECT_EQ(stats.substr(line, stats.find('\n', line) - line).substr(0, 28), "0.005,2,1,64,15,7.0710678118");
+  EXPECT_NE(stats.find("\n0.004,0,0,nan,nan"), std::string::npos) << stats;
+}
+
+TEST(EnsembleCrackMap, FractionOfRunsWithABreakPerCell) {
+  const fs::path dir = fs::temp_directory_path() / ("polycrack_crackmap_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "a");
+  fs::create_directories(dir / "b");
+  // Two breaks in cell (0, 0) of run a count once; (1, 1) is broken in both runs; a point outside
+  // the box goes to the nearest cell (1, 0).
+  std::ofstream(dir / "a" / "breaks.csv") << "time_s,x_m,y_m\n0,0.1,0.1\n0,0.2,0.3\n0,1.5,1.5\n";
+  std::ofstream(dir / "b" / "breaks.csv") << "time_s,x_m,y_m\n0,1.9,1.1\n0,2.5,-0.5\n";
+  const std::vector<fs::path> runs{dir / "a", dir / "b"};
+  const CrackProbabilityMap map = crackProbability(runs, 0.0, 0.0, 2.0, 2.0, 1.0);
+  ASSERT_EQ(map.nx, 2u);
+  ASSERT_EQ(map.ny, 2u);
+  EXPECT_EQ(map.runs, 2u);
+  EXPECT_EQ(map.fraction, (std::vector<double>{0.5, 0.5, 0.0, 1.0}));
+  const std::vector<CrackProbabilityMap> maps{map};
+  const std::vector<std::string> values{""};
+  EXPECT_EQ(crackProbabilityCsv(maps, "", values),
+            "ix,iy,x_m,y_m,runs,fraction\n0,0,0.5,0.5,2,0.5\n1,0,1.5,0.5,2,0.5\n0,1,0.5,1.5,2,0\n1,1,1.5,1.5,2,1\n");
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace polycrack
