@@ -43,11 +43,14 @@ std::vector<WorldBox> platenBoxes(const std::vector<ConvexPolygon>& platens) {
 // specimen large and the platens as bars above and below it.
 std::vector<WorldBox> visiblePlatens(const std::vector<ConvexPolygon>& platens, const System& s) {
   std::vector<WorldBox> boxes = platenBoxes(platens);
-  double x0 = INFINITY, x1 = -INFINITY;
-  for (const Vec2& x : s.initialPosition) { x0 = std::min(x0, x.x); x1 = std::max(x1, x.x); }
+  double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+  for (const Vec2& x : s.initialPosition) {
+    x0 = std::min(x0, x.x); x1 = std::max(x1, x.x);
+    y0 = std::min(y0, x.y); y1 = std::max(y1, x.y);
+  }
   const double margin = 0.15 * (x1 - x0);
   for (WorldBox& b : boxes) {
-    const bool below = b.max.y < 0.5 * (b.min.y + b.max.y) + 1e300 && b.min.y < s.initialPosition[0].y;
+    const bool below = b.min.y + b.max.y < y0 + y1;  // the platen's centre is below the specimen's
     b.min.x = std::max(b.min.x, x0 - margin);
     b.max.x = std::min(b.max.x, x1 + margin);
     const double band = 0.04 * (x1 - x0);
