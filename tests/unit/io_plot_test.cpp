@@ -12,30 +12,17 @@
 #include <string>
 
 #include "polycrack/io/csv_writer.hpp"
+#include "support/temp_dir.hpp"
 
 namespace polycrack {
 namespace {
 
 namespace fs = std::filesystem;
 
-// A fresh directory under the system temp dir, removed with its content at the end of the test.
-class TempDir {
+// prefix of this file's temporary directories
+class TempDir : public testing::TempDir {
  public:
-  explicit TempDir(const std::string& name)
-      : path_(fs::temp_directory_path() / ("polycrack_io_plot_" + name + "_" + std::to_string(::getpid()))) {
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  ~TempDir() {
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
+  explicit TempDir(const std::string& name) : testing::TempDir("io_plot", name) {}
 };
 
 bool pythonHasMatplotlib() {
@@ -43,12 +30,7 @@ bool pythonHasMatplotlib() {
   return available;
 }
 
-std::string readText(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using testing::readText;
 
 // Runs the script on `runDir`; returns its exit status, stderr in `errors`.
 int plotRun(const fs::path& runDir, std::string* errors) {
