@@ -77,9 +77,10 @@ bool loadInput(const RunOptions& o, SimulationParameters* parameters, Specimen* 
   return false;
 }
 
-void printSpecimen(const Specimen& specimen) {
-  std::printf("specimen: %zu particles (%zu sub-particles of split cells), %zu bond sites\n",
-              specimen.particles.size(), specimen.subParticleCount, specimen.bonds.size());
+void printSpecimen(const Specimen& specimen, BondModel model) {
+  const char* bonds = model == BondModel::Bar ? "bars" : (model == BondModel::Beam ? "beams" : "bond sites (no bonds)");
+  std::printf("specimen: %zu particles (%zu sub-particles of split cells), %zu %s\n", specimen.particles.size(),
+              specimen.subParticleCount, specimen.bonds.size(), bonds);
 }
 
 int applyThreads(SimulationParameters& parameters, int threadsOption) {
@@ -227,7 +228,7 @@ int generateSpecimenFiles(const RunOptions& o) {
     std::fprintf(stderr, "polycrack: %s\n", e.what());
     return kExitBadInput;
   }
-  printSpecimen(specimen);
+  printSpecimen(specimen, parameters.bonds.model);
   std::printf("wrote %s/vtk/specimen.vtp and %s/pictures/specimen.png\n", dir.c_str(), dir.c_str());
   return kExitDone;
 }
@@ -254,7 +255,7 @@ int runCompressionTest(const RunOptions& o) {
 
   CompressionTest test(parameters, specimen);
   if (!o.quiet) {
-    printSpecimen(specimen);
+    printSpecimen(specimen, parameters.bonds.model);
     std::printf("time step dt = %.4g s (safety factor %.3g), %d thread%s, output in %s/\n", test.system().timeStep,
                 parameters.run.timeStepSafety, threads, threads == 1 ? "" : "s", dir.c_str());
   }
