@@ -65,7 +65,6 @@ CompressionTest::CompressionTest(const SimulationParameters& parameters, const S
   system_.timeStep = stableTimeStep(system_, parameters.run.timeStepSafety);
   computeForces(system_);
   rve_.evaluate(system_, &fields_);
-  lastGood_ = snapshot("last good state");
 }
 
 StateSnapshot CompressionTest::snapshot(const std::string& label) const {
@@ -82,20 +81,6 @@ StateSnapshot CompressionTest::snapshot(const std::string& label) const {
   for (const Wall& w : system_.walls) s.platens.push_back(w.polygon);
   s.fields = fields_;
   return s;
-}
-
-void CompressionTest::restore(const StateSnapshot& s) {
-  system_.position = s.position;
-  system_.angle = s.angle;
-  system_.velocity = s.velocity;
-  system_.angularVelocity = s.angularVelocity;
-  system_.bonds.broken = s.broken;
-  for (std::size_t w = 0; w < system_.walls.size(); ++w) system_.walls[w].polygon = s.platens[w];
-  system_.time = s.time;
-  system_.stepCount = s.step;
-  computeForces(system_);
-  if (s.fields.size() == system_.particleCount()) fields_ = s.fields;
-  else rve_.evaluate(system_, &fields_);
 }
 
 SeriesRow CompressionTest::measure() const {
@@ -234,7 +219,6 @@ bool CompressionTest::advance() {
   // Collapse: past the peak, below end_load_fraction of it, and damaged (a load dip from a
   // stress wave before any bond has broken is not a collapse).
   const bool damaged = system_.bonds.size() == 0 || row.brokenBars > 0;
-  lastGood_ = snapshot("last good state");
   if (pastPeak && damaged && row.load < run.endLoadFraction * peakLoad) {
     endReason_ = EndReason::Collapse;
   } else if (row.displacement >= run.maxDisplacement) {

@@ -93,17 +93,15 @@ class CompressionTest {
   const RveFields& fields() const { return fields_; }
   const std::vector<std::uint32_t>& rveGaugeParticles() const { return rveGauge_; }
 
-  // Snapshots for the pictures: at the peak, in the post-peak branch (first row below
-  // kPostPeakFraction of the peak), and the last good state (at the end, or before instability).
+  // Snapshots for the pictures: at the peak and in the post-peak branch (first row below
+  // kPostPeakFraction of the peak); the end state is the current one. (The last good state
+  // before an instability is kept by the app as a checkpoint payload.)
   // A snapshot carries the RVE fields of the last series row (of the current state whenever no
   // step has run since; the System is not to be changed by hand in between).
   static constexpr double kPostPeakFraction = 0.7;
   const StateSnapshot& peakSnapshot() const { return peakSnapshot_; }
   const StateSnapshot& postPeakSnapshot() const { return postPeakSnapshot_; }
-  const StateSnapshot& lastGoodSnapshot() const { return lastGood_; }
   StateSnapshot snapshot(const std::string& label) const;
-  // Restores the state of a snapshot into the System (after instability: the last good state).
-  void restore(const StateSnapshot& snapshot);
 
   // Checkpoints (sim/compression_test_state.cpp): every member that changes during a run, the
   // System included (sim/system_state). loadState expects a test constructed from the same
@@ -140,7 +138,7 @@ class CompressionTest {
   std::size_t peakRow_ = 0;
   EndReason endReason_ = EndReason::Running;
   InstabilityReport instability_;
-  StateSnapshot peakSnapshot_, postPeakSnapshot_, lastGood_;
+  StateSnapshot peakSnapshot_, postPeakSnapshot_;
   double platenWork_ = 0.0;  // [J]
 };
 

@@ -133,7 +133,6 @@ void CompressionTest::saveState(BinaryWriter& out) const {
   saveFields(out, fields_);
   saveSnapshot(out, peakSnapshot_);
   saveSnapshot(out, postPeakSnapshot_);
-  saveSnapshot(out, lastGood_);
   out.f64(platenWork_);
   out.endSection(section);
 }
@@ -157,7 +156,6 @@ void CompressionTest::loadState(BinaryReader& outer) {
   loadFields(in, &fields_, particles);
   loadSnapshot(in, &peakSnapshot_, particles, bonds);
   loadSnapshot(in, &postPeakSnapshot_, particles, bonds);
-  loadSnapshot(in, &lastGood_, particles, bonds);
   platenWork_ = in.f64();
   in.expectEnd();
 }
