@@ -101,88 +101,66 @@ void setCounters(benchmark::State& state, double found) {
   state.counters["found"] = found / static_cast<double>(state.iterations());
 }
 
-void BM_IntersectConvex(benchmark::State& state) {
-  const std::vector<Pair>& pairs = overlappingPairs();
+// Times `kernel(pair)` (returns whether it found what it looks for) over the pre-generated pairs,
+// cycled in a fixed order; reports pairs per CPU second and the fraction found.
+template <class Kernel>
+void timeOverPairs(benchmark::State& state, const std::vector<Pair>& pairs, Kernel kernel) {
   std::size_t k = 0;
   double found = 0;
-  for (auto _ : state) {
-    const Pair& pair = pairs[k++ & (kPairs - 1)];
-    ContactGeometry g;
-    found += intersectConvex(pair.p, pair.q, &g);
-    benchmark::DoNotOptimize(g);
-  }
+  for (auto _ : state) found += kernel(pairs[k++ & (kPairs - 1)]);
   setCounters(state, found);
+}
+
+void BM_IntersectConvex(benchmark::State& state) {
+  timeOverPairs(state, overlappingPairs(), [](const Pair& pair) {
+    ContactGeometry g;
+    const bool found = intersectConvex(pair.p, pair.q, &g);
+    benchmark::DoNotOptimize(g);
+    return found;
+  });
 }
 BENCHMARK(BM_IntersectConvex);
 
 void BM_OverlapArea(benchmark::State& state) {
-  const std::vector<Pair>& pairs = overlappingPairs();
-  std::size_t k = 0;
-  double found = 0;
-  for (auto _ : state) {
-    const Pair& pair = pairs[k++ & (kPairs - 1)];
+  timeOverPairs(state, overlappingPairs(), [](const Pair& pair) {
     const double area = overlapArea(pair.p, pair.q);
-    found += area > 0.0;
     benchmark::DoNotOptimize(area);
-  }
-  setCounters(state, found);
+    return area > 0.0;
+  });
 }
 BENCHMARK(BM_OverlapArea);
 
+// Separating vector from the given start direction (cold: centre difference; cached: the
+// direction found before a small motion).
+bool separatingVectorFrom(const Pair& pair, Vec2 start) {
+  Vec2 s = start;
+  const bool found = findSeparatingVector(pair.p, pair.q, &s, kSeparatingVectorCap);
+  benchmark::DoNotOptimize(s);
+  return found;
+}
+
 void BM_SeparatingVectorCold(benchmark::State& state) {
-  const std::vector<Pair>& pairs = separatedNearPairs();
-  std::size_t k = 0;
-  double found = 0;
-  for (auto _ : state) {
-    const Pair& pair = pairs[k++ & (kPairs - 1)];
-    Vec2 s = pair.coldDirection;
-    found += findSeparatingVector(pair.p, pair.q, &s, kSeparatingVectorCap);
-    benchmark::DoNotOptimize(s);
-  }
-  setCounters(state, found);
+  timeOverPairs(state, separatedNearPairs(), [](const Pair& pair) { return separatingVectorFrom(pair, pair.coldDirection); });
 }
 BENCHMARK(BM_SeparatingVectorCold);
 
 void BM_SeparatingVectorCached(benchmark::State& state) {
-  const std::vector<Pair>& pairs = separatedNearPairs();
-  std::size_t k = 0;
-  double found = 0;
-  for (auto _ : state) {
-    const Pair& pair = pairs[k++ & (kPairs - 1)];
-    Vec2 s = pair.cachedDirection;
-    found += findSeparatingVector(pair.p, pair.q, &s, kSeparatingVectorCap);
-    benchmark::DoNotOptimize(s);
-  }
-  setCounters(state, found);
+  timeOverPairs(state, separatedNearPairs(),
+                [](const Pair& pair) { return separatingVectorFrom(pair, pair.cachedDirection); });
 }
 BENCHMARK(BM_SeparatingVectorCached);
 
-void BM_SeparatedByEdgeAxisSeparated(benchmark::State& state) {
-  const std::vector<Pair>& pairs = separatedNearPairs();
-  std::size_t k = 0;
-  double found = 0;
-  for (auto _ : state) {
-    const Pair& pair = pairs[k++ & (kPairs - 1)];
-    Vec2 axis;
-    found += separatedByEdgeAxis(pair.p, pair.q, &axis);
-    benchmark::DoNotOptimize(axis);
-  }
-  setCounters(state, found);
+bool edgeAxis(const Pair& pair) {
+  Vec2 axis;
+  const bool found = separatedByEdgeAxis(pair.p, pair.q, &axis);
+  benchmark::DoNotOptimize(axis);
+  return found;
 }
+
+void BM_SeparatedByEdgeAxisSeparated(benchmark::State& state) { timeOverPairs(state, separatedNearPairs(), edgeAxis); }
 BENCHMARK(BM_SeparatedByEdgeAxisSeparated);
 
-void BM_SeparatedByEdgeAxisOverlapping(benchmark::State& state) {
-  const std::vector<Pair>& pairs = overlappingPairs();
-  std::size_t k = 0;
-  double found = 0;
-  for (auto _ : state) {
-    const Pair& pair = pairs[k++ & (kPairs - 1)];
-    Vec2 axis;
-    found += separatedByEdgeAxis(pair.p, pair.q, &axis);
-    benchmark::DoNotOptimize(axis);
-  }
-  setCounters(state, found);
-}
+void BM_SeparatedByEdgeAxisOverlapping(benchmark::State& state) { timeOverPairs(state, overlappingPairs(), edgeAxis); }
 BENCHMARK(BM_SeparatedByEdgeAxisOverlapping);
 
 }  // namespace
