@@ -4,8 +4,11 @@
 //                    (m gamma_t v = m g sin(alpha), m_red = m against a platen);
 //   tan(alpha) > mu: once m gamma_t v exceeds mu m g cos(alpha) it slides with the Coulomb
 //                    acceleration a = g (sin(alpha) - mu cos(alpha)).
+// With the platen's tangential spring (Wall::shearStiffness, Cundall-Strack) the square sticks
+// below the friction angle (no creep), and slides with the same Coulomb acceleration above it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "polycrack/sim/step.hpp"
@@ -26,7 +29,7 @@ struct Slope {
 
 // The slope frame (x' along the slope, y' normal to it) maps to the world by a rotation of
 // -alpha, so that gravity (0, -g) has the downhill component g sin(alpha).
-Slope makeSlope(double alphaRad, double mu) {
+Slope makeSlope(double alphaRad, double mu, double shearStiffness = 0.0) {
   const Rotation toWorld = Rotation::fromAngle(-alphaRad);
   const auto map = [&](const ConvexPolygon& local) {
     ConvexPolygon p;
@@ -47,6 +50,7 @@ Slope makeSlope(double alphaRad, double mu) {
   const double depth = m * kGravity * std::cos(alphaRad) / kEff;
   addParticle(s, map(testing::rectangle({0.0, kSide / 2 - depth}, kSide, kSide)), 2400.0);
   s.walls.push_back(testing::wall(map(testing::rectangle({0.0, -0.05}, 2.0, 0.1)), mu));
+  s.walls.back().shearStiffness = shearStiffness;
   s.timeStep = stableTimeStep(s, 0.2);
   slope.downhill = toWorld.apply({1.0, 0.0});
   return slope;
@@ -82,6 +86,44 @@ TEST(Friction, SlidesWithCoulombAccelerationAboveFrictionAngle) {
   EXPECT_NEAR(acceleration, expected, 0.02 * expected);
   // Coulomb regime reached: the speed is far above the creep speed mu g cos(alpha) / gamma_t.
   EXPECT_GT(v1, 2.0 * mu * kGravity * std::cos(alpha) / kGammaT);
+}
+
+constexpr double kShearStiffness = 1.0e8;  // k_s [Pa], as the normal k: k_s d = 1e7 N/m
+
+TEST(Friction, TangentialSpringSticksBelowFrictionAngle) {
+  const double alpha = 10.0 * M_PI / 180.0;  // tan = 0.18 < mu = 0.5
+  Slope slope = makeSlope(alpha, 0.5, kShearStiffness);
+  const System& s = slope.system;
+  const Vec2 start = s.position[0];
+  const double creep = kGravity * std::sin(alpha) / kGammaT;  // the viscous law's speed, 0.017 m/s
+  // The square rests on the spring, whose force m g sin(alpha) needs only xi = 4e-9 m; it keeps
+  // rocking about its force point (a mode the single-point contact law does not damp) with an
+  // amplitude of about 1e-7 m. Over 0.1 s the viscous law creeps 1.7 mm: here the square stays
+  // within 1 um of its start, and its mean speed over the second half is below 1e-3 of the creep.
+  double farthest = 0.0;
+  for (int window = 0; window < 10; ++window) {
+    (void)downhillSpeedAfter(slope, 0.01);
+    farthest = std::max(farthest, std::abs(dot(s.position[0] - start, slope.downhill)));
+  }
+  EXPECT_LT(farthest, 1e-6);
+  const Vec2 half = s.position[0];
+  const double t0 = s.time;
+  (void)downhillSpeedAfter(slope, 0.05);
+  const double meanSpeed = dot(s.position[0] - half, slope.downhill) / (s.time - t0);
+  EXPECT_LT(std::abs(meanSpeed), 1e-3 * creep);
+}
+
+TEST(Friction, TangentialSpringSlidesWithCoulombAccelerationAboveFrictionAngle) {
+  const double alpha = 30.0 * M_PI / 180.0;  // tan = 0.58 > mu = 0.2
+  const double mu = 0.2;
+  Slope slope = makeSlope(alpha, mu, kShearStiffness);
+  const double v1 = downhillSpeedAfter(slope, 0.05);
+  const double t1 = slope.system.time;
+  const double v2 = downhillSpeedAfter(slope, 0.05);
+  const double t2 = slope.system.time;
+  const double acceleration = (v2 - v1) / (t2 - t1);
+  const double expected = kGravity * (std::sin(alpha) - mu * std::cos(alpha));
+  EXPECT_NEAR(acceleration, expected, 0.02 * expected);
 }
 
 }  // namespace

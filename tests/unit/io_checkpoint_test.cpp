@@ -70,23 +70,26 @@ class Checkpoints : public ::testing::Test {
 SimulationParameters* Checkpoints::parameters_ = nullptr;
 Specimen* Checkpoints::specimen_ = nullptr;
 
-TEST_F(Checkpoints, RestoredTestContinuesBitForBit) {
-  // Uninterrupted reference.
-  CompressionTest reference(parameters(), specimen());
+// Runs `p` uninterrupted and from checkpoints taken before any break, around the first breaks
+// and after the peak: each restored test re-encodes to the checkpoint's bytes and ends in the
+// same state, bit for bit.
+void expectRestoredTestsContinueBitForBit(const SimulationParameters& p, const Specimen& specimen) {
+  CompressionTest reference(p, specimen);
   while (reference.advance()) {
   }
   ASSERT_EQ(reference.endReason(), EndReason::Collapse);
   ASSERT_GT(reference.system().breaks.size(), 0u);
 
-  // Checkpoints before any break, around the first breaks, and after the peak.
   for (std::size_t rows : {0u, 3u, 9u, 13u}) {
     SCOPED_TRACE("checkpoint after row " + std::to_string(rows));
-    const std::string sealed = checkpointAfter(rows);
+    CompressionTest interrupted(p, specimen);
+    for (std::size_t r = 0; r < rows; ++r) ASSERT_TRUE(interrupted.advance());
+    const std::string sealed = sealCheckpoint(payloadOf(interrupted, p));
     const Checkpoint checkpoint = decodeCheckpoint(sealed, "test.bin");
     EXPECT_EQ(checkpoint.version, kCheckpointFormatVersion);
-    EXPECT_EQ(checkpoint.configToml, parametersToToml(parameters()));
+    EXPECT_EQ(checkpoint.configToml, parametersToToml(p));
     const SimulationParameters reread = parseConfig(checkpoint.configToml, "test.bin", {});
-    EXPECT_EQ(parametersToJson(reread), parametersToJson(parameters())) << "the config round-trips";
+    EXPECT_EQ(parametersToJson(reread), parametersToJson(p)) << "the config round-trips";
 
     CompressionTest resumed(reread, generateSpecimen(reread.specimen));
     const CheckpointRunInfo info = restoreCheckpoint(checkpoint, resumed);
@@ -103,8 +106,18 @@ TEST_F(Checkpoints, RestoredTestContinuesBitForBit) {
     EXPECT_EQ(resumed.series().size(), reference.series().size());
     EXPECT_EQ(resumed.system().breaks.size(), reference.system().breaks.size());
     // The whole state at the end, series rows, breaks, snapshots and RVE fields included.
-    EXPECT_TRUE(payloadOf(resumed, reread) == payloadOf(reference, parameters())) << "the continued run differs";
+    EXPECT_TRUE(payloadOf(resumed, reread) == payloadOf(reference, p)) << "the continued run differs";
   }
+}
+
+TEST_F(Checkpoints, RestoredTestContinuesBitForBit) { expectRestoredTestsContinueBitForBit(parameters(), specimen()); }
+
+TEST_F(Checkpoints, RestoredTestWithPlatenSpringsContinuesBitForBit) {
+  // The platens' tangential springs are history: xi of every platen contact is in the checkpoint.
+  SimulationParameters p = parameters();
+  p.loading.platenShearStiffness = 7.5e9;
+  p.loading.platenFriction = 0.6;
+  expectRestoredTestsContinueBitForBit(p, specimen());
 }
 
 TEST_F(Checkpoints, FileRoundTripAndAtomicWrite) {

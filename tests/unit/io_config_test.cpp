@@ -422,6 +422,7 @@ damping = 10.0
 [loading]
 velocity = 0.05
 platen_friction = 0.25
+platen_shear_stiffness = 2.5e9
 
 [world]
 gravity = [0.5, -9.81]

@@ -71,6 +71,12 @@ void buildIncidence(const CandidatePairs& pairs, std::size_t particles, Neighbou
 
 }  // namespace
 
+double neighbourSkin(const std::vector<double>& boundingRadius) {
+  double largestRadius = 0.0;
+  for (double r : boundingRadius) largestRadius = std::max(largestRadius, r);
+  return kNeighbourSkinFraction * largestRadius;
+}
+
 bool neighbourListIsStale(const NeighbourList& list, const std::vector<Vec2>& position) {
   if (!list.valid || list.referencePosition.size() != position.size()) return true;
   const double limit = 0.25 * list.skin * list.skin;  // (skin / 2)^2

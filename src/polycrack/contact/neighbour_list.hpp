@@ -9,8 +9,8 @@
 //
 // The pairs are sorted by (first, second). The slot order, and with it the order in which the
 // gather sums each particle's contacts, is therefore the same whichever superset of the touching
-// pairs the list holds: results do not depend on when the list was last built (resume rebuilds
-// it; a continuous run may not).
+// pairs the list holds: the forces do not depend on when the list was last built. A checkpoint
+// keeps the build positions, and resume rebuilds the very same list from them.
 #include <cstdint>
 #include <vector>
 
@@ -25,6 +25,9 @@ namespace polycrack {
 // the touching pairs and, in a compression test, lasts thousands of steps (a platen-adjacent
 // particle at 0.1 m/s moves 0.05 R in about 3,000 steps of the 1.4 mm cube).
 inline constexpr double kNeighbourSkinFraction = 0.1;
+
+// The skin of a list of particles with these bounding radii [m]: kNeighbourSkinFraction R_max.
+double neighbourSkin(const std::vector<double>& boundingRadius);
 
 struct NeighbourList {
   double skin = 0.0;                     // [m]

@@ -7,7 +7,8 @@
 // the force point, m_red = m_p m_q / (m_p + m_q) (the particle mass against a wall).
 // As in the paper, F_n is not clipped at zero: while a pair separates quickly the damping term
 // may make it slightly attractive (the contact ends when the overlap area vanishes).
-// No tangential spring: the law has no static friction (MODEL.md).
+// No tangential spring: the law has no static friction (MODEL.md). The platens may add one
+// (shearSpringForce below, MODEL.md's "extension, off by default").
 #include "polycrack/core/vec2.hpp"
 
 namespace polycrack {
@@ -42,6 +43,46 @@ inline Vec2 contactForce(const ContactLaw& law, double area, Vec2 normal, double
   const double ftMagnitude = viscous < cap ? viscous : cap;
   const double ft = vt > 0.0 ? -ftMagnitude : (vt < 0.0 ? ftMagnitude : 0.0);
   return fn * normal + ft * tangent;
+}
+
+// Elastic tangential displacement of one contact, kept from step to step (the contact's history).
+struct ShearSpring {
+  Vec2 elongation{};  // xi [m], in the contact's tangent line
+};
+
+// The same normal force as contactForce, with a tangential spring in place of the purely viscous
+// tangential law (Cundall & Strack 1979; the sliding correction as in LAMMPS gran/hooke/history):
+//   xi    <- (xi rotated into the current tangent line, |xi| kept) + v_t dt
+//   F_t    = -k_s d xi - m_red gamma_t v_t          (v_t = tangential relative velocity, a vector)
+//   if |F_t| > mu |F_n|:  F_t <- F_t mu |F_n| / |F_t|,  xi <- -(F_t + m_red gamma_t v_t) / (k_s d)
+// so the contact sticks (static friction) until the spring force reaches the Coulomb limit, then
+// slides with F_t = mu |F_n|. shearStiffness k_s [Pa] (k_s d is the spring's stiffness [N/m]),
+// timeStep dt [s]; *spring holds xi before the step on entry and after it on return.
+inline Vec2 shearSpringForce(const ContactLaw& law, double shearStiffness, double area, Vec2 normal,
+                             double characteristicLength, double reducedMass, Vec2 relativeVelocity, double friction,
+                             double timeStep, ShearSpring* spring) {
+  const double vn = dot(relativeVelocity, normal);
+  const double fn = law.stiffness * law.thickness * area / characteristicLength -
+                    reducedMass * law.normalDamping * vn;
+  const Vec2 tangentialVelocity = relativeVelocity - vn * normal;
+  // rotate the old elongation into the current tangent line, keeping its length
+  Vec2 xi = spring->elongation;
+  const double oldLength = length(xi);
+  xi -= dot(xi, normal) * normal;
+  const double projectedLength = length(xi);
+  if (projectedLength > 0.0) xi *= oldLength / projectedLength;
+  xi += timeStep * tangentialVelocity;
+  const double springStiffness = shearStiffness * law.thickness;  // [N/m]
+  const Vec2 viscous = reducedMass * law.tangentialDamping * tangentialVelocity;
+  Vec2 ft = -springStiffness * xi - viscous;
+  const double ftLength = length(ft);
+  const double cap = friction * (fn < 0.0 ? -fn : fn);
+  if (ftLength > cap) {
+    ft *= cap / ftLength;  // ftLength > cap >= 0
+    xi = springStiffness > 0.0 ? -(1.0 / springStiffness) * (ft + viscous) : Vec2{};
+  }
+  spring->elongation = xi;
+  return fn * normal + ft;
 }
 
 }  // namespace polycrack

@@ -79,6 +79,10 @@ const ConfigKey kKeys[] = {
      [](P& p) -> ConfigField { return &p.loading.velocity; }},
     {"loading.platen_friction", "-", nonNegative(kMaxFriction), "", "platen-particle Coulomb friction coefficient",
      [](P& p) -> ConfigField { return &p.loading.platenFriction; }},
+    {"loading.platen_shear_stiffness", "Pa", nonNegative(kMaxModulus), "",
+     "tangential spring k_s of a particle-platen contact, F_t = -k_s d xi capped by mu F_n (static friction); "
+     "0 = the paper's viscous, Coulomb-capped law",
+     [](P& p) -> ConfigField { return &p.loading.platenShearStiffness; }},
     // [world]
     {"world.gravity", "m/s^2", between(-kMaxGravity, kMaxGravity), "", "gravitational acceleration [gx, gy]",
      [](P& p) -> ConfigField { return &p.world.gravity; }},

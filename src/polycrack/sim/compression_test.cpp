@@ -55,6 +55,7 @@ CompressionTest::CompressionTest(const SimulationParameters& parameters, const S
   lower.friction = parameters.loading.platenFriction;
   upper.polygon = platenPolygon(xCentre, width_, hi.y, platenThickness, false);
   upper.friction = parameters.loading.platenFriction;
+  lower.shearStiffness = upper.shearStiffness = parameters.loading.platenShearStiffness;
   upper.velocity = {0.0, -parameters.loading.velocity};
   system_.walls = {lower, upper};
   // Gauge bands two particle sizes deep (at least 5 % of the specimen size).

@@ -45,6 +45,8 @@ struct BondParameters {
 struct LoadingParameters {
   double velocity = 0.1;              // [m/s] (0, inf): upper platen, downwards
   double platenFriction = 0.1;        // [-] [0, inf): platen-particle Coulomb coefficient
+  double platenShearStiffness = 0.0;  // k_s [Pa] [0, inf): tangential spring F_t = -k_s d xi at the
+                                      // platens (static friction); 0 = the paper's viscous law
 };
 
 // [world]

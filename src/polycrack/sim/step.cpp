@@ -26,10 +26,8 @@ void updateWorldPolygons(System& s) {
 // some centroid has moved more than half the skin since the last build.
 void updateNeighbourList(System& s) {
   if (!neighbourListIsStale(s.neighbours, s.position)) return;
-  double largestRadius = 0.0;
-  for (double r : s.boundingRadius) largestRadius = std::max(largestRadius, r);
-  buildNeighbourList(s.position, s.boundingRadius, kNeighbourSkinFraction * largestRadius, &s.neighbours,
-                     &s.candidates, &s.pairMemory);
+  buildNeighbourList(s.position, s.boundingRadius, neighbourSkin(s.boundingRadius), &s.neighbours, &s.candidates,
+                     &s.pairMemory);
 }
 
 // Velocity of the material point x of particle i [m/s]: v + omega x (x - x_i).
@@ -57,7 +55,8 @@ void evaluateParticleContacts(System& s) {
 }
 
 // Stage "walls": candidates by bounding box, clipping, the same contact law with the particle's
-// mass and the wall's friction. Writes the wall slots.
+// mass and the wall's friction (with the wall's tangential springs if it has them). Writes the
+// wall slots and the springs' history.
 void evaluateWallContacts(System& s) {
   WallCandidates& candidates = s.contacts.wallCandidates;
   candidates.clear();
@@ -79,10 +78,15 @@ void evaluateWallContacts(System& s) {
   std::vector<ContactSlot>& slots = s.contacts.wallPairs;
   slots.resize(candidates.size());
   const std::int64_t n = static_cast<std::int64_t>(candidates.size());
+  for (Wall& wall : s.walls) {
+    if (wall.shearStiffness > 0.0 && wall.shearHistory.size() != s.particleCount()) {
+      wall.shearHistory.assign(s.particleCount(), WallShearHistory{});  // once, at the first evaluation
+    }
+  }
 #pragma omp parallel for schedule(static) if (n >= kParallelMinimumItems)
   for (std::int64_t kk = 0; kk < n; ++kk) {
     const std::size_t k = static_cast<std::size_t>(kk);
-    const Wall& wall = s.walls[candidates.wall[k]];
+    Wall& wall = s.walls[candidates.wall[k]];  // each (wall, particle) is one candidate: no race
     const std::uint32_t q = candidates.particle[k];
     ContactSlot& c = slots[k];
     ContactGeometry g;
@@ -93,7 +97,16 @@ void evaluateWallContacts(System& s) {
     c.point = g.point;
     const Vec2 relativeVelocity = pointVelocity(s, q, c.point) - wall.velocity;
     const double l = characteristicLengthWall(s.equivalentRadius[q]);
-    c.force = contactForce(s.contactLaw, c.area, c.normal, l, s.mass[q], relativeVelocity, wall.friction);
+    if (wall.shearStiffness > 0.0) {
+      WallShearHistory& h = wall.shearHistory[q];
+      if (h.step != s.stepCount) h.before = h.step == s.stepCount - 1 ? h.after : ShearSpring{};
+      h.after = h.before;
+      c.force = shearSpringForce(s.contactLaw, wall.shearStiffness, c.area, c.normal, l, s.mass[q], relativeVelocity,
+                                 wall.friction, s.timeStep, &h.after);
+      h.step = s.stepCount;
+    } else {
+      c.force = contactForce(s.contactLaw, c.area, c.normal, l, s.mass[q], relativeVelocity, wall.friction);
+    }
     c.torqueSecond = cross(c.point - s.position[q], c.force);
     c.torqueFirst = 0.0;
   }

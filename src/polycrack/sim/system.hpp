@@ -15,13 +15,26 @@
 
 namespace polycrack {
 
+// The tangential spring of one particle against a wall: xi before and after the force
+// evaluation of step `step`. Evaluating the same step twice gives the same force, and a contact
+// that was not active in the step before starts from xi = 0.
+struct WallShearHistory {
+  ShearSpring before;
+  ShearSpring after;
+  std::int64_t step = -2;
+};
+
 // Rigid wall or platen: a convex polygon of infinite mass moving with a prescribed velocity.
 struct Wall {
   ConvexPolygon polygon;        // current world polygon [m]
   Vec2 velocity{};              // prescribed [m/s]
   double friction = 0.0;        // Coulomb coefficient against particles [-]
+  // k_s [Pa] of a tangential spring per contact (force/contact_law.hpp shearSpringForce, static
+  // friction); 0: the paper's viscous, Coulomb-capped law (contactForce).
+  double shearStiffness = 0.0;
   Vec2 displacement{};          // travel since the start [m]
   Vec2 reaction{};              // force the particles exert on the wall in the last step [N]
+  std::vector<WallShearHistory> shearHistory;  // per particle, when shearStiffness > 0
 };
 
 // Bonds of each particle (CSR), for the gather by particle: entries[start[i] .. start[i + 1])

@@ -1,5 +1,6 @@
 #include "polycrack/sim/system_state.hpp"
 
+#include <cmath>
 #include <string>
 
 namespace polycrack {
@@ -78,8 +79,15 @@ void saveSystemState(BinaryWriter& out, const System& s) {
     savePolygon(out, w.polygon);
     out.vec2(w.velocity);
     out.f64(w.friction);
+    out.f64(w.shearStiffness);
     out.vec2(w.displacement);
     out.vec2(w.reaction);
+    out.size(w.shearHistory.size());
+    for (const WallShearHistory& h : w.shearHistory) {
+      out.vec2(h.before.elongation);
+      out.vec2(h.after.elongation);
+      out.i64(h.step);
+    }
   }
   // bonds and breaks
   out.array(s.bonds.broken);
@@ -109,9 +117,8 @@ void saveSystemState(BinaryWriter& out, const System& s) {
   out.array(s.contacts.wallCandidates.particle);
   saveSlots(out, s.contacts.wallPairs);
   out.size(s.contacts.activeCount);
-  // pair memory, one record per candidate (the neighbour list itself is not state: resume
-  // rebuilds it, and its sorted order makes the results independent of when it was built).
-  // The direction of a pair that overlapped is not kept (the narrow phase clips it directly).
+  // pair memory, one record per candidate. The direction of a pair that overlapped is not kept
+  // (the narrow phase clips it directly).
   const bool memoryAligned = s.pairMemory.size() == s.candidates.size();
   out.boolean(memoryAligned);
   if (memoryAligned) {
@@ -119,6 +126,14 @@ void saveSystemState(BinaryWriter& out, const System& s) {
       out.boolean(m.overlapped);
       if (!m.overlapped) out.vec2(m.direction);
     }
+  }
+  // The neighbour list's build positions: resume rebuilds the same list from them, so that it
+  // holds the same pairs and goes stale at the same step as in the run without interruption
+  // (the forces do not depend on it; the saved candidates and slots do).
+  out.boolean(s.neighbours.valid);
+  if (s.neighbours.valid) {
+    out.array(s.neighbours.referencePosition);
+    out.i64(s.neighbours.builds);
   }
   out.size(s.narrowPhaseStatistics.separatedByCircle);
   out.size(s.narrowPhaseStatistics.separatedByVector);
@@ -146,8 +161,17 @@ void loadSystemState(BinaryReader& outer, System& s) {
     w.polygon = loadPolygon(in);
     w.velocity = in.vec2();
     w.friction = in.f64();
+    w.shearStiffness = in.f64();
     w.displacement = in.vec2();
     w.reaction = in.vec2();
+    const std::size_t springs = in.count(16 + 16 + 8);
+    if (springs != 0 && springs != n) in.fail("a wall's tangential springs are not one per particle");
+    w.shearHistory.resize(springs);
+    for (WallShearHistory& h : w.shearHistory) {
+      h.before.elongation = in.vec2();
+      h.after.elongation = in.vec2();
+      h.step = in.i64();
+    }
   }
   // bonds and breaks
   in.arrayOfSize(&s.bonds.broken, bonds, "bond broken flags");
@@ -196,6 +220,28 @@ void loadSystemState(BinaryReader& outer, System& s) {
     }
   }
   s.neighbours.valid = false;
+  if (in.boolean()) {
+    std::vector<Vec2> referencePosition;
+    in.arrayOfSize(&referencePosition, n, "neighbour list positions");
+    for (const Vec2& x : referencePosition) {
+      if (!std::isfinite(x.x) || !std::isfinite(x.y)) in.fail("a neighbour list position is not finite");
+    }
+    const std::int64_t builds = in.i64();
+    // The list was valid at the last evaluation: no particle is more than skin / 2 from its
+    // build position (step.cpp's staleness rule).
+    NeighbourList& list = s.neighbours;
+    list.skin = neighbourSkin(s.boundingRadius);
+    list.referencePosition = referencePosition;
+    list.valid = true;
+    if (neighbourListIsStale(list, s.position)) in.fail("the neighbour list's build positions are stale");
+    list.valid = false;
+    const CandidatePairs saved = s.candidates;
+    buildNeighbourList(referencePosition, s.boundingRadius, list.skin, &list, &s.candidates, &s.pairMemory);
+    if (s.candidates.first != saved.first || s.candidates.second != saved.second) {
+      in.fail("the candidate pairs are not those of the neighbour list's build positions");
+    }
+    s.neighbours.builds = builds;
+  }
   s.narrowPhaseStatistics.separatedByCircle = static_cast<std::size_t>(in.u64());
   s.narrowPhaseStatistics.separatedByVector = static_cast<std::size_t>(in.u64());
   s.narrowPhaseStatistics.separatedByAxis = static_cast<std::size_t>(in.u64());

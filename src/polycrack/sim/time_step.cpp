@@ -19,6 +19,10 @@ double stableTimeStep(const System& s, double safetyFactor) {
     stiffness[b.first[k]] += kb;
     stiffness[b.second[k]] += kb;
   }
+  // A wall's tangential spring k_s d at the particle's bounding radius r_b: translational plus
+  // rotational compliance, k_eff = k_s d m (1/m + r_b^2 / I) (counted for every particle).
+  double shearStiffness = 0.0;
+  for (const Wall& w : s.walls) shearStiffness = std::max(shearStiffness, w.shearStiffness);
   double dt = INFINITY;
   for (std::uint32_t i = 0; i < n; ++i) {
     const ConvexPolygon& v = s.shape[i].local;
@@ -26,7 +30,11 @@ double stableTimeStep(const System& s, double safetyFactor) {
     for (int e = 0; e < v.count; ++e) perimeter += length(v[(e + 1) % v.count] - v[e]);
     const double contactStiffness =
         s.contactLaw.stiffness * s.thickness * perimeter / (2.0 * s.equivalentRadius[i]);
-    const double k = stiffness[i] + contactStiffness;
+    double k = stiffness[i] + contactStiffness;
+    if (shearStiffness > 0.0) {
+      const double r = s.boundingRadius[i];
+      k += shearStiffness * s.thickness * (1.0 + s.mass[i] * r * r * s.inverseInertia[i]);
+    }
     if (k > 0.0) dt = std::min(dt, std::sqrt(s.mass[i] / k));
   }
   const double damping = std::max(s.contactLaw.normalDamping, s.contactLaw.tangentialDamping);
