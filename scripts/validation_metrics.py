@@ -17,6 +17,15 @@ metrics(dir)) the numbers the validation report compares with the paper and the 
   breaks_before80     fraction of all bars broken by collapse that broke below 80 % of the peak
                       on the rising branch (breaks.csv: load of the step they broke in)
   breaks_at_peak      fraction of the final broken bars broken at the peak
+  end_sector_share    fraction of all breaks by collapse in the two sectors that face the
+                      platens, |y - y_c| / (h/2) > |x - x_c| / (w/2) (the diagonals split the
+                      specimen into four triangles; each pair holds half the area). Damage
+                      spread evenly: 0.5. Axial splitting (vertical cracks through the height,
+                      low platen friction): above 0.5. Cone / hour-glass failure (high friction:
+                      the confined cones under the platens stay whole, the sides burst): below
+
+                      0.5. The specimen is the config's rectangle [0, width] x [0, height].
+  end_sector_share_peak  the same for the breaks up to the peak
 
 The ratio is taken between 20 % and 80 %: below 20 % the loading wave of the sudden platen start
 still runs through the specimen (tests/regression/compression_run_test.cpp uses 5 % for the
@@ -86,6 +95,15 @@ def metrics(run_dir):
             continue
         if breaks["load_N"][k] < 0.8 * peak:
             before80 += 1
+    specimen = summary.get("config", {}).get("specimen", {})
+    half_w, half_h = 0.5 * specimen.get("width", float("nan")), 0.5 * specimen.get("height", float("nan"))
+
+    def end_sector_share(last_step):
+        rows = [k for k in range(total_breaks) if last_step is None or breaks["step"][k] <= last_step]
+        inside = sum(1 for k in rows
+                     if abs(breaks["y_m"][k] - half_h) / half_h > abs(breaks["x_m"][k] - half_w) / half_w)
+        return inside / len(rows) if rows else float("nan")
+
     return {
         "run": run_dir,
         "particles": summary.get("particles"),
@@ -105,11 +123,14 @@ def metrics(run_dir):
         "broken_final": final_broken,
         "breaks_before80": before80 / final_broken if final_broken else float("nan"),
         "breaks_at_peak": summary.get("broken_bars_at_peak", 0) / final_broken if final_broken else float("nan"),
+        "end_sector_share": end_sector_share(None),
+        "end_sector_share_peak": end_sector_share(peak_step),
     }
 
 
 FIELDS = ["peak_MPa", "strain_peak_pm", "E_GPa", "ratio_ref", "ratio_dev70", "ratio_dev80", "ratio_peak",
-          "ratio_post_max", "breaks_before80", "breaks_at_peak", "broken_final", "particles", "wall_s"]
+          "ratio_post_max", "breaks_before80", "breaks_at_peak", "end_sector_share", "end_sector_share_peak",
+          "broken_final", "particles", "wall_s"]
 
 
 def main(argv):

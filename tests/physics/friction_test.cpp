@@ -73,15 +73,22 @@ TEST(Friction, CreepsAtViscousTerminalSpeedBelowFrictionAngle) {
   EXPECT_NEAR(v, expected, 0.02 * expected);
 }
 
-TEST(Friction, SlidesWithCoulombAccelerationAboveFrictionAngle) {
-  const double alpha = 30.0 * M_PI / 180.0;  // tan = 0.58 > mu = 0.2
-  const double mu = 0.2;
-  Slope slope = makeSlope(alpha, mu);
+// Downhill acceleration between 0.05 s and 0.1 s of sliding [m/s^2], and the speed at 0.05 s.
+double slidingAcceleration(Slope& slope, double* speedAtStart) {
   const double v1 = downhillSpeedAfter(slope, 0.05);
   const double t1 = slope.system.time;
   const double v2 = downhillSpeedAfter(slope, 0.05);
   const double t2 = slope.system.time;
-  const double acceleration = (v2 - v1) / (t2 - t1);
+  *speedAtStart = v1;
+  return (v2 - v1) / (t2 - t1);
+}
+
+TEST(Friction, SlidesWithCoulombAccelerationAboveFrictionAngle) {
+  const double alpha = 30.0 * M_PI / 180.0;  // tan = 0.58 > mu = 0.2
+  const double mu = 0.2;
+  Slope slope = makeSlope(alpha, mu);
+  double v1 = 0.0;
+  const double acceleration = slidingAcceleration(slope, &v1);
   const double expected = kGravity * (std::sin(alpha) - mu * std::cos(alpha));
   EXPECT_NEAR(acceleration, expected, 0.02 * expected);
   // Coulomb regime reached: the speed is far above the creep speed mu g cos(alpha) / gamma_t.
@@ -117,11 +124,8 @@ TEST(Friction, TangentialSpringSlidesWithCoulombAccelerationAboveFrictionAngle) 
   const double alpha = 30.0 * M_PI / 180.0;  // tan = 0.58 > mu = 0.2
   const double mu = 0.2;
   Slope slope = makeSlope(alpha, mu, kShearStiffness);
-  const double v1 = downhillSpeedAfter(slope, 0.05);
-  const double t1 = slope.system.time;
-  const double v2 = downhillSpeedAfter(slope, 0.05);
-  const double t2 = slope.system.time;
-  const double acceleration = (v2 - v1) / (t2 - t1);
+  double v1 = 0.0;
+  const double acceleration = slidingAcceleration(slope, &v1);
   const double expected = kGravity * (std::sin(alpha) - mu * std::cos(alpha));
   EXPECT_NEAR(acceleration, expected, 0.02 * expected);
 }
