@@ -23,6 +23,9 @@ void BM_CompressionStep(benchmark::State& state) {
 }
 // 5 mm (400 particles), 2 mm (2,500), 1.4 mm (the paper's cube, about 5,100).
 BENCHMARK(BM_CompressionStep)->Arg(5000)->Arg(2000)->Arg(1400)->Unit(benchmark::kMicrosecond);
+// The paper's cube timed by the wall clock (the counter above divides by the CPU time of the
+// main thread, which undercounts a multi-threaded step): for OMP_NUM_THREADS=2 against 1.
+BENCHMARK(BM_CompressionStep)->Name("BM_CompressionStepWall")->Arg(1400)->UseRealTime()->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace polycrack
