@@ -5,14 +5,16 @@
 //     (paper Fig. 4);
 //   - few bars break before 80 % of the peak, most after it (paper Fig. 5);
 //   - the peak stress scatters little between seeds (paper section 3: "a few percent");
-//   - the peak stress does not depend on the particle size (Beckmann et al. 2012).
+//   - the peak stress does not depend on the particle size (Beckmann et al. 2012);
+//   - platens with static friction (their tangential springs) hold the end faces back: a lower
+//     elastic strain ratio at high friction, hardly any change at low friction.
 // The full-size numbers (10 cm cube, 2.0 / 1.4 / 1.0 mm) come from scripts/validate.
 //
 // The specimen: 8 cm x 8 cm, 10 cm thick, 5 mm particles (256 particles, H/a = 16). The cost of a
 // run grows as (H/a)^3 (particles x steps to the peak), so this is about a third of the quick
 // example's 10 cm at 5 mm. Every bound below was set from measured values with a margin stated
 // beside it; docs/validation.md lists the measurements. CPU time on one core (RelWithDebInfo):
-// about 4 s, 15 s and 20 s for the three tests (40 s in all); the group carries the ctest label
+// about 4 s, 15 s, 20 s and 20 s for the four tests (60 s in all); the group carries the ctest label
 // `slow`.
 #include <gtest/gtest.h>
 
@@ -177,6 +179,26 @@ TEST(Validation, PeakIndependentOfParticleSize) {
   // mean of two seeds uncertain by about 6 %, so the bound is 10 %: a strength that grew as
   // a^-1/2 (a size effect of the lattice) would differ by 11 %.
   EXPECT_LT(difference, 0.10);
+}
+
+// The platens' tangential springs (docs/model.md section 4) against the paper's viscous law,
+// which has no static friction and leaves the end faces free whatever mu is.
+TEST(Validation, PlatenSpringsHoldTheEndFacesBack) {
+  const SimulationParameters viscous = validationParameters(kSize, kParticle, 1);
+  SimulationParameters low = viscous, high = viscous;
+  low.loading.platenShearStiffness = high.loading.platenShearStiffness = 7.5e9;
+  low.loading.platenFriction = 0.02;
+  high.loading.platenFriction = 0.6;
+  const Outcome free = runToCollapse(viscous), slippery = runToCollapse(low), rough = runToCollapse(high);
+  for (const Outcome* o : {&free, &slippery, &rough}) EXPECT_EQ(o->end, EndReason::Collapse);
+  std::printf("elastic strain ratio: viscous law %.3f, springs with mu 0.02 %.3f, with mu 0.6 %.3f\n",
+              free.ratioReference, slippery.ratioReference, rough.ratioReference);
+  // Held end faces expand less: at mu = 0.6 the ratio is at least 10 % below the viscous law's
+  // (measured here 0.160 against 0.201, -20 %; full size, 2.0 mm: 0.160 against 0.213, -25 %).
+  EXPECT_LT(rough.ratioReference, 0.9 * free.ratioReference);
+  // At mu = 0.02 the springs slide early: within 10 % of the viscous law (measured 0.188, -6.5 %;
+  // 2.0 mm: 0.202 against 0.213, -5 %).
+  EXPECT_NEAR(slippery.ratioReference, free.ratioReference, 0.1 * free.ratioReference);
 }
 
 }  // namespace
