@@ -41,7 +41,7 @@ bool insidePolygon(std::span<const Vec2> polygon, Vec2 x) {
 
 // True when the circle |y - c| = r passes through the convex CCW polygon: some vertex lies
 // farther than r from c and some point of the polygon nearer than r.
-bool circlePassesThrough(const ConvexPolygon& polygon, Vec2 c, double r2) {
+bool circlePassesThrough(PolygonView polygon, Vec2 c, double r2) {
   bool farVertex = false;
   for (int v = 0; v < polygon.count && !farVertex; ++v) farVertex = lengthSquared(polygon[v] - c) > r2;
   if (!farVertex) return false;

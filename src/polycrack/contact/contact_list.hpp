@@ -25,15 +25,17 @@ struct WallCandidates {
   void clear() { wall.clear(); particle.clear(); }
 };
 
-// Result of one pair's contact: geometry and the force it exerts.
+// Result of one pair's contact: geometry and the force it exerts. The fields the gather reads
+// every step (active, force, torques) come first: 40 of the 80 bytes, so the gather touches one
+// cache line per slot where it can.
 struct ContactSlot {
   bool active = false;     // overlap area > 0
-  double area = 0.0;       // overlap area [m^2]
-  Vec2 normal{};           // unit, from the first body to the second
-  Vec2 point{};            // force point: midpoint of the contact line [m]
   Vec2 force{};            // force on the second body; the first gets -force [N]
   double torqueFirst = 0.0;   // torque on the first body about its centroid [N m]
   double torqueSecond = 0.0;  // torque on the second body [N m]
+  double area = 0.0;       // overlap area [m^2]
+  Vec2 normal{};           // unit, from the first body to the second
+  Vec2 point{};            // force point: midpoint of the contact line [m]
 };
 
 struct ContactList {

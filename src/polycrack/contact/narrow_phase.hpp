@@ -9,11 +9,18 @@
 //   5. else clip: the overlap area, normal and contact line (geometry/convex_intersection).
 // Reads the world polygons and each pair's memory of the previous step; writes slot k and the
 // memory k of every candidate k (each pair only its own: any thread count gives the same).
+//
+// detectPair is the test of one pair; the step (sim/step) calls it in its fused "narrow phase +
+// contact law" loop, so that a contact's slot is written once, with its force, while in cache.
+// narrowPhase is the same loop without the law.
+#include <cstdint>
 #include <vector>
 
 #include "polycrack/contact/contact_list.hpp"
 #include "polycrack/contact/pair_memory.hpp"
+#include "polycrack/geometry/convex_intersection.hpp"
 #include "polycrack/geometry/convex_polygon.hpp"
+#include "polycrack/geometry/polygon_array.hpp"
 
 namespace polycrack {
 
@@ -26,7 +33,28 @@ struct NarrowPhaseStatistics {
   std::size_t clipped = 0;
 };
 
-void narrowPhase(const std::vector<ConvexPolygon>& worldPolygon, const std::vector<Vec2>& position,
+// The level that decided a pair (steps 1 to 5 above); the last two were both clipped.
+enum class PairOutcome : std::uint8_t { SeparatedByCircle, SeparatedByVector, SeparatedByAxis, ClippedApart, Contact };
+
+// Steps 1 to 5 for the pair (i, j), i < j. Updates the pair's memory `m`; on Contact, `g` holds the
+// overlap's area, normal and force point.
+PairOutcome detectPair(const PolygonArray& worldPolygon, const std::vector<Vec2>& position,
+                       const std::vector<double>& boundingRadius, std::uint32_t i, std::uint32_t j, PairMemory* m,
+                       ContactGeometry* g);
+
+// Adds one pair's outcome to the counts.
+inline void countOutcome(PairOutcome outcome, std::size_t* byCircle, std::size_t* byVector, std::size_t* byAxis,
+                  std::size_t* clipped) {
+  switch (outcome) {
+    case PairOutcome::SeparatedByCircle: ++*byCircle; break;
+    case PairOutcome::SeparatedByVector: ++*byVector; break;
+    case PairOutcome::SeparatedByAxis: ++*byAxis; break;
+    case PairOutcome::ClippedApart:
+    case PairOutcome::Contact: ++*clipped; break;
+  }
+}
+
+void narrowPhase(const PolygonArray& worldPolygon, const std::vector<Vec2>& position,
                  const std::vector<double>& boundingRadius, const CandidatePairs& candidates,
                  std::vector<PairMemory>* memory, std::vector<ContactSlot>* slots,
                  NarrowPhaseStatistics* statistics = nullptr);

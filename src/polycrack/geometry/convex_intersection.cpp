@@ -34,7 +34,7 @@ inline Vec2 rightPerp(Vec2 e) { return {e.y, -e.x}; }
 // intersection does not depend on the order mathematically; the order is fixed by the inputs, so
 // results stay deterministic. `buffers` are two scratch polygons; returns the one holding the
 // result (count 0 = empty).
-const LabelledPolygon* clipLabelled(const ConvexPolygon& p, const ConvexPolygon& q, LabelledPolygon buffers[2]) {
+const LabelledPolygon* clipLabelled(PolygonView p, PolygonView q, LabelledPolygon buffers[2]) {
   LabelledPolygon* cur = &buffers[0];
   LabelledPolygon* next = &buffers[1];
   cur->count = p.count;
@@ -106,7 +106,7 @@ Vec2 overlapCentroid(const LabelledPolygon& o) {
 
 }  // namespace
 
-double overlapArea(const ConvexPolygon& p, const ConvexPolygon& q) {
+double overlapArea(PolygonView p, PolygonView q) {
   LabelledPolygon buffers[2];
   const LabelledPolygon& o = *clipLabelled(p, q, buffers);
   if (o.count < 3) return 0.0;
@@ -114,7 +114,7 @@ double overlapArea(const ConvexPolygon& p, const ConvexPolygon& q) {
   return area > 0.0 ? area : 0.0;
 }
 
-bool intersectConvex(const ConvexPolygon& p, const ConvexPolygon& q, ContactGeometry* out,
+bool intersectConvex(PolygonView p, PolygonView q, ContactGeometry* out,
                      OverlapPolygon* overlapOut) {
   LabelledPolygon buffers[2];
   const LabelledPolygon& o = *clipLabelled(p, q, buffers);
@@ -169,7 +169,7 @@ bool intersectConvex(const ConvexPolygon& p, const ConvexPolygon& q, ContactGeom
     // One polygon contains the other (no crossing, S_q = 0): no contact line exists. The normal
     // falls back to the direction between the centroids (or +x when they coincide) and the force
     // acts at the centroid of the overlap, so the answer stays finite.
-    const Vec2 d = centroid(q) - centroid(p);
+    const Vec2 d = centroid(q.data(), q.count) - centroid(p.data(), p.count);
     const double dl = length(d);
     g.normal = dl > 0.0 ? (1.0 / dl) * d : Vec2{1.0, 0.0};
     g.lineStart = g.lineEnd = overlapCentroid(o);

@@ -27,10 +27,10 @@ struct ContactGeometry {
 // with respect to a translation of q, so the elastic force k d A / l * n lowers the overlap.
 // Degenerate cases (all finite; documented in the .cpp): collinear and shared edges, vertices on
 // edges, one polygon inside the other, slivers.
-bool intersectConvex(const ConvexPolygon& p, const ConvexPolygon& q, ContactGeometry* out,
+bool intersectConvex(PolygonView p, PolygonView q, ContactGeometry* out,
                      OverlapPolygon* overlapOut = nullptr);
 
 // Overlap area only (same clipping), 0 when disjoint.
-double overlapArea(const ConvexPolygon& p, const ConvexPolygon& q);
+double overlapArea(PolygonView p, PolygonView q);
 
 }  // namespace polycrack

@@ -32,6 +32,21 @@ struct PolygonBuffer {
 
 using ConvexPolygon = PolygonBuffer<kMaxPolygonVertices>;
 
+// Read-only view of a polygon's vertices wherever they are stored: a PolygonBuffer, or one entry
+// of a PolygonArray (geometry/polygon_array.hpp), whose flat storage keeps the step's world
+// polygons at their real vertex count. The geometry kernels take views.
+struct PolygonView {
+  const Vec2* vertices = nullptr;
+  int count = 0;
+
+  constexpr PolygonView() = default;
+  constexpr PolygonView(const Vec2* v, int n) : vertices(v), count(n) {}
+  template <int C>
+  constexpr PolygonView(const PolygonBuffer<C>& p) : vertices(p.data()), count(p.count) {}  // NOLINT: implicit by design
+  Vec2 operator[](int i) const { return vertices[i]; }
+  const Vec2* data() const { return vertices; }
+};
+
 // Signed area by the shoelace formula, A = 1/2 sum cross(v_i, v_i+1); positive when CCW.
 double signedArea(const Vec2* v, int n);
 // Centroid c = 1/(6A) sum cross(v_i, v_i+1) (v_i + v_i+1), evaluated about v_0 for accuracy.

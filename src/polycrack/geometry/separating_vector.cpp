@@ -5,7 +5,7 @@
 namespace polycrack {
 namespace {
 
-inline int supportMax(const ConvexPolygon& p, Vec2 s) {
+inline int supportMax(PolygonView p, Vec2 s) {
   int best = 0;
   double bestValue = dot(s, p[0]);
   for (int i = 1; i < p.count; ++i) {
@@ -15,7 +15,7 @@ inline int supportMax(const ConvexPolygon& p, Vec2 s) {
   return best;
 }
 
-inline int supportMin(const ConvexPolygon& p, Vec2 s) {
+inline int supportMin(PolygonView p, Vec2 s) {
   int best = 0;
   double bestValue = dot(s, p[0]);
   for (int i = 1; i < p.count; ++i) {
@@ -26,7 +26,7 @@ inline int supportMin(const ConvexPolygon& p, Vec2 s) {
 }
 
 // True when some outward edge normal of `a` separates `a` from `b` strictly.
-bool edgeOfFirstSeparates(const ConvexPolygon& a, const ConvexPolygon& b, Vec2* axis) {
+bool edgeOfFirstSeparates(PolygonView a, PolygonView b, Vec2* axis) {
   for (int i = 0; i < a.count; ++i) {
     const Vec2 v0 = a[i];
     const Vec2 e = a[i + 1 == a.count ? 0 : i + 1] - v0;
@@ -46,7 +46,7 @@ bool edgeOfFirstSeparates(const ConvexPolygon& a, const ConvexPolygon& b, Vec2* 
 
 }  // namespace
 
-bool findSeparatingVector(const ConvexPolygon& p, const ConvexPolygon& q, Vec2* direction,
+bool findSeparatingVector(PolygonView p, PolygonView q, Vec2* direction,
                           int maxIterations) {
   Vec2 s = *direction;
   if (s.x == 0.0 && s.y == 0.0) s = {1.0, 0.0};
@@ -70,7 +70,7 @@ bool findSeparatingVector(const ConvexPolygon& p, const ConvexPolygon& q, Vec2* 
   return false;
 }
 
-bool separatedByEdgeAxis(const ConvexPolygon& p, const ConvexPolygon& q, Vec2* axis) {
+bool separatedByEdgeAxis(PolygonView p, PolygonView q, Vec2* axis) {
   if (edgeOfFirstSeparates(p, q, axis)) return true;
   if (edgeOfFirstSeparates(q, p, axis)) {
     *axis = -*axis;  // normal of q points from Q to P: flip to point from P to Q

@@ -11,12 +11,12 @@ namespace polycrack {
 // `direction` is the start value (a cached s of this pair, or the centre difference) and returns
 // the last iterate, a separating direction when the result is true. At most `maxIterations`.
 // Returns false when no separating direction was found (the polygons may still be disjoint).
-bool findSeparatingVector(const ConvexPolygon& p, const ConvexPolygon& q, Vec2* direction,
+bool findSeparatingVector(PolygonView p, PolygonView q, Vec2* direction,
                           int maxIterations);
 
 // Exact separating-axis test over all edge normals of both polygons (2D, convex): returns true
 // and the axis (an outward edge normal, pointing from P towards Q) when the polygons are
 // strictly separated; touching polygons are not separated.
-bool separatedByEdgeAxis(const ConvexPolygon& p, const ConvexPolygon& q, Vec2* axis);
+bool separatedByEdgeAxis(PolygonView p, PolygonView q, Vec2* axis);
 
 }  // namespace polycrack

@@ -18,6 +18,19 @@ void halfKick(System& s) {
   }
 }
 
+namespace {
+
+void moveWalls(System& s) {
+  const double dt = s.timeStep;
+  for (Wall& w : s.walls) {
+    const Vec2 shift = dt * w.velocity;
+    for (int v = 0; v < w.polygon.count; ++v) w.polygon[v] += shift;
+    w.displacement += shift;
+  }
+}
+
+}  // namespace
+
 void drift(System& s) {
   const double dt = s.timeStep;
   const std::int64_t n = s.particleCount();
@@ -27,11 +40,22 @@ void drift(System& s) {
     s.position[i] += dt * s.velocity[i];
     s.angle[i] += dt * s.angularVelocity[i];
   }
-  for (Wall& w : s.walls) {
-    const Vec2 shift = dt * w.velocity;
-    for (int v = 0; v < w.polygon.count; ++v) w.polygon[v] += shift;
-    w.displacement += shift;
+  moveWalls(s);
+}
+
+void halfKickAndDrift(System& s) {
+  const double h = 0.5 * s.timeStep;
+  const double dt = s.timeStep;
+  const std::int64_t n = s.particleCount();
+#pragma omp parallel for schedule(static) if (n >= kParallelMinimumItems)
+  for (std::int64_t ii = 0; ii < n; ++ii) {
+    const std::size_t i = static_cast<std::size_t>(ii);
+    s.velocity[i] += h * (s.inverseMass[i] * s.force[i] + s.gravity);
+    s.angularVelocity[i] += h * s.inverseInertia[i] * s.torque[i];
+    s.position[i] += dt * s.velocity[i];
+    s.angle[i] += dt * s.angularVelocity[i];
   }
+  moveWalls(s);
 }
 
 }  // namespace polycrack

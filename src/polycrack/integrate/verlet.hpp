@@ -7,5 +7,9 @@ struct System;
 void halfKick(System& system);
 // x += dt v, phi += dt omega; walls advance with their prescribed velocity. Writes positions.
 void drift(System& system);
+// halfKick then drift in one pass over the particles (the same operations per particle, so the
+// same bits: a particle's drift reads only its own new velocity). One sweep of the particle
+// arrays instead of two.
+void halfKickAndDrift(System& system);
 
 }  // namespace polycrack

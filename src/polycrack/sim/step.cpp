@@ -7,18 +7,26 @@
 #include "polycrack/geometry/convex_intersection.hpp"
 #include "polycrack/integrate/verlet.hpp"
 #include "polycrack/sim/system.hpp"
+#include "polycrack/core/assert.hpp"
 #include "polycrack/core/parallel.hpp"
 
 namespace polycrack {
 namespace {
 
-// Stage "world polygons": reads positions and angles, writes the cached world vertices.
+// Stage "world polygons": reads positions, angles and the flat local vertices, writes the flat
+// world vertices, x_v = x_i + R(phi_i) l_v (placeShape's arithmetic). Both arrays share one row
+// layout: entry i of localPolygon and of worldPolygon have the same vertex count.
 void updateWorldPolygons(System& s) {
   const std::int64_t n = s.particleCount();
+  const std::uint32_t* start = s.localPolygon.start();
+  const Vec2* local = s.localPolygon.vertices();
+  Vec2* world = s.worldPolygon.vertices();
 #pragma omp parallel for schedule(static) if (n >= kParallelMinimumItems)
   for (std::int64_t ii = 0; ii < n; ++ii) {
     const std::size_t i = static_cast<std::size_t>(ii);
-    placeShape(s.shape[i], s.position[i], Rotation::fromAngle(s.angle[i]), &s.worldPolygon[i]);
+    const Vec2 x = s.position[i];
+    const Rotation rotation = Rotation::fromAngle(s.angle[i]);
+    for (std::uint32_t v = start[i]; v < start[i + 1]; ++v) world[v] = x + rotation.apply(local[v]);
   }
 }
 
@@ -37,16 +45,32 @@ inline Vec2 pointVelocity(const System& s, std::uint32_t i, Vec2 x) {
   return s.velocity[i] + s.angularVelocity[i] * perp(x - s.position[i]);
 }
 
-// Stage "contact law": reads the active slots and the kinematics; writes force and torques.
+// Stage "narrow phase + contact law", one pass over the candidates: slot k gets the pair's
+// outcome (contact/narrow_phase detectPair) and, for a contact, its geometry and at once the
+// force and torques of the law (force/contact_law), while the slot is in cache. The law reads
+// only the kinematics, which no stage of computeForces changes, so this is the same arithmetic
+// as a detection pass followed by a law pass over the active slots.
 void evaluateParticleContacts(System& s) {
   std::vector<ContactSlot>& slots = s.contacts.particlePairs;
-  const std::int64_t n = static_cast<std::int64_t>(slots.size());
-#pragma omp parallel for schedule(static) if (n >= kParallelMinimumItems)
+  const std::size_t pairs = s.candidates.size();
+  POLYCRACK_ASSERT(s.pairMemory.size() == pairs, "pair memory not aligned with the candidates");
+  slots.resize(pairs);
+  std::size_t byCircle = 0, byVector = 0, byAxis = 0, clipped = 0;
+  const std::int64_t n = static_cast<std::int64_t>(pairs);
+#pragma omp parallel for schedule(static) if (n >= kParallelMinimumItems) \
+    reduction(+ : byCircle, byVector, byAxis, clipped)
   for (std::int64_t kk = 0; kk < n; ++kk) {
     const std::size_t k = static_cast<std::size_t>(kk);
-    ContactSlot& c = slots[k];
-    if (!c.active) continue;
     const std::uint32_t p = s.candidates.first[k], q = s.candidates.second[k];
+    ContactSlot& c = slots[k];
+    ContactGeometry g;
+    const PairOutcome outcome = detectPair(s.worldPolygon, s.position, s.boundingRadius, p, q, &s.pairMemory[k], &g);
+    countOutcome(outcome, &byCircle, &byVector, &byAxis, &clipped);
+    c.active = outcome == PairOutcome::Contact;
+    if (!c.active) continue;
+    c.area = g.area;
+    c.normal = g.normal;
+    c.point = g.point;
     const double reducedMass = s.mass[p] * s.mass[q] / (s.mass[p] + s.mass[q]);
     const Vec2 relativeVelocity = pointVelocity(s, q, c.point) - pointVelocity(s, p, c.point);
     const double l = characteristicLength(s.equivalentRadius[p], s.equivalentRadius[q]);
@@ -54,6 +78,7 @@ void evaluateParticleContacts(System& s) {
     c.torqueSecond = cross(c.point - s.position[q], c.force);
     c.torqueFirst = -cross(c.point - s.position[p], c.force);
   }
+  s.narrowPhaseStatistics = {byCircle, byVector, byAxis, clipped};
 }
 
 // Stage "walls": candidates by bounding box, clipping, the same contact law with the particle's
@@ -78,6 +103,7 @@ void evaluateWallContacts(System& s) {
   }
   std::vector<ContactSlot>& slots = s.contacts.wallPairs;
   slots.resize(candidates.size());
+  const PolygonArray& world = s.worldPolygon;
   const std::int64_t n = static_cast<std::int64_t>(candidates.size());
 #pragma omp parallel for schedule(static) if (n >= kParallelMinimumItems)
   for (std::int64_t kk = 0; kk < n; ++kk) {
@@ -86,7 +112,7 @@ void evaluateWallContacts(System& s) {
     const std::uint32_t q = candidates.particle[k];
     ContactSlot& c = slots[k];
     ContactGeometry g;
-    c.active = intersectConvex(wall.polygon, s.worldPolygon[q], &g);
+    c.active = intersectConvex(wall.polygon, world[q], &g);
     if (!c.active) continue;
     c.area = g.area;
     c.normal = g.normal;
@@ -194,8 +220,6 @@ void gather(System& s) {
 void computeForces(System& s) {
   updateWorldPolygons(s);
   updateNeighbourList(s);
-  narrowPhase(s.worldPolygon, s.position, s.boundingRadius, s.candidates, &s.pairMemory, &s.contacts.particlePairs,
-              &s.narrowPhaseStatistics);
   evaluateParticleContacts(s);
   evaluateWallContacts(s);
   evaluateBonds(s);
@@ -203,8 +227,7 @@ void computeForces(System& s) {
 }
 
 void step(System& s) {
-  halfKick(s);
-  drift(s);
+  halfKickAndDrift(s);
   s.time += s.timeStep;
   ++s.stepCount;
   computeForces(s);

@@ -33,6 +33,7 @@ std::uint32_t addParticle(System& system, const ConvexPolygon& worldPolygon, dou
   system.boundingRadius.push_back(shape.boundingRadius);
   system.initialPosition.push_back(c);
   system.shape.push_back(shape);
+  system.localPolygon.push_back(shape.local);
   return static_cast<std::uint32_t>(system.position.size() - 1);
 }
 

@@ -12,6 +12,7 @@
 #include "polycrack/force/bonds.hpp"
 #include "polycrack/force/contact_law.hpp"
 #include "polycrack/geometry/convex_polygon.hpp"
+#include "polycrack/geometry/polygon_array.hpp"
 
 namespace polycrack {
 
@@ -41,7 +42,7 @@ struct System {
   std::vector<Vec2> externalForce;    // prescribed point load at the centroid [N], usually 0
   std::vector<Vec2> force;            // total force of the last evaluation [N]
   std::vector<double> torque;         // about the centroid [N m]
-  std::vector<ConvexPolygon> worldPolygon;  // cached world vertices of the current positions
+  PolygonArray worldPolygon;          // cached world vertices of the current positions (flat)
 
   // --- particles: constants ---
   std::vector<double> mass;           // m = rho A d [kg]
@@ -50,6 +51,7 @@ struct System {
   std::vector<double> equivalentRadius;  // r = sqrt(A / pi) [m]
   std::vector<double> boundingRadius;    // [m]
   std::vector<ParticleShape> shape;      // reference shape about the centroid (cold)
+  PolygonArray localPolygon;             // shape[i].local, flat: what the world-polygon stage reads
   std::vector<Vec2> initialPosition;     // [m] (cold, for displacements)
 
   // --- rigid walls and platens ---

@@ -202,7 +202,14 @@ void loadSystemState(BinaryReader& outer, System& s) {
   s.narrowPhaseStatistics.clipped = static_cast<std::size_t>(in.u64());
   in.expectEnd();
   // Derived: the world polygons, exactly as the step's "world polygons" stage computes them.
-  s.worldPolygon.resize(n);
+  if (s.worldPolygon.size() != n || s.localPolygon.size() != n) {
+    s.worldPolygon.clear();
+    s.localPolygon.clear();
+    for (const ParticleShape& shape : s.shape) {
+      s.worldPolygon.push_back(shape.local);
+      s.localPolygon.push_back(shape.local);
+    }
+  }
   for (std::size_t i = 0; i < n; ++i) {
     placeShape(s.shape[i], s.position[i], Rotation::fromAngle(s.angle[i]), &s.worldPolygon[i]);
   }
