@@ -42,6 +42,7 @@ struct ContactList {
   std::vector<ContactSlot> particlePairs;  // slot k <-> CandidatePairs entry k
   WallCandidates wallCandidates;
   std::vector<ContactSlot> wallPairs;      // first = wall, second = particle
+  std::vector<std::uint32_t> wallSlotsByParticle;  // wall slot indices sorted by (particle, slot)
   std::size_t activeCount = 0;             // active particle-particle + particle-wall contacts
 };
 

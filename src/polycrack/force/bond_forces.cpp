@@ -42,71 +42,66 @@ std::uint32_t addBond(System& s, std::uint32_t i, std::uint32_t j, double h, dou
   return static_cast<std::uint32_t>(b.size() - 1);
 }
 
-void evaluateBonds(System& s) {
+bool evaluateBond(System& s, std::size_t k) {
   BondArrays& b = s.bonds;
   const BondLaw& law = s.bondLaw;
   const bool beams = law.model == BondModel::Beam;
-  const std::int64_t bondCount = static_cast<std::int64_t>(b.size());
-  int newBreaks = 0;
-#pragma omp parallel for schedule(static) if (bondCount >= kParallelMinimumItems) reduction(+ : newBreaks)
-  for (std::int64_t kk = 0; kk < bondCount; ++kk) {
-    const std::size_t k = static_cast<std::size_t>(kk);
-    if (b.broken[k]) continue;
-    const std::uint32_t i = b.first[k], j = b.second[k];
-    const Vec2 d = s.position[j] - s.position[i];
-    const double L = length(d);
-    const Vec2 e = (1.0 / L) * d;
-    const double L0 = b.restLength[k];
-    const double strain = (L - L0) / L0;
-    b.strain[k] = strain;
+  const std::uint32_t i = b.first[k], j = b.second[k];
+  const Vec2 d = s.position[j] - s.position[i];
+  const double L = length(d);
+  const Vec2 e = (1.0 / L) * d;
+  const double L0 = b.restLength[k];
+  const double strain = (L - L0) / L0;
+  b.strain[k] = strain;
 
-    // end rotations relative to the chord (co-rotational frame), beams only
-    double thetaI = 0.0, thetaJ = 0.0;
-    if (beams) {
-      const double chordRotation = wrapAngle(std::atan2(d.y, d.x) - b.restChordAngle[k]);
-      thetaI = wrapAngle(s.angle[i] - chordRotation);
-      thetaJ = wrapAngle(s.angle[j] - chordRotation);
-    }
-
-    // break rule: bars eps > eps_max; beams (max(eps,0)/eps_max)^2 + max|theta|/theta_max >= 1
-    // (Herrmann, Hansen & Roux 1989)
-    bool breaks;
-    if (beams) {
-      const double tension = strain > 0.0 ? strain / law.maxStrain : 0.0;
-      breaks = tension * tension + std::max(std::abs(thetaI), std::abs(thetaJ)) / law.maxRotation >= 1.0;
-    } else {
-      breaks = strain > law.maxStrain;
-    }
-    if (breaks) {
-      b.broken[k] = 1;
-      b.justBroken[k] = 1;
-      b.forceOnFirst[k] = {};
-      b.torqueFirst[k] = b.torqueSecond[k] = 0.0;
-      ++newBreaks;
-      continue;
-    }
-
-    // axial force N (positive in tension) with optional damping of the elongation rate
-    const double elongationRate = dot(s.velocity[j] - s.velocity[i], e);
-    const double axial = b.axialStiffness[k] * (L - L0) + b.reducedMass[k] * law.damping * elongationRate;
-    Vec2 onFirst = axial * e;
-    double torqueI = 0.0, torqueJ = 0.0;
-    if (beams) {
-      // Euler-Bernoulli frame element in the chord frame, with b = E I / L0:
-      //   end moments on the nodes  tau_i = -b (4 th_i + 2 th_j),  tau_j = -b (2 th_i + 4 th_j)
-      //   shear pair  -f y on i, +f y on j,  f = 6 b (th_i + th_j) / L0,  y = perp(e)
-      const double stiffness = b.bendingStiffness[k];
-      torqueI = -stiffness * (4.0 * thetaI + 2.0 * thetaJ);
-      torqueJ = -stiffness * (2.0 * thetaI + 4.0 * thetaJ);
-      const double shear = 6.0 * stiffness * (thetaI + thetaJ) / L0;
-      onFirst -= shear * perp(e);
-    }
-    b.forceOnFirst[k] = onFirst;
-    b.torqueFirst[k] = torqueI;
-    b.torqueSecond[k] = torqueJ;
+  // end rotations relative to the chord (co-rotational frame), beams only
+  double thetaI = 0.0, thetaJ = 0.0;
+  if (beams) {
+    const double chordRotation = wrapAngle(std::atan2(d.y, d.x) - b.restChordAngle[k]);
+    thetaI = wrapAngle(s.angle[i] - chordRotation);
+    thetaJ = wrapAngle(s.angle[j] - chordRotation);
   }
-  if (newBreaks == 0) return;
-  // Records in bond order, so that they do not depend on the thread count.
+
+  // break rule: bars eps > eps_max; beams (max(eps,0)/eps_max)^2 + max|theta|/theta_max >= 1
+  // (Herrmann, Hansen & Roux 1989)
+  bool breaks;
+  if (beams) {
+    const double tension = strain > 0.0 ? strain / law.maxStrain : 0.0;
+    breaks = tension * tension + std::max(std::abs(thetaI), std::abs(thetaJ)) / law.maxRotation >= 1.0;
+  } else {
+    breaks = strain > law.maxStrain;
+  }
+  if (breaks) {
+    b.broken[k] = 1;
+    b.justBroken[k] = 1;
+    b.forceOnFirst[k] = {};
+    b.torqueFirst[k] = b.torqueSecond[k] = 0.0;
+    return true;
+  }
+
+  // axial force N (positive in tension) with optional damping of the elongation rate
+  const double elongationRate = dot(s.velocity[j] - s.velocity[i], e);
+  const double axial = b.axialStiffness[k] * (L - L0) + b.reducedMass[k] * law.damping * elongationRate;
+  Vec2 onFirst = axial * e;
+  double torqueI = 0.0, torqueJ = 0.0;
+  if (beams) {
+    // Euler-Bernoulli frame element in the chord frame, with b = E I / L0:
+    //   end moments on the nodes  tau_i = -b (4 th_i + 2 th_j),  tau_j = -b (2 th_i + 4 th_j)
+    //   shear pair  -f y on i, +f y on j,  f = 6 b (th_i + th_j) / L0,  y = perp(e)
+    const double stiffness = b.bendingStiffness[k];
+    torqueI = -stiffness * (4.0 * thetaI + 2.0 * thetaJ);
+    torqueJ = -stiffness * (2.0 * thetaI + 4.0 * thetaJ);
+    const double shear = 6.0 * stiffness * (thetaI + thetaJ) / L0;
+    onFirst -= shear * perp(e);
+  }
+  b.forceOnFirst[k] = onFirst;
+  b.torqueFirst[k] = torqueI;
+  b.torqueSecond[k] = torqueJ;
+  return false;
+}
+
+void recordBreaks(System& s) {
+  BondArrays& b = s.bonds;
   for (std::size_t k = 0; k < b.size(); ++k) {
     if (!b.justBroken[k]) continue;
     b.justBroken[k] = 0;
@@ -121,6 +116,20 @@ void evaluateBonds(System& s) {
     record.strain = b.strain[k];
     s.breaks.push_back(record);
   }
+}
+
+void evaluateBonds(System& s) {
+  BondArrays& b = s.bonds;
+  const std::int64_t bondCount = static_cast<std::int64_t>(b.size());
+  int newBreaks = 0;
+#pragma omp parallel for schedule(static) if (bondCount >= kParallelMinimumItems) reduction(+ : newBreaks)
+  for (std::int64_t kk = 0; kk < bondCount; ++kk) {
+    const std::size_t k = static_cast<std::size_t>(kk);
+    if (b.broken[k]) continue;
+    if (evaluateBond(s, k)) ++newBreaks;
+  }
+  // Records in bond order, so that they do not depend on the thread count.
+  if (newBreaks > 0) recordBreaks(s);
 }
 
 }  // namespace polycrack

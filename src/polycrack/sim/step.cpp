@@ -6,6 +6,7 @@
 #include "polycrack/force/bond_forces.hpp"
 #include "polycrack/geometry/convex_intersection.hpp"
 #include "polycrack/integrate/verlet.hpp"
+#include "polycrack/sim/particle_sweep.hpp"
 #include "polycrack/sim/system.hpp"
 #include "polycrack/core/assert.hpp"
 #include "polycrack/core/parallel.hpp"
@@ -43,42 +44,6 @@ void updateNeighbourList(System& s) {
 // Velocity of the material point x of particle i [m/s]: v + omega x (x - x_i).
 inline Vec2 pointVelocity(const System& s, std::uint32_t i, Vec2 x) {
   return s.velocity[i] + s.angularVelocity[i] * perp(x - s.position[i]);
-}
-
-// Stage "narrow phase + contact law", one pass over the candidates: slot k gets the pair's
-// outcome (contact/narrow_phase detectPair) and, for a contact, its geometry and at once the
-// force and torques of the law (force/contact_law), while the slot is in cache. The law reads
-// only the kinematics, which no stage of computeForces changes, so this is the same arithmetic
-// as a detection pass followed by a law pass over the active slots.
-void evaluateParticleContacts(System& s) {
-  std::vector<ContactSlot>& slots = s.contacts.particlePairs;
-  const std::size_t pairs = s.candidates.size();
-  POLYCRACK_ASSERT(s.pairMemory.size() == pairs, "pair memory not aligned with the candidates");
-  slots.resize(pairs);
-  std::size_t byCircle = 0, byVector = 0, byAxis = 0, clipped = 0;
-  const std::int64_t n = static_cast<std::int64_t>(pairs);
-#pragma omp parallel for schedule(static) if (n >= kParallelMinimumItems) \
-    reduction(+ : byCircle, byVector, byAxis, clipped)
-  for (std::int64_t kk = 0; kk < n; ++kk) {
-    const std::size_t k = static_cast<std::size_t>(kk);
-    const std::uint32_t p = s.candidates.first[k], q = s.candidates.second[k];
-    ContactSlot& c = slots[k];
-    ContactGeometry g;
-    const PairOutcome outcome = detectPair(s.worldPolygon, s.position, s.boundingRadius, p, q, &s.pairMemory[k], &g);
-    countOutcome(outcome, &byCircle, &byVector, &byAxis, &clipped);
-    c.active = outcome == PairOutcome::Contact;
-    if (!c.active) continue;
-    c.area = g.area;
-    c.normal = g.normal;
-    c.point = g.point;
-    const double reducedMass = s.mass[p] * s.mass[q] / (s.mass[p] + s.mass[q]);
-    const Vec2 relativeVelocity = pointVelocity(s, q, c.point) - pointVelocity(s, p, c.point);
-    const double l = characteristicLength(s.equivalentRadius[p], s.equivalentRadius[q]);
-    c.force = contactForce(s.contactLaw, c.area, c.normal, l, reducedMass, relativeVelocity, s.contactLaw.friction);
-    c.torqueSecond = cross(c.point - s.position[q], c.force);
-    c.torqueFirst = -cross(c.point - s.position[p], c.force);
-  }
-  s.narrowPhaseStatistics = {byCircle, byVector, byAxis, clipped};
 }
 
 // Stage "walls": candidates by bounding box, clipping, the same contact law with the particle's
@@ -123,6 +88,28 @@ void evaluateWallContacts(System& s) {
     c.torqueSecond = cross(c.point - s.position[q], c.force);
     c.torqueFirst = 0.0;
   }
+  // The slots in the order of the gather by particle: by (particle, slot), so that a particle's
+  // wall slots are summed in increasing slot index as a sweep over the slots would.
+  std::vector<std::uint32_t>& order = s.contacts.wallSlotsByParticle;
+  order.resize(candidates.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<std::uint32_t>(k);
+  std::sort(order.begin(), order.end(), [&](std::uint32_t x, std::uint32_t y) {
+    return candidates.particle[x] < candidates.particle[y] || (candidates.particle[x] == candidates.particle[y] && x < y);
+  });
+}
+
+// The walls' reactions, summed in slot order; returns the number of active wall slots.
+std::size_t sumWallReactions(System& s) {
+  for (Wall& w : s.walls) w.reaction = {};
+  const std::vector<ContactSlot>& wallPairs = s.contacts.wallPairs;
+  std::size_t active = 0;
+  for (std::size_t k = 0; k < wallPairs.size(); ++k) {
+    const ContactSlot& c = wallPairs[k];
+    if (!c.active) continue;
+    ++active;
+    s.walls[s.contacts.wallCandidates.wall[k]].reaction -= c.force;
+  }
+  return active;
 }
 
 // Bonds of each particle in increasing bond index (a counting sort, stable in the index),
@@ -147,83 +134,16 @@ void updateBondIncidence(System& s) {
   inc.bondCount = s.bonds.size();
 }
 
-// Stage "gather": each particle's force and torque, from its external point load, then its
-// contact slots, its wall slots and its bonds, each group in increasing slot (bond) index. That
-// is the order of a sequential sweep over the slots, so the sums are the same bits for any
-// thread count; particles are summed in parallel (each writes only its own entry, reading the
-// incidence of the neighbour list and of the bonds). The walls' reactions are summed in slot
-// order.
-void gather(System& s) {
-  updateBondIncidence(s);
-  const std::vector<ContactSlot>& pairs = s.contacts.particlePairs;
-  const NeighbourList& list = s.neighbours;
-  const BondArrays& b = s.bonds;
-  const BondIncidence& bonds = s.bondIncidence;
-  const std::int64_t n = s.particleCount();
-  std::size_t active = 0;
-#pragma omp parallel for schedule(static) if (n >= kParallelMinimumItems) reduction(+ : active)
-  for (std::int64_t ii = 0; ii < n; ++ii) {
-    const std::size_t i = static_cast<std::size_t>(ii);
-    Vec2 force = s.externalForce[i];
-    double torque = 0.0;
-    for (std::uint32_t a = list.secondStart[i]; a < list.secondStart[i + 1]; ++a) {
-      const ContactSlot& c = pairs[list.asSecond[a]];
-      if (!c.active) continue;
-      force += c.force;
-      torque += c.torqueSecond;
-    }
-    for (std::uint32_t k = list.firstStart[i]; k < list.firstStart[i + 1]; ++k) {
-      const ContactSlot& c = pairs[k];
-      if (!c.active) continue;
-      ++active;  // each active pair counted once, at its first particle
-      force -= c.force;
-      torque += c.torqueFirst;
-    }
-    s.force[i] = force;
-    s.torque[i] = torque;
-  }
-  for (Wall& w : s.walls) w.reaction = {};
-  const std::vector<ContactSlot>& wallPairs = s.contacts.wallPairs;
-  for (std::size_t k = 0; k < wallPairs.size(); ++k) {
-    const ContactSlot& c = wallPairs[k];
-    if (!c.active) continue;
-    ++active;
-    const std::uint32_t q = s.contacts.wallCandidates.particle[k];
-    s.force[q] += c.force;
-    s.torque[q] += c.torqueSecond;
-    s.walls[s.contacts.wallCandidates.wall[k]].reaction -= c.force;
-  }
-#pragma omp parallel for schedule(static) if (n >= kParallelMinimumItems)
-  for (std::int64_t ii = 0; ii < n; ++ii) {
-    const std::size_t i = static_cast<std::size_t>(ii);
-    Vec2 force = s.force[i];
-    double torque = s.torque[i];
-    for (std::uint32_t e = bonds.start[i]; e < bonds.start[i + 1]; ++e) {
-      const std::uint32_t k = bonds.entries[e] >> 1;
-      if (b.broken[k]) continue;
-      if ((bonds.entries[e] & 1u) == 0) {
-        force += b.forceOnFirst[k];
-        torque += b.torqueFirst[k];
-      } else {
-        force -= b.forceOnFirst[k];
-        torque += b.torqueSecond[k];
-      }
-    }
-    s.force[i] = force;
-    s.torque[i] = torque;
-  }
-  s.contacts.activeCount = active;
-}
-
 }  // namespace
 
 void computeForces(System& s) {
   updateWorldPolygons(s);
   updateNeighbourList(s);
-  evaluateParticleContacts(s);
-  evaluateWallContacts(s);
-  evaluateBonds(s);
-  gather(s);
+  updateBondIncidence(s);
+  evaluateWallContacts(s);    // before the sweep, whose gather adds the wall slots
+  const std::size_t activeWalls = sumWallReactions(s);
+  sweepParticles(s);          // pairs, bonds and the gather (sim/particle_sweep)
+  s.contacts.activeCount += activeWalls;
 }
 
 void step(System& s) {

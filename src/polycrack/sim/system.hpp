@@ -77,6 +77,7 @@ struct System {
   ContactList contacts;               // slot k <-> candidate k
   BondIncidence bondIncidence;        // built at the first gather
   NarrowPhaseStatistics narrowPhaseStatistics;  // of the last force evaluation
+  std::vector<std::uint32_t> sweepDeferredEnd;  // per thread of the sweep (sim/particle_sweep)
 
   std::uint32_t particleCount() const { return static_cast<std::uint32_t>(position.size()); }
 };

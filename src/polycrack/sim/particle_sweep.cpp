@@ -1,0 +1,199 @@
+#include "polycrack/sim/particle_sweep.hpp"
+
+#include <algorithm>
+#include <cstdint>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include "polycrack/contact/narrow_phase.hpp"
+#include "polycrack/core/assert.hpp"
+#include "polycrack/core/parallel.hpp"
+#include "polycrack/force/bond_forces.hpp"
+#include "polycrack/force/contact_law.hpp"
+#include "polycrack/sim/system.hpp"
+
+namespace polycrack {
+namespace {
+
+struct SweepCounts {
+  std::size_t byCircle = 0, byVector = 0, byAxis = 0, clipped = 0;
+  std::size_t activePairs = 0;
+  int newBreaks = 0;
+};
+
+// Velocity of the material point x of particle i [m/s]: v + omega x (x - x_i).
+inline Vec2 pointVelocity(const System& s, std::uint32_t i, Vec2 x) {
+  return s.velocity[i] + s.angularVelocity[i] * perp(x - s.position[i]);
+}
+
+// Step 1 for candidate k = (p, q): slot k gets the outcome and, for a contact, its geometry and
+// the law's force on q (p gets -force) and the torques about both centroids.
+inline void evaluatePair(System& s, std::size_t k, SweepCounts* counts) {
+  const std::uint32_t p = s.candidates.first[k], q = s.candidates.second[k];
+  ContactSlot& c = s.contacts.particlePairs[k];
+  ContactGeometry g;
+  const PairOutcome outcome = detectPair(s.worldPolygon, s.position, s.boundingRadius, p, q, &s.pairMemory[k], &g);
+  countOutcome(outcome, &counts->byCircle, &counts->byVector, &counts->byAxis, &counts->clipped);
+  c.active = outcome == PairOutcome::Contact;
+  if (!c.active) return;
+  c.area = g.area;
+  c.normal = g.normal;
+  c.point = g.point;
+  const double reducedMass = s.mass[p] * s.mass[q] / (s.mass[p] + s.mass[q]);
+  const Vec2 relativeVelocity = pointVelocity(s, q, c.point) - pointVelocity(s, p, c.point);
+  const double l = characteristicLength(s.equivalentRadius[p], s.equivalentRadius[q]);
+  c.force = contactForce(s.contactLaw, c.area, c.normal, l, reducedMass, relativeVelocity, s.contactLaw.friction);
+  c.torqueSecond = cross(c.point - s.position[q], c.force);
+  c.torqueFirst = -cross(c.point - s.position[p], c.force);
+}
+
+// Steps 1 and 2 for particle i: its pairs and its intact bonds as the first particle.
+inline void evaluateRow(System& s, std::uint32_t i, SweepCounts* counts) {
+  const NeighbourList& list = s.neighbours;
+  for (std::uint32_t k = list.firstStart[i]; k < list.firstStart[i + 1]; ++k) evaluatePair(s, k, counts);
+  const BondIncidence& inc = s.bondIncidence;
+  for (std::uint32_t e = inc.start[i]; e < inc.start[i + 1]; ++e) {
+    if ((inc.entries[e] & 1u) != 0) continue;
+    const std::size_t k = inc.entries[e] >> 1;
+    if (s.bonds.broken[k]) continue;
+    if (evaluateBond(s, k)) ++counts->newBreaks;
+  }
+}
+
+// True when every pair and bond in which i is the second particle has its first at or above a:
+// a sweep that started at a has evaluated them before reaching i.
+bool partnersFrom(const System& s, std::uint32_t i, std::uint32_t a) {
+  const NeighbourList& list = s.neighbours;
+  for (std::uint32_t e = list.secondStart[i]; e < list.secondStart[i + 1]; ++e) {
+    if (s.candidates.first[list.asSecond[e]] < a) return false;
+  }
+  const BondIncidence& inc = s.bondIncidence;
+  for (std::uint32_t e = inc.start[i]; e < inc.start[i + 1]; ++e) {
+    if ((inc.entries[e] & 1u) != 0 && s.bonds.first[inc.entries[e] >> 1] < a) return false;
+  }
+  return true;
+}
+
+// First entry of the wall slots' particle order with particle >= i.
+std::size_t firstWallSlotFrom(const System& s, std::uint32_t i) {
+  const std::vector<std::uint32_t>& order = s.contacts.wallSlotsByParticle;
+  const std::vector<std::uint32_t>& particle = s.contacts.wallCandidates.particle;
+  return static_cast<std::size_t>(
+      std::partition_point(order.begin(), order.end(), [&](std::uint32_t k) { return particle[k] < i; }) -
+      order.begin());
+}
+
+// Step 3 for particle i. `wallCursor` is an entry of the wall slots' particle order at or before
+// i's first; it returns past i's last.
+void gatherParticle(System& s, std::uint32_t i, std::size_t* wallCursor, SweepCounts* counts) {
+  const std::vector<ContactSlot>& pairs = s.contacts.particlePairs;
+  const NeighbourList& list = s.neighbours;
+  Vec2 force = s.externalForce[i];
+  double torque = 0.0;
+  for (std::uint32_t a = list.secondStart[i]; a < list.secondStart[i + 1]; ++a) {
+    const ContactSlot& c = pairs[list.asSecond[a]];
+    if (!c.active) continue;
+    force += c.force;
+    torque += c.torqueSecond;
+  }
+  for (std::uint32_t k = list.firstStart[i]; k < list.firstStart[i + 1]; ++k) {
+    const ContactSlot& c = pairs[k];
+    if (!c.active) continue;
+    ++counts->activePairs;  // each active pair counted once, at its first particle
+    force -= c.force;
+    torque += c.torqueFirst;
+  }
+  const std::vector<std::uint32_t>& order = s.contacts.wallSlotsByParticle;
+  const std::vector<std::uint32_t>& wallParticle = s.contacts.wallCandidates.particle;
+  std::size_t w = *wallCursor;
+  while (w < order.size() && wallParticle[order[w]] < i) ++w;
+  for (; w < order.size() && wallParticle[order[w]] == i; ++w) {
+    const ContactSlot& c = s.contacts.wallPairs[order[w]];
+    if (!c.active) continue;
+    force += c.force;
+    torque += c.torqueSecond;
+  }
+  *wallCursor = w;
+  const BondArrays& b = s.bonds;
+  const BondIncidence& inc = s.bondIncidence;
+  for (std::uint32_t e = inc.start[i]; e < inc.start[i + 1]; ++e) {
+    const std::uint32_t k = inc.entries[e] >> 1;
+    if (b.broken[k]) continue;
+    if ((inc.entries[e] & 1u) == 0) {
+      force += b.forceOnFirst[k];
+      torque += b.torqueFirst[k];
+    } else {
+      force -= b.forceOnFirst[k];
+      torque += b.torqueSecond[k];
+    }
+  }
+  s.force[i] = force;
+  s.torque[i] = torque;
+}
+
+// First particle of range t of T over n particles.
+inline std::uint32_t rangeStart(std::size_t n, int t, int threads) {
+  return static_cast<std::uint32_t>(static_cast<std::uint64_t>(n) * static_cast<std::uint64_t>(t) /
+                                    static_cast<std::uint64_t>(threads));
+}
+
+}  // namespace
+
+void sweepParticles(System& s) {
+  const std::size_t n = s.particleCount();
+  POLYCRACK_ASSERT(s.pairMemory.size() == s.candidates.size(), "pair memory not aligned with the candidates");
+  s.contacts.particlePairs.resize(s.candidates.size());
+  std::size_t byCircle = 0, byVector = 0, byAxis = 0, clipped = 0, activePairs = 0;
+  int newBreaks = 0;
+  int threads = 1;
+  const std::int64_t count = static_cast<std::int64_t>(n);
+#pragma omp parallel if (count >= kParallelMinimumItems) \
+    reduction(+ : byCircle, byVector, byAxis, clipped, activePairs, newBreaks)
+  {
+    int t = 0, team = 1;
+#ifdef _OPENMP
+    t = omp_get_thread_num();
+    team = omp_get_num_threads();
+#endif
+#pragma omp single
+    {
+      threads = team;
+      s.sweepDeferredEnd.resize(static_cast<std::size_t>(team));  // allocates only when the team grows
+    }
+    const std::uint32_t a = rangeStart(n, t, team), b = rangeStart(n, t + 1, team);
+    SweepCounts counts;
+    std::size_t wallCursor = firstWallSlotFrom(s, a);
+    std::uint32_t deferredEnd = a;
+    for (std::uint32_t i = a; i < b; ++i) {
+      evaluateRow(s, i, &counts);
+      if (a == 0 || partnersFrom(s, i, a)) {
+        gatherParticle(s, i, &wallCursor, &counts);
+      } else {
+        deferredEnd = i + 1;
+      }
+    }
+    s.sweepDeferredEnd[static_cast<std::size_t>(t)] = deferredEnd;
+    byCircle += counts.byCircle;
+    byVector += counts.byVector;
+    byAxis += counts.byAxis;
+    clipped += counts.clipped;
+    activePairs += counts.activePairs;
+    newBreaks += counts.newBreaks;
+  }
+  // The particles left for after the loop: every pair and bond is evaluated now.
+  SweepCounts late;
+  for (int t = 1; t < threads; ++t) {
+    const std::uint32_t a = rangeStart(n, t, threads);
+    std::size_t wallCursor = firstWallSlotFrom(s, a);
+    for (std::uint32_t i = a; i < s.sweepDeferredEnd[static_cast<std::size_t>(t)]; ++i) {
+      if (!partnersFrom(s, i, a)) gatherParticle(s, i, &wallCursor, &late);
+    }
+  }
+  s.narrowPhaseStatistics = {byCircle, byVector, byAxis, clipped};
+  s.contacts.activeCount = activePairs + late.activePairs;  // the walls' active slots are added by the caller
+  if (newBreaks > 0) recordBreaks(s);
+}
+
+}  // namespace polycrack

@@ -1,0 +1,27 @@
+#pragma once
+// The step's fused sweep over the particles (sim/step computeForces): for each particle i in
+// increasing index,
+//   1. its candidate pairs (i, j), j > i: narrow phase (contact/narrow_phase detectPair) and, for a
+//      contact, the contact law (force/contact_law) -> slot k;
+//   2. its intact bonds (i, j), j > i: bond force and break rule (force/bond_forces evaluateBond);
+//   3. the gather of i: external load, then its contact slots as second and as first, its wall
+//      slots, its bonds, each in increasing slot (bond) index, exactly the order of the separate
+//      gather pass it replaces, so the same bits.
+// Step 3 of i needs steps 1 and 2 of every h < i that shares a pair or bond with i. In one sweep
+// they are done; with T threads each takes a contiguous range [a, b) of particles, and the few
+// particles of a range whose partners reach below a (a lattice row or so) are gathered after the
+// parallel loop. Either way each particle's sums run in the same order: any thread count gives
+// the same bits.
+//
+// Why fused: the slots (80 bytes per pair) and the bond force slots are written and read back
+// while in cache (a partner's slots are at most a lattice row behind), instead of streaming both
+// arrays from memory a second time in a separate gather (bench/README.md, "Memory per particle").
+//
+// Needs: world polygons, the neighbour list and its incidence, the bond incidence, and the wall
+// slots with their order by particle (ContactList::wallSlotsByParticle), all of this step.
+namespace polycrack {
+struct System;
+
+void sweepParticles(System& system);
+
+}  // namespace polycrack
