@@ -19,7 +19,7 @@ PairOutcome detectPair(const PolygonArray& worldPolygon, const std::vector<Vec2>
   }
   const PolygonView p = worldPolygon[i];
   const PolygonView q = worldPolygon[j];
-  if (!m->overlapped) {
+  if (!m->overlapped()) {
     Vec2 s = m->direction == Vec2{} ? centres : m->direction;
     if (findSeparatingVector(p, q, &s, kSeparatingVectorIterations)) {
       m->direction = s;
@@ -32,11 +32,9 @@ PairOutcome detectPair(const PolygonArray& worldPolygon, const std::vector<Vec2>
     }
   }
   if (intersectConvex(p, q, g)) {
-    m->overlapped = true;
-    m->direction = Vec2{};
+    m->markOverlapped();
     return PairOutcome::Contact;
   }
-  m->overlapped = false;
   m->direction = centres;
   return PairOutcome::ClippedApart;
 }

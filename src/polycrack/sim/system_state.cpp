@@ -116,8 +116,8 @@ void saveSystemState(BinaryWriter& out, const System& s) {
   out.boolean(memoryAligned);
   if (memoryAligned) {
     for (const PairMemory& m : s.pairMemory) {
-      out.boolean(m.overlapped);
-      if (!m.overlapped) out.vec2(m.direction);
+      out.boolean(m.overlapped());
+      if (!m.overlapped()) out.vec2(m.direction);
     }
   }
   out.size(s.narrowPhaseStatistics.separatedByCircle);
@@ -191,8 +191,11 @@ void loadSystemState(BinaryReader& outer, System& s) {
   s.pairMemory.assign(s.candidates.size(), PairMemory{});
   if (in.boolean()) {
     for (PairMemory& m : s.pairMemory) {
-      m.overlapped = in.boolean();
-      if (!m.overlapped) m.direction = in.vec2();
+      if (in.boolean()) {
+        m.markOverlapped();
+      } else {
+        m.direction = in.vec2();
+      }
     }
   }
   s.neighbours.valid = false;
