@@ -5,3 +5,6 @@ foreach(bench_source ${POLYCRACK_BENCH_SOURCES})
   add_executable(${bench_name} ${bench_source})
   target_link_libraries(${bench_name} PRIVATE polycrack benchmark::benchmark benchmark::benchmark_main)
 endforeach()
+# The cache probe of bench/README.md ("Memory per particle"): a plain driver for callgrind.
+add_executable(cache_probe ${CMAKE_CURRENT_SOURCE_DIR}/cache_probe.cpp)
+target_link_libraries(cache_probe PRIVATE polycrack)

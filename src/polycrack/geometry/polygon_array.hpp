@@ -71,16 +71,6 @@ class PolygonArray {
   Vec2* vertices() { return vertex_.data(); }
   std::size_t vertexCount() const { return vertex_.size(); }
 
-  // The entries as fixed-capacity polygons (output and pictures; allocates).
-  std::vector<ConvexPolygon> toPolygons() const {
-    std::vector<ConvexPolygon> out(size());
-    for (std::size_t i = 0; i < size(); ++i) {
-      out[i].count = slot_[i].count;
-      for (int v = 0; v < slot_[i].count; ++v) out[i][v] = vertex_[start_[i] + static_cast<std::uint32_t>(v)];
-    }
-    return out;
-  }
-
  private:
   void rebind() {
     for (std::size_t i = 0; i < slot_.size(); ++i) slot_[i].vertices = vertex_.data() + start_[i];

@@ -80,7 +80,7 @@ struct ContextDeleter {
 
 void setColour(cairo_t* cr, Rgb c, double alpha = 1.0) { cairo_set_source_rgba(cr, c.r, c.g, c.b, alpha); }
 
-void polygonPath(cairo_t* cr, const PictureLayout& layout, const ConvexPolygon& polygon) {
+void polygonPath(cairo_t* cr, const PictureLayout& layout, PolygonView polygon) {
   for (int v = 0; v < polygon.count; ++v) {
     const Vec2 p = layout.toPixel(polygon[v]);
     if (v == 0) cairo_move_to(cr, p.x, p.y);
@@ -186,7 +186,8 @@ PictureLayout layoutPicture(const PictureScene& scene) {
     lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
     hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
   };
-  for (const ConvexPolygon& polygon : scene.polygons) {
+  for (std::size_t p = 0; p < scene.polygons.size(); ++p) {
+    const PolygonView polygon = scene.polygons[p];
     for (int v = 0; v < polygon.count; ++v) include(polygon[v]);
   }
   for (const WorldBox& box : scene.platens) {

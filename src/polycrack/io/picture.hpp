@@ -12,6 +12,7 @@
 
 #include "polycrack/core/vec2.hpp"
 #include "polycrack/geometry/convex_polygon.hpp"
+#include "polycrack/geometry/polygon_list.hpp"
 #include "polycrack/io/colormap.hpp"
 
 namespace polycrack {
@@ -31,7 +32,7 @@ struct PictureScene {
   std::string title;  // "" = none
 
   // Particles (world coordinates [m]).
-  std::span<const ConvexPolygon> polygons;
+  PolygonList polygons;
   Rgb fill{0.78, 0.74, 0.66};          // used when `values` is empty
   std::span<const double> values;      // one per polygon, in SI units; NaN = no value (grey)
   Colormap colormap = Colormap::Sequential;

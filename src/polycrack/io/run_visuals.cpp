@@ -94,12 +94,11 @@ RunVisuals::RunVisuals(fs::path dir, const Specimen& specimen, const SimulationP
       rveRadius_(rveRadius(parameters)) {}
 
 void RunVisuals::writeSpecimen(const System& s) {
-  const std::vector<ConvexPolygon> polygons = s.worldPolygon.toPolygons();
-  writeSpecimenVtp(dir_ / "vtk" / "specimen.vtp", polygons, s.position, s.bonds.first, s.bonds.second);
+  writeSpecimenVtp(dir_ / "vtk" / "specimen.vtp", s.worldPolygon, s.position, s.bonds.first, s.bonds.second);
   PictureScene scene;
   scene.title = "specimen: " + std::to_string(s.particleCount()) + " particles, " + std::to_string(s.bonds.size()) +
                 " bars";
-  scene.polygons = polygons;
+  scene.polygons = s.worldPolygon;
   scene.centroids = s.position;
   scene.barFirst = s.bonds.first;
   scene.barSecond = s.bonds.second;
@@ -133,7 +132,7 @@ void RunVisuals::writeFrame(const System& s, double time_s, const std::string& t
                               {"eps_yy", 1, f.strainYy}, {"eps_xy", 1, f.strainXy}};
   VtkOptions options;
   options.time_s = time_s;
-  writeParticlesVtp(dir_ / "vtk" / particles, s.worldPolygon.toPolygons(), fields, options);
+  writeParticlesVtp(dir_ / "vtk" / particles, s.worldPolygon, fields, options);
   const CellField barFields[] = {{"strain", 1, s.bonds.strain}};
   writeBarsVtp(dir_ / "vtk" / bars, s.position, s.bonds.first, s.bonds.second, s.bonds.broken, barFields, options);
   collection_.add(time_s, particles, 0);

@@ -140,12 +140,13 @@ class VtpStream {
 
 }  // namespace
 
-void writeParticlesVtp(const std::filesystem::path& file, std::span<const ConvexPolygon> polygons,
+void writeParticlesVtp(const std::filesystem::path& file, PolygonList polygons,
                        std::span<const CellField> fields, const VtkOptions& options) {
   std::vector<double> xyz;
   std::vector<std::int64_t> connectivity, offsets;
   offsets.reserve(polygons.size());
-  for (const ConvexPolygon& polygon : polygons) {
+  for (std::size_t i = 0; i < polygons.size(); ++i) {
+    const PolygonView polygon = polygons[i];
     for (int v = 0; v < polygon.count; ++v) {
       connectivity.push_back(static_cast<std::int64_t>(xyz.size() / 3));
       xyz.insert(xyz.end(), {polygon[v].x, polygon[v].y, 0.0});
@@ -195,7 +196,7 @@ void writeBarsVtp(const std::filesystem::path& file, std::span<const Vec2> centr
   out.finish();
 }
 
-void writeSpecimenVtp(const std::filesystem::path& file, std::span<const ConvexPolygon> polygons,
+void writeSpecimenVtp(const std::filesystem::path& file, PolygonList polygons,
                       std::span<const Vec2> centroids, std::span<const std::uint32_t> firstParticle,
                       std::span<const std::uint32_t> secondParticle, const VtkOptions& options) {
   const std::size_t particleCount = polygons.size(), barCount = firstParticle.size();
@@ -205,7 +206,8 @@ void writeSpecimenVtp(const std::filesystem::path& file, std::span<const ConvexP
   // Points: every polygon's vertices, then the centroids (the bar ends).
   std::vector<double> xyz;
   std::vector<std::int64_t> polyConnectivity, polyOffsets, lineConnectivity, lineOffsets;
-  for (const ConvexPolygon& polygon : polygons) {
+  for (std::size_t i = 0; i < polygons.size(); ++i) {
+    const PolygonView polygon = polygons[i];
     for (int v = 0; v < polygon.count; ++v) {
       polyConnectivity.push_back(static_cast<std::int64_t>(xyz.size() / 3));
       xyz.insert(xyz.end(), {polygon[v].x, polygon[v].y, 0.0});

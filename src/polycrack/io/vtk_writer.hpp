@@ -11,6 +11,7 @@
 
 #include "polycrack/core/vec2.hpp"
 #include "polycrack/geometry/convex_polygon.hpp"
+#include "polycrack/geometry/polygon_list.hpp"
 
 namespace polycrack {
 
@@ -33,7 +34,7 @@ struct VtkOptions {
 };
 
 // One polygon cell per particle, vertices in world coordinates (z = 0) [m].
-void writeParticlesVtp(const std::filesystem::path& file, std::span<const ConvexPolygon> polygons,
+void writeParticlesVtp(const std::filesystem::path& file, PolygonList polygons,
                        std::span<const CellField> fields, const VtkOptions& options = {});
 
 // One line cell per bar from centroid firstParticle[b] to centroid secondParticle[b]; the points
@@ -47,7 +48,7 @@ void writeBarsVtp(const std::filesystem::path& file, std::span<const Vec2> centr
 // particle centroids (points after the polygons' vertices). Cell data, over all cells (VTK
 // numbers the lines before the polys): `particle` (the particle index, -1 on bars), `bar_first`
 // and `bar_second` (the end particle indices of a bar, -1 on particles).
-void writeSpecimenVtp(const std::filesystem::path& file, std::span<const ConvexPolygon> polygons,
+void writeSpecimenVtp(const std::filesystem::path& file, PolygonList polygons,
                       std::span<const Vec2> centroids, std::span<const std::uint32_t> firstParticle,
                       std::span<const std::uint32_t> secondParticle, const VtkOptions& options = {});
 

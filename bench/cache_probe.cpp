@@ -1,0 +1,81 @@
+// Cache probe (not a Google Benchmark case): the cube of examples/cube.toml at particle size A,
+// WARM steps, then MEASURED steps bracketed by callgrind's instrumentation requests, so that
+//   valgrind --tool=callgrind --instr-atstart=no --cache-sim=yes --D1=49152,12,64
+//     --LL=2097152,16,64 build-rel/bench/cache_probe 0.0014 100 20      (one command line)
+// counts instructions and D1 / "LL" (here: the 2 MiB L2 of one core) misses of the steps alone
+// (bench/README.md, "Memory per particle"). Prints the bytes per particle of the System's arrays
+// (capacity x element size) and the CPU time per particle-step of the measured steps.
+// usage: cache_probe A WARM MEASURED   (run from the repository root: reads examples/cube.toml)
+#include <time.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#if __has_include(<valgrind/callgrind.h>)
+#include <valgrind/callgrind.h>
+#else
+#define CALLGRIND_START_INSTRUMENTATION
+#define CALLGRIND_STOP_INSTRUMENTATION
+#endif
+
+#include "polycrack/io/config.hpp"
+#include "polycrack/sim/compression_test.hpp"
+#include "polycrack/sim/step.hpp"
+#include "polycrack/specimen/generator.hpp"
+
+using namespace polycrack;
+
+namespace {
+
+template <class V>
+double bytes(const V& v) { return static_cast<double>(v.capacity() * sizeof(typename V::value_type)); }
+
+double cpuSeconds() {
+  timespec t;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 4) {
+    std::fprintf(stderr, "usage: cache_probe A WARM MEASURED\n");
+    return 2;
+  }
+  const std::string a = argv[1];
+  const int warm = std::atoi(argv[2]), measured = std::atoi(argv[3]);
+  const SimulationParameters p = loadConfig(
+      "examples/cube.toml", {"specimen.particle_size=" + a, "output.every=100000000", "run.max_steps=100000000"});
+  CompressionTest test(p, generateSpecimen(p.specimen));
+  System& s = test.system();
+  for (int k = 0; k < warm; ++k) step(s);
+  const double n = s.particleCount();
+  std::printf("particles %.0f  pairs %zu  bonds %zu  world vertices %zu\n", n, s.candidates.size(), s.bonds.size(),
+              s.worldPolygon.vertexCount());
+  std::printf("sizeof: ParticleShape %zu  ContactSlot %zu  PairMemory %zu\n", sizeof(ParticleShape), sizeof(ContactSlot),
+              sizeof(PairMemory));
+#define POLYCRACK_BYTES(x) std::printf("  %-28s %7.1f B/particle\n", #x, bytes(s.x) / n)
+  std::printf("  %-28s %7.1f B/particle\n", "worldPolygon + localPolygon",
+              2.0 * (16.0 * static_cast<double>(s.worldPolygon.vertexCount()) + 20.0 * n) / n);
+  POLYCRACK_BYTES(shape);
+  POLYCRACK_BYTES(contacts.particlePairs);
+  POLYCRACK_BYTES(pairMemory);
+  POLYCRACK_BYTES(candidates.first);
+  POLYCRACK_BYTES(neighbours.asSecond);
+  POLYCRACK_BYTES(neighbours.previousMemory);
+  POLYCRACK_BYTES(bonds.restLength);
+  POLYCRACK_BYTES(bonds.forceOnFirst);
+  POLYCRACK_BYTES(bondIncidence.entries);
+#undef POLYCRACK_BYTES
+  const double c0 = cpuSeconds();
+  CALLGRIND_START_INSTRUMENTATION;
+  for (int k = 0; k < measured; ++k) step(s);
+  CALLGRIND_STOP_INSTRUMENTATION;
+  const double c1 = cpuSeconds();
+  std::printf("CPU ns per particle-step %.1f  (active contacts %zu)\n", 1e9 * (c1 - c0) / (n * measured),
+              s.contacts.activeCount);
+  std::printf("check: x_0 = %.17g, upper platen reaction = %.17g\n", s.position[0].x, s.walls[1].reaction.y);
+  return 0;
+}
