@@ -12,6 +12,7 @@
 #include "polycrack/force/bonds.hpp"
 #include "polycrack/force/contact_law.hpp"
 #include "polycrack/geometry/convex_polygon.hpp"
+#include "polycrack/geometry/polygon_array.hpp"
 
 namespace polycrack {
 
@@ -54,7 +55,7 @@ struct System {
   std::vector<Vec2> externalForce;    // prescribed point load at the centroid [N], usually 0
   std::vector<Vec2> force;            // total force of the last evaluation [N]
   std::vector<double> torque;         // about the centroid [N m]
-  std::vector<ConvexPolygon> worldPolygon;  // cached world vertices of the current positions
+  PolygonArray worldPolygon;          // cached world vertices of the current positions (flat)
 
   // --- particles: constants ---
   std::vector<double> mass;           // m = rho A d [kg]
@@ -63,6 +64,7 @@ struct System {
   std::vector<double> equivalentRadius;  // r = sqrt(A / pi) [m]
   std::vector<double> boundingRadius;    // [m]
   std::vector<ParticleShape> shape;      // reference shape about the centroid (cold)
+  PolygonArray localPolygon;             // shape[i].local, flat: what the world-polygon stage reads
   std::vector<Vec2> initialPosition;     // [m] (cold, for displacements)
 
   // --- rigid walls and platens ---
@@ -88,6 +90,7 @@ struct System {
   ContactList contacts;               // slot k <-> candidate k
   BondIncidence bondIncidence;        // built at the first gather
   NarrowPhaseStatistics narrowPhaseStatistics;  // of the last force evaluation
+  std::vector<std::uint32_t> sweepDeferredEnd;  // per thread of the sweep (sim/particle_sweep)
 
   std::uint32_t particleCount() const { return static_cast<std::uint32_t>(position.size()); }
 };

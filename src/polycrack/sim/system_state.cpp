@@ -123,8 +123,8 @@ void saveSystemState(BinaryWriter& out, const System& s) {
   out.boolean(memoryAligned);
   if (memoryAligned) {
     for (const PairMemory& m : s.pairMemory) {
-      out.boolean(m.overlapped);
-      if (!m.overlapped) out.vec2(m.direction);
+      out.boolean(m.overlapped());
+      if (!m.overlapped()) out.vec2(m.direction);
     }
   }
   // The neighbour list's build positions: resume rebuilds the same list from them, so that it
@@ -215,8 +215,11 @@ void loadSystemState(BinaryReader& outer, System& s) {
   s.pairMemory.assign(s.candidates.size(), PairMemory{});
   if (in.boolean()) {
     for (PairMemory& m : s.pairMemory) {
-      m.overlapped = in.boolean();
-      if (!m.overlapped) m.direction = in.vec2();
+      if (in.boolean()) {
+        m.markOverlapped();
+      } else {
+        m.direction = in.vec2();
+      }
     }
   }
   s.neighbours.valid = false;
@@ -248,7 +251,14 @@ void loadSystemState(BinaryReader& outer, System& s) {
   s.narrowPhaseStatistics.clipped = static_cast<std::size_t>(in.u64());
   in.expectEnd();
   // Derived: the world polygons, exactly as the step's "world polygons" stage computes them.
-  s.worldPolygon.resize(n);
+  if (s.worldPolygon.size() != n || s.localPolygon.size() != n) {
+    s.worldPolygon.clear();
+    s.localPolygon.clear();
+    for (const ParticleShape& shape : s.shape) {
+      s.worldPolygon.push_back(shape.local);
+      s.localPolygon.push_back(shape.local);
+    }
+  }
   for (std::size_t i = 0; i < n; ++i) {
     placeShape(s.shape[i], s.position[i], Rotation::fromAngle(s.angle[i]), &s.worldPolygon[i]);
   }
