@@ -6,19 +6,19 @@
 #include "polycrack/core/parallel.hpp"
 
 namespace polycrack {
+namespace {
 
-void halfKick(System& s) {
-  const double h = 0.5 * s.timeStep;
-  const std::int64_t n = s.particleCount();
-#pragma omp parallel for schedule(static) if (n >= kParallelMinimumItems)
-  for (std::int64_t ii = 0; ii < n; ++ii) {
-    const std::size_t i = static_cast<std::size_t>(ii);
-    s.velocity[i] += h * (s.inverseMass[i] * s.force[i] + s.gravity);
-    s.angularVelocity[i] += h * s.inverseInertia[i] * s.torque[i];
-  }
+// v += h (F/m + g), omega += h tau/theta for particle i.
+inline void kick(System& s, std::size_t i, double h) {
+  s.velocity[i] += h * (s.inverseMass[i] * s.force[i] + s.gravity);
+  s.angularVelocity[i] += h * s.inverseInertia[i] * s.torque[i];
 }
 
-namespace {
+// x += dt v, phi += dt omega for particle i.
+inline void move(System& s, std::size_t i, double dt) {
+  s.position[i] += dt * s.velocity[i];
+  s.angle[i] += dt * s.angularVelocity[i];
+}
 
 void moveWalls(System& s) {
   const double dt = s.timeStep;
@@ -31,16 +31,11 @@ void moveWalls(System& s) {
 
 }  // namespace
 
-void drift(System& s) {
-  const double dt = s.timeStep;
+void halfKick(System& s) {
+  const double h = 0.5 * s.timeStep;
   const std::int64_t n = s.particleCount();
 #pragma omp parallel for schedule(static) if (n >= kParallelMinimumItems)
-  for (std::int64_t ii = 0; ii < n; ++ii) {
-    const std::size_t i = static_cast<std::size_t>(ii);
-    s.position[i] += dt * s.velocity[i];
-    s.angle[i] += dt * s.angularVelocity[i];
-  }
-  moveWalls(s);
+  for (std::int64_t ii = 0; ii < n; ++ii) kick(s, static_cast<std::size_t>(ii), h);
 }
 
 void halfKickAndDrift(System& s) {
@@ -50,10 +45,8 @@ void halfKickAndDrift(System& s) {
 #pragma omp parallel for schedule(static) if (n >= kParallelMinimumItems)
   for (std::int64_t ii = 0; ii < n; ++ii) {
     const std::size_t i = static_cast<std::size_t>(ii);
-    s.velocity[i] += h * (s.inverseMass[i] * s.force[i] + s.gravity);
-    s.angularVelocity[i] += h * s.inverseInertia[i] * s.torque[i];
-    s.position[i] += dt * s.velocity[i];
-    s.angle[i] += dt * s.angularVelocity[i];
+    kick(s, i, h);
+    move(s, i, dt);
   }
   moveWalls(s);
 }

@@ -5,11 +5,9 @@ struct System;
 
 // v += dt/2 (F/m + g), omega += dt/2 tau/theta. Reads force, torque; writes velocities.
 void halfKick(System& system);
-// x += dt v, phi += dt omega; walls advance with their prescribed velocity. Writes positions.
-void drift(System& system);
-// halfKick then drift in one pass over the particles (the same operations per particle, so the
-// same bits: a particle's drift reads only its own new velocity). One sweep of the particle
-// arrays instead of two.
+// halfKick, then the drift x += dt v, phi += dt omega, in one pass over the particles (a
+// particle's drift reads only its own new velocity); the walls advance with their prescribed
+// velocity. Writes velocities and positions.
 void halfKickAndDrift(System& system);
 
 }  // namespace polycrack
