@@ -10,9 +10,8 @@
 // Reads the world polygons and each pair's memory of the previous step; writes slot k and the
 // memory k of every candidate k (each pair only its own: any thread count gives the same).
 //
-// detectPair is the test of one pair; the step (sim/step) calls it in its fused "narrow phase +
-// contact law" loop, so that a contact's slot is written once, with its force, while in cache.
-// narrowPhase is the same loop without the law.
+// detectPair is the test of one pair; the step's sweep (sim/particle_sweep) calls it with the
+// contact law at once, so that a contact's slot is written once, with its force, while in cache.
 #include <cstdint>
 #include <vector>
 
@@ -54,9 +53,5 @@ inline void countOutcome(PairOutcome outcome, std::size_t* byCircle, std::size_t
   }
 }
 
-void narrowPhase(const PolygonArray& worldPolygon, const std::vector<Vec2>& position,
-                 const std::vector<double>& boundingRadius, const CandidatePairs& candidates,
-                 std::vector<PairMemory>* memory, std::vector<ContactSlot>* slots,
-                 NarrowPhaseStatistics* statistics = nullptr);
 
 }  // namespace polycrack

@@ -8,15 +8,10 @@
 #include "polycrack/integrate/verlet.hpp"
 #include "polycrack/sim/particle_sweep.hpp"
 #include "polycrack/sim/system.hpp"
-#include "polycrack/core/assert.hpp"
 #include "polycrack/core/parallel.hpp"
 
 namespace polycrack {
-namespace {
 
-// Stage "world polygons": reads positions, angles and the flat local vertices, writes the flat
-// world vertices, x_v = x_i + R(phi_i) l_v (placeShape's arithmetic). Both arrays share one row
-// layout: entry i of localPolygon and of worldPolygon have the same vertex count.
 void updateWorldPolygons(System& s) {
   const std::int64_t n = s.particleCount();
   const std::uint32_t* start = s.localPolygon.start();
@@ -30,6 +25,8 @@ void updateWorldPolygons(System& s) {
     for (std::uint32_t v = start[i]; v < start[i + 1]; ++v) world[v] = x + rotation.apply(local[v]);
   }
 }
+
+namespace {
 
 // Stage "neighbour list": rebuilt (linked cells, sorted pairs, memory carried over) only when
 // some centroid has moved more than half the skin since the last build.

@@ -9,6 +9,12 @@
 namespace polycrack {
 struct System;
 
+// Stage "world polygons": reads positions, angles and the flat local vertices, writes the flat
+// world vertices x_v = x_i + R(phi_i) l_v (placeShape's arithmetic). Both arrays share one row
+// layout: entry i of localPolygon and of worldPolygon have the same vertex count. Also used to
+// rebuild them on restoring a checkpoint.
+void updateWorldPolygons(System& system);
+
 // Computes every force and torque from the current state (used once before the first step and
 // inside step()).
 void computeForces(System& system);

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <string>
 
+#include "polycrack/sim/step.hpp"
+
 namespace polycrack {
 namespace {
 
@@ -259,9 +261,7 @@ void loadSystemState(BinaryReader& outer, System& s) {
       s.localPolygon.push_back(shape.local);
     }
   }
-  for (std::size_t i = 0; i < n; ++i) {
-    placeShape(s.shape[i], s.position[i], Rotation::fromAngle(s.angle[i]), &s.worldPolygon[i]);
-  }
+  updateWorldPolygons(s);
 }
 
 std::uint64_t systemFingerprint(const System& s) {
