@@ -1,24 +1,29 @@
 #include "polycrack/geometry/convex_intersection.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace polycrack {
 namespace {
 
+// Most vertices an overlap polygon can have: each half-plane adds at most one vertex to a convex
+// polygon, so n + m <= 32 holds in exact arithmetic; round-off could add more only when both
+// polygons are near capacity.
+constexpr int kMaxOverlapVertices = 2 * kMaxPolygonVertices;
+
 // Overlap polygon under construction: vertices and, per vertex, whether the edge that leaves
 // it lies on q's outline (true) or on p's outline (false).
 // Plain coordinates, no default member initialisers: Vec2's would zero the whole buffer on every
-// call (a measured third of the clipping time).
+// call (a measured third of the clipping time). Two entries of slack: the clip pass writes its
+// candidate vertices before it knows whether it keeps them.
 struct LabelledPolygon {
-  double x[2 * kMaxPolygonVertices];
-  double y[2 * kMaxPolygonVertices];
-  bool onQ[2 * kMaxPolygonVertices];
+  double x[kMaxOverlapVertices + 2];
+  double y[kMaxOverlapVertices + 2];
+  bool onQ[kMaxOverlapVertices + 2];
   int count;
   Vec2 vertex(int k) const { return {x[k], y[k]}; }
-  // Each half-plane adds at most one vertex to a convex polygon, so n + m <= 32 holds in exact
-  // arithmetic; round-off could add more only when both polygons are near capacity.
   void set(int k, Vec2 v, bool q) {
-    POLYCRACK_ASSERT(k < 2 * kMaxPolygonVertices, "overlap polygon capacity exceeded");
+    POLYCRACK_ASSERT(k < kMaxOverlapVertices, "overlap polygon capacity exceeded");
     x[k] = v.x; y[k] = v.y; onQ[k] = q;
   }
 };
@@ -50,9 +55,13 @@ const LabelledPolygon* clipLabelled(PolygonView p, PolygonView q, LabelledPolygo
   for (int j = 0; j < q.count; ++j) {
     const Vec2 e = q[j + 1 == q.count ? 0 : j + 1] - q[j];
     const double facing = dot(rightPerp(e), towardsP);
-    if (facing > best) { best = facing; first = j; }
+    // Selects, not branches (which edge wins is data, and a mispredicted branch costs more than
+    // the whole comparison): first = j where facing > best, by a mask.
+    const int better = facing > best;
+    best = std::max(best, facing);
+    first ^= (first ^ j) & -better;
   }
-  double side[2 * kMaxPolygonVertices];
+  double side[kMaxOverlapVertices];
   for (int jj = 0; jj < q.count && cur->count > 0; ++jj) {
     const int j = first + jj < q.count ? first + jj : first + jj - q.count;
     const Vec2 a = q[j];
@@ -64,23 +73,36 @@ const LabelledPolygon* clipLabelled(PolygonView p, PolygonView q, LabelledPolygo
       anyOutside |= side[k] < 0.0;
     }
     if (!anyOutside) continue;  // this line clips nothing
-    next->count = 0;
-    for (int k = 0; k < cur->count; ++k) {
-      const int k1 = k + 1 == cur->count ? 0 : k + 1;
+    // Per edge k -> k1 of the current polygon: keep vertex k when inside, then add the crossing
+    // point with line j when the edge crosses it: the exit point (inside -> outside; the edge
+    // after it runs along q's line j) or the entry point (outside -> inside; on the original
+    // edge, with its label). Both candidates are written unconditionally and kept by advancing
+    // the count (branch-free: the inside/outside pattern is data and mispredicted branches were
+    // most of the clip's time); a candidate not kept is overwritten by the next write. The point
+    // is vk + t (v_k1 - vk) with t = sc / (sc - sn); for a kept crossing sc and sn have opposite
+    // signs (or one is 0), so t is in [0, 1]; for the others t may be inf or NaN and is unused.
+    const int n = cur->count;
+    int out = 0;
+    for (int k = 0; k < n; ++k) {
+      POLYCRACK_ASSERT(out <= kMaxOverlapVertices, "overlap polygon capacity exceeded");
+      const int k1 = k + 1 == n ? 0 : k + 1;
       const double sc = side[k];
       const double sn = side[k1];
-      const Vec2 vk = cur->vertex(k);
-      if (sc >= 0.0) {
-        next->set(next->count++, vk, cur->onQ[k]);
-        if (sn < 0.0) {  // leaves the half-plane: exit point, then the edge runs along q's line j
-          const double t = sc / (sc - sn);
-          next->set(next->count++, vk + t * (cur->vertex(k1) - vk), true);
-        }
-      } else if (sn >= 0.0) {  // enters the half-plane: entry point on the original edge
-        const double t = sc / (sc - sn);
-        next->set(next->count++, vk + t * (cur->vertex(k1) - vk), cur->onQ[k]);
-      }
+      const bool inside = sc >= 0.0;
+      const bool crosses = inside != (sn >= 0.0);
+      const double xk = cur->x[k], yk = cur->y[k];
+      next->x[out] = xk;
+      next->y[out] = yk;
+      next->onQ[out] = cur->onQ[k];
+      out += inside;
+      const double t = sc / (sc - sn);
+      next->x[out] = xk + t * (cur->x[k1] - xk);
+      next->y[out] = yk + t * (cur->y[k1] - yk);
+      next->onQ[out] = inside | cur->onQ[k];  // bitwise: no branch
+      out += crosses;
     }
+    POLYCRACK_ASSERT(out <= kMaxOverlapVertices, "overlap polygon capacity exceeded");
+    next->count = out;
     LabelledPolygon* swap = cur;
     cur = next;
     next = swap;
@@ -99,7 +121,7 @@ double shoelace(const LabelledPolygon& o) {
 
 // Centroid of the overlap (for the degenerate containment case).
 Vec2 overlapCentroid(const LabelledPolygon& o) {
-  Vec2 v[2 * kMaxPolygonVertices];
+  Vec2 v[kMaxOverlapVertices];
   for (int k = 0; k < o.count; ++k) v[k] = o.vertex(k);
   return centroid(v, o.count);
 }

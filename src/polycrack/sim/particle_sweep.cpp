@@ -85,6 +85,13 @@ std::size_t firstWallSlotFrom(const System& s, std::uint32_t i) {
       order.begin());
 }
 
+// The term b when `keep`, else -0.0: the exact identity of addition (x + -0.0 == x for every x,
+// either zero included), so that a sum takes or skips a term without a branch and with the same
+// bits as an `if`. Whether a slot is active, or which end of a bond a particle is, is data that
+// a branch predictor guesses wrong about once in a few times.
+inline double termOrIdentity(bool keep, double b) { return keep ? b : -0.0; }
+inline Vec2 termOrIdentity(bool keep, Vec2 b) { return {termOrIdentity(keep, b.x), termOrIdentity(keep, b.y)}; }
+
 // Step 3 for particle i. `wallCursor` is an entry of the wall slots' particle order at or before
 // i's first; it returns past i's last.
 void gatherParticle(System& s, std::uint32_t i, std::size_t* wallCursor, SweepCounts* counts) {
@@ -94,16 +101,14 @@ void gatherParticle(System& s, std::uint32_t i, std::size_t* wallCursor, SweepCo
   double torque = 0.0;
   for (std::uint32_t a = list.secondStart[i]; a < list.secondStart[i + 1]; ++a) {
     const ContactSlot& c = pairs[list.asSecond[a]];
-    if (!c.active) continue;
-    force += c.force;
-    torque += c.torqueSecond;
+    force += termOrIdentity(c.active, c.force);
+    torque += termOrIdentity(c.active, c.torqueSecond);
   }
   for (std::uint32_t k = list.firstStart[i]; k < list.firstStart[i + 1]; ++k) {
     const ContactSlot& c = pairs[k];
-    if (!c.active) continue;
-    ++counts->activePairs;  // each active pair counted once, at its first particle
-    force -= c.force;
-    torque += c.torqueFirst;
+    counts->activePairs += c.active;  // each active pair counted once, at its first particle
+    force += termOrIdentity(c.active, -c.force);  // a - b == a + (-b) exactly
+    torque += termOrIdentity(c.active, c.torqueFirst);
   }
   const std::vector<std::uint32_t>& order = s.contacts.wallSlotsByParticle;
   const std::vector<std::uint32_t>& wallParticle = s.contacts.wallCandidates.particle;
@@ -121,13 +126,9 @@ void gatherParticle(System& s, std::uint32_t i, std::size_t* wallCursor, SweepCo
   for (std::uint32_t e = inc.start[i]; e < inc.start[i + 1]; ++e) {
     const std::uint32_t k = inc.entries[e] >> 1;
     if (b.broken[k]) continue;
-    if ((inc.entries[e] & 1u) == 0) {
-      force += b.forceOnFirst[k];
-      torque += b.torqueFirst[k];
-    } else {
-      force -= b.forceOnFirst[k];
-      torque += b.torqueSecond[k];
-    }
+    const bool second = (inc.entries[e] & 1u) != 0;
+    force += second ? -b.forceOnFirst[k] : b.forceOnFirst[k];  // a - b == a + (-b) exactly
+    torque += second ? b.torqueSecond[k] : b.torqueFirst[k];
   }
   s.force[i] = force;
   s.torque[i] = torque;
