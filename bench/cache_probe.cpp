@@ -3,13 +3,23 @@
 //   valgrind --tool=callgrind --instr-atstart=no --cache-sim=yes --D1=49152,12,64
 //     --LL=2097152,16,64 build-rel/bench/cache_probe 0.0014 100 20      (one command line)
 // counts instructions and D1 / "LL" (here: the 2 MiB L2 of one core) misses of the steps alone
-// (bench/README.md, "Memory per particle"). Prints the bytes per particle of the System's arrays
-// (capacity x element size) and the CPU time per particle-step of the measured steps.
-// usage: cache_probe A WARM MEASURED   (run from the repository root: reads examples/cube.toml)
+// (bench/README.md, "Memory per particle"); --branch-sim=yes adds the mispredicted branches.
+// Prints the bytes per particle of the System's arrays (capacity x element size), the narrow
+// phase's outcomes and the CPU time per particle-step of the measured steps.
+// usage: cache_probe A WARM MEASURED [PRELOADED]   (run from the repository root)
+// PRELOADED: a state file. Without it the steps start from the unloaded specimen, whose bonded
+// neighbours all touch along their shared edges (neither separated nor overlapping: every such
+// pair goes through the separating vector, the axis test and the clip); with it they start from
+// the cube preloaded to 0.4 per mille of platen strain, as the step benchmarks do
+// (bench/preloaded_cube.hpp). A missing file is made first, by running the test there natively
+// (run the probe once outside valgrind to make it; under valgrind it only restores it).
 #include <time.h>
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #if __has_include(<valgrind/callgrind.h>)
@@ -19,6 +29,7 @@
 #define CALLGRIND_STOP_INSTRUMENTATION
 #endif
 
+#include "polycrack/io/checkpoint.hpp"
 #include "polycrack/io/config.hpp"
 #include "polycrack/sim/compression_test.hpp"
 #include "polycrack/sim/step.hpp"
@@ -40,15 +51,29 @@ double cpuSeconds() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 4) {
-    std::fprintf(stderr, "usage: cache_probe A WARM MEASURED\n");
+  if (argc != 4 && argc != 5) {
+    std::fprintf(stderr, "usage: cache_probe A WARM MEASURED [PRELOADED]\n");
     return 2;
   }
   const std::string a = argv[1];
   const int warm = std::atoi(argv[2]), measured = std::atoi(argv[3]);
   const SimulationParameters p = loadConfig(
-      "examples/cube.toml", {"specimen.particle_size=" + a, "output.every=100000000", "run.max_steps=100000000"});
+      "examples/cube.toml", {"specimen.particle_size=" + a, "output.every=100", "run.max_steps=100000000"});
   CompressionTest test(p, generateSpecimen(p.specimen));
+  if (argc == 5) {
+    const std::filesystem::path file = argv[4];
+    std::string payload;
+    if (!std::filesystem::exists(file)) {
+      const double target = 0.4e-3 * test.initialHeight();
+      while (test.series().empty() || test.series().back().displacement < target) test.advance();
+      encodeCheckpointPayload(test, p, CheckpointRunInfo{}, &payload);
+      std::ofstream(file, std::ios::binary).write(payload.data(), static_cast<std::streamsize>(payload.size()));
+    } else {
+      std::ifstream in(file, std::ios::binary);
+      payload.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+      restoreCheckpointPayload(payload, file.string(), test);
+    }
+  }
   System& s = test.system();
   for (int k = 0; k < warm; ++k) step(s);
   const double n = s.particleCount();
@@ -76,6 +101,9 @@ int main(int argc, char** argv) {
   const double c1 = cpuSeconds();
   std::printf("CPU ns per particle-step %.1f  (active contacts %zu)\n", 1e9 * (c1 - c0) / (n * measured),
               s.contacts.activeCount);
+  const NarrowPhaseStatistics& np = s.narrowPhaseStatistics;
+  std::printf("last step's pairs: circle %zu  separating vector %zu  axis %zu  clipped %zu\n", np.separatedByCircle,
+              np.separatedByVector, np.separatedByAxis, np.clipped);
   std::printf("check: x_0 = %.17g, upper platen reaction = %.17g\n", s.position[0].x, s.walls[1].reaction.y);
   return 0;
 }

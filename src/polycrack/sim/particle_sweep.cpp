@@ -1,6 +1,7 @@
 #include "polycrack/sim/particle_sweep.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cstdint>
 
 #ifdef _OPENMP
@@ -85,12 +86,31 @@ std::size_t firstWallSlotFrom(const System& s, std::uint32_t i) {
       order.begin());
 }
 
+// Branch-free selections for the gather, by bit masks (GCC 12 compiles the plain `?:` on doubles
+// to a branch): whether a slot is active, or which end of a bond a particle is, is data that a
+// branch predictor guesses wrong about once in a few times, and each miss costs more than the
+// whole term. Same bits as the `if` they replace.
+inline std::uint64_t maskOf(bool b) { return -static_cast<std::uint64_t>(b); }  // all ones when true
+
 // The term b when `keep`, else -0.0: the exact identity of addition (x + -0.0 == x for every x,
-// either zero included), so that a sum takes or skips a term without a branch and with the same
-// bits as an `if`. Whether a slot is active, or which end of a bond a particle is, is data that
-// a branch predictor guesses wrong about once in a few times.
-inline double termOrIdentity(bool keep, double b) { return keep ? b : -0.0; }
+// either zero included), so that a sum takes or skips a term.
+inline double termOrIdentity(bool keep, double b) {
+  const std::uint64_t m = maskOf(keep);
+  return std::bit_cast<double>((std::bit_cast<std::uint64_t>(b) & m) | (~m & 0x8000000000000000ull));
+}
 inline Vec2 termOrIdentity(bool keep, Vec2 b) { return {termOrIdentity(keep, b.x), termOrIdentity(keep, b.y)}; }
+
+// -b when `negate`, else b: a flip of the sign bit is exactly IEEE negation, and a + (-b) == a - b.
+inline double negatedIf(bool negate, double b) {
+  return std::bit_cast<double>(std::bit_cast<std::uint64_t>(b) ^ (maskOf(negate) & 0x8000000000000000ull));
+}
+inline Vec2 negatedIf(bool negate, Vec2 b) { return {negatedIf(negate, b.x), negatedIf(negate, b.y)}; }
+
+// a when `pickA`, else b.
+inline double either(bool pickA, double a, double b) {
+  const std::uint64_t m = maskOf(pickA);
+  return std::bit_cast<double>((std::bit_cast<std::uint64_t>(a) & m) | (std::bit_cast<std::uint64_t>(b) & ~m));
+}
 
 // Step 3 for particle i. `wallCursor` is an entry of the wall slots' particle order at or before
 // i's first; it returns past i's last.
@@ -107,7 +127,7 @@ void gatherParticle(System& s, std::uint32_t i, std::size_t* wallCursor, SweepCo
   for (std::uint32_t k = list.firstStart[i]; k < list.firstStart[i + 1]; ++k) {
     const ContactSlot& c = pairs[k];
     counts->activePairs += c.active;  // each active pair counted once, at its first particle
-    force += termOrIdentity(c.active, -c.force);  // a - b == a + (-b) exactly
+    force += termOrIdentity(c.active, -c.force);  // a + (-b) == a - b exactly
     torque += termOrIdentity(c.active, c.torqueFirst);
   }
   const std::vector<std::uint32_t>& order = s.contacts.wallSlotsByParticle;
@@ -127,8 +147,8 @@ void gatherParticle(System& s, std::uint32_t i, std::size_t* wallCursor, SweepCo
     const std::uint32_t k = inc.entries[e] >> 1;
     if (b.broken[k]) continue;
     const bool second = (inc.entries[e] & 1u) != 0;
-    force += second ? -b.forceOnFirst[k] : b.forceOnFirst[k];  // a - b == a + (-b) exactly
-    torque += second ? b.torqueSecond[k] : b.torqueFirst[k];
+    force += negatedIf(second, b.forceOnFirst[k]);
+    torque += either(second, b.torqueSecond[k], b.torqueFirst[k]);
   }
   s.force[i] = force;
   s.torque[i] = torque;
