@@ -55,9 +55,8 @@ inline void evaluateRow(System& s, std::uint32_t i, SweepCounts* counts) {
   const NeighbourList& list = s.neighbours;
   for (std::uint32_t k = list.firstStart[i]; k < list.firstStart[i + 1]; ++k) evaluatePair(s, k, counts);
   const BondIncidence& inc = s.bondIncidence;
-  for (std::uint32_t e = inc.start[i]; e < inc.start[i + 1]; ++e) {
-    if ((inc.entries[e] & 1u) != 0) continue;
-    const std::size_t k = inc.entries[e] >> 1;
+  for (std::uint32_t e = inc.firstStart[i]; e < inc.firstStart[i + 1]; ++e) {
+    const std::size_t k = inc.asFirst[e];
     if (s.bonds.broken[k]) continue;
     if (evaluateBond(s, k)) ++counts->newBreaks;
   }

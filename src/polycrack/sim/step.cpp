@@ -141,6 +141,16 @@ void updateBondIncidence(System& s) {
     inc.entries[cursor[s.bonds.first[k]]++] = static_cast<std::uint32_t>(2 * k);
     inc.entries[cursor[s.bonds.second[k]]++] = static_cast<std::uint32_t>(2 * k + 1);
   }
+  // The first-role entries, in the same order: what the sweep evaluates per particle.
+  inc.firstStart.assign(n + 1, 0);
+  inc.asFirst.clear();
+  inc.asFirst.reserve(s.bonds.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::uint32_t e = inc.start[i]; e < inc.start[i + 1]; ++e) {
+      if ((inc.entries[e] & 1u) == 0) inc.asFirst.push_back(inc.entries[e] >> 1);
+    }
+    inc.firstStart[i + 1] = static_cast<std::uint32_t>(inc.asFirst.size());
+  }
   inc.bondCount = s.bonds.size();
 }
 

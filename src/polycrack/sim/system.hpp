@@ -39,10 +39,13 @@ struct Wall {
 };
 
 // Bonds of each particle (CSR), for the gather by particle: entries[start[i] .. start[i + 1])
-// = 2 k + role (0: first, 1: second of bond k), in increasing k.
+// = 2 k + role (0: first, 1: second of bond k), in increasing k. And the bonds each particle is
+// the first of, for their evaluation: asFirst[firstStart[i] .. firstStart[i + 1]) = k, increasing.
 struct BondIncidence {
   std::vector<std::uint32_t> start;
   std::vector<std::uint32_t> entries;
+  std::vector<std::uint32_t> firstStart;
+  std::vector<std::uint32_t> asFirst;
   std::size_t bondCount = 0;  // bonds when built
 };
 
