@@ -34,6 +34,7 @@
 #include "polycrack/sim/compression_test.hpp"
 #include "polycrack/sim/step.hpp"
 #include "polycrack/specimen/generator.hpp"
+#include "preloaded_cube.hpp"
 
 using namespace polycrack;
 
@@ -64,14 +65,18 @@ int main(int argc, char** argv) {
     const std::filesystem::path file = argv[4];
     std::string payload;
     if (!std::filesystem::exists(file)) {
-      const double target = 0.4e-3 * test.initialHeight();
-      while (test.series().empty() || test.series().back().displacement < target) test.advance();
+      bench::preload(test);
       encodeCheckpointPayload(test, p, CheckpointRunInfo{}, &payload);
       std::ofstream(file, std::ios::binary).write(payload.data(), static_cast<std::streamsize>(payload.size()));
     } else {
       std::ifstream in(file, std::ios::binary);
       payload.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-      restoreCheckpointPayload(payload, file.string(), test);
+      try {
+        restoreCheckpointPayload(payload, file.string(), test);
+      } catch (const CheckpointError& e) {  // e.g. a state made at another particle size
+        std::fprintf(stderr, "cache_probe: %s\n", e.what());
+        return 2;
+      }
     }
   }
   System& s = test.system();

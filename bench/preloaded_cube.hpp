@@ -7,6 +7,13 @@
 
 namespace polycrack::bench {
 
+// Runs `test` until the platen has travelled 0.4 per mille of the specimen height (its series
+// rows, output.every steps apart, record the travel).
+inline void preload(CompressionTest& test) {
+  const double target = 0.4e-3 * test.initialHeight();
+  while (test.series().empty() || test.series().back().displacement < target) test.advance();
+}
+
 inline CompressionTest preloadedCube(double particleSize, BondModel model = BondModel::Bar) {
   SimulationParameters p;
   p.specimen.particleSize = particleSize;
@@ -16,8 +23,7 @@ inline CompressionTest preloadedCube(double particleSize, BondModel model = Bond
   p.bonds.damping = 1.0e5;
   p.output.every = 100;
   CompressionTest test(p, generateSpecimen(p.specimen));
-  const double target = 0.4e-3 * test.initialHeight();
-  while (test.series().empty() || test.series().back().displacement < target) test.advance();
+  preload(test);
   return test;
 }
 
