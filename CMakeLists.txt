@@ -49,7 +49,7 @@ target_compile_options(polycrack_options INTERFACE
   -Wall -Wextra -pedantic
   # GCC 12 reports false -Wrestrict positives inside std::string at -O3 (GCC bug 105329).
   $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>
-  # Results must not change with FMA contraction (STYLE.md: deterministic on every build).
+  # Results must not change with FMA contraction (docs/style.md: deterministic on every build).
   -ffp-contract=off)
 if(POLYCRACK_WERROR)
   target_compile_options(polycrack_options INTERFACE -Werror)

@@ -1,4 +1,4 @@
-// Force kernels (MODEL.md sections 3 and 4):
+// Force kernels (docs/model.md sections 3 and 4):
 //   contactForce   the overlap-area contact law (force/contact_law.hpp), one call per iteration on
 //                  4096 pre-generated contacts cycled in a fixed order, so the loop times the law
 //                  only; counter "contacts" = contacts per CPU second, "capped" = fraction of the

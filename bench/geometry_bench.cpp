@@ -1,4 +1,4 @@
-// Geometry kernels of the narrow phase (MODEL.md sections 4 and 5), one pair per iteration:
+// Geometry kernels of the narrow phase (docs/model.md sections 4 and 5), one pair per iteration:
 //   intersectConvex / overlapArea   on overlapping random 6..12-gons,
 //   findSeparatingVector            on separated near pairs, cold start (centre difference) and
 //                                   warm start (direction cached from the previous configuration

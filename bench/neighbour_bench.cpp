@@ -1,4 +1,4 @@
-// Contact detection, broad phase (MODEL.md section 5 levels 1 and 2):
+// Contact detection, broad phase (docs/model.md section 5 levels 1 and 2):
 //   findCandidatePairs   linked cells (counting sort into cells, half stencil, bounding-circle
 //                        test) on the particles of the generated cube, cell edge = the largest
 //                        reach diameter, as the neighbour list uses it;

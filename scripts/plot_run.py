@@ -25,7 +25,7 @@ except ImportError:  # reported by main()
 SERIES_COLUMNS = ["time_s", "displacement_m", "load_N", "stress_Pa", "strain_long", "strain_lat",
                   "strain_ratio", "broken_bars", "kinetic_energy_J", "contacts"]
 BREAKS_COLUMNS = ["time_s", "x_m", "y_m", "angle_rad", "load_N"]
-LAB_RATIO_BAND = (0.15, 0.22)  # lateral/longitudinal strain ratio of normal concrete (MODEL.md 8)
+LAB_RATIO_BAND = (0.15, 0.22)  # lateral/longitudinal strain ratio of normal concrete (docs/model.md 8)
 
 
 class InputError(Exception):

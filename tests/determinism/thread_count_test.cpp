@@ -1,4 +1,4 @@
-// Determinism: the same config gives a bit-identical state for 1 and 2 threads (STYLE.md: each
+// Determinism: the same config gives a bit-identical state for 1 and 2 threads (docs/style.md: each
 // contact and bond writes its own slot; the gather sums in slot order). The specimen is large
 // enough (2,500 particles, about 8,000 candidate pairs) that every parallel loop really forks.
 #include <gtest/gtest.h>

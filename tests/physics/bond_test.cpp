@@ -1,4 +1,4 @@
-// Bars and beams against closed forms (MODEL.md section 3).
+// Bars and beams against closed forms (docs/model.md section 3).
 #include <gtest/gtest.h>
 
 #include <cmath>

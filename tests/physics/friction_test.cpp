@@ -1,5 +1,5 @@
 // A square on a tilted fixed platen: the viscous, Coulomb-capped tangential law of Kohring et al.
-// (MODEL.md section 4) has no static friction, so
+// (docs/model.md section 4) has no static friction, so
 //   tan(alpha) < mu: the square creeps at the terminal speed v = g sin(alpha) / gamma_t
 //                    (m gamma_t v = m g sin(alpha), m_red = m against a platen);
 //   tan(alpha) > mu: once m gamma_t v exceeds mu m g cos(alpha) it slides with the Coulomb

@@ -1,4 +1,4 @@
-// Patch test of the RVE stress (paper eq. 5, MODEL.md section 7): a specimen under uniaxial
+// Patch test of the RVE stress (paper eq. 5, docs/model.md section 7): a specimen under uniaxial
 // compression at rest carries the uniform stress sigma_yy = -load / (width * thickness), so the
 // mean RVE stress of the interior particles must equal it. This fixes the prefactor of eq. 5:
 // 1 / V with the symmetrised sum, V = A_S d (analysis/rve_fields.hpp); the paper's printed

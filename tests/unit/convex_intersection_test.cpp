@@ -1,4 +1,4 @@
-// intersectConvex / overlapArea against independent oracles (MODEL.md section 4):
+// intersectConvex / overlapArea against independent oracles (docs/model.md section 4):
 //  - Boost.Geometry for overlap areas and outline crossings, an own edge-by-edge crossing list
 //    for the conditioning of each crossing, an exact rational clip for slivers;
 //  - finite differences of the area for the normal (the area gradient w.r.t. a translation of q

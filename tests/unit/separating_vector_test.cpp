@@ -1,6 +1,6 @@
 // findSeparatingVector (Chung & Wang 1996 iteration) and separatedByEdgeAxis (exact separating
 // axis test) against Boost.Geometry (intersects, distance) and a reference iteration written from
-// the header's pseudocode (MODEL.md section 5, level 3).
+// the header's pseudocode (docs/model.md section 5, level 3).
 //
 // Convention (header): touching polygons are not separated; both functions test strictly.
 // Oracle: Boost's intersects() (true for touching polygons), so "separated" = !intersects. But

@@ -1,5 +1,5 @@
 #pragma once
-// Laboratory-style strain gauges from particle positions (MODEL.md section 7; analysis reads the
+// Laboratory-style strain gauges from particle positions (docs/model.md section 7; analysis reads the
 // System and never writes it). Bands of particles along the four faces of the specimen's
 // bounding box, chosen once from the initial centroids:
 //   longitudinal strain = (mean y-displacement of the top band - that of the bottom band)

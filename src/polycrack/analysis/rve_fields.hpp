@@ -1,6 +1,6 @@
 #pragma once
 // Homogenised stress and strain per particle in a representative volume element (RVE),
-// MODEL.md section 7, paper eq. 5 and 6 (Hill 1963; D'Addetta et al. 2004). Post-processing:
+// docs/model.md section 7, paper eq. 5 and 6 (Hill 1963; D'Addetta et al. 2004). Post-processing:
 // reads the System, never writes it, never feeds back into the run.
 //
 // RVE of particle p: the circle of radius r around p's current centroid c_p.

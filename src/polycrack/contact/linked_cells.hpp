@@ -1,5 +1,5 @@
 #pragma once
-// Broad phase: linked cells (Griebel et al. 2004), MODEL.md section 5 level 1 and 2.
+// Broad phase: linked cells (Griebel et al. 2004), docs/model.md section 5 level 1 and 2.
 // Cell edge >= the largest bounding diameter, so overlapping particles sit in the same or in
 // neighbouring cells; each pair of neighbouring cells is visited once (half stencil: the cell
 // itself, east, north-west, north, north-east). Candidates pass the bounding-circle test

@@ -1,5 +1,5 @@
 #pragma once
-// Narrow phase, MODEL.md section 5 levels 2 to 4. For every candidate pair (i, j) of the
+// Narrow phase, docs/model.md section 5 levels 2 to 4. For every candidate pair (i, j) of the
 // neighbour list:
 //   1. bounding circles apart, |x_i - x_j| >= R_i + R_j      -> separated: done (memory cleared);
 //   2. the pair overlapped in the previous step             -> clip directly;

@@ -1,5 +1,5 @@
 #pragma once
-// What the narrow phase remembers of a candidate pair from one step to the next (MODEL.md
+// What the narrow phase remembers of a candidate pair from one step to the next (docs/model.md
 // section 5 level 3): the last separating direction, or the fact that the pair overlapped. A
 // separated pair then usually needs one separating-vector iteration, and a pair that overlapped
 // goes straight to clipping. Held per slot of the neighbour list (contact/neighbour_list).

@@ -1,5 +1,5 @@
 #pragma once
-// Two assertion levels (STYLE.md):
+// Two assertion levels (docs/style.md):
 //  POLYCRACK_ASSERT    cheap invariant, active unless NDEBUG (on in RelWithDebInfo builds);
 //  POLYCRACK_VALIDATE  costly validation, active only in Debug builds (POLYCRACK_DEBUG_VALIDATE).
 // A failed assertion is a bug in polycrack, never a user error: user input is validated at the

@@ -1,7 +1,7 @@
 #pragma once
 // Reproducible random numbers on every platform: the engine is std::mt19937_64, whose output
 // sequence the C++ standard fixes; the mapping to doubles is our own (std distributions differ
-// between standard libraries, MODEL.md section 2).
+// between standard libraries, docs/model.md section 2).
 #include <cstdint>
 #include <random>
 

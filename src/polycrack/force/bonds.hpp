@@ -1,5 +1,5 @@
 #pragma once
-// The cohesive bond lattice, MODEL.md section 3: bars (axial only) or beams (Euler-Bernoulli
+// The cohesive bond lattice, docs/model.md section 3: bars (axial only) or beams (Euler-Bernoulli
 // frame elements) between the centroids of particles that share a tessellation edge. A bond
 // breaks for the rest of the run at its break rule and is flagged, never erased.
 #include <cstdint>
@@ -17,7 +17,7 @@ struct BondLaw {
   double damping = 0.0;         // axial damping rate c [1/s]: F_d = m_red c dL/dt
 };
 
-// Flat arrays, one entry per bond (STYLE.md). Index k is stable for the whole run.
+// Flat arrays, one entry per bond (docs/style.md). Index k is stable for the whole run.
 struct BondArrays {
   std::vector<std::uint32_t> first;        // particle i
   std::vector<std::uint32_t> second;       // particle j (i < j)

@@ -1,5 +1,5 @@
 #pragma once
-// Overlap-area contact law, MODEL.md section 4 and paper eq. 4 (Kohring et al. 1995,
+// Overlap-area contact law, docs/model.md section 4 and paper eq. 4 (Kohring et al. 1995,
 // Tillemans & Herrmann 1995, D'Addetta et al. 2002):
 //   F_n = ( k d A / l  -  m_red gamma_n v_n ) n
 //   F_t = -sign(v_t) min( m_red gamma_t |v_t| , mu |F_n| ) t
@@ -7,8 +7,8 @@
 // the force point, m_red = m_p m_q / (m_p + m_q) (the particle mass against a wall).
 // As in the paper, F_n is not clipped at zero: while a pair separates quickly the damping term
 // may make it slightly attractive (the contact ends when the overlap area vanishes).
-// No tangential spring: the law has no static friction (MODEL.md). The platens may add one
-// (shearSpringForce below, MODEL.md's "extension, off by default").
+// No tangential spring: the law has no static friction (docs/model.md). The platens may add one
+// (shearSpringForce below, docs/model.md's "extension, off by default").
 #include "polycrack/core/vec2.hpp"
 
 namespace polycrack {
@@ -21,7 +21,7 @@ struct ContactLaw {
   double friction = 0.0;           // mu between particles [-]
 };
 
-// Characteristic contact length l [m] (MODEL.md's choice, kept in this one function):
+// Characteristic contact length l [m] (docs/model.md's choice, kept in this one function):
 // l = r_p + r_q with r = sqrt(area / pi), so that k d A / l reads as "stiffness times overlap
 // depth over centre distance". Against a wall the wall is mirrored: l = 2 r_p.
 inline double characteristicLength(double radiusP, double radiusQ) { return radiusP + radiusQ; }

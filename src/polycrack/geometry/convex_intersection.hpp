@@ -1,6 +1,6 @@
 #pragma once
 // Overlap of two convex polygons: the overlap polygon, its area and the contact line (the chord
-// between the two points where the outlines cross), MODEL.md section 4 and paper eq. 4.
+// between the two points where the outlines cross), docs/model.md section 4 and paper eq. 4.
 #include "polycrack/geometry/convex_polygon.hpp"
 
 namespace polycrack {

@@ -1,5 +1,5 @@
 #pragma once
-// Separation tests for convex polygons, MODEL.md section 5 level 3.
+// Separation tests for convex polygons, docs/model.md section 5 level 3.
 #include "polycrack/geometry/convex_polygon.hpp"
 
 namespace polycrack {

@@ -1,5 +1,5 @@
 #pragma once
-// Velocity Stoermer-Verlet (Griebel et al. 2004), MODEL.md section 6, for x, y and the angle.
+// Velocity Stoermer-Verlet (Griebel et al. 2004), docs/model.md section 6, for x, y and the angle.
 namespace polycrack {
 struct System;
 

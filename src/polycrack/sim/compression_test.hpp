@@ -1,5 +1,5 @@
 #pragma once
-// The laboratory compression test (MODEL.md section 8; paper section 3): the specimen between
+// The laboratory compression test (docs/model.md section 8; paper section 3): the specimen between
 // a fixed lower platen and an upper platen moving down at loading.velocity, lateral faces free,
 // run until the collapse (load below end_load_fraction of the peak after the peak, with damage),
 // max_displacement or max_steps. No I/O: the app writes what this records.

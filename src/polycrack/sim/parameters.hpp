@@ -21,7 +21,7 @@ struct SpecimenParameters {
   std::uint64_t seed = 1;          // random stream of the VRL points
 };
 
-// [material]: contact law, MODEL.md section 4.
+// [material]: contact law, docs/model.md section 4.
 struct MaterialParameters {
   double density = 2400.0;            // rho [kg/m^3] (0, inf)
   double contactStiffness = 7.5e9;    // k [Pa] (0, inf): F_n = k d A / l (docs/model.md: calibration)
@@ -32,7 +32,7 @@ struct MaterialParameters {
 
 enum class BondModel { None, Bar, Beam };
 
-// [bonds]: MODEL.md section 3.
+// [bonds]: docs/model.md section 3.
 struct BondParameters {
   BondModel model = BondModel::Beam;  // calibrated default (docs/model.md: calibration)
   double stiffness = 15.0e9;          // E_b [Pa] (0, inf): axial E_b A_b / L0, bending E_b I_b / L0

@@ -1,5 +1,5 @@
 #pragma once
-// The time step: velocity Stoermer-Verlet (MODEL.md section 6) around the force pipeline.
+// The time step: velocity Stoermer-Verlet (docs/model.md section 6) around the force pipeline.
 //   halfKick   v += dt/2 * (F/m + g),  omega += dt/2 * tau/theta         (reads forces at t)
 //   drift      x += dt v,  phi += dt omega,  walls move with their velocity
 //   forces     world polygons -> broad phase -> narrow phase -> contact law -> walls

@@ -1,5 +1,5 @@
 #pragma once
-// The System owns every array of a simulation (STYLE.md: plain arrays addressed by uint32_t
+// The System owns every array of a simulation (docs/style.md: plain arrays addressed by uint32_t
 // index, hot state apart from cold reference data, scratch buffers reused by every step).
 // The step pipeline (sim/step) reads and writes it; analysis only reads it.
 #include <cstdint>

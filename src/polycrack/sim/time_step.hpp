@@ -1,5 +1,5 @@
 #pragma once
-// Stable time step, MODEL.md section 6:  dt = c * min_i sqrt(m_i / K_i)
+// Stable time step, docs/model.md section 6:  dt = c * min_i sqrt(m_i / K_i)
 // with K_i the stiffness that particle i can feel at once:
 //   K_i = sum over its bonds of (E_b A_b / L0 [+ 12 E_b I_b / L0^3 for beams])
 //       + k d P_i / (2 r_i)          (contacts all around its perimeter P_i, l = 2 r_i)

@@ -1,5 +1,5 @@
 #pragma once
-// The bond sites of a tessellation (MODEL.md section 3): every pair of particles that share an
+// The bond sites of a tessellation (docs/model.md section 3): every pair of particles that share an
 // edge longer than kBondEdge * a.
 #include <vector>
 

@@ -1,5 +1,5 @@
 #pragma once
-// The specimen generator (MODEL.md sections 2 and 3): VRL points, their Voronoi cells, the
+// The specimen generator (docs/model.md sections 2 and 3): VRL points, their Voronoi cells, the
 // particle trim to the outline, and the bond sites.
 #include <stdexcept>
 

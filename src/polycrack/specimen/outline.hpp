@@ -1,5 +1,5 @@
 #pragma once
-// The specimen outline: a simple polygon (convex or concave), MODEL.md section 2.
+// The specimen outline: a simple polygon (convex or concave), docs/model.md section 2.
 #include <string>
 #include <vector>
 

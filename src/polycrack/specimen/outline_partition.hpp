@@ -1,6 +1,6 @@
 #pragma once
 // The specimen outline cut into convex pieces, once per specimen (the first half of the particle
-// trim, MODEL.md section 2 and paper Fig. 1c).
+// trim, docs/model.md section 2 and paper Fig. 1c).
 #include <vector>
 
 #include "polycrack/core/vec2.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// Vectorizable Random Lattice (Moukarzel & Herrmann 1992), MODEL.md section 2: one random point
+// Vectorizable Random Lattice (Moukarzel & Herrmann 1992), docs/model.md section 2: one random point
 // per cell of a square lattice, and the Voronoi cell of each point in O(1) from its lattice
 // neighbourhood.
 #include <cstdint>

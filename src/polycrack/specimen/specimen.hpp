@@ -1,7 +1,7 @@
 #pragma once
 // A generated specimen: the particles (convex polygons in world coordinates, CCW) and the bond
 // topology (pairs that share a tessellation edge). Produced once, before a run; the System is
-// built from it (sim/system_builder). MODEL.md sections 2 and 3.
+// built from it (sim/system_builder). docs/model.md sections 2 and 3.
 #include <cstdint>
 #include <string>
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-// The particle trim (paper Fig. 1c, MODEL.md section 2): a Voronoi cell cut to the specimen
+// The particle trim (paper Fig. 1c, docs/model.md section 2): a Voronoi cell cut to the specimen
 // outline becomes one or several convex particles.
 #include <vector>
 
