@@ -31,6 +31,7 @@ System emptySystem(BondModel model) {
   s.contactLaw = {0.0, kThickness, 0.0, 0.0, 0.0};
   s.bondLaw.model = model;
   s.bondLaw.maxStrain = 0.003;
+  s.bondLaw.damping = 0.0;  // undamped: the closed forms below are for the elastic element
   return s;
 }
 

@@ -10,11 +10,14 @@
 
 namespace polycrack {
 
+// The break rule and damping the step applies (sim/system_builder copies them from the
+// parameters). Its defaults are the config's defaults, taken from BondParameters so that they
+// stand in one place.
 struct BondLaw {
-  BondModel model = BondModel::Bar;
-  double maxStrain = 0.003;     // eps_max [-]
-  double maxRotation = 0.01;    // th_max [rad] (beams)
-  double damping = 0.0;         // axial damping rate c [1/s]: F_d = m_red c dL/dt
+  BondModel model = BondParameters{}.model;
+  double maxStrain = BondParameters{}.maxStrain;      // eps_max [-]
+  double maxRotation = BondParameters{}.maxRotation;  // th_max [rad] (beams)
+  double damping = BondParameters{}.damping;          // axial damping rate c [1/s]: F_d = m_red c dL/dt
 };
 
 // Flat arrays, one entry per bond (docs/style.md). Index k is stable for the whole run.
