@@ -87,11 +87,14 @@ bool evaluateBond(System& s, std::size_t k) {
   if (beams) {
     // Euler-Bernoulli frame element in the chord frame, with b = E I / L0:
     //   end moments on the nodes  tau_i = -b (4 th_i + 2 th_j),  tau_j = -b (2 th_i + 4 th_j)
-    //   shear pair  -f y on i, +f y on j,  f = 6 b (th_i + th_j) / L0,  y = perp(e)
+    //   shear pair  -f y on i, +f y on j,  y = perp(e),  f = -(tau_i + tau_j) / L
+    // The shear pair's lever arm is the current length L, so f L cancels the two end moments
+    // exactly and the element exerts no net torque (angular momentum is conserved); with L0 in
+    // place of L every bent bond left a torque 6 b (th_i + th_j) (L / L0 - 1).
     const double stiffness = b.bendingStiffness[k];
     torqueI = -stiffness * (4.0 * thetaI + 2.0 * thetaJ);
     torqueJ = -stiffness * (2.0 * thetaI + 4.0 * thetaJ);
-    const double shear = 6.0 * stiffness * (thetaI + thetaJ) / L0;
+    const double shear = -(torqueI + torqueJ) / L;
     onFirst -= shear * perp(e);
   }
   b.forceOnFirst[k] = onFirst;
