@@ -66,8 +66,9 @@ TEST(Bar, ForceIsAxialStiffnessTimesElongationAndBreaksAtFirstStepPastMaxStrain)
   EXPECT_TRUE(broke);
 }
 
-// nx x ny regular lattice of squares with bonds between edge neighbours.
-System squareLattice(int nx, int ny, BondModel model) {
+// nx x ny regular lattice of squares with bonds between edge neighbours; shearFlexibility
+// E / (kappa G) of Timoshenko beams (0: Euler-Bernoulli).
+System squareLattice(int nx, int ny, BondModel model, double shearFlexibility = 0.0) {
   System s = emptySystem(model);
   for (int y = 0; y < ny; ++y) {
     for (int x = 0; x < nx; ++x) addParticle(s, testing::rectangle({x * kSide, y * kSide}, kSide, kSide), kDensity);
@@ -75,8 +76,8 @@ System squareLattice(int nx, int ny, BondModel model) {
   for (int y = 0; y < ny; ++y) {
     for (int x = 0; x < nx; ++x) {
       const auto id = static_cast<std::uint32_t>(y * nx + x);
-      if (x + 1 < nx) addBond(s, id, id + 1, kSide, kModulus);
-      if (y + 1 < ny) addBond(s, id, id + static_cast<std::uint32_t>(nx), kSide, kModulus);
+      if (x + 1 < nx) addBond(s, id, id + 1, kSide, kModulus, shearFlexibility);
+      if (y + 1 < ny) addBond(s, id, id + static_cast<std::uint32_t>(nx), kSide, kModulus, shearFlexibility);
     }
   }
   return s;
@@ -111,21 +112,22 @@ TEST(BarLattice, UniaxialTensionGivesClosedFormModulus) {
   EXPECT_NEAR(stress / strain, kModulus, 0.02 * kModulus);
 }
 
-TEST(Beam, CantileverDeflectsAsBeamTheory) {
-  // A row of n bonded squares (beams), the first clamped (kinematic, no rotation), a tip load P
-  // on the last: Euler-Bernoulli gives w = P L^3 / (3 E I) at the tip and the tip rotation
-  // P L^2 / (2 E I), with L = (n - 1) a and E I = E_b d a^3 / 12. The frame elements are exact
-  // for nodal loads, so the chain must match within 5 %. Quasi-static: the load is ramped over
-  // 40 periods of the first bending mode and the deflection averaged over 4 more periods.
-  const int n = 10;
-  System s = squareLattice(n, 1, BondModel::Beam);
+struct TipResponse {
+  double deflection = 0.0;  // downwards [m]
+  double rotation = 0.0;    // clockwise [rad]
+};
+
+// A row of n bonded squares (beams), the first clamped (kinematic, no rotation), a tip load P
+// [N] on the last, ramped over 40 periods of the first bending mode (quasi-static); the tip's
+// deflection and rotation averaged over 4 more periods.
+TipResponse loadedCantilever(int n, double shearFlexibility, double P) {
+  System s = squareLattice(n, 1, BondModel::Beam, shearFlexibility);
   s.bondLaw.maxRotation = 1.0;   // rad: no breaking in this test
   s.bondLaw.maxStrain = 1.0;
   s.timeStep = stableTimeStep(s, 0.2);
   makeKinematic(s, 0, {});
   const double L = (n - 1) * kSide;
   const double EI = kModulus * kThickness * std::pow(kSide, 3) / 12.0;
-  const double P = 1.0e-3 * 3.0 * EI / (L * L);  // tip deflection 1e-3 L: geometrically linear
   const double lineMass = kDensity * kSide * kThickness;
   const double period = 2.0 * M_PI / (1.875 * 1.875 * std::sqrt(EI / (lineMass * std::pow(L, 4))));
   computeForces(s);
@@ -135,20 +137,54 @@ TEST(Beam, CantileverDeflectsAsBeamTheory) {
     step(s);
   }
   s.externalForce[n - 1] = {0.0, -P};
-  double deflection = 0.0, rotation = 0.0;
+  TipResponse tip;
   int samples = 0;
   while (s.time < ramp + 4.0 * period) {
     step(s);
-    deflection += s.position[n - 1].y - s.initialPosition[n - 1].y;
-    rotation += s.angle[n - 1];
+    tip.deflection -= s.position[n - 1].y - s.initialPosition[n - 1].y;
+    tip.rotation -= s.angle[n - 1];
     ++samples;
   }
-  deflection /= samples;
-  rotation /= samples;
+  tip.deflection /= samples;
+  tip.rotation /= samples;
+  return tip;
+}
+
+TEST(Beam, CantileverDeflectsAsBeamTheory) {
+  // Euler-Bernoulli gives w = P L^3 / (3 E I) at the tip and the tip rotation P L^2 / (2 E I),
+  // with L = (n - 1) a and E I = E_b d a^3 / 12. The frame elements are exact for nodal loads,
+  // so the chain must match within 5 %.
+  const int n = 10;
+  const double L = (n - 1) * kSide;
+  const double EI = kModulus * kThickness * std::pow(kSide, 3) / 12.0;
+  const double P = 1.0e-3 * 3.0 * EI / (L * L);  // tip deflection 1e-3 L: geometrically linear
+  const TipResponse tip = loadedCantilever(n, 0.0, P);
   const double expected = P * L * L * L / (3.0 * EI);
-  EXPECT_NEAR(-deflection, expected, 0.05 * expected);
+  EXPECT_NEAR(tip.deflection, expected, 0.05 * expected);
   const double expectedRotation = P * L * L / (2.0 * EI);
-  EXPECT_NEAR(-rotation, expectedRotation, 0.05 * expectedRotation);
+  EXPECT_NEAR(tip.rotation, expectedRotation, 0.05 * expectedRotation);
+}
+
+TEST(Beam, DeepTimoshenkoCantileverAddsTheShearDeflection) {
+  // A deep cantilever (3 squares, L = 2 a = 2 h) of Timoshenko beams: the tip deflects by
+  // P L^3 / (3 E I) + P L / (kappa G A) (Timoshenko 1921), the shear term 18 % of the bending
+  // term here (3 E I / (kappa G A L^2) = Phi_a / 16 with Phi_a = 2.88 of one element), while the
+  // tip's cross-section turns by the bending part P L^2 / (2 E I) only. The Timoshenko elements
+  // are exact for nodal loads: within 2 %. The Euler-Bernoulli chain misses the shear term.
+  const int n = 3;
+  const double L = (n - 1) * kSide;
+  const double nu = 0.2, kappa = 5.0 / 6.0;
+  const double EI = kModulus * kThickness * std::pow(kSide, 3) / 12.0;
+  const double kappaGA = kappa * kModulus / (2.0 * (1.0 + nu)) * kSide * kThickness;
+  const double P = 1.0e-3 * 3.0 * EI / (L * L);
+  const TipResponse tip = loadedCantilever(n, 2.0 * (1.0 + nu) / kappa, P);
+  const double bending = P * L * L * L / (3.0 * EI), shear = P * L / kappaGA;
+  EXPECT_NEAR(shear / bending, 0.18, 1e-12);
+  EXPECT_NEAR(tip.deflection, bending + shear, 0.02 * (bending + shear));
+  const double expectedRotation = P * L * L / (2.0 * EI);
+  EXPECT_NEAR(tip.rotation, expectedRotation, 0.02 * expectedRotation);
+  const TipResponse rigid = loadedCantilever(n, 0.0, P);
+  EXPECT_NEAR(rigid.deflection, bending, 0.02 * bending);
 }
 
 }  // namespace

@@ -27,8 +27,9 @@ constexpr int kSteps = 10'000;
 constexpr double kTolerance = 1e-10;  // relative, see the file comment
 
 // A 4 cm x 4 cm lattice of 4 mm particles (about 100) with the default material, undamped.
-SimulationParameters freeLatticeParameters() {
+SimulationParameters freeLatticeParameters(BeamTheory theory) {
   SimulationParameters p;
+  p.bonds.beamTheory = theory;
   p.specimen.width = 0.04;
   p.specimen.height = 0.04;
   p.specimen.particleSize = 0.004;
@@ -78,8 +79,10 @@ MomentumDrift runFree(System& s) {
   return drift;
 }
 
-TEST(MomentumConservation, FreeBondedLatticeKeepsLinearAndAngularMomentum) {
-  const SimulationParameters p = freeLatticeParameters();
+class MomentumConservation : public ::testing::TestWithParam<BeamTheory> {};
+
+TEST_P(MomentumConservation, FreeBondedLatticeKeepsLinearAndAngularMomentum) {
+  const SimulationParameters p = freeLatticeParameters(GetParam());
   System s = buildSystem(generateSpecimen(p.specimen), p);
   ASSERT_TRUE(s.walls.empty());
   s.timeStep = stableTimeStep(s, p.run.timeStepSafety);
@@ -92,10 +95,10 @@ TEST(MomentumConservation, FreeBondedLatticeKeepsLinearAndAngularMomentum) {
               s.bonds.size(), drift.linear, drift.angular);
 }
 
-TEST(MomentumConservation, HoldsWhileBondsBreak) {
+TEST_P(MomentumConservation, HoldsWhileBondsBreak) {
   // Small break strain and rotation: the random motion breaks bonds during the run, the
   // fragments meet through contacts.
-  SimulationParameters p = freeLatticeParameters();
+  SimulationParameters p = freeLatticeParameters(GetParam());
   p.bonds.maxStrain = 3.0e-4;
   p.bonds.maxRotation = 3.0e-4;
   System s = buildSystem(generateSpecimen(p.specimen), p);
@@ -110,6 +113,12 @@ TEST(MomentumConservation, HoldsWhileBondsBreak) {
   std::printf("breaking lattice: %zu of %zu bonds broke, relative drift P %.2e, L %.2e\n", s.bonds.brokenCount(),
               s.bonds.size(), drift.linear, drift.angular);
 }
+
+INSTANTIATE_TEST_SUITE_P(BeamTheories, MomentumConservation,
+                         ::testing::Values(BeamTheory::EulerBernoulli, BeamTheory::Timoshenko),
+                         [](const ::testing::TestParamInfo<BeamTheory>& info) {
+                           return info.param == BeamTheory::Timoshenko ? "Timoshenko" : "EulerBernoulli";
+                         });
 
 }  // namespace
 }  // namespace polycrack

@@ -188,6 +188,14 @@ std::vector<BadInput> badInputs() {
        "[bonds]\nmodel = 3\n",
        {},
        "bonds.model: expected a string, one of \"bar\", \"beam\", \"none\", got an integer 3"},
+      {"UnknownBeamTheory",
+       "[bonds]\nbeam_theory = \"reissner\"\n",
+       {},
+       "bonds.beam_theory = \"reissner\": must be one of \"timoshenko\" | \"euler_bernoulli\""},
+      {"PoissonRatioAboveHalf",
+       "[bonds]\npoisson_ratio = 0.6\n",
+       {},
+       "bonds.poisson_ratio = 0.6"},
       {"EmptyGravity",
        "[world]\ngravity = []\n",
        {},
@@ -418,6 +426,9 @@ stiffness = 4.5e10
 max_strain = 0.002
 max_rotation = 0.02
 damping = 10.0
+beam_theory = "timoshenko"
+poisson_ratio = 0.3
+shear_factor = 0.9
 
 [loading]
 velocity = 0.05
@@ -463,6 +474,9 @@ TEST(ioConfig, ReadsEveryKey) {
   EXPECT_EQ(p.bonds.maxStrain, 0.002);
   EXPECT_EQ(p.bonds.maxRotation, 0.02);
   EXPECT_EQ(p.bonds.damping, 10.0);
+  EXPECT_EQ(p.bonds.beamTheory, BeamTheory::Timoshenko);
+  EXPECT_EQ(p.bonds.poissonRatio, 0.3);
+  EXPECT_EQ(p.bonds.shearFactor, 0.9);
   EXPECT_EQ(p.loading.velocity, 0.05);
   EXPECT_EQ(p.loading.platenFriction, 0.25);
   EXPECT_EQ(p.world.gravity, (Vec2{0.5, -9.81}));
@@ -513,6 +527,10 @@ TEST(ioConfig, SetOverridesWinOverTheFile) {
   EXPECT_EQ(p.run.maxSteps, 1000);
   EXPECT_EQ(p.material.friction, 0.4);
   EXPECT_EQ(loadConfig(file, {"specimen.width=0.1", "bonds.model=beam"}).bonds.model, BondModel::Beam);
+  EXPECT_EQ(loadConfig(file, {"specimen.width=0.1", "bonds.beam_theory=timoshenko"}).bonds.beamTheory,
+            BeamTheory::Timoshenko);
+  EXPECT_EQ(loadConfig(file, {"specimen.width=0.1", "bonds.beam_theory=euler_bernoulli"}).bonds.beamTheory,
+            BeamTheory::EulerBernoulli);
 }
 
 // --- text forms ---------------------------------------------------------------------------------

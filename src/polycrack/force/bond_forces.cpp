@@ -17,7 +17,13 @@ inline double wrapAngle(double a) {
 
 }  // namespace
 
-std::uint32_t addBond(System& s, std::uint32_t i, std::uint32_t j, double h, double bondModulus) {
+double beamShearFlexibility(const BondParameters& p) {
+  if (p.model != BondModel::Beam || p.beamTheory == BeamTheory::EulerBernoulli) return 0.0;
+  return 2.0 * (1.0 + p.poissonRatio) / p.shearFactor;  // E / (kappa G), G = E / (2 (1 + nu))
+}
+
+std::uint32_t addBond(System& s, std::uint32_t i, std::uint32_t j, double h, double bondModulus,
+                      double shearFlexibility) {
   POLYCRACK_ASSERT(i != j && i < s.particleCount() && j < s.particleCount(), "bond ends must be two particles");
   if (i > j) std::swap(i, j);
   BondArrays& b = s.bonds;
@@ -26,11 +32,15 @@ std::uint32_t addBond(System& s, std::uint32_t i, std::uint32_t j, double h, dou
   POLYCRACK_ASSERT(restLength > 0.0, "bonded centroids must differ");
   const double area = h * s.thickness;                    // A_b = h d
   const double secondMoment = s.thickness * h * h * h / 12.0;  // I_b = d h^3 / 12
+  const double slenderness = h / restLength;
+  const double phi = shearFlexibility * slenderness * slenderness;  // 12 E I / (kappa G A L0^2)
   b.first.push_back(i);
   b.second.push_back(j);
   b.restLength.push_back(restLength);
+  b.sharedEdgeLength.push_back(h);
   b.axialStiffness.push_back(bondModulus * area / restLength);
-  b.bendingStiffness.push_back(bondModulus * secondMoment / restLength);
+  b.bendingStiffness.push_back(bondModulus * secondMoment / restLength / (1.0 + phi));
+  b.shearParameter.push_back(phi);
   b.restChordAngle.push_back(std::atan2(d.y, d.x));
   b.reducedMass.push_back(s.mass[i] * s.mass[j] / (s.mass[i] + s.mass[j]));
   b.broken.push_back(0);
@@ -85,15 +95,19 @@ bool evaluateBond(System& s, std::size_t k) {
   Vec2 onFirst = axial * e;
   double torqueI = 0.0, torqueJ = 0.0;
   if (beams) {
-    // Euler-Bernoulli frame element in the chord frame, with b = E I / L0:
-    //   end moments on the nodes  tau_i = -b (4 th_i + 2 th_j),  tau_j = -b (2 th_i + 4 th_j)
+    // Timoshenko frame element in the chord frame (e.g. CALFEM beam2t; Przemieniecki 1968,
+    // section 5.6), with b = E I / (L0 (1 + Phi)), Phi = 12 E I / (kappa G A L0^2):
+    //   end moments on the nodes  tau_i = -b ((4 + Phi) th_i + (2 - Phi) th_j)
+    //                             tau_j = -b ((2 - Phi) th_i + (4 + Phi) th_j)
     //   shear pair  -f y on i, +f y on j,  y = perp(e),  f = -(tau_i + tau_j) / L
-    // The shear pair's lever arm is the current length L, so f L cancels the two end moments
-    // exactly and the element exerts no net torque (angular momentum is conserved); with L0 in
-    // place of L every bent bond left a torque 6 b (th_i + th_j) (L / L0 - 1).
+    //                                                    = 6 b (th_i + th_j) / L
+    // Phi = 0 is the Euler-Bernoulli element, bit for bit (4 + 0, 2 - 0 and b / (1 + 0) are
+    // exact). The shear pair's lever arm is the current length L, so f L cancels the two end
+    // moments and the element exerts no net torque (angular momentum is conserved).
     const double stiffness = b.bendingStiffness[k];
-    torqueI = -stiffness * (4.0 * thetaI + 2.0 * thetaJ);
-    torqueJ = -stiffness * (2.0 * thetaI + 4.0 * thetaJ);
+    const double phi = b.shearParameter[k];
+    torqueI = -stiffness * ((4.0 + phi) * thetaI + (2.0 - phi) * thetaJ);
+    torqueJ = -stiffness * ((2.0 - phi) * thetaI + (4.0 + phi) * thetaJ);
     const double shear = -(torqueI + torqueJ) / L;
     onFirst -= shear * perp(e);
   }

@@ -1,7 +1,7 @@
 #pragma once
-// The cohesive bond lattice, docs/model.md section 3: bars (axial only) or beams (Euler-Bernoulli
-// frame elements) between the centroids of particles that share a tessellation edge. A bond
-// breaks for the rest of the run at its break rule and is flagged, never erased.
+// The cohesive bond lattice, docs/model.md section 3: bars (axial only) or beams (Timoshenko or
+// Euler-Bernoulli frame elements) between the centroids of particles that share a tessellation
+// edge. A bond breaks for the rest of the run at its break rule and is flagged, never erased.
 #include <cstdint>
 #include <vector>
 
@@ -25,8 +25,11 @@ struct BondArrays {
   std::vector<std::uint32_t> first;        // particle i
   std::vector<std::uint32_t> second;       // particle j (i < j)
   std::vector<double> restLength;          // L0 = initial centroid distance [m]
-  std::vector<double> axialStiffness;      // E_b A_b / L0, A_b = shared edge * d [N/m]
-  std::vector<double> bendingStiffness;    // E_b I_b / L0, I_b = d h^3 / 12 [N m]
+  std::vector<double> sharedEdgeLength;    // h [m]
+  std::vector<double> axialStiffness;      // E_b A_b / L0, A_b = h d [N/m]
+  std::vector<double> bendingStiffness;    // E_b I_b / (L0 (1 + Phi)), I_b = d h^3 / 12 [N m]
+  std::vector<double> shearParameter;      // Phi = 12 E_b I_b / (kappa G_b A_b L0^2) [-], 0 for
+                                           // Euler-Bernoulli beams and for bars
   std::vector<double> restChordAngle;      // angle of x_j - x_i at the start [rad]
   std::vector<double> reducedMass;         // m_i m_j / (m_i + m_j) [kg]
   std::vector<std::uint8_t> broken;        // 1 once broken

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <type_traits>
 
 #include "polycrack/io/number_format.hpp"
 
@@ -74,6 +75,16 @@ const ConfigKey kKeys[] = {
      [](P& p) -> ConfigField { return &p.bonds.maxRotation; }},
     {"bonds.damping", "1/s", nonNegative(kMaxRate), "", "bond axial damping rate c: F = m_red c dL/dt",
      [](P& p) -> ConfigField { return &p.bonds.damping; }},
+    {"bonds.beam_theory", "-", {}, "",
+     "beam element: shear-flexible Timoshenko, or Euler-Bernoulli (Timoshenko with Phi = 0)",
+     [](P& p) -> ConfigField { return &p.bonds.beamTheory; }},
+    {"bonds.poisson_ratio", "-", {-1.0, false, 0.5, true}, "",
+     "Poisson's ratio nu_b of the bond material: shear modulus G_b = E_b / (2 (1 + nu_b)) of Timoshenko beams",
+     [](P& p) -> ConfigField { return &p.bonds.poissonRatio; }},
+    {"bonds.shear_factor", "-", positive(1.0), "",
+     "shear correction kappa of Timoshenko beams, shear area kappa A_b (5/6: rectangular section); "
+     "Phi = 12 E_b I_b / (kappa G_b A_b L0^2)",
+     [](P& p) -> ConfigField { return &p.bonds.shearFactor; }},
     // [loading]
     {"loading.velocity", "m/s", positive(kMaxVelocity), "", "speed of the upper platen, downwards",
      [](P& p) -> ConfigField { return &p.loading.velocity; }},
@@ -130,6 +141,16 @@ std::string intervalText(const ConfigRange& r) {
   return "any finite number";
 }
 
+// The names of an enum key's values, quoted, joined by `separator`: "\"bar\" | \"beam\" | \"none\"".
+template <class Enum>
+std::string enumNames(const Enum* field, const char* separator) {
+  std::string names;
+  for (const NamedValue<Enum>& named : namedValues(field)) {
+    names.append(names.empty() ? "\"" : std::string(separator) + "\"").append(named.name).append("\"");
+  }
+  return names;
+}
+
 std::string formatPoint(Vec2 v) {
   std::string text = "[";
   text.append(formatTomlFloat(v.x)).append(", ").append(formatTomlFloat(v.y)).append("]");
@@ -173,11 +194,7 @@ std::string rangeText(const ConfigKey& key) {
           [&](std::int64_t*) { return intervalText(key.range) + " (integer)"; },
           [&](std::uint64_t*) { return intervalText(key.range) + " (integer)"; },
           [&](int*) { return intervalText(key.range) + " (integer)"; },
-          [&](BondModel*) {
-            std::string names;
-            for (std::string_view name : kBondModelNames) names += (names.empty() ? "\"" : " | \"") + std::string(name) + "\"";
-            return names;
-          },
+          [&]<class Enum>(Enum* field) requires std::is_enum_v<Enum> { return enumNames(field, " | "); },
           [&](Vec2*) { return "each component " + intervalText(key.range); },
           [&](std::vector<Vec2>*) { return "coordinates " + intervalText(key.range); },
       },
@@ -194,7 +211,9 @@ std::string expectedText(const ConfigKey& key) {
                         [&](std::int64_t*) { return "an integer " + unit; },
                         [&](std::uint64_t*) { return "an integer " + unit; },
                         [&](int*) { return "an integer " + unit; },
-                        [&](BondModel*) { return std::string("a string, one of \"bar\", \"beam\", \"none\""); },
+                        [&]<class Enum>(Enum* field) requires std::is_enum_v<Enum> {
+                          return "a string, one of " + enumNames(field, ", ");
+                        },
                         [&](Vec2*) { return "an array [x, y] of two numbers " + unit; },
                         [&](std::vector<Vec2>*) { return "an array of points [[x, y], ...] " + unit; },
                     },
@@ -207,7 +226,9 @@ std::string formatKeyValue(const ConfigKey& key, const SimulationParameters& par
                         [](const std::int64_t* v) { return std::to_string(*v); },
                         [](const std::uint64_t* v) { return std::to_string(*v); },
                         [](const int* v) { return std::to_string(*v); },
-                        [](const BondModel* v) { return std::string("\"").append(bondModelName(*v)).append("\""); },
+                        []<class Enum>(const Enum* v) requires std::is_enum_v<Enum> {
+                          return std::string("\"").append(valueName(*v)).append("\"");
+                        },
                         [](const Vec2* v) { return formatPoint(*v); },
                         [](const std::vector<Vec2>* v) {
                           std::string text = "[";
@@ -222,15 +243,6 @@ std::string defaultText(const ConfigKey& key) {
   const SimulationParameters defaults;
   if (std::holds_alternative<std::vector<Vec2>*>(readField(key, defaults))) return "none";
   return formatKeyValue(key, defaults);
-}
-
-std::string_view bondModelName(BondModel model) {
-  switch (model) {
-    case BondModel::Bar: return "bar";
-    case BondModel::Beam: return "beam";
-    case BondModel::None: return "none";
-  }
-  return "none";
 }
 
 std::string formatTomlFloat(double value) {

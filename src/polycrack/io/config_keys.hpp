@@ -16,9 +16,10 @@
 namespace polycrack {
 
 // The field of SimulationParameters a key reads and writes; its type fixes the TOML type:
-// double* a number (integer or float), the integer types an integer, BondModel* one of the
-// model names, Vec2* an array [x, y], std::vector<Vec2>* an array of [x, y] arrays.
-using ConfigField = std::variant<double*, std::int64_t*, std::uint64_t*, int*, BondModel*, Vec2*,
+// double* a number (integer or float), the integer types an integer, an enum (BondModel*,
+// BeamTheory*) one of its names (kBondModelNames, ...), Vec2* an array [x, y],
+// std::vector<Vec2>* an array of [x, y] arrays.
+using ConfigField = std::variant<double*, std::int64_t*, std::uint64_t*, int*, BondModel*, BeamTheory*, Vec2*,
                                  std::vector<Vec2>*>;
 
 // Allowed interval of a number, of an integer, or of each component of a vector or point.
@@ -63,9 +64,28 @@ std::string defaultText(const ConfigKey& key);
 // The field of the key in a read-only parameter set (for getters).
 ConfigField readField(const ConfigKey& key, const SimulationParameters& parameters);
 
-// Bond model names as written in TOML.
-std::string_view bondModelName(BondModel model);
-inline constexpr std::string_view kBondModelNames[] = {"bar", "beam", "none"};
+// The values of an enumerated key as written in TOML, in the order rangeText lists them.
+template <class Enum>
+struct NamedValue {
+  Enum value;
+  std::string_view name;
+};
+inline constexpr NamedValue<BondModel> kBondModelNames[] = {
+    {BondModel::Bar, "bar"}, {BondModel::Beam, "beam"}, {BondModel::None, "none"}};
+inline constexpr NamedValue<BeamTheory> kBeamTheoryNames[] = {
+    {BeamTheory::Timoshenko, "timoshenko"}, {BeamTheory::EulerBernoulli, "euler_bernoulli"}};
+inline std::span<const NamedValue<BondModel>> namedValues(const BondModel*) { return kBondModelNames; }
+inline std::span<const NamedValue<BeamTheory>> namedValues(const BeamTheory*) { return kBeamTheoryNames; }
+
+// The TOML name of an enum value ("beam", "timoshenko").
+template <class Enum>
+std::string_view valueName(Enum value) {
+  for (const NamedValue<Enum>& named : namedValues(static_cast<const Enum*>(nullptr))) {
+    if (named.value == value) return named.name;
+  }
+  return {};
+}
+inline std::string_view bondModelName(BondModel model) { return valueName(model); }
 
 // A bound of a range as text: integers below 1e7 in full ("100000"), otherwise round-trip exact.
 std::string formatBound(double bound);

@@ -16,6 +16,7 @@
 #include <cstring>
 #include <map>
 #include <optional>
+#include <type_traits>
 
 #include "polycrack/io/config.hpp"
 #include "polycrack/io/config_keys.hpp"
@@ -230,18 +231,17 @@ void readValue(const ConfigKey& key, const toml::node& node, const std::string& 
           [&](std::int64_t* field) { *field = readInteger(key, node, origin); },
           [&](std::uint64_t* field) { *field = static_cast<std::uint64_t>(readInteger(key, node, origin)); },
           [&](int* field) { *field = static_cast<int>(readInteger(key, node, origin)); },
-          [&](BondModel* field) {
+          [&]<class Enum>(Enum* field) requires std::is_enum_v<Enum> {
             const auto* text = node.as_string();
             if (text == nullptr) failType(origin, key, node);
             const std::string& name = text->get();
-            if (name == "bar")
-              *field = BondModel::Bar;
-            else if (name == "beam")
-              *field = BondModel::Beam;
-            else if (name == "none")
-              *field = BondModel::None;
-            else
-              failValue(origin, key, quotedText(name), "must be one of " + rangeText(key));
+            for (const NamedValue<Enum>& named : namedValues(field)) {
+              if (named.name == name) {
+                *field = named.value;
+                return;
+              }
+            }
+            failValue(origin, key, quotedText(name), "must be one of " + rangeText(key));
           },
           [&](Vec2* field) {
             const std::string what = "an array [x, y] of two numbers (" + std::string(key.unit) + ")";

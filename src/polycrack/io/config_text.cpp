@@ -1,6 +1,7 @@
 // The resolved parameters as text: `polycrack check`, summary.json, and a TOML config that reads
 // back to the same values (config.hpp). Table-driven over configKeys().
 #include <algorithm>
+#include <type_traits>
 
 #include "polycrack/io/config.hpp"
 #include "polycrack/io/config_keys.hpp"
@@ -76,7 +77,7 @@ nlohmann::json parametersToJson(const SimulationParameters& parameters) {
                    [&](const std::int64_t* v) { slot = *v; },
                    [&](const std::uint64_t* v) { slot = *v; },
                    [&](const int* v) { slot = *v; },
-                   [&](const BondModel* v) { slot = std::string(bondModelName(*v)); },
+                   [&]<class Enum>(const Enum* v) requires std::is_enum_v<Enum> { slot = std::string(valueName(*v)); },
                    [&](const Vec2* v) { slot = pointJson(*v); },
                    [&](const std::vector<Vec2>* v) {
                      slot = nlohmann::json::array();

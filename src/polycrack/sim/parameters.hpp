@@ -32,6 +32,10 @@ struct MaterialParameters {
 
 enum class BondModel { None, Bar, Beam };
 
+// The beam element (docs/model.md section 3): shear-flexible (Timoshenko) or shear-rigid
+// (Euler-Bernoulli, which is the Timoshenko element with Phi = 0).
+enum class BeamTheory { Timoshenko, EulerBernoulli };
+
 // [bonds]: docs/model.md section 3.
 struct BondParameters {
   BondModel model = BondModel::Beam;  // calibrated default (docs/model.md: calibration)
@@ -39,6 +43,10 @@ struct BondParameters {
   double maxStrain = 0.003;           // eps_max [-] (0, inf): tensile break strain
   double maxRotation = 0.003;         // th_max [rad] (0, inf): beam break rotation
   double damping = 1.0e5;             // axial damping rate [1/s] [0, inf): F = m_red * c * dL/dt
+  BeamTheory beamTheory = BeamTheory::EulerBernoulli;  // beams: shear-flexible or shear-rigid
+  double poissonRatio = 0.2;          // nu_b [-] (-1, 0.5]: G_b = E_b / (2 (1 + nu_b)) (Timoshenko)
+  double shearFactor = 5.0 / 6.0;     // kappa [-] (0, 1]: shear area kappa A_b, 5/6 for the
+                                      // rectangular section h x d (Timoshenko)
 };
 
 // [loading]

@@ -16,8 +16,9 @@ System buildSystem(const Specimen& specimen, const SimulationParameters& paramet
   const std::size_t n = specimen.particles.size();
   for (const ConvexPolygon& polygon : specimen.particles) addParticle(s, polygon, material.density);
   if (parameters.bonds.model != BondModel::None) {
+    const double shearFlexibility = beamShearFlexibility(parameters.bonds);
     for (const BondSite& site : specimen.bonds) {
-      addBond(s, site.i, site.j, site.sharedEdgeLength, parameters.bonds.stiffness);
+      addBond(s, site.i, site.j, site.sharedEdgeLength, parameters.bonds.stiffness, shearFlexibility);
     }
   }
   // Scratch sized once: a dense packing has about 3-4 candidate pairs per particle.

@@ -279,6 +279,7 @@ std::uint64_t systemFingerprint(const System& s) {
   out.array(s.bonds.restLength);
   out.array(s.bonds.axialStiffness);
   out.array(s.bonds.bendingStiffness);
+  out.array(s.bonds.shearParameter);
   out.f64(s.thickness);
   out.vec2(s.gravity);
   out.f64(s.contactLaw.stiffness);
