@@ -85,8 +85,12 @@ TEST(ShearSpring, HistoryTurnsWithTheNormalAndKeepsItsLength) {
 }
 
 TEST(ShearSpring, TimeStepCountsTheSpringOnTheFreeBody) {
-  // One square, no bonds, no normal stiffness: only the wall's spring k_s d at the bounding
-  // radius r_b sets dt = c sqrt(m / (k_s d (1 + m r_b^2 / I))).
+  // One square of side a, no bonds, no normal stiffness: only the platens' tangential springs
+  // k_s d set the bound (sim/time_step.hpp), one on each of its four free edges, at the edge's
+  // midpoint. In the coordinates (x, y, s = rho phi), rho^2 = a^2 / 6, an edge's spring has the
+  // direction (t, (a / 2) / rho): the x row holds the springs of the two edges along x, 2 k_s d
+  // (their couplings to s cancel); the s row 4 k_s d (a / 2)^2 / rho^2 = 6 k_s d, the largest:
+  // dt = c 2 / sqrt(6 k_s d / m).
   System s;
   s.thickness = kThickness;
   s.contactLaw = {0.0, kThickness, 0.0, 0.0, kFriction};
@@ -95,9 +99,7 @@ TEST(ShearSpring, TimeStepCountsTheSpringOnTheFreeBody) {
   w.shearStiffness = kShearStiffness;
   s.walls.push_back(w);
   const double m = 2400.0 * 1e-4 * kThickness;
-  const double inertia = m * (0.01 * 0.01 + 0.01 * 0.01) / 12.0;
-  const double rb = 0.01 / std::sqrt(2.0);
-  const double expected = 0.5 * std::sqrt(m / (kShearStiffness * kThickness * (1.0 + m * rb * rb / inertia)));
+  const double expected = 0.5 * 2.0 / std::sqrt(6.0 * kShearStiffness * kThickness / m);
   EXPECT_NEAR(stableTimeStep(s, 0.5), expected, 1e-9 * expected);
   s.walls[0].shearStiffness = 0.0;
   EXPECT_TRUE(std::isinf(stableTimeStep(s, 0.5)));  // nothing else is stiff

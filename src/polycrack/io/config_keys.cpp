@@ -98,7 +98,8 @@ const ConfigKey kKeys[] = {
     {"world.gravity", "m/s^2", between(-kMaxGravity, kMaxGravity), "", "gravitational acceleration [gx, gy]",
      [](P& p) -> ConfigField { return &p.world.gravity; }},
     // [run]
-    {"run.time_step_safety", "-", positive(1.0), "", "safety factor c of the time step dt = c sqrt(m_min / k_max)",
+    {"run.time_step_safety", "-", positive(1.0), "",
+     "safety factor c of the time step: dt = c times the stability limit of the bound on the highest frequency",
      [](P& p) -> ConfigField { return &p.run.timeStepSafety; }},
     {"run.end_load_fraction", "-", {0.0, false, 1.0, false}, "",
      "after the peak, stop when the load falls below this fraction of the peak load",

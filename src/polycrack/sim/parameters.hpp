@@ -64,7 +64,7 @@ struct WorldParameters {
 
 // [run]
 struct RunParameters {
-  double timeStepSafety = 0.5;        // c [-] (0, 1]: dt = c * min sqrt(m / k); 0.8 still ran stably
+  double timeStepSafety = 0.5;        // c [-] (0, 1]: dt = c * the bound's stability limit (sim/time_step)
   double endLoadFraction = 0.2;       // [-] (0, 1): stop after the peak below this * peak load
   double maxDisplacement = 0.005;     // [m] (0, inf): stop at this platen travel
   std::int64_t maxSteps = 10'000'000; // [-] (0, inf)

@@ -1,46 +1,267 @@
 #include "polycrack/sim/time_step.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
-#include <vector>
 
 #include "polycrack/sim/system.hpp"
+#include "polycrack/specimen/bond_topology.hpp"
+#include "polycrack/specimen/tolerances.hpp"
 
 namespace polycrack {
+namespace {
 
-double stableTimeStep(const System& s, double safetyFactor) {
-  const std::uint32_t n = s.particleCount();
-  std::vector<double> stiffness(n, 0.0);
+// Generalised coordinates of a two-particle element: (x_i, y_i, s_i, x_j, y_j, s_j), s = rho phi.
+using ElementVector = std::array<double, 6>;
+using ElementMatrix = std::array<std::array<double, 6>, 6>;
+
+// Particle i's three rows of K (or of C): the 3 x 3 diagonal block, summed with signs (terms of
+// different elements cancel there as they do in K), and per row the sum of |K_rc| over the
+// columns of the other particles.
+struct RowBlock {
+  double diagonal[3][3] = {};
+  double offDiagonal[3] = {};
+};
+
+// Gershgorin's bound of row r: K_rr + sum_{c != r} |K_rc|.
+double rowBound(const RowBlock& b, int r) {
+  double sum = b.diagonal[r][r] + b.offDiagonal[r];
+  for (int c = 0; c < 3; ++c) sum += c == r ? 0.0 : std::abs(b.diagonal[r][c]);
+  return sum;
+}
+
+// K_e += k b b^T: a spring (or a damper) of stiffness k along the generalised direction b.
+void addRankOne(ElementMatrix* m, const ElementVector& b, double k) {
+  for (int r = 0; r < 6; ++r) {
+    for (int c = 0; c < 6; ++c) (*m)[r][c] += k * b[r] * b[c];
+  }
+}
+
+// Distributes a two-particle element over the row blocks: its diagonal blocks to i's and j's,
+// |its off-diagonal blocks| to the off-diagonal sums. A null block is a particle whose motion
+// is prescribed (kinematic): it has no rows, and its columns drop out of the other's (they are
+// no degrees of freedom).
+void addElement(const ElementMatrix& k, RowBlock* i, RowBlock* j) {
+  RowBlock* blocks[2] = {i, j};
+  for (int side = 0; side < 2; ++side) {
+    RowBlock* own = blocks[side];
+    if (own == nullptr) continue;
+    const bool coupled = blocks[1 - side] != nullptr;
+    const int o = 3 * side, p = 3 - o;
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) {
+        own->diagonal[r][c] += k[o + r][o + c];
+        if (coupled) own->offDiagonal[r] += std::abs(k[o + r][p + c]);
+      }
+    }
+  }
+}
+
+// One side of a contact force along the unit vector u at the point x of particle i:
+// (u_x, u_y, cross(x - x_i, u) / rho_i), the particle's generalised direction (sign: the force
+// on j along +u, on i along -u).
+std::array<double, 3> sideOf(const System& s, std::uint32_t i, const std::vector<double>& rho, Vec2 point, Vec2 u) {
+  return {u.x, u.y, cross(point - s.position[i], u) / rho[i]};
+}
+
+// A contact between i and j along u at `point`: b = (-side_i, side_j).
+ElementVector pairDirection(const std::array<double, 3>& sideI, const std::array<double, 3>& sideJ) {
+  return {-sideI[0], -sideI[1], -sideI[2], sideJ[0], sideJ[1], sideJ[2]};
+}
+
+// Particle i's world polygon in the current configuration.
+ConvexPolygon worldPolygonOf(const System& s, std::uint32_t i) {
+  const ConvexPolygon& local = s.shape[i].local;
+  const Rotation rotation = Rotation::fromAngle(s.angle[i]);
+  ConvexPolygon world;
+  for (int v = 0; v < local.count; ++v) world.push(s.position[i] + rotation.apply(local[v]));
+  return world;
+}
+
+// The edge v of a polygon as a two-vertex polygon (for sharedEdgeLength).
+ConvexPolygon edgeOf(const ConvexPolygon& p, int v) {
+  ConvexPolygon edge;
+  edge.push(p[v]);
+  edge.push(p[v + 1 == p.count ? 0 : v + 1]);
+  return edge;
+}
+
+// The stiffness and damping rows of every particle, assembled element by element.
+struct RowBlocks {
+  std::vector<RowBlock> stiffness;
+  std::vector<RowBlock> damping;
+  RowBlock* stiffnessOf(const System& s, std::uint32_t i) { return s.inverseMass[i] > 0.0 ? &stiffness[i] : nullptr; }
+  RowBlock* dampingOf(const System& s, std::uint32_t i) { return s.inverseMass[i] > 0.0 ? &damping[i] : nullptr; }
+};
+
+// Bonds: bar axial E A / L0 (and the axial damper m_red c); beams also the frame element in the
+// end rotations th_i = phi_i - psi, th_j = phi_j - psi, psi = n . (u_j - u_i) / L0 (n = perp(e)):
+//   K_beam = B^T C B,  B = [[n/L0, 1/rho_i, -n/L0, 0], [n/L0, 0, -n/L0, 1/rho_j]] (columns x, s)
+//   C = b [[4 + Phi, 2 - Phi], [2 - Phi, 4 + Phi]],  b = E I / (L0 (1 + Phi))   (force/bond_forces.cpp)
+// which holds 12 b / L0^2 in translation across the bond, 6 b / L0 between translation and
+// rotation and (4 + Phi) b, (2 - Phi) b in rotation.
+void addBonds(const System& s, const std::vector<double>& rho, RowBlocks* rows) {
   const BondArrays& b = s.bonds;
   const bool beams = s.bondLaw.model == BondModel::Beam;
   for (std::size_t k = 0; k < b.size(); ++k) {
-    double kb = b.axialStiffness[k];
-    if (beams) kb = std::max(kb, 12.0 * b.bendingStiffness[k] / (b.restLength[k] * b.restLength[k]));
-    stiffness[b.first[k]] += kb;
-    stiffness[b.second[k]] += kb;
-  }
-  // A wall's tangential spring k_s d at the particle's bounding radius r_b: translational plus
-  // rotational compliance, k_eff = k_s d m (1/m + r_b^2 / I) (counted for every particle).
-  double shearStiffness = 0.0;
-  for (const Wall& w : s.walls) shearStiffness = std::max(shearStiffness, w.shearStiffness);
-  double dt = INFINITY;
-  for (std::uint32_t i = 0; i < n; ++i) {
-    const ConvexPolygon& v = s.shape[i].local;
-    double perimeter = 0.0;
-    for (int e = 0; e < v.count; ++e) perimeter += length(v[(e + 1) % v.count] - v[e]);
-    const double contactStiffness =
-        s.contactLaw.stiffness * s.thickness * perimeter / (2.0 * s.equivalentRadius[i]);
-    double k = stiffness[i] + contactStiffness;
-    if (shearStiffness > 0.0) {
-      const double r = s.boundingRadius[i];
-      k += shearStiffness * s.thickness * (1.0 + s.mass[i] * r * r * s.inverseInertia[i]);
+    if (b.broken[k]) continue;
+    const std::uint32_t i = b.first[k], j = b.second[k];
+    const Vec2 e = normalized(s.position[j] - s.position[i]);
+    const Vec2 n = perp(e);
+    const ElementVector axial{-e.x, -e.y, 0.0, e.x, e.y, 0.0};
+    ElementMatrix stiffness{};
+    addRankOne(&stiffness, axial, b.axialStiffness[k]);
+    if (beams) {
+      const double L = b.restLength[k], phi = b.shearParameter[k];
+      const ElementVector rotationI{n.x / L, n.y / L, 1.0 / rho[i], -n.x / L, -n.y / L, 0.0};
+      const ElementVector rotationJ{n.x / L, n.y / L, 0.0, -n.x / L, -n.y / L, 1.0 / rho[j]};
+      const double direct = b.bendingStiffness[k] * (4.0 + phi), carryOver = b.bendingStiffness[k] * (2.0 - phi);
+      for (int r = 0; r < 6; ++r) {
+        for (int c = 0; c < 6; ++c) {
+          stiffness[r][c] += direct * (rotationI[r] * rotationI[c] + rotationJ[r] * rotationJ[c]) +
+                             carryOver * (rotationI[r] * rotationJ[c] + rotationJ[r] * rotationI[c]);
+        }
+      }
     }
-    if (k > 0.0) dt = std::min(dt, std::sqrt(s.mass[i] / k));
+    addElement(stiffness, rows->stiffnessOf(s, i), rows->stiffnessOf(s, j));
+    ElementMatrix damping{};
+    addRankOne(&damping, axial, b.reducedMass[k] * s.bondLaw.damping);
+    addElement(damping, rows->dampingOf(s, i), rows->dampingOf(s, j));
   }
-  const double damping = std::max(s.contactLaw.normalDamping, s.contactLaw.tangentialDamping);
-  dt = safetyFactor * dt;
-  if (damping > 0.0) dt = std::min(dt, safetyFactor / damping);
-  return dt;
+}
+
+// A contact along the normal n at `point` between the sides sideI (n) and sideJ, stiffness
+// k d w / l, normal damper m_red gamma_n, tangential damper m_red gamma_t along perp(n) with
+// the tangential sides tangentI, tangentJ. sideJ empty (kinematic) rows are dropped by addElement.
+struct ContactTerms {
+  double stiffness = 0.0;       // k d w / l [N/m]
+  double normalDamper = 0.0;    // m_red gamma_n [kg/s]
+  double tangentDamper = 0.0;   // m_red gamma_t [kg/s]
+};
+
+void addContact(const ContactTerms& t, const ElementVector& normal, const ElementVector& tangent, RowBlock* stiffnessI,
+                RowBlock* stiffnessJ, RowBlock* dampingI, RowBlock* dampingJ) {
+  ElementMatrix k{}, c{};
+  addRankOne(&k, normal, t.stiffness);
+  addRankOne(&c, normal, t.normalDamper);
+  addRankOne(&c, tangent, t.tangentDamper);
+  addElement(k, stiffnessI, stiffnessJ);
+  addElement(c, dampingI, dampingJ);
+}
+
+// Contacts: every edge of every particle pressed along its whole length w against what lies
+// across it (the compressed lattice, the stiffest contact state; dA/d delta = w for a straight
+// contact line, the force at the line's midpoint, docs/model.md section 4):
+//   - the part shared with a bonded neighbour j: a contact i-j, l = r_i + r_j, at the midpoint
+//     of the shared part, normal the edge's outward normal;
+//   - the rest of the edge: a contact with a partner like i itself (l = 2 r_i, mirrored lever
+//     arms, m_red = m_i / 2), which bounds a platen's (l = 2 r_i, m_red = m_i, no partner) and
+//     a fragment's of i's size; with the platens' tangential springs, also a platen's k_s d
+//     along the edge (Cundall-Strack, force/contact_law.hpp).
+void addContacts(const System& s, const std::vector<double>& rho, RowBlocks* rows) {
+  const ContactLaw& law = s.contactLaw;
+  const std::uint32_t n = s.particleCount();
+  double shearStiffness = 0.0;  // the platens' k_s [Pa], the largest
+  for (const Wall& w : s.walls) shearStiffness = std::max(shearStiffness, w.shearStiffness);
+  std::vector<ConvexPolygon> world(n);
+  std::vector<std::uint32_t> edgeStart(n + 1, 0);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    world[i] = worldPolygonOf(s, i);
+    edgeStart[i + 1] = edgeStart[i] + static_cast<std::uint32_t>(world[i].count);
+  }
+  std::vector<double> shared(edgeStart[n], 0.0);  // per edge: the length shared with bonded neighbours
+  const BondArrays& b = s.bonds;
+  for (std::size_t k = 0; k < b.size(); ++k) {
+    const std::uint32_t i = b.first[k], j = b.second[k];
+    const double tolerance = specimen_tolerance::kCollinearEdge * 2.0 * std::max(s.boundingRadius[i], s.boundingRadius[j]);
+    const double l = characteristicLength(s.equivalentRadius[i], s.equivalentRadius[j]);
+    const double reducedMass = s.mass[i] * s.mass[j] / (s.mass[i] + s.mass[j]);
+    for (int v = 0; v < world[i].count; ++v) {
+      Vec2 midpoint;
+      const double w = sharedEdgeLength(edgeOf(world[i], v), world[j], tolerance, &midpoint);
+      if (w == 0.0) continue;
+      shared[edgeStart[i] + static_cast<std::uint32_t>(v)] += w;
+      const Vec2 edge = world[i][v + 1 == world[i].count ? 0 : v + 1] - world[i][v];
+      const Vec2 normal = normalized(Vec2{edge.y, -edge.x});  // outward of a CCW polygon
+      const Vec2 tangent = perp(normal);
+      const ContactTerms terms{law.stiffness * law.thickness * w / l, reducedMass * law.normalDamping,
+                               reducedMass * law.tangentialDamping};
+      addContact(terms, pairDirection(sideOf(s, i, rho, midpoint, normal), sideOf(s, j, rho, midpoint, normal)),
+                 pairDirection(sideOf(s, i, rho, midpoint, tangent), sideOf(s, j, rho, midpoint, tangent)),
+                 rows->stiffnessOf(s, i), rows->stiffnessOf(s, j), rows->dampingOf(s, i), rows->dampingOf(s, j));
+    }
+    for (int v = 0; v < world[j].count; ++v) {
+      shared[edgeStart[j] + static_cast<std::uint32_t>(v)] += sharedEdgeLength(edgeOf(world[j], v), world[i], tolerance);
+    }
+  }
+  for (std::uint32_t i = 0; i < n; ++i) {
+    if (s.inverseMass[i] == 0.0) continue;
+    const ConvexPolygon& p = world[i];
+    const double l = characteristicLengthWall(s.equivalentRadius[i]);
+    for (int v = 0; v < p.count; ++v) {
+      const Vec2 edge = p[v + 1 == p.count ? 0 : v + 1] - p[v];
+      const double free = length(edge) - shared[edgeStart[i] + static_cast<std::uint32_t>(v)];
+      if (!(free > 1e-9 * length(edge))) continue;
+      const Vec2 normal = normalized(Vec2{edge.y, -edge.x});
+      const Vec2 tangent = perp(normal);
+      const Vec2 midpoint = p[v] + 0.5 * edge;
+      // the mirrored partner: its side is i's side with the sign of a force on j
+      const std::array<double, 3> sideN = sideOf(s, i, rho, midpoint, normal);
+      const std::array<double, 3> sideT = sideOf(s, i, rho, midpoint, tangent);
+      const ElementVector normalDirection{-sideN[0], -sideN[1], -sideN[2], sideN[0], sideN[1], -sideN[2]};
+      const ElementVector tangentDirection{-sideT[0], -sideT[1], -sideT[2], sideT[0], sideT[1], -sideT[2]};
+      RowBlock mirrorStiffness, mirrorDamping;  // the partner's rows, not kept
+      const ContactTerms terms{law.stiffness * law.thickness * free / l, 0.5 * s.mass[i] * law.normalDamping,
+                               0.5 * s.mass[i] * law.tangentialDamping};
+      addContact(terms, normalDirection, tangentDirection, &rows->stiffness[i], &mirrorStiffness, &rows->damping[i],
+                 &mirrorDamping);
+      // a platen's tangential spring: the platen is rigid, no partner
+      ElementMatrix spring{};
+      addRankOne(&spring, tangentDirection, shearStiffness * law.thickness);
+      addElement(spring, &rows->stiffness[i], nullptr);
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<ParticleFrequencyBound> particleFrequencyBounds(const System& s) {
+  const std::uint32_t n = s.particleCount();
+  std::vector<double> rho(n);  // radius of gyration sqrt(theta / m) [m]
+  for (std::uint32_t i = 0; i < n; ++i) rho[i] = std::sqrt(1.0 / (s.mass[i] * s.inverseInertia[i]));
+  RowBlocks rows{std::vector<RowBlock>(n), std::vector<RowBlock>(n)};
+  addBonds(s, rho, &rows);
+  addContacts(s, rho, &rows);
+  std::vector<ParticleFrequencyBound> bounds(n);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    if (s.inverseMass[i] == 0.0) continue;
+    double limit = INFINITY;
+    for (int r = 0; r < 3; ++r) {
+      const ParticleFrequencyBound row{rowBound(rows.stiffness[i], r) / s.mass[i], rowBound(rows.damping[i], r) / s.mass[i]};
+      const double rowLimit = dampedVerletLimit(row.omegaSquared, row.dampingRate);
+      if (rowLimit < limit) {
+        limit = rowLimit;
+        bounds[i] = row;
+      }
+    }
+  }
+  return bounds;
+}
+
+double dampedVerletLimit(double omegaSquared, double dampingRate) {
+  const double halfRate = 0.5 * dampingRate;
+  const double denominator = halfRate + std::sqrt(omegaSquared + halfRate * halfRate);
+  return denominator > 0.0 ? 2.0 / denominator : INFINITY;
+}
+
+double stabilityLimit(const std::vector<ParticleFrequencyBound>& bounds) {
+  double limit = INFINITY;
+  for (const ParticleFrequencyBound& b : bounds) limit = std::min(limit, dampedVerletLimit(b.omegaSquared, b.dampingRate));
+  return limit;
+}
+
+double stableTimeStep(const System& s, double safetyFactor) {
+  return safetyFactor * stabilityLimit(particleFrequencyBounds(s));
 }
 
 }  // namespace polycrack
