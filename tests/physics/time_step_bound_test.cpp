@@ -8,7 +8,8 @@
 // eigenvalue of M^-1 K is that of the symmetric M^-1/2 K_sym M^-1/2 (K_sym the symmetric part of
 // the tangent), found by cyclic Jacobi rotations. The bound must lie above it and not more than
 // 4x above it, on a regular lattice, a random one and one with slivers (a notched outline whose
-// trim leaves pieces of 1e-3 of a particle), for Euler-Bernoulli and Timoshenko beams and bars.
+// trim leaves pieces of 1e-3 of a particle; with their own masses, and mass-scaled), for
+// Euler-Bernoulli and Timoshenko beams and bars.
 // Then runs at the bound's limit (safety factor 1) stay stable, and a run 5 % past the true limit
 // does not, so that the stability check can tell.
 #include <gtest/gtest.h>
@@ -30,14 +31,16 @@ namespace {
 
 constexpr double kCompression = 1.0e-3;  // [-]
 
-enum class Lattice { Regular, Random, Slivers };
+// Slivers: the particles' own masses; SliversScaled: the few lightest raised (run.mass_scaling).
+enum class Lattice { Regular, Random, Slivers, SliversScaled };
 
 SimulationParameters latticeParameters(Lattice lattice, BondModel model, BeamTheory theory) {
   SimulationParameters p;
   p.specimen.particleSize = 0.004;
   p.specimen.width = p.specimen.height = 0.024;
   if (lattice == Lattice::Regular) p.specimen.disorder = 1e-9;
-  if (lattice == Lattice::Slivers) {
+  p.run.massScaling = lattice == Lattice::SliversScaled ? 0.5 : 0.0;
+  if (lattice == Lattice::Slivers || lattice == Lattice::SliversScaled) {
     // seed 3 leaves a piece of 7e-4 of the median particle in a corner of the notch
     p.specimen.height = 0.02;
     p.specimen.seed = 3;
@@ -215,7 +218,8 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"RandomTimoshenko", Lattice::Random, BondModel::Beam, BeamTheory::Timoshenko},
                       Case{"RandomBars", Lattice::Random, BondModel::Bar, BeamTheory::EulerBernoulli},
                       Case{"SliversEulerBernoulli", Lattice::Slivers, BondModel::Beam, BeamTheory::EulerBernoulli},
-                      Case{"SliversTimoshenko", Lattice::Slivers, BondModel::Beam, BeamTheory::Timoshenko}),
+                      Case{"SliversTimoshenko", Lattice::Slivers, BondModel::Beam, BeamTheory::Timoshenko},
+                      Case{"SliversScaledTimoshenko", Lattice::SliversScaled, BondModel::Beam, BeamTheory::Timoshenko}),
     [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.name); });
 
 // Largest kinetic energy over `steps` steps after the first `warmUp`, relative to the largest

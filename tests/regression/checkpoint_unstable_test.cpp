@@ -19,10 +19,10 @@ namespace fs = std::filesystem;
 using testing::readTextFile;
 using testing::runPolycrack;
 
-// No bonds, no damping, the largest safety factor and a platen at 500 m/s: after five rows (50
-// steps; four rows with the time step before its bound counted every stiffness row, which made
-// it 5.7e-7 s) a top particle is pressed into its neighbour deeper than the 25 % overlap guard
-// allows.
+// No bonds, no damping, the largest safety factor and a platen at 500 m/s: after three rows (30
+// steps, of 6.0e-7 s: the bound's limit with the few lightest particles mass-scaled; four rows
+// with the earlier estimate of the step) a particle is pressed into its neighbour deeper than
+// the 25 % overlap guard allows.
 // The contact stiffness is the one these step numbers were measured with (the default before the
 // calibration, docs/model.md): the default 7.5e9 Pa doubles the time step and softens the
 // contacts, so the same platen crosses the guard already at step 10.
@@ -57,16 +57,16 @@ TEST(Unstable, StopsWithStatus3AndHintAndLeavesAResumableCheckpoint) {
 
   const testing::ProcessResult r = runPolycrack({"run", "unstable.toml", "--out", "run", "--quiet", "--no-plots"}, work);
   ASSERT_EQ(r.status, 3) << r.err;
-  for (const char* fragment : {"unstable simulation", "particle ", "at step 60", "reduce run.time_step_safety",
-                               "loading.velocity", "the last good state, step 50"}) {
+  for (const char* fragment : {"unstable simulation", "particle ", "at step 40", "reduce run.time_step_safety",
+                               "loading.velocity", "the last good state, step 30"}) {
     EXPECT_NE(r.err.find(fragment), std::string::npos) << "missing '" << fragment << "' in: " << r.err;
   }
   std::ifstream summaryFile(work / "run" / "summary.json");
   const nlohmann::json summary = nlohmann::json::parse(summaryFile);
   EXPECT_EQ(summary["end_reason"], "unstable");
-  EXPECT_EQ(summary["steps"], 50) << "the outputs hold the last good state";
+  EXPECT_EQ(summary["steps"], 30) << "the outputs hold the last good state";
   const std::string series = readTextFile(work / "run" / "series.csv");
-  EXPECT_EQ(std::count(series.begin(), series.end(), '\n'), 1 + 5) << "header and the five good rows";
+  EXPECT_EQ(std::count(series.begin(), series.end(), '\n'), 1 + 3) << "header and the three good rows";
   ASSERT_TRUE(fs::exists(work / "run" / "checkpoint.bin"));
 
   // The checkpoint is accepted; the run is deterministic, so it meets the same instability.

@@ -440,6 +440,7 @@ gravity = [0.5, -9.81]
 
 [run]
 time_step_safety = 0.1
+mass_scaling = 0.3
 end_load_fraction = 0.3
 max_displacement = 0.002
 max_steps = 1e6
@@ -481,6 +482,7 @@ TEST(ioConfig, ReadsEveryKey) {
   EXPECT_EQ(p.loading.platenFriction, 0.25);
   EXPECT_EQ(p.world.gravity, (Vec2{0.5, -9.81}));
   EXPECT_EQ(p.run.timeStepSafety, 0.1);
+  EXPECT_EQ(p.run.massScaling, 0.3);
   EXPECT_EQ(p.run.endLoadFraction, 0.3);
   EXPECT_EQ(p.run.maxDisplacement, 0.002);
   EXPECT_EQ(p.run.maxSteps, 1000000);

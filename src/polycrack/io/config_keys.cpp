@@ -101,6 +101,10 @@ const ConfigKey kKeys[] = {
     {"run.time_step_safety", "-", positive(1.0), "",
      "safety factor c of the time step: dt = c times the stability limit of the bound on the highest frequency",
      [](P& p) -> ConfigField { return &p.run.timeStepSafety; }},
+    {"run.mass_scaling", "-", {0.0, true, 1.0, false}, "",
+     "particles whose stability limit is below this fraction of the median limit get the mass (and polar inertia) "
+     "that lifts them to it; 0 = off",
+     [](P& p) -> ConfigField { return &p.run.massScaling; }},
     {"run.end_load_fraction", "-", {0.0, false, 1.0, false}, "",
      "after the peak, stop when the load falls below this fraction of the peak load",
      [](P& p) -> ConfigField { return &p.run.endLoadFraction; }},

@@ -64,7 +64,10 @@ struct WorldParameters {
 
 // [run]
 struct RunParameters {
-  double timeStepSafety = 0.5;        // c [-] (0, 1]: dt = c * the bound's stability limit (sim/time_step)
+  double timeStepSafety = 0.25;       // c [-] (0, 1]: dt = c * the bound's stability limit (sim/time_step)
+  double massScaling = 0.5;           // [-] [0, 1): particles whose stability limit is below this
+                                      // fraction of the median get the mass that lifts them to it
+                                      // (sim/time_step scaleLightParticles); 0 = off
   double endLoadFraction = 0.2;       // [-] (0, 1): stop after the peak below this * peak load
   double maxDisplacement = 0.005;     // [m] (0, inf): stop at this platen travel
   std::int64_t maxSteps = 10'000'000; // [-] (0, inf)

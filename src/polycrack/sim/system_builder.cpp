@@ -1,6 +1,7 @@
 #include "polycrack/sim/system_builder.hpp"
 
 #include "polycrack/force/bond_forces.hpp"
+#include "polycrack/sim/time_step.hpp"
 
 namespace polycrack {
 
@@ -21,6 +22,8 @@ System buildSystem(const Specimen& specimen, const SimulationParameters& paramet
       addBond(s, site.i, site.j, site.sharedEdgeLength, parameters.bonds.stiffness, shearFlexibility);
     }
   }
+  // The few particles that would set the step of the whole specimen (slivers) get more mass.
+  scaleLightParticles(s, parameters.run.massScaling);
   // Scratch sized once: a dense packing has about 3-4 candidate pairs per particle.
   s.candidates.reserve(8 * n);
   s.contacts.particlePairs.reserve(8 * n);

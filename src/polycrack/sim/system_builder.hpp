@@ -1,6 +1,7 @@
 #pragma once
 // Builds a System from a generated specimen and the parameters: particles (mass from density
-// and thickness), the bond lattice of the chosen model, the contact and bond laws, gravity.
+// and thickness, raised for the few that would set the step, run.mass_scaling), the bond
+// lattice of the chosen model, the contact and bond laws, gravity.
 // Walls and the time step are the caller's (the test driver adds its platens first).
 #include "polycrack/sim/parameters.hpp"
 #include "polycrack/sim/system.hpp"

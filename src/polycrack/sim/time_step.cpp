@@ -264,4 +264,50 @@ double stableTimeStep(const System& s, double safetyFactor) {
   return safetyFactor * stabilityLimit(particleFrequencyBounds(s));
 }
 
+MassScaling scaleLightParticles(System& s, double fraction) {
+  MassScaling result;
+  const std::uint32_t n = s.particleCount();
+  const std::vector<double> original = s.mass;
+  for (std::uint32_t i = 0; i < n; ++i) result.totalMass += s.inverseMass[i] > 0.0 ? s.mass[i] : 0.0;
+  if (!(fraction > 0.0)) return result;
+  std::vector<ParticleFrequencyBound> bounds = particleFrequencyBounds(s);
+  std::vector<double> limits;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    if (s.inverseMass[i] > 0.0) limits.push_back(dampedVerletLimit(bounds[i].omegaSquared, bounds[i].dampingRate));
+  }
+  if (limits.empty()) return result;
+  std::nth_element(limits.begin(), limits.begin() + static_cast<std::ptrdiff_t>(limits.size() / 2), limits.end());
+  result.target = fraction * limits[limits.size() / 2];
+  const double target = result.target;
+  for (int pass = 0; pass < 4; ++pass) {
+    bool scaled = false;
+    for (std::uint32_t i = 0; i < n; ++i) {
+      const ParticleFrequencyBound& b = bounds[i];
+      if (s.inverseMass[i] == 0.0 || dampedVerletLimit(b.omegaSquared, b.dampingRate) >= target) continue;
+      const double room = 1.0 - 0.5 * target * b.dampingRate;
+      if (!(room > 0.0)) continue;  // its damping alone holds it below the target
+      const double sigma = (1.0 + 1e-12) * target * target * b.omegaSquared / (4.0 * room);
+      if (!(sigma > 1.0)) continue;
+      s.mass[i] *= sigma;
+      s.inverseMass[i] /= sigma;
+      s.inverseInertia[i] /= sigma;
+      scaled = true;
+    }
+    if (!scaled) break;
+    BondArrays& bonds = s.bonds;
+    for (std::size_t k = 0; k < bonds.size(); ++k) {
+      const double mi = s.mass[bonds.first[k]], mj = s.mass[bonds.second[k]];
+      bonds.reducedMass[k] = mi * mj / (mi + mj);
+    }
+    bounds = particleFrequencyBounds(s);
+  }
+  for (std::uint32_t i = 0; i < n; ++i) {
+    if (s.mass[i] == original[i]) continue;
+    ++result.particles;
+    result.addedMass += s.mass[i] - original[i];
+    result.largestFactor = std::max(result.largestFactor, s.mass[i] / original[i]);
+  }
+  return result;
+}
+
 }  // namespace polycrack

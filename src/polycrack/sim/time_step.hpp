@@ -55,4 +55,22 @@ double stabilityLimit(const std::vector<ParticleFrequencyBound>& bounds);
 // dt = safetyFactor * stabilityLimit(particleFrequencyBounds(system)) [s], safetyFactor c in (0, 1].
 double stableTimeStep(const System& system, double safetyFactor);
 
+// Mass scaling of the few particles that would set the step of the whole specimen (docs/model.md
+// section 6): a particle whose limit is below target = fraction x (the median limit) gets its
+// mass and polar inertia (its radius of gyration kept) multiplied by
+//   sigma = target^2 omega_r^2 / (4 (1 - target gamma_r / 2)),
+// which puts the row that sets its limit at the target (omega_r^2 scales with 1 / sigma, gamma_r
+// does not grow); repeated until every particle is at or above the target (a few passes; a
+// particle whose damping alone holds it below is left). The bonds' reduced masses follow. As in
+// explicit codes' selective mass scaling (LS-DYNA's DT2MS), the added mass is the price, reported
+// here; fraction 0 scales nothing.
+struct MassScaling {
+  std::size_t particles = 0;  // particles whose mass was raised
+  double addedMass = 0.0;     // sum of the raises [kg]
+  double totalMass = 0.0;     // of the free particles before [kg]
+  double largestFactor = 1.0; // the largest sigma [-]
+  double target = 0.0;        // [s]
+};
+MassScaling scaleLightParticles(System& system, double fraction);
+
 }  // namespace polycrack
