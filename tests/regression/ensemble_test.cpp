@@ -3,7 +3,8 @@
 // with the aggregates of an uninterrupted one; a failing realisation is recorded with its status;
 // statistics.csv agrees with realisations.csv; the crack map of an ensemble of one is that run's
 // broken-bar map; plot_ensemble.py draws its pictures. Small runs: a 4 cm specimen of 5 mm
-// particles (64), 0.15 mm of platen travel.
+// particles (64), 0.2 mm of platen travel (past the first breaks of every seed: 54, 60 and 6 broken
+// bonds for seeds 1-3 with the Timoshenko default; 0.15 mm broke none).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -36,7 +37,7 @@ height = 0.04
 particle_size = 0.005
 seed = 1
 [run]
-max_displacement = 0.00015
+max_displacement = 0.0002
 [output]
 every = 200
 vtk_every = 0

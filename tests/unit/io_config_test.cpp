@@ -426,7 +426,7 @@ stiffness = 4.5e10
 max_strain = 0.002
 max_rotation = 0.02
 damping = 10.0
-beam_theory = "timoshenko"
+beam_theory = "euler_bernoulli"
 poisson_ratio = 0.3
 shear_factor = 0.9
 
@@ -475,7 +475,7 @@ TEST(ioConfig, ReadsEveryKey) {
   EXPECT_EQ(p.bonds.maxStrain, 0.002);
   EXPECT_EQ(p.bonds.maxRotation, 0.02);
   EXPECT_EQ(p.bonds.damping, 10.0);
-  EXPECT_EQ(p.bonds.beamTheory, BeamTheory::Timoshenko);
+  EXPECT_EQ(p.bonds.beamTheory, BeamTheory::EulerBernoulli);  // the default is "timoshenko"
   EXPECT_EQ(p.bonds.poissonRatio, 0.3);
   EXPECT_EQ(p.bonds.shearFactor, 0.9);
   EXPECT_EQ(p.loading.velocity, 0.05);

@@ -24,7 +24,7 @@ struct SpecimenParameters {
 // [material]: contact law, docs/model.md section 4.
 struct MaterialParameters {
   double density = 2400.0;            // rho [kg/m^3] (0, inf)
-  double contactStiffness = 7.5e9;    // k [Pa] (0, inf): F_n = k d A / l (docs/model.md: calibration)
+  double contactStiffness = 4.375e9;  // k [Pa] (0, inf): F_n = k d A / l (docs/model.md: calibration)
   double normalDamping = 1.0e5;       // gamma_n [1/s] [0, inf)
   double tangentialDamping = 1.0e5;   // gamma_t [1/s] [0, inf)
   double friction = 0.3;              // mu [-] [0, inf): particle-particle Coulomb coefficient
@@ -39,12 +39,13 @@ enum class BeamTheory { Timoshenko, EulerBernoulli };
 // [bonds]: docs/model.md section 3.
 struct BondParameters {
   BondModel model = BondModel::Beam;  // calibrated default (docs/model.md: calibration)
-  double stiffness = 15.0e9;          // E_b [Pa] (0, inf): axial E_b A_b / L0, bending E_b I_b / L0
+  double stiffness = 17.5e9;          // E_b [Pa] (0, inf): axial E_b A_b / L0, bending E_b I_b / L0
   double maxStrain = 0.003;           // eps_max [-] (0, inf): tensile break strain
   double maxRotation = 0.003;         // th_max [rad] (0, inf): beam break rotation
   double damping = 1.0e5;             // axial damping rate [1/s] [0, inf): F = m_red * c * dL/dt
-  BeamTheory beamTheory = BeamTheory::EulerBernoulli;  // beams: shear-flexible or shear-rigid
-  double poissonRatio = 0.2;          // nu_b [-] (-1, 0.5]: G_b = E_b / (2 (1 + nu_b)) (Timoshenko)
+  BeamTheory beamTheory = BeamTheory::Timoshenko;  // beams: shear-flexible (calibrated default) or rigid
+  double poissonRatio = -0.9;         // nu_b [-] (-1, 0.5]: G_b = E_b / (2 (1 + nu_b)) (Timoshenko);
+                                      // calibrated: G_b = 5 E_b (docs/model.md: calibration)
   double shearFactor = 5.0 / 6.0;     // kappa [-] (0, 1]: shear area kappa A_b, 5/6 for the
                                       // rectangular section h x d (Timoshenko)
 };
