@@ -150,7 +150,7 @@ def plot_overlay(plt, directory, pictures, key, rows):
 def plot_peak_vs_particles(plt, np, directory, pictures, key, rows):
     path = os.path.join(directory, "realisations.csv")
     particles = np.array([number(r, "particles", path) for r in rows])
-    stress = np.abs(np.array([number(r, "peak_stress_Pa", path) for r in rows])) / 1e6
+    stress = np.array([number(r, "peak_stress_Pa", path) for r in rows]) / 1e6  # compression positive
     figure, axes = plt.subplots(figsize=(6.5, 4.8))
     axes.plot(particles, stress, "o", color="tab:blue", alpha=0.6, ms=4, label="realisations")
     groups = {}

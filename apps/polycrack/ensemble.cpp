@@ -344,7 +344,7 @@ int runEnsemble(const EnsembleOptions& o) {
       std::printf("[%zu/%zu] %s: %s", ended, count, r.runName.c_str(), statusName(status));
       if (status == kExitDone || status == kExitUnstable) {
         std::printf(", %.0f particles, peak %.3f MPa at strain %.4g, %.0f broken bars", r.particles,
-                    1e-6 * std::abs(r.peakStress), r.strainAtPeak, r.brokenBarsFinal);
+                    1e-6 * r.peakStress, r.strainAtPeak, r.brokenBarsFinal);
       }
       std::printf("\n");
       std::fflush(stdout);

@@ -39,7 +39,7 @@ ElasticFit elasticFit(const SimulationParameters& p, const CalibrationOptions& o
   EXPECT_EQ(run.endReason, EndReason::MaxDisplacement);
   EXPECT_EQ(run.series.back().brokenBars, 0u);
   const double area = run.width * p.specimen.thickness;
-  const ElasticFit f = fitElastic(run.series, run.load, area, run.peakLoad / area, o.elasticLow, o.elasticHigh);
+  const ElasticFit f = fitElastic(run.series, area, run.peakLoad / area, o.elasticLow, o.elasticHigh);
   return f;
 }
 
@@ -130,25 +130,6 @@ TEST(CalibrationFormulas, LeastSquaresLineIsExactOnALine) {
   EXPECT_FALSE(fitLine(std::vector<double>{1.0, 1.0}, std::vector<double>{2.0, 3.0}).valid());
 }
 
-// The load signal: the mean of the two platens, a centred moving average (fewer rows at the
-// ends). A linear ramp stays itself inside; an alternation +-1 between the platens cancels; an
-// alternation between rows averages to +-1/5 over 5 rows.
-TEST(CalibrationFormulas, LoadSignalAveragesThePlatensAndTheRows) {
-  std::vector<SeriesRow> rows(9);
-  for (std::size_t k = 0; k < rows.size(); ++k) {
-    const double ramp = 10.0 * static_cast<double>(k), wiggle = k % 2 == 0 ? 1.0 : -1.0;
-    rows[k].load = ramp + 3.0 * wiggle;
-    rows[k].loadLower = ramp - 3.0 * wiggle + 2.0 * wiggle;
-  }
-  const std::vector<double> load = loadSignal(rows, 5);
-  ASSERT_EQ(load.size(), rows.size());
-  for (std::size_t k = 2; k + 2 < rows.size(); ++k) {
-    EXPECT_NEAR(load[k], 10.0 * static_cast<double>(k) + (k % 2 == 0 ? 0.2 : -0.2), 1e-12) << k;
-  }
-  EXPECT_NEAR(load[0], (0.0 + 10.0 + 20.0) / 3.0 + (1.0 - 1.0 + 1.0) / 3.0, 1e-12);  // rows 0..2
-  EXPECT_NEAR(loadSignal(rows, 1)[3], 30.0 - 1.0, 1e-12);
-}
-
 // The elastic window: rows in [0.1, 0.4] x the peak stress, before the first broken bar.
 TEST(CalibrationFormulas, ElasticWindowStopsAtTheFirstBreak) {
   const double modulus = 20.0e9, nu = 0.2;
@@ -166,7 +147,7 @@ TEST(CalibrationFormulas, ElasticWindowStopsAtTheFirstBreak) {
     r.brokenBars = k >= 30 ? 1u : 0u;  // first break at 30 % of the peak
     rows.push_back(r);
   }
-  const ElasticFit fit = fitElastic(rows, loadSignal(rows, 1), 0.01, modulus * 1e-3, 0.1, 0.4);
+  const ElasticFit fit = fitElastic(rows, 0.01, modulus * 1e-3, 0.1, 0.4);
   EXPECT_EQ(fit.rows, 20u);  // rows 10..29
   EXPECT_NEAR(fit.youngsModulus, modulus, 1e-6 * modulus);
   EXPECT_NEAR(fit.youngsModulusPlaten, modulus / 1.25, 1e-6 * modulus);

@@ -65,34 +65,25 @@ void checkJsonKeysAndSeries(const fs::path& dir) {
   EXPECT_DOUBLE_EQ(j["strain_rate_per_s"].get<double>(), 20.0);
   EXPECT_DOUBLE_EQ(j["compression_test"]["width_m"].get<double>(), 0.1);
 
-  // The load signal recomputed from the CSV (mean of load_N and load_lower_N, centred moving
-  // average over 5 rows, fewer at the ends): f_c is its peak over the side d = 0.1 x 0.1 m^2,
-  // f_t = 2 P_max / (pi D d) with D = 30 a = 0.15 m; the raw peak is the highest load_N.
+  // The peak is the largest load_N of the series (the run's own definition, SeriesRow): f_c is
+  // it over the side d = 0.1 x 0.1 m^2, f_t = 2 P_max / (pi D d) with D = 30 a = 0.15 m; load_N
+  // is the mean of the two platens' columns.
   const auto peakOf = [](const CsvTable& t) {
-    const std::size_t upper = t.columnIndex("load_N"), lower = t.columnIndex("load_lower_N");
-    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(t.rowCount());
-    double peak = -INFINITY, raw = -INFINITY;
-    for (std::ptrdiff_t r = 0; r < n; ++r) {
-      double sum = 0.0;
-      int count = 0;
-      for (std::ptrdiff_t k = std::max<std::ptrdiff_t>(0, r - 2); k <= std::min(n - 1, r + 2); ++k, ++count) {
-        sum += 0.5 * (t.value(static_cast<std::size_t>(k), upper) + t.value(static_cast<std::size_t>(k), lower));
-      }
-      peak = std::max(peak, sum / count);
-      raw = std::max(raw, t.value(static_cast<std::size_t>(r), upper));
+    const std::size_t load = t.columnIndex("load_N"), upper = t.columnIndex("load_upper_N"),
+                      lower = t.columnIndex("load_lower_N");
+    double peak = -INFINITY;
+    for (std::size_t r = 0; r < t.rowCount(); ++r) {
+      peak = std::max(peak, t.value(r, load));
+      EXPECT_NEAR(t.value(r, load), 0.5 * (t.value(r, upper) + t.value(r, lower)), 1e-12 * std::abs(t.value(r, load)));
     }
-    return std::pair{peak, raw};
+    return peak;
   };
   const CsvTable compression = readCsvTable(dir / "calibration_compression.csv");
   const CsvTable brazilian = readCsvTable(dir / "calibration_brazilian.csv");
-  const auto [compressionPeak, compressionRaw] = peakOf(compression);
-  const auto [brazilianPeak, brazilianRaw] = peakOf(brazilian);
   const double fc = j["compressive_strength_Pa"].get<double>(), ft = j["tensile_strength_Pa"].get<double>();
-  EXPECT_NEAR(fc, compressionPeak / (0.1 * 0.1), 1e-12 * fc);
-  EXPECT_EQ(j["compression_test"]["peak_load_raw_N"].get<double>(), compressionRaw);
+  EXPECT_NEAR(fc, peakOf(compression) / (0.1 * 0.1), 1e-12 * fc);
   EXPECT_DOUBLE_EQ(j["brazilian_test"]["diameter_m"].get<double>(), 0.15);
-  EXPECT_NEAR(ft, 2.0 * brazilianPeak / (std::numbers::pi * 0.15 * 0.1), 1e-12 * ft);
-  EXPECT_EQ(j["brazilian_test"]["peak_load_raw_N"].get<double>(), brazilianRaw);
+  EXPECT_NEAR(ft, 2.0 * peakOf(brazilian) / (std::numbers::pi * 0.15 * 0.1), 1e-12 * ft);
   EXPECT_EQ(j["config"]["specimen"]["particle_size"].get<double>(), 0.005);
 }
 

@@ -24,7 +24,6 @@ nlohmann::json testToJson(const VirtualTestRun& run) {
   j["end_reason"] = endReasonName(run.endReason);
   j["peak_reached"] = run.peakReached();
   j["peak_load_N"] = run.series.empty() ? nlohmann::json() : nlohmann::json(run.peakLoad);
-  j["peak_load_raw_N"] = run.series.empty() ? nlohmann::json() : nlohmann::json(run.peakLoadRaw);
   j["peak_row"] = run.peakRow;
   j["broken_bars_at_peak"] = run.series.empty() ? 0 : run.peak().brokenBars;
   j["wall_s"] = run.wallSeconds;
@@ -79,7 +78,6 @@ nlohmann::json calibrationToJson(const CalibrationResult& r, const nlohmann::jso
   j["strain_per_row"] = o.strainPerRow;
   j["max_strain"] = o.maxStrain;
   j["end_load_fraction"] = o.endLoadFraction;
-  j["load_smoothing_rows"] = o.smoothingRows;
   j["config"] = config;
   return j;
 }

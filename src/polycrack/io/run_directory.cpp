@@ -29,11 +29,11 @@ void prepareOutputDirectory(const fs::path& dir, bool force) {
 void writeSeries(const fs::path& file, const std::vector<SeriesRow>& rows) {
   CsvTable table({"time_s", "displacement_m", "load_N", "stress_Pa", "strain_long", "strain_lat", "strain_ratio",
                   "broken_bars", "kinetic_energy_J", "contacts", "step", "load_lower_N", "strain_long_platen",
-                  "strain_ratio_rve"});
+                  "strain_ratio_rve", "load_upper_N"});
   for (const SeriesRow& r : rows) {
     table.addRow({r.time, r.displacement, r.load, r.stress, r.strainLong, r.strainLat, r.strainRatio,
                   static_cast<double>(r.brokenBars), r.kineticEnergy, static_cast<double>(r.contacts),
-                  static_cast<double>(r.step), r.loadLower, r.strainLongPlaten, r.strainRatioRve});
+                  static_cast<double>(r.step), r.loadLower, r.strainLongPlaten, r.strainRatioRve, r.loadUpper});
   }
   table.writeAtomically(file);
 }

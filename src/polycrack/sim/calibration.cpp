@@ -100,11 +100,9 @@ VirtualTestRun runVirtualTest(SimulationParameters parameters, const Calibration
   VirtualTestRun run;
   run.series = test.series();
   run.breaks = test.system().breaks;
-  run.load = loadSignal(run.series, options.smoothingRows);
-  if (!run.load.empty()) {
-    run.peakRow = static_cast<std::size_t>(std::max_element(run.load.begin(), run.load.end()) - run.load.begin());
-    run.peakLoad = run.load[run.peakRow];
-    run.peakLoadRaw = test.peak().load;
+  if (test.hasPeak()) {
+    run.peakRow = test.peakRow();
+    run.peakLoad = test.peak().load;
   }
   run.endReason = test.endReason();
   run.instability = test.instability().message;
@@ -119,24 +117,7 @@ VirtualTestRun runVirtualTest(SimulationParameters parameters, const Calibration
   return run;
 }
 
-std::vector<double> loadSignal(const std::vector<SeriesRow>& series, int rows) {
-  POLYCRACK_ASSERT(rows >= 1 && rows % 2 == 1, "a centred window of an odd number of rows");
-  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(series.size()), half = rows / 2;
-  std::vector<double> load(series.size());
-  for (std::ptrdiff_t r = 0; r < n; ++r) {
-    const std::ptrdiff_t first = std::max<std::ptrdiff_t>(0, r - half), last = std::min(n - 1, r + half);
-    double sum = 0.0;
-    for (std::ptrdiff_t k = first; k <= last; ++k) {
-      sum += 0.5 * (series[static_cast<std::size_t>(k)].load + series[static_cast<std::size_t>(k)].loadLower);
-    }
-    load[static_cast<std::size_t>(r)] = sum / static_cast<double>(last - first + 1);
-  }
-  return load;
-}
-
-ElasticFit fitElastic(const std::vector<SeriesRow>& series, const std::vector<double>& load, double area,
-                      double peakStress, double low, double high) {
-  POLYCRACK_ASSERT(load.size() == series.size(), "one load per series row");
+ElasticFit fitElastic(const std::vector<SeriesRow>& series, double area, double peakStress, double low, double high) {
   ElasticFit fit;
   fit.stressLow = low * peakStress;
   fit.stressHigh = high * peakStress;
@@ -145,7 +126,7 @@ ElasticFit fitElastic(const std::vector<SeriesRow>& series, const std::vector<do
   std::size_t ratioCount = 0;
   for (std::size_t r = 0; r < series.size() && series[r].brokenBars == 0; ++r) {
     const SeriesRow& row = series[r];
-    const double sigma = load[r] / area;
+    const double sigma = row.load / area;
     if (sigma < fit.stressLow || sigma > fit.stressHigh) continue;
     stress.push_back(sigma);
     strain.push_back(-row.strainLong);  // compression positive
@@ -193,8 +174,7 @@ CalibrationResult calibrate(const SimulationParameters& parameters, const Calibr
   if (!c.series.empty()) {
     const double area = c.width * result.thickness;
     result.compressiveStrength = c.peakLoad / area;
-    result.elastic = fitElastic(c.series, c.load, area, result.compressiveStrength, options.elasticLow,
-                                options.elasticHigh);
+    result.elastic = fitElastic(c.series, area, result.compressiveStrength, options.elasticLow, options.elasticHigh);
     result.strainAtPeak = c.peak().strainLong;
     result.strainAtPeakPlaten = c.peak().strainLongPlaten;
   }

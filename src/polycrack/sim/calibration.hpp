@@ -31,21 +31,15 @@ struct CalibrationOptions {
   double endLoadFraction = 0.5;    // past the peak, stop below this fraction of the peak load [-]
   double elasticLow = 0.1;         // elastic window: stress from elasticLow * peak stress ...
   double elasticHigh = 0.4;        // ... to elasticHigh * peak stress, and before the first break [-]
-  int smoothingRows = 5;           // rows of the centred moving average of the load signal [-] (odd)
 };
 
-// One virtual test as it ran. Its load signal is the mean of the two platen loads (the
-// specimen's rigid-body bouncing between the platens' contact springs loads one while it unloads
-// the other and cancels), smoothed by a centred moving average over smoothingRows series rows
-// (stress waves from breaking bars; 5 rows are 5e-5 of nominal strain, a few percent of the
-// strain to the peak). The peak is the maximum of that signal.
+// One virtual test as it ran. Its load and its peak are those of every run (SeriesRow): the
+// load of a row is the interval mean of the two platens' mean load, the peak the largest row.
 struct VirtualTestRun {
   std::vector<SeriesRow> series;
-  std::vector<double> load;         // the load signal, one per series row [N]
   std::vector<BondBreak> breaks;    // every broken bond, in order
-  std::size_t peakRow = 0;          // row of the maximum of `load`
+  std::size_t peakRow = 0;          // row of the largest load
   double peakLoad = 0.0;            // [N]
-  double peakLoadRaw = 0.0;         // the highest upper-platen load of any row [N] (`polycrack run`'s peak)
   EndReason endReason = EndReason::Running;
   std::string instability;          // the instability message when endReason is Unstable
   std::size_t particles = 0;
@@ -120,15 +114,10 @@ using TestObserver = std::function<void(const CompressionTest&)>;
 VirtualTestRun runVirtualTest(SimulationParameters parameters, const CalibrationOptions& options,
                               const TestObserver& onRow);
 
-// The load signal of VirtualTestRun: mean of the two platen loads, centred moving average over
-// `rows` rows (fewer at the ends of the series) [N].
-std::vector<double> loadSignal(const std::vector<SeriesRow>& series, int rows);
-
-// Least-squares fits over the rows whose stress, load[r] / area (area = width d [m^2]), lies in
+// Least-squares fits over the rows whose stress, load / area (area = width d [m^2]), lies in
 // [low, high] * peakStress and that precede the first broken bar (ASTM C469 takes its chord
 // modulus up to 40 % of the strength).
-ElasticFit fitElastic(const std::vector<SeriesRow>& series, const std::vector<double>& load, double area,
-                      double peakStress, double low, double high);
+ElasticFit fitElastic(const std::vector<SeriesRow>& series, double area, double peakStress, double low, double high);
 
 // Splitting tensile strength of a disc (ASTM C496, ISRM 1978): f_t = 2 P / (pi D d) [Pa].
 double brazilianTensileStrength(double peakLoad, double diameter, double thickness);

@@ -73,7 +73,7 @@ StateSnapshot CompressionTest::snapshot(const std::string& label) const {
   s.label = label;
   s.step = system_.stepCount;
   s.time = system_.time;
-  s.load = system_.walls[wallUpper()].reaction.y;
+  s.load = series_.empty() ? instantaneousLoad() : series_.back().load;
   s.position = system_.position;
   s.angle = system_.angle;
   s.velocity = system_.velocity;
@@ -84,14 +84,19 @@ StateSnapshot CompressionTest::snapshot(const std::string& label) const {
   return s;
 }
 
-SeriesRow CompressionTest::measure() const {
+double CompressionTest::instantaneousLoad() const {
+  return 0.5 * (system_.walls[wallUpper()].reaction.y - system_.walls[wallLower()].reaction.y);
+}
+
+SeriesRow CompressionTest::measure(double loadUpper, double loadLower) const {
   const System& s = system_;
   SeriesRow row;
   row.step = s.stepCount;
   row.time = s.time;
   row.displacement = -s.walls[wallUpper()].displacement.y;
-  row.load = s.walls[wallUpper()].reaction.y;
-  row.loadLower = -s.walls[wallLower()].reaction.y;
+  row.loadUpper = loadUpper;
+  row.loadLower = loadLower;
+  row.load = 0.5 * (loadUpper + loadLower);
   row.stress = row.load / (width_ * s.thickness);
   const GaugeStrains g = measureGauges(s, gauges_);
   row.strainLong = g.longitudinal;
@@ -182,6 +187,8 @@ bool CompressionTest::advance() {
   if (endReason_ != EndReason::Running) return false;
   const RunParameters& run = parameters_.run;
   const std::int64_t steps = std::min(parameters_.output.every, run.maxSteps - system_.stepCount);
+  // The platens' loads summed over the interval (a load cell's average; docs/model.md section 7).
+  double upperSum = 0.0, lowerSum = 0.0;
   for (std::int64_t n = 0; n < steps; ++n) {
     const std::size_t breaksBefore = system_.breaks.size();
     Vec2 reactionBefore[2], displacementBefore[2];
@@ -194,17 +201,18 @@ bool CompressionTest::advance() {
       const Wall& wall = system_.walls[w];
       platenWork_ += wallStepWork(reactionBefore[w], wall.reaction, displacementBefore[w], wall.displacement);
     }
+    upperSum += system_.walls[wallUpper()].reaction.y;
+    lowerSum -= system_.walls[wallLower()].reaction.y;
     // Breaks of this step happened under the load of this step.
-    for (std::size_t b = breaksBefore; b < system_.breaks.size(); ++b) {
-      system_.breaks[b].load = system_.walls[wallUpper()].reaction.y;
-    }
+    for (std::size_t b = breaksBefore; b < system_.breaks.size(); ++b) system_.breaks[b].load = instantaneousLoad();
   }
   if (!checkStability()) {
     endReason_ = EndReason::Unstable;
     return false;
   }
   rve_.evaluate(system_, &fields_);
-  series_.push_back(measure());
+  const double stepsInInterval = static_cast<double>(steps);
+  series_.push_back(measure(upperSum / stepsInInterval, lowerSum / stepsInInterval));
   const SeriesRow& row = series_.back();
   const std::size_t rowIndex = series_.size() - 1;
   if (row.load > series_[peakRow_].load || rowIndex == 0) {

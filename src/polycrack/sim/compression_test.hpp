@@ -21,14 +21,20 @@ class BinaryReader;
 enum class EndReason { Running, Collapse, MaxDisplacement, MaxSteps, Unstable };
 const char* endReasonName(EndReason reason);
 
-// One row of series.csv.
+// One row of series.csv, recorded at the end of an output interval (output.every steps).
+// Signs: loads and the nominal stress are positive in compression (what a testing machine
+// reports); strains, like the RVE stresses and strains, are positive in tension (mechanics).
+// The load of a row is the mean over the steps of its interval of the mean of the two platens'
+// loads (docs/model.md section 7, "The measured load"); kinematic quantities (displacement,
+// strains) are the state at the end of the interval.
 struct SeriesRow {
   std::int64_t step = 0;
   double time = 0.0;              // [s]
   double displacement = 0.0;      // upper platen travel, downwards positive [m]
-  double load = 0.0;              // force of the particles on the upper platen, upwards [N]
-  double loadLower = 0.0;         // force of the particles on the lower platen, downwards [N]
-  double stress = 0.0;            // load / (specimen width * thickness) [Pa]
+  double load = 0.0;              // (loadUpper + loadLower) / 2, compression positive [N]
+  double loadUpper = 0.0;         // interval mean of the particles' force on the upper platen, upwards [N]
+  double loadLower = 0.0;         // interval mean of the particles' force on the lower platen, downwards [N]
+  double stress = 0.0;            // load / (specimen width * thickness), compression positive [Pa]
   double strainLong = 0.0;        // band gauge, negative in compression [-]
   double strainLongPlaten = 0.0;  // -displacement / initial height [-]
   double strainLat = 0.0;         // band gauge [-]
@@ -123,7 +129,11 @@ class CompressionTest {
   std::size_t wallLower() const { return 0; }
 
  private:
-  SeriesRow measure() const;
+  // The row of the current state; loadUpper and loadLower are the interval means of the two
+  // platens' loads [N] (advance() sums them over the steps of the interval).
+  SeriesRow measure(double loadUpper, double loadLower) const;
+  // The test's load at this step (the mean of the two platens' loads) [N]: what a break records.
+  double instantaneousLoad() const;
   bool checkStability();
 
   SimulationParameters parameters_;

@@ -20,6 +20,7 @@ void saveRow(BinaryWriter& out, const SeriesRow& r) {
   out.f64(r.time);
   out.f64(r.displacement);
   out.f64(r.load);
+  out.f64(r.loadUpper);
   out.f64(r.loadLower);
   out.f64(r.stress);
   out.f64(r.strainLong);
@@ -31,7 +32,7 @@ void saveRow(BinaryWriter& out, const SeriesRow& r) {
   out.size(r.contacts);
   out.f64(r.strainRatioRve);
 }
-constexpr std::size_t kRowBytes = 14 * 8;
+constexpr std::size_t kRowBytes = 15 * 8;
 
 SeriesRow loadRow(BinaryReader& in) {
   SeriesRow r;
@@ -39,6 +40,7 @@ SeriesRow loadRow(BinaryReader& in) {
   r.time = in.f64();
   r.displacement = in.f64();
   r.load = in.f64();
+  r.loadUpper = in.f64();
   r.loadLower = in.f64();
   r.stress = in.f64();
   r.strainLong = in.f64();

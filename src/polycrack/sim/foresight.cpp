@@ -13,15 +13,12 @@ ForesightResult foresightStudy(const SimulationParameters& parameters, const Spe
   ForesightResult result;
   result.loadFraction = loadFraction;
   CompressionTest test(parameters, specimen);
-  const double threshold = loadFraction * std::abs(peakLoad);
+  // Loads are positive in compression (SeriesRow).
+  const double threshold = loadFraction * peakLoad;
+  const auto atThreshold = [&] { return !test.series().empty() && test.series().back().load >= threshold; };
   bool reached = false;
-  while (test.advance()) {
-    if (std::abs(test.series().back().load) >= threshold) {
-      reached = true;
-      break;
-    }
-  }
-  if (!reached && !test.series().empty() && std::abs(test.series().back().load) >= threshold) reached = true;
+  while (!reached && test.advance()) reached = atThreshold();
+  reached = reached || atThreshold();
   if (!reached) return result;
   result.step = test.series().back().step;
   result.load = test.series().back().load;
