@@ -102,6 +102,7 @@ TEST(Collision, ObliqueSpinningCollisionConservesMomentum) {
   const double l0 = angularMomentum(s);
   const double pScale = s.mass[0] * 1.0;
   const double lScale = std::abs(l0) + s.mass[0] * 1.0 * 0.01;
+  const double before = kineticEnergy(s);
   computeForces(s);
   std::size_t contactSteps = 0;
   for (int n = 0; n < 20000; ++n) {
@@ -112,7 +113,15 @@ TEST(Collision, ObliqueSpinningCollisionConservesMomentum) {
   EXPECT_NEAR(linearMomentum(s).x, p0.x, 1e-12 * pScale);
   EXPECT_NEAR(linearMomentum(s).y, p0.y, 1e-12 * pScale);
   EXPECT_NEAR(angularMomentum(s), l0, 1e-12 * lScale);
-  EXPECT_LT(kineticEnergy(s), 0.5 * s.mass[0] * 1.04 + 0.5 * s.mass[1] * 0.65 + 1.0);  // finite, dissipated
+  // Energy bounds from the conservation laws alone: damping and friction only dissipate (Verlet's
+  // energy error at omega_0 dt of about 0.01 is orders below the dissipation), so the kinetic
+  // energy after the impact is below the energy before it; and it cannot fall below the energy of
+  // the centre of mass, |P|^2 / (2 M), which the conserved momentum keeps (here 0.0552 J before,
+  // 0.0080 J after, 0.0026 J the centre of mass's).
+  const double after = kineticEnergy(s);
+  const double centreOfMass = 0.5 * lengthSquared(p0) / (s.mass[0] + s.mass[1]);
+  EXPECT_LT(after, before);
+  EXPECT_GE(after, centreOfMass);
 }
 
 }  // namespace

@@ -232,7 +232,7 @@ void RveAnalysis::evaluate(const System& s, RveFields* out) {
   const std::size_t threads = static_cast<std::size_t>(threadCount());
   if (scratch_.size() < threads) scratch_.resize(threads);
   const std::int64_t count = n;
-#pragma omp parallel if (count >= kParallelMinimumItems)
+#pragma omp parallel if (count >= parallelMinimumItems())
   {
     ThreadScratch& scratch = scratch_[static_cast<std::size_t>(threadIndex())];
 #pragma omp for schedule(dynamic, 64)

@@ -82,7 +82,7 @@ bool neighbourListIsStale(const NeighbourList& list, const std::vector<Vec2>& po
   const double limit = 0.25 * list.skin * list.skin;  // (skin / 2)^2
   const std::int64_t n = static_cast<std::int64_t>(position.size());
   double largest = 0.0;
-#pragma omp parallel for schedule(static) if (n >= kParallelMinimumItems) reduction(max : largest)
+#pragma omp parallel for schedule(static) if (n >= parallelMinimumItems()) reduction(max : largest)
   for (std::int64_t ii = 0; ii < n; ++ii) {
     const std::size_t i = static_cast<std::size_t>(ii);
     largest = std::max(largest, lengthSquared(position[i] - list.referencePosition[i]));

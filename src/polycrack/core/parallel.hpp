@@ -1,6 +1,15 @@
 #pragma once
-// Loops shorter than this run on one thread: an OpenMP fork/join costs microseconds, more than
-// a small system's whole stage (and far more when the cores are shared).
+// Loops shorter than a threshold run on one thread: an OpenMP fork/join costs microseconds, more
+// than a small system's whole stage (and far more when the cores are shared). The results are
+// the same bits either way (docs/architecture.md, "Determinism"); the threshold only decides
+// where the work runs.
 namespace polycrack {
-inline constexpr long kParallelMinimumItems = 2048;
+
+inline constexpr long kParallelMinimumItems = 2048;  // [items] the default threshold
+
+// The threshold in force [items]: kParallelMinimumItems, or the value of the environment
+// variable POLYCRACK_PARALLEL_MIN_ITEMS (a positive integer, read once; a test knob that makes
+// the loops of a small specimen fork so that determinism over threads is tested on it).
+long parallelMinimumItems();
+
 }  // namespace polycrack

@@ -34,7 +34,7 @@ void moveWalls(System& s) {
 void halfKick(System& s) {
   const double h = 0.5 * s.timeStep;
   const std::int64_t n = s.particleCount();
-#pragma omp parallel for schedule(static) if (n >= kParallelMinimumItems)
+#pragma omp parallel for schedule(static) if (n >= parallelMinimumItems())
   for (std::int64_t ii = 0; ii < n; ++ii) kick(s, static_cast<std::size_t>(ii), h);
 }
 
@@ -42,7 +42,7 @@ void halfKickAndDrift(System& s) {
   const double h = 0.5 * s.timeStep;
   const double dt = s.timeStep;
   const std::int64_t n = s.particleCount();
-#pragma omp parallel for schedule(static) if (n >= kParallelMinimumItems)
+#pragma omp parallel for schedule(static) if (n >= parallelMinimumItems())
   for (std::int64_t ii = 0; ii < n; ++ii) {
     const std::size_t i = static_cast<std::size_t>(ii);
     kick(s, i, h);

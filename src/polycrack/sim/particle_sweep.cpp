@@ -169,7 +169,7 @@ void sweepParticles(System& s) {
   int newBreaks = 0;
   int threads = 1;
   const std::int64_t count = static_cast<std::int64_t>(n);
-#pragma omp parallel if (count >= kParallelMinimumItems) \
+#pragma omp parallel if (count >= parallelMinimumItems()) \
     reduction(+ : byCircle, byVector, byAxis, clipped, activePairs, newBreaks)
   {
     int t = 0, team = 1;

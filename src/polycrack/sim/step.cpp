@@ -17,7 +17,7 @@ void updateWorldPolygons(System& s) {
   const std::uint32_t* start = s.localPolygon.start();
   const Vec2* local = s.localPolygon.vertices();
   Vec2* world = s.worldPolygon.vertices();
-#pragma omp parallel for schedule(static) if (n >= kParallelMinimumItems)
+#pragma omp parallel for schedule(static) if (n >= parallelMinimumItems())
   for (std::int64_t ii = 0; ii < n; ++ii) {
     const std::size_t i = static_cast<std::size_t>(ii);
     const Vec2 x = s.position[i];
@@ -71,7 +71,7 @@ void evaluateWallContacts(System& s) {
       wall.shearHistory.assign(s.particleCount(), WallShearHistory{});  // once, at the first evaluation
     }
   }
-#pragma omp parallel for schedule(static) if (n >= kParallelMinimumItems)
+#pragma omp parallel for schedule(static) if (n >= parallelMinimumItems())
   for (std::int64_t kk = 0; kk < n; ++kk) {
     const std::size_t k = static_cast<std::size_t>(kk);
     Wall& wall = s.walls[candidates.wall[k]];  // each (wall, particle) is one candidate: no race
