@@ -64,6 +64,19 @@ if(POLYCRACK_SANITIZE)
   target_link_options(polycrack_options INTERFACE -fsanitize=address,undefined)
 endif()
 
+# --- where the plotting scripts are (GNUInstallDirs) ---------------------------------------------
+# The program finds its scripts relative to its own directory (io/plot_process.hpp): the install's
+# path from bin/ to share/polycrack/, compiled in as a relative path; the build tree gets a copy of
+# the scripts at the same place relative to build/tests/ and one level above build/apps/polycrack/.
+include(GNUInstallDirs)
+set(POLYCRACK_DATADIR ${CMAKE_INSTALL_DATADIR}/polycrack)
+file(RELATIVE_PATH POLYCRACK_SCRIPTS_RELATIVE_DIR ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR}/polycrack)
+set(POLYCRACK_PLOT_SCRIPTS ${PROJECT_SOURCE_DIR}/scripts/plot_run.py ${PROJECT_SOURCE_DIR}/scripts/plot_ensemble.py)
+foreach(script ${POLYCRACK_PLOT_SCRIPTS})
+  get_filename_component(script_name ${script} NAME)
+  configure_file(${script} ${PROJECT_BINARY_DIR}/${POLYCRACK_DATADIR}/${script_name} COPYONLY)
+endforeach()
+
 add_subdirectory(src/polycrack)
 add_subdirectory(apps/polycrack)
 

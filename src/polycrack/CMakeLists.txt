@@ -15,7 +15,9 @@ target_link_libraries(polycrack
   PUBLIC polycrack_options
   PRIVATE tomlplusplus::tomlplusplus PkgConfig::CAIRO $<LINK_ONLY:CGAL::CGAL>
   PUBLIC nlohmann_json::nlohmann_json)
-target_compile_definitions(polycrack PRIVATE POLYCRACK_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
+# Where the plotting scripts are, relative to the program's directory (io/plot_process.hpp).
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/io/plot_process.cpp PROPERTIES
+  COMPILE_DEFINITIONS POLYCRACK_SCRIPTS_RELATIVE_DIR="${POLYCRACK_SCRIPTS_RELATIVE_DIR}")
 if(POLYCRACK_OPENMP)
   target_link_libraries(polycrack PUBLIC OpenMP::OpenMP_CXX)
 endif()

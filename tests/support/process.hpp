@@ -1,6 +1,7 @@
 #pragma once
-// Running the polycrack binary from a test: in the foreground (status, stdout and stderr), or in
-// the background (fork/exec), to be signalled and waited for. POSIX only.
+// Running the polycrack binary (or another program) from a test: in the foreground (status,
+// stdout and stderr), or in the background (fork/exec), to be signalled and waited for. No shell.
+// POSIX only.
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -33,11 +34,10 @@ inline int statusOf(int waitStatus) {
   return -1;
 }
 
-// Starts `polycrack args...` in `workDirectory` with stdout and stderr sent to the given files.
-inline pid_t startPolycrack(const std::vector<std::string>& args, const std::filesystem::path& workDirectory,
-                            const std::filesystem::path& stdoutFile, const std::filesystem::path& stderrFile) {
-  std::vector<std::string> argv{kPolycrackBinary};
-  argv.insert(argv.end(), args.begin(), args.end());
+// Starts the program argv[0] (a path) with argv[1..] in `workDirectory`, stdout and stderr sent to
+// the given files. No shell.
+inline pid_t startExecutable(std::vector<std::string> argv, const std::filesystem::path& workDirectory,
+                             const std::filesystem::path& stdoutFile, const std::filesystem::path& stderrFile) {
   const pid_t pid = ::fork();
   if (pid == 0) {
     if (::chdir(workDirectory.c_str()) != 0) ::_exit(126);
@@ -53,6 +53,19 @@ inline pid_t startPolycrack(const std::vector<std::string>& args, const std::fil
     ::_exit(127);
   }
   return pid;
+}
+
+// The argument vector of `polycrack args...`.
+inline std::vector<std::string> polycrackArgv(const std::vector<std::string>& args) {
+  std::vector<std::string> argv{kPolycrackBinary};
+  argv.insert(argv.end(), args.begin(), args.end());
+  return argv;
+}
+
+// Starts `polycrack args...` in `workDirectory` with stdout and stderr sent to the given files.
+inline pid_t startPolycrack(const std::vector<std::string>& args, const std::filesystem::path& workDirectory,
+                            const std::filesystem::path& stdoutFile, const std::filesystem::path& stderrFile) {
+  return startExecutable(polycrackArgv(args), workDirectory, stdoutFile, stderrFile);
 }
 
 inline int waitFor(pid_t pid) {
@@ -80,16 +93,28 @@ struct ProcessResult {
   std::string err;
 };
 
-// Runs `polycrack args...` in `workDirectory` to its end.
-inline ProcessResult runPolycrack(const std::vector<std::string>& args, const std::filesystem::path& workDirectory) {
+// Runs the program argv[0] with argv[1..] in `workDirectory` to its end (stdout and stderr go
+// through files next to it, removed afterwards).
+inline ProcessResult runExecutable(const std::vector<std::string>& argv, const std::filesystem::path& workDirectory) {
   const std::filesystem::path out = workDirectory / ".stdout.txt", err = workDirectory / ".stderr.txt";
   ProcessResult r;
-  r.status = waitFor(startPolycrack(args, workDirectory, out, err));
+  r.status = waitFor(startExecutable(argv, workDirectory, out, err));
   r.out = readTextFile(out);
   r.err = readTextFile(err);
   std::filesystem::remove(out);
   std::filesystem::remove(err);
   return r;
+}
+
+// Runs `polycrack args...` in `workDirectory` to its end.
+inline ProcessResult runPolycrack(const std::vector<std::string>& args, const std::filesystem::path& workDirectory) {
+  return runExecutable(polycrackArgv(args), workDirectory);
+}
+
+// Whether /usr/bin/python3 has the plotting modules (run in `workDirectory`, which gets two
+// temporary files).
+inline bool pythonHasMatplotlib(const std::filesystem::path& workDirectory) {
+  return runExecutable({"/usr/bin/python3", "-c", "import matplotlib, numpy"}, workDirectory).status == 0;
 }
 
 // Waits until `predicate()` holds or the process ends or `timeout` passes; returns predicate().

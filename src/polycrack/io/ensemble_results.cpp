@@ -11,6 +11,7 @@
 
 #include "polycrack/io/csv_writer.hpp"
 #include "polycrack/io/number_format.hpp"
+#include "polycrack/io/plot_process.hpp"
 
 namespace polycrack {
 namespace fs = std::filesystem;
@@ -174,10 +175,8 @@ std::string crackProbabilityCsv(std::span<const CrackProbabilityMap> maps, std::
 }
 
 bool drawEnsemblePlots(const fs::path& dir) {
-  const std::string command = "/usr/bin/python3 '" POLYCRACK_SCRIPTS_DIR "/plot_ensemble.py' '" + dir.string() + "'";
-  if (std::system(command.c_str()) != 0) {
-    std::fprintf(stderr, "polycrack: warning: the ensemble pictures were not drawn (%s failed; is python3-matplotlib "
-                 "installed?)\n", command.c_str());
+  if (const std::optional<std::string> failure = runPlotScript("plot_ensemble.py", dir)) {
+    std::fprintf(stderr, "polycrack: warning: the ensemble pictures were not drawn: %s\n", failure->c_str());
     return false;
   }
   return true;

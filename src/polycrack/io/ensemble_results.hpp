@@ -81,7 +81,8 @@ CrackProbabilityMap crackProbability(std::span<const std::filesystem::path> runD
 std::string crackProbabilityCsv(std::span<const CrackProbabilityMap> maps, std::string_view sweepKey,
                                 std::span<const std::string> sweepValues);
 
-// Runs scripts/plot_ensemble.py DIR (/usr/bin/python3); false with a warning on stderr if it fails.
+// Runs plot_ensemble.py DIR with /usr/bin/python3 (io/plot_process: no shell); false with a
+// warning on stderr that gives the script's own reason if it fails.
 bool drawEnsemblePlots(const std::filesystem::path& dir);
 
 }  // namespace polycrack

@@ -3,14 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 
 #include "polycrack/io/picture.hpp"
+#include "polycrack/io/plot_process.hpp"
 #include "polycrack/io/vtk_writer.hpp"
-
-#ifndef POLYCRACK_SCRIPTS_DIR
-#define POLYCRACK_SCRIPTS_DIR "scripts"
-#endif
 
 namespace polycrack {
 namespace fs = std::filesystem;
@@ -224,10 +220,8 @@ void RunVisuals::writeFieldPictures(const CompressionTest& test) {
 }
 
 void RunVisuals::writePlots() {
-  const std::string command = "/usr/bin/python3 '" POLYCRACK_SCRIPTS_DIR "/plot_run.py' '" + dir_.string() + "'";
-  if (std::system(command.c_str()) != 0) {
-    std::fprintf(stderr, "polycrack: warning: the plots were not drawn (%s failed; is python3-matplotlib installed?)\n",
-                 command.c_str());
+  if (const std::optional<std::string> failure = runPlotScript("plot_run.py", dir_)) {
+    std::fprintf(stderr, "polycrack: warning: the plots were not drawn: %s\n", failure->c_str());
   }
 }
 

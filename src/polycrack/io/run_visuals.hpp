@@ -39,8 +39,8 @@ class RunVisuals {
   // sigma_yy and eps_xx maps at the peak, in the post-peak branch (if reached) and at the end,
   // from the RVE fields the snapshots carry.
   void writeFieldPictures(const CompressionTest& test);
-  // Runs scripts/plot_run.py with /usr/bin/python3; prints a warning (does not fail) when
-  // matplotlib is missing.
+  // Runs plot_run.py DIR with /usr/bin/python3 (io/plot_process: no shell); when it fails, prints
+  // a warning with the script's own reason (does not fail).
   void writePlots();
 
   // The frames listed in vtk/run.pvd so far; restoreFrames replaces them and rewrites run.pvd

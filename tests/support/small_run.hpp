@@ -1,0 +1,15 @@
+#pragma once
+// The `--set` options that cut examples/quick.toml to a 4 cm specimen of 5 mm particles (64):
+// peak, post-peak branch and collapse within a few seconds, every picture and plot drawn, no VTK
+// frames but the final one, no checkpoints.
+#include <string>
+#include <vector>
+
+namespace polycrack::testing {
+
+inline std::vector<std::string> smallQuickRunOverrides() {
+  return {"--set", "specimen.width=0.04", "--set", "specimen.height=0.04", "--set", "specimen.seed=3",
+          "--set", "output.every=100",   "--set", "output.vtk_every=0",   "--set", "output.checkpoint_every=0"};
+}
+
+}  // namespace polycrack::testing
