@@ -64,7 +64,9 @@ if(POLYCRACK_SANITIZE)
   target_link_options(polycrack_options INTERFACE -fsanitize=address,undefined)
 endif()
 
-# --- where the plotting scripts are (GNUInstallDirs) ---------------------------------------------
+# --- install layout (GNUInstallDirs) -----------------------------------------------------------
+#   bin/polycrack, share/polycrack/plot_*.py, share/doc/polycrack/{README.md,docs/,examples/},
+#   include/polycrack/**.hpp, lib/libpolycrack.a, lib/cmake/polycrack/ (find_package config).
 # The program finds its scripts relative to its own directory (io/plot_process.hpp): the install's
 # path from bin/ to share/polycrack/, compiled in as a relative path; the build tree gets a copy of
 # the scripts at the same place relative to build/tests/ and one level above build/apps/polycrack/.
@@ -79,6 +81,20 @@ endforeach()
 
 add_subdirectory(src/polycrack)
 add_subdirectory(apps/polycrack)
+
+install(PROGRAMS ${POLYCRACK_PLOT_SCRIPTS} DESTINATION ${POLYCRACK_DATADIR})
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs)
+install(DIRECTORY examples/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples)
+# The CMake package: find_package(polycrack CONFIG REQUIRED), target polycrack::polycrack.
+include(CMakePackageConfigHelpers)
+set(POLYCRACK_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/polycrack)
+install(EXPORT polycrackTargets NAMESPACE polycrack:: DESTINATION ${POLYCRACK_CMAKEDIR})
+configure_package_config_file(cmake/polycrackConfig.cmake.in ${PROJECT_BINARY_DIR}/polycrackConfig.cmake
+  INSTALL_DESTINATION ${POLYCRACK_CMAKEDIR} PATH_VARS POLYCRACK_DATADIR)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/polycrackConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/polycrackConfig.cmake ${PROJECT_BINARY_DIR}/polycrackConfigVersion.cmake
+  DESTINATION ${POLYCRACK_CMAKEDIR})
 
 if(POLYCRACK_BUILD_TESTS)
   enable_testing()

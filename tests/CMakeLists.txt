@@ -17,6 +17,14 @@ foreach(test_source ${POLYCRACK_TEST_SOURCES})
   target_compile_definitions(${target} PRIVATE
     POLYCRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     POLYCRACK_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  if(test_group STREQUAL "install")
+    # install/install_test.cpp installs this build tree and builds a project against it.
+    target_compile_definitions(${target} PRIVATE
+      POLYCRACK_CMAKE_COMMAND="${CMAKE_COMMAND}"
+      POLYCRACK_CMAKE_GENERATOR="${CMAKE_GENERATOR}"
+      POLYCRACK_CXX_COMPILER="${CMAKE_CXX_COMPILER}"
+      POLYCRACK_CXX_COMPILER_LAUNCHER="${CMAKE_CXX_COMPILER_LAUNCHER}")
+  endif()
   if(test_group STREQUAL "validation" OR test_name MATCHES "_slow_test$")
     # Whole compression tests (seconds to tens of seconds each; elsewhere a file named
     # *_slow_test.cpp, e.g. regression/calibrate_run_slow_test.cpp): labelled `slow` too, which the

@@ -7,3 +7,4 @@ if(POLYCRACK_MPI)
   # The C API only: no deprecated C++ bindings.
   target_compile_definitions(polycrack_app PRIVATE POLYCRACK_HAVE_MPI=1 OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
 endif()
+install(TARGETS polycrack_app RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -10,14 +10,26 @@ add_library(polycrack_cgal OBJECT ${POLYCRACK_CGAL_SOURCES})
 target_include_directories(polycrack_cgal PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(polycrack_cgal PUBLIC polycrack_options PRIVATE CGAL::CGAL)
 add_library(polycrack STATIC ${POLYCRACK_SOURCES} $<TARGET_OBJECTS:polycrack_cgal>)
-target_include_directories(polycrack PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(polycrack PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
+                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(polycrack PUBLIC cxx_std_20)
+# polycrack_options (warnings, -Werror, -ffp-contract=off, sanitizers) is for this project's own
+# targets only; an installed library does not impose them on its users (polycrackConfig.cmake.in).
 target_link_libraries(polycrack
-  PUBLIC polycrack_options
+  PUBLIC $<BUILD_INTERFACE:polycrack_options>
   PRIVATE tomlplusplus::tomlplusplus PkgConfig::CAIRO $<LINK_ONLY:CGAL::CGAL>
   PUBLIC nlohmann_json::nlohmann_json)
+if(POLYCRACK_SANITIZE)
+  # The instrumented objects need the sanitizer runtimes wherever they are linked.
+  target_link_options(polycrack INTERFACE $<INSTALL_INTERFACE:-fsanitize=address,undefined>)
+endif()
 # Where the plotting scripts are, relative to the program's directory (io/plot_process.hpp).
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/io/plot_process.cpp PROPERTIES
   COMPILE_DEFINITIONS POLYCRACK_SCRIPTS_RELATIVE_DIR="${POLYCRACK_SCRIPTS_RELATIVE_DIR}")
 if(POLYCRACK_OPENMP)
   target_link_libraries(polycrack PUBLIC OpenMP::OpenMP_CXX)
 endif()
+
+install(TARGETS polycrack EXPORT polycrackTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/polycrack
+  FILES_MATCHING PATTERN "*.hpp")

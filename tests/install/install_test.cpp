@@ -1,0 +1,138 @@
+// `cmake --install BUILD --prefix PREFIX` (issue 15, item 2): the installed program, moved with
+// its prefix to another place, runs an installed example from an unrelated working directory and
+// draws every picture and plot with the installed scripts (found relative to the program; the
+// source tree's scripts are named nowhere in the binary, and without the installed script the
+// plots are not drawn, with a warning that names where it was looked for); POLYCRACK_SCRIPTS_DIR
+// overrides the place. A tiny CMake project (tests/install/consumer/) does
+// find_package(polycrack CONFIG REQUIRED), links polycrack::polycrack, configures without a
+// warning, builds, and prints the particle count of the specimen that the installed program
+// generates from the same parameters.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "support/process.hpp"
+#include "support/small_run.hpp"
+#include "support/temp_dir.hpp"
+
+namespace polycrack {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::ProcessResult;
+using testing::readTextFile;
+using testing::pythonHasMatplotlib;
+using testing::runExecutable;
+
+// The installed program on the installed examples/quick.toml, cut to a small run.
+std::vector<std::string> quickRun(const fs::path& prefix, const std::string& out) {
+  std::vector<std::string> argv{(prefix / "bin" / "polycrack").string(), "run",
+                                (prefix / "share" / "doc" / "polycrack" / "examples" / "quick.toml").string(),
+                                "--out", out, "--quiet", "--threads", "1"};
+  for (const std::string& o : testing::smallQuickRunOverrides()) argv.push_back(o);
+  return argv;
+}
+
+// Installs the build tree into `prefix`.
+void install(const fs::path& prefix, const fs::path& workDirectory) {
+  const ProcessResult r = runExecutable(
+      {POLYCRACK_CMAKE_COMMAND, "--install", POLYCRACK_BINARY_DIR, "--prefix", prefix.string()}, workDirectory);
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+}
+
+TEST(Install, InstalledProgramDrawsEveryPictureFromAnywhere) {
+  const testing::TempDir scratch("install", "program");
+  const fs::path& root = scratch.path();
+  ASSERT_NO_FATAL_FAILURE(install(root / "installed", root));
+  // Relocatable: the prefix moved elsewhere after the install still works.
+  const fs::path prefix = root / "moved";
+  fs::rename(root / "installed", prefix);
+  for (const char* file : {"bin/polycrack", "share/polycrack/plot_run.py", "share/polycrack/plot_ensemble.py",
+                           "share/doc/polycrack/README.md", "share/doc/polycrack/docs/model.md",
+                           "share/doc/polycrack/examples/quick.toml", "include/polycrack/specimen/generator.hpp",
+                           "lib/cmake/polycrack/polycrackConfig.cmake"}) {
+    EXPECT_TRUE(fs::exists(prefix / file)) << file;
+  }
+  const std::string binary = readTextFile(prefix / "bin" / "polycrack");
+  EXPECT_EQ(binary.find(POLYCRACK_SOURCE_DIR "/scripts"), std::string::npos) << "a compiled-in source-tree path";
+  EXPECT_EQ(binary.find(POLYCRACK_BINARY_DIR "/share"), std::string::npos) << "a compiled-in build-tree path";
+
+  ::unsetenv("POLYCRACK_SCRIPTS_DIR");
+  const fs::path elsewhere = root / "elsewhere";
+  fs::create_directories(elsewhere);
+  const ProcessResult run = runExecutable(quickRun(prefix, "out"), elsewhere);
+  ASSERT_EQ(run.status, 0) << run.err;
+  const fs::path pictures = elsewhere / "out" / "pictures";
+  for (const char* picture : {"specimen.png", "crack_peak.png", "crack_post_peak.png", "crack_collapse.png",
+                              "sigma_yy_peak.png", "sigma_yy_post_peak.png", "sigma_yy_collapse.png",
+                              "eps_xx_peak.png", "eps_xx_post_peak.png", "eps_xx_collapse.png"}) {
+    EXPECT_TRUE(fs::exists(pictures / picture)) << picture;
+  }
+  if (!pythonHasMatplotlib(root)) GTEST_SKIP() << "/usr/bin/python3 cannot import matplotlib: the plots are not checked";
+  EXPECT_EQ(run.err, "") << "no warning";
+  for (const char* plot : {"stress_strain.png", "strain_ratio.png", "damage.png"}) {
+    EXPECT_GT(fs::exists(pictures / plot) ? fs::file_size(pictures / plot) : 0u, 10000u) << plot;
+  }
+
+  // Without the installed script, no other copy is found (the source tree's and the build
+  // tree's are not reachable); the warning says where it looked.
+  fs::rename(prefix / "share" / "polycrack", root / "scripts");
+  const ProcessResult without = runExecutable(quickRun(prefix, "without"), elsewhere);
+  EXPECT_EQ(without.status, 0) << without.err;
+  EXPECT_NE(without.err.find("the plots were not drawn: plot_run.py not found in " +
+                             (prefix / "share" / "polycrack").string()),
+            std::string::npos)
+      << without.err;
+  EXPECT_FALSE(fs::exists(elsewhere / "without" / "pictures" / "stress_strain.png"));
+
+  // POLYCRACK_SCRIPTS_DIR names the place.
+  ::setenv("POLYCRACK_SCRIPTS_DIR", (root / "scripts").c_str(), 1);
+  const ProcessResult overridden = runExecutable(quickRun(prefix, "overridden"), elsewhere);
+  ::unsetenv("POLYCRACK_SCRIPTS_DIR");
+  EXPECT_EQ(overridden.status, 0) << overridden.err;
+  EXPECT_EQ(overridden.err, "");
+  EXPECT_TRUE(fs::exists(elsewhere / "overridden" / "pictures" / "stress_strain.png"));
+}
+
+TEST(Install, CMakeProjectFindsAndLinksTheLibrary) {
+  const testing::TempDir scratch("install", "consumer");
+  const fs::path& root = scratch.path();
+  const fs::path prefix = root / "prefix";
+  ASSERT_NO_FATAL_FAILURE(install(prefix, root));
+
+  std::vector<std::string> configure{POLYCRACK_CMAKE_COMMAND,
+                                     "-S", POLYCRACK_SOURCE_DIR "/tests/install/consumer",
+                                     "-B", (root / "build").string(),
+                                     "-G", POLYCRACK_CMAKE_GENERATOR,
+                                     "-DCMAKE_CXX_COMPILER=" POLYCRACK_CXX_COMPILER,
+                                     "-DCMAKE_PREFIX_PATH=" + prefix.string()};
+  if (std::string(POLYCRACK_CXX_COMPILER_LAUNCHER) != "") {
+    configure.push_back("-DCMAKE_CXX_COMPILER_LAUNCHER=" POLYCRACK_CXX_COMPILER_LAUNCHER);
+  }
+  const ProcessResult configured = runExecutable(configure, root);
+  ASSERT_EQ(configured.status, 0) << configured.out << configured.err;
+  EXPECT_EQ(configured.err.find("CMake Warning"), std::string::npos) << configured.err;
+  EXPECT_EQ(configured.err.find("CMake Deprecation Warning"), std::string::npos) << configured.err;
+
+  const ProcessResult built = runExecutable({POLYCRACK_CMAKE_COMMAND, "--build", (root / "build").string()}, root);
+  ASSERT_EQ(built.status, 0) << built.out << built.err;
+  const ProcessResult consumer = runExecutable({(root / "build" / "consumer").string()}, root);
+  ASSERT_EQ(consumer.status, 0) << consumer.err;
+
+  // The same count as the installed program's for examples/quick.toml (10 cm, 5 mm, seed 1).
+  const ProcessResult generated = runExecutable(
+      {(prefix / "bin" / "polycrack").string(), "generate",
+       (prefix / "share" / "doc" / "polycrack" / "examples" / "quick.toml").string(), "--out", "generated"},
+      root);
+  ASSERT_EQ(generated.status, 0) << generated.err;
+  std::smatch count;
+  ASSERT_TRUE(std::regex_search(generated.out, count, std::regex("specimen: ([0-9]+) particles"))) << generated.out;
+  EXPECT_EQ(consumer.out, "specimen: " + count[1].str() + " particles\n");
+}
+
+}  // namespace
+}  // namespace polycrack
