@@ -30,8 +30,8 @@ using testing::runExecutable;
 
 // The installed program on the installed examples/quick.toml, cut to a small run.
 std::vector<std::string> quickRun(const fs::path& prefix, const std::string& out) {
-  std::vector<std::string> argv{(prefix / "bin" / "polycrack").string(), "run",
-                                (prefix / "share" / "doc" / "polycrack" / "examples" / "quick.toml").string(),
+  std::vector<std::string> argv{(prefix / POLYCRACK_INSTALL_BINDIR / "polycrack").string(), "run",
+                                (prefix / POLYCRACK_INSTALL_DOCDIR / "examples" / "quick.toml").string(),
                                 "--out", out, "--quiet", "--threads", "1"};
   for (const std::string& o : testing::smallQuickRunOverrides()) argv.push_back(o);
   return argv;
@@ -51,13 +51,16 @@ TEST(Install, InstalledProgramDrawsEveryPictureFromAnywhere) {
   // Relocatable: the prefix moved elsewhere after the install still works.
   const fs::path prefix = root / "moved";
   fs::rename(root / "installed", prefix);
-  for (const char* file : {"bin/polycrack", "share/polycrack/plot_run.py", "share/polycrack/plot_ensemble.py",
-                           "share/doc/polycrack/README.md", "share/doc/polycrack/docs/model.md",
-                           "share/doc/polycrack/examples/quick.toml", "include/polycrack/specimen/generator.hpp",
-                           "lib/cmake/polycrack/polycrackConfig.cmake"}) {
+  for (const fs::path& file :
+       {fs::path(POLYCRACK_INSTALL_BINDIR) / "polycrack", fs::path(POLYCRACK_INSTALL_DATADIR) / "plot_run.py",
+        fs::path(POLYCRACK_INSTALL_DATADIR) / "plot_ensemble.py", fs::path(POLYCRACK_INSTALL_DOCDIR) / "README.md",
+        fs::path(POLYCRACK_INSTALL_DOCDIR) / "docs" / "model.md",
+        fs::path(POLYCRACK_INSTALL_DOCDIR) / "examples" / "quick.toml",
+        fs::path(POLYCRACK_INSTALL_INCLUDEDIR) / "polycrack" / "specimen" / "generator.hpp",
+        fs::path(POLYCRACK_INSTALL_LIBDIR) / "cmake" / "polycrack" / "polycrackConfig.cmake"}) {
     EXPECT_TRUE(fs::exists(prefix / file)) << file;
   }
-  const std::string binary = readTextFile(prefix / "bin" / "polycrack");
+  const std::string binary = readTextFile(prefix / POLYCRACK_INSTALL_BINDIR / "polycrack");
   EXPECT_EQ(binary.find(POLYCRACK_SOURCE_DIR "/scripts"), std::string::npos) << "a compiled-in source-tree path";
   EXPECT_EQ(binary.find(POLYCRACK_BINARY_DIR "/share"), std::string::npos) << "a compiled-in build-tree path";
 
@@ -80,11 +83,11 @@ TEST(Install, InstalledProgramDrawsEveryPictureFromAnywhere) {
 
   // Without the installed script, no other copy is found (the source tree's and the build
   // tree's are not reachable); the warning says where it looked.
-  fs::rename(prefix / "share" / "polycrack", root / "scripts");
+  fs::rename(prefix / POLYCRACK_INSTALL_DATADIR, root / "scripts");
   const ProcessResult without = runExecutable(quickRun(prefix, "without"), elsewhere);
   EXPECT_EQ(without.status, 0) << without.err;
   EXPECT_NE(without.err.find("the plots were not drawn: plot_run.py not found in " +
-                             (prefix / "share" / "polycrack").string()),
+                             (prefix / POLYCRACK_INSTALL_DATADIR).string()),
             std::string::npos)
       << without.err;
   EXPECT_FALSE(fs::exists(elsewhere / "without" / "pictures" / "stress_strain.png"));
@@ -125,8 +128,8 @@ TEST(Install, CMakeProjectFindsAndLinksTheLibrary) {
 
   // The same count as the installed program's for examples/quick.toml (10 cm, 5 mm, seed 1).
   const ProcessResult generated = runExecutable(
-      {(prefix / "bin" / "polycrack").string(), "generate",
-       (prefix / "share" / "doc" / "polycrack" / "examples" / "quick.toml").string(), "--out", "generated"},
+      {(prefix / POLYCRACK_INSTALL_BINDIR / "polycrack").string(), "generate",
+       (prefix / POLYCRACK_INSTALL_DOCDIR / "examples" / "quick.toml").string(), "--out", "generated"},
       root);
   ASSERT_EQ(generated.status, 0) << generated.err;
   std::smatch count;
