@@ -9,11 +9,13 @@
 #include <nlohmann/json.hpp>
 
 #include "support/process.hpp"
+#include "support/run_outputs.hpp"
 
 namespace polycrack {
 namespace {
 namespace fs = std::filesystem;
 using testing::readTextFile;
+using testing::summaryWithoutRunFigures;
 
 const char* kConfig = R"(
 [specimen]
@@ -32,14 +34,6 @@ every = 100
 vtk_every = 0
 checkpoint_every = 0
 )";
-
-nlohmann::json summaryWithoutRunFigures(const fs::path& dir) {
-  std::ifstream in(dir / "summary.json");
-  nlohmann::json j = nlohmann::json::parse(in);
-  for (const char* key : {"wall_s", "particle_steps_per_s", "peak_memory_mib", "threads"}) j.erase(key);
-  j["config"]["run"].erase("threads");
-  return j;
-}
 
 TEST(Determinism, RunOutputsAreByteIdenticalForOneAndTwoThreads) {
   const fs::path work = fs::temp_directory_path() / ("polycrack_threads_" + std::to_string(::getpid()));

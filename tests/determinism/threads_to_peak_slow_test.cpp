@@ -16,19 +16,13 @@
 #include <string>
 
 #include "support/process.hpp"
+#include "support/run_outputs.hpp"
 
 namespace polycrack {
 namespace {
 namespace fs = std::filesystem;
 using testing::readTextFile;
-
-nlohmann::json summaryWithoutRunFigures(const fs::path& dir) {
-  std::ifstream in(dir / "summary.json");
-  nlohmann::json j = nlohmann::json::parse(in);
-  for (const char* key : {"wall_s", "particle_steps_per_s", "peak_memory_mib", "threads"}) j.erase(key);
-  j["config"]["run"].erase("threads");
-  return j;
-}
+using testing::summaryWithoutRunFigures;
 
 // config.toml without its `threads = N` line (the one setting that differs on purpose).
 std::string configWithoutThreads(const fs::path& file) {

@@ -6,17 +6,18 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <nlohmann/json.hpp>
 #include <cstdio>
 #include <unistd.h>
 
 #include "polycrack/io/csv_writer.hpp"
+#include "support/process.hpp"
 
 namespace polycrack {
 namespace {
 namespace fs = std::filesystem;
 
-const char* kBinary = POLYCRACK_BINARY_DIR "/apps/polycrack/polycrack";
 
 // A 4 cm x 4 cm specimen of 5 mm particles (64 particles): the full test in a few seconds.
 const char* kConfig = R"(
@@ -70,7 +71,7 @@ void checkSummaryAgreesWithTables(const fs::path& dir_, int status_) {
 
 void checkVtkFramesHaveOneCellPerParticle(const fs::path& dir_, int status_) {
   ASSERT_EQ(status_, 0);
-  if (std::system("/usr/bin/python3 -c 'import vtk' 2>/dev/null") != 0) {
+  if (!testing::pythonHas("vtk")) {
     std::printf("python3-vtk9 missing: VTK check skipped\n");
     return;
   }
@@ -80,12 +81,11 @@ void checkVtkFramesHaveOneCellPerParticle(const fs::path& dir_, int status_) {
                            "r = vtk.vtkXMLPolyDataReader(); r.SetFileName(sys.argv[1]); r.Update()\n"
                            "print(r.GetOutput().GetNumberOfPolys())\n";
   for (const char* frame : {"specimen.vtp", "particles_final.vtp"}) {
-    const fs::path out = dir_ / "count.txt";
-    const std::string command = "/usr/bin/python3 " + script.string() + " " + (dir_ / "run" / "vtk" / frame).string() +
-                                " > " + out.string();
-    ASSERT_EQ(std::system(command.c_str()), 0) << frame;
+    const testing::ProcessResult r =
+        testing::runExecutable({"/usr/bin/python3", script.string(), (dir_ / "run" / "vtk" / frame).string()}, dir_);
+    ASSERT_EQ(r.status, 0) << frame << ": " << r.err;
     std::size_t cells = 0;
-    std::ifstream(out) >> cells;
+    std::istringstream(r.out) >> cells;
     EXPECT_EQ(cells, particles) << frame;
   }
 }
@@ -121,9 +121,8 @@ TEST(CompressionRun, SmallSpecimenToCollapse) {
   const fs::path dir = fs::temp_directory_path() / ("polycrack_e2e_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   std::ofstream(dir / "small.toml") << kConfig;
-  const std::string command = std::string(kBinary) + " run " + (dir / "small.toml").string() + " --out " +
-                              (dir / "run").string() + " --quiet";
-  const int status = std::system(command.c_str());
+  const int status =
+      testing::runPolycrack({"run", (dir / "small.toml").string(), "--out", (dir / "run").string(), "--quiet"}, dir).status;
   {
     SCOPED_TRACE("outputs exist");
     checkEveryOutputExists(dir, status);

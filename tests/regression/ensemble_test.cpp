@@ -86,20 +86,25 @@ void expectSameRun(const fs::path& a, const fs::path& b) {
   }
 }
 
-bool mpirunAvailable() { return std::system("command -v mpirun >/dev/null 2>&1") == 0; }
+const char* kMpirun = "/usr/bin/mpirun";  // Debian's openmpi-bin
+bool mpirunAvailable() { return fs::exists(kMpirun); }
 
 TEST_F(EnsembleTest, UnderMpirunTwoRanksEqualsSeparateRunsBitForBit) {
   if (!mpirunAvailable()) GTEST_SKIP() << "mpirun not found (openmpi-bin)";
   // Root in CI; two ranks on a machine of fewer cores; OpenMPI's own leaks are no concern here.
-  const std::string command =
-      "cd '" + work_.string() + "' && OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "
-      "ASAN_OPTIONS=detect_leaks=0 OMPI_MCA_rmaps_base_oversubscribe=1 mpirun -n 2 --oversubscribe "
-      "-x ASAN_OPTIONS '" + std::string(testing::kPolycrackBinary) +
-      "' ensemble small.toml --seeds 1-4 --out ens --threads 1 --no-plots > mpirun.log 2>&1";
-  const int raw = std::system(command.c_str());
-  const std::string log = readTextFile(work_ / "mpirun.log");
+  // The environment reaches mpirun and, by -x, the ranks (this process read its own ASAN_OPTIONS
+  // at start-up already).
+  for (const char* name : {"OMPI_ALLOW_RUN_AS_ROOT", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "OMPI_MCA_rmaps_base_oversubscribe"}) {
+    ::setenv(name, "1", 1);
+  }
+  ::setenv("ASAN_OPTIONS", "detect_leaks=0", 1);
+  const testing::ProcessResult r =
+      testing::runExecutable({kMpirun, "-n", "2", "--oversubscribe", "-x", "ASAN_OPTIONS", testing::kPolycrackBinary,
+                              "ensemble", "small.toml", "--seeds", "1-4", "--out", "ens", "--threads", "1", "--no-plots"},
+                             work_);
+  const std::string log = r.out + r.err;
   if (log.find("built without MPI") != std::string::npos) GTEST_SKIP() << "polycrack built with POLYCRACK_MPI=OFF";
-  ASSERT_TRUE(WIFEXITED(raw) && WEXITSTATUS(raw) == 0) << log;
+  ASSERT_EQ(r.status, 0) << log;
   EXPECT_NE(log.find("MPI, 2 processes"), std::string::npos) << log;
 
   for (int seed = 1; seed <= 4; ++seed) {
@@ -226,9 +231,10 @@ TEST_F(EnsembleTest, FailingRealisationIsRecordedAndCrackMapOfOneIsItsBreakMap) 
   EXPECT_GT(std::stoi(foresight[1][5]), 0) << "particles with an RVE strain";
 
   // The pictures (when /usr/bin/python3 has matplotlib).
-  if (std::system("/usr/bin/python3 -c 'import matplotlib, numpy' >/dev/null 2>&1") == 0) {
-    const std::string plot = "/usr/bin/python3 '" POLYCRACK_SOURCE_DIR "/scripts/plot_ensemble.py' '" + (work_ / "ens").string() + "'";
-    ASSERT_EQ(std::system(plot.c_str()), 0);
+  if (testing::pythonHas("matplotlib, numpy")) {
+    const testing::ProcessResult plot = testing::runExecutable(
+        {"/usr/bin/python3", POLYCRACK_SOURCE_DIR "/scripts/plot_ensemble.py", (work_ / "ens").string()}, work_);
+    ASSERT_EQ(plot.status, 0) << plot.err;
     for (const char* picture : {"crack_probability.png", "stress_strain_overlay.png"}) {
       EXPECT_GT(fs::file_size(work_ / "ens" / "pictures" / picture), 1000u) << picture;
     }

@@ -117,6 +117,17 @@ inline bool pythonHasMatplotlib(const std::filesystem::path& workDirectory) {
   return runExecutable({"/usr/bin/python3", "-c", "import matplotlib, numpy"}, workDirectory).status == 0;
 }
 
+// Whether /usr/bin/python3 can run `import <modules>` (e.g. "vtk", "matplotlib, numpy"), asked
+// once per process and module list in a temporary directory of this process.
+inline bool pythonHas(const std::string& modules) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("polycrack_python_probe_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const bool available = runExecutable({"/usr/bin/python3", "-c", "import " + modules}, dir).status == 0;
+  std::filesystem::remove_all(dir);
+  return available;
+}
+
 // Waits until `predicate()` holds or the process ends or `timeout` passes; returns predicate().
 template <class Predicate>
 bool waitUntil(pid_t pid, Predicate predicate, int* endedStatus, std::chrono::seconds timeout = std::chrono::seconds(120)) {

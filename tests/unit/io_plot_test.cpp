@@ -12,6 +12,7 @@
 #include <string>
 
 #include "polycrack/io/csv_writer.hpp"
+#include "support/process.hpp"
 #include "support/temp_dir.hpp"
 
 namespace polycrack {
@@ -26,7 +27,7 @@ class TempDir : public testing::TempDir {
 };
 
 bool pythonHasMatplotlib() {
-  static const bool available = std::system("/usr/bin/python3 -c 'import matplotlib, numpy' >/dev/null 2>&1") == 0;
+  static const bool available = testing::pythonHas("matplotlib, numpy");
   return available;
 }
 
@@ -35,11 +36,9 @@ using testing::readText;
 // Runs the script on `runDir`; returns its exit status, stderr in `errors`.
 int plotRun(const fs::path& runDir, std::string* errors) {
   const fs::path script = fs::path(POLYCRACK_SOURCE_DIR) / "scripts" / "plot_run.py";
-  const fs::path log = runDir / "plot_run.stderr";
-  const std::string command = "/usr/bin/python3 " + script.string() + " " + runDir.string() + " 2>" + log.string();
-  const int status = std::system(command.c_str());
-  *errors = readText(log);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  const testing::ProcessResult r = testing::runExecutable({"/usr/bin/python3", script.string(), runDir.string()}, runDir);
+  *errors = r.err;
+  return r.status;
 }
 
 // A compression test in miniature: linear rise to a 40 MPa peak at 2.2 per mille, then softening;

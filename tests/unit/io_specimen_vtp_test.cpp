@@ -6,8 +6,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "polycrack/io/vtk_writer.hpp"
+#include "support/process.hpp"
 #include "support/scenes.hpp"
 
 namespace polycrack {
@@ -15,7 +17,7 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(ioSpecimenVtp, ParticlesAndBarsReadBackByVtk) {
-  if (std::system("/usr/bin/python3 -c 'import vtk' 2>/dev/null") != 0) GTEST_SKIP() << "python3-vtk9 missing";
+  if (!testing::pythonHas("vtk")) GTEST_SKIP() << "python3-vtk9 missing";
   const fs::path dir = fs::temp_directory_path() / ("polycrack_specimen_vtp_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   // Three squares in a row and a hexagon above the middle: bars 0-1, 1-2, 1-3.
@@ -35,10 +37,10 @@ TEST(ioSpecimenVtp, ParticlesAndBarsReadBackByVtk) {
         "for c in range(d.GetNumberOfCells()):\n"
         "    ids = d.GetCell(c).GetPointIds()\n"
         "    print(int(a.GetValue(c)), int(b.GetValue(c)), int(p.GetValue(c)), ids.GetNumberOfIds())\n";
-    const std::string command = "/usr/bin/python3 " + (dir / "read.py").string() + " " +
-                                (dir / "specimen.vtp").string() + " > " + (dir / "out.txt").string();
-    ASSERT_EQ(std::system(command.c_str()), 0);
-    std::ifstream in(dir / "out.txt");
+    const testing::ProcessResult r =
+        testing::runExecutable({"/usr/bin/python3", (dir / "read.py").string(), (dir / "specimen.vtp").string()}, dir);
+    ASSERT_EQ(r.status, 0) << r.err;
+    std::istringstream in(r.out);
     std::size_t polys = 0, lines = 0, points = 0;
     in >> polys >> lines >> points;
     EXPECT_EQ(polys, 4u);

@@ -15,6 +15,7 @@
 
 #include "polycrack/io/pvd_collection.hpp"
 #include "polycrack/io/vtk_writer.hpp"
+#include "support/process.hpp"
 #include "support/temp_dir.hpp"
 
 namespace polycrack {
@@ -31,7 +32,7 @@ class TempDir : public testing::TempDir {
 using testing::readText;
 
 bool pythonHasVtk() {
-  static const bool available = std::system("/usr/bin/python3 -c 'import vtk' >/dev/null 2>&1") == 0;
+  static const bool available = testing::pythonHas("vtk");
   return available;
 }
 
@@ -63,8 +64,9 @@ time = data.GetFieldData().GetArray('TimeValue')
 out['time'] = time.GetValue(0) if time is not None else None
 json.dump(out, open(sys.argv[2], 'w'))
 )";
-  const std::string command = "/usr/bin/python3 " + script.string() + " " + vtp.string() + " " + result.string();
-  EXPECT_EQ(std::system(command.c_str()), 0) << command;
+  const testing::ProcessResult r =
+      testing::runExecutable({"/usr/bin/python3", script.string(), vtp.string(), result.string()}, result.parent_path());
+  EXPECT_EQ(r.status, 0) << r.err;
   return nlohmann::json::parse(readText(result));
 }
 
@@ -170,11 +172,11 @@ TEST(ioVtkWriter, PvdCollectionListsEveryFrame) {
   EXPECT_NE(text.find("timestep=\"0.30000000000000004\" group=\"\" part=\"0\" file=\"vtk/particles_000002.vtp\""),
             std::string::npos) << text;
   EXPECT_EQ(particles.entries().size(), 3u);
-  if (std::system("/usr/bin/python3 -c 'import xml.etree.ElementTree' >/dev/null 2>&1") == 0) {
-    const std::string count = "/usr/bin/python3 -c \"import sys, xml.etree.ElementTree as E; "
-                              "n = len(list(E.parse(sys.argv[1]).getroot().iter('DataSet'))); sys.exit(0 if n == 3 else 1)\" " +
-                              (dir / "particles.pvd").string();
-    EXPECT_EQ(std::system(count.c_str()), 0) << "the .pvd is not well-formed XML with 3 data sets";
+  if (testing::pythonHas("xml.etree.ElementTree")) {
+    const std::string count = "import sys, xml.etree.ElementTree as E; "
+                              "n = len(list(E.parse(sys.argv[1]).getroot().iter('DataSet'))); sys.exit(0 if n == 3 else 1)";
+    EXPECT_EQ(testing::runExecutable({"/usr/bin/python3", "-c", count, (dir / "particles.pvd").string()}, dir).status, 0)
+        << "the .pvd is not well-formed XML with 3 data sets";
   }
   particles.reset({{0.5, "vtk/a.vtp", 1}});
   EXPECT_EQ(readText(dir / "particles.pvd").find("particles_000002"), std::string::npos);
