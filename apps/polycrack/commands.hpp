@@ -23,7 +23,7 @@ struct RunOptions {
   int threads = 0;
   bool quiet = false;
   bool force = false;
-  bool noPlots = false;  // skip the matplotlib plots (scripts/plot_run.py DIR draws them later)
+  bool noPlots = false;  // skip the matplotlib plots (draw them later with /usr/bin/python3 plot_run.py DIR, from scripts/ or an install's share/polycrack/)
 };
 
 // Reads and validates the config (and generates the specimen unless `specimen` is null); prints

@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
   runCommand->add_option("--threads", run.threads, "OpenMP threads (default: all cores)")->check(CLI::Range(1, 1024));
   runCommand->add_flag("--quiet", run.quiet, "no progress output");
   runCommand->add_flag("--force", run.force, "overwrite an output directory of another run");
-  runCommand->add_flag("--no-plots", run.noPlots, "skip the matplotlib plots (scripts/plot_run.py DIR draws them later)");
+  runCommand->add_flag("--no-plots", run.noPlots, "skip the matplotlib plots (draw them later with /usr/bin/python3 plot_run.py DIR, from scripts/ or an install's share/polycrack/)");
 
   RunOptions generate;
   CLI::App* generateCommand = app.add_subcommand("generate", "generate the specimen: picture, VTK and counts");
