@@ -2,10 +2,8 @@
 
 #include <omp.h>
 #include <signal.h>
-#include <sys/resource.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -15,6 +13,7 @@
 #include "polycrack/io/config.hpp"
 #include "polycrack/io/run_directory.hpp"
 #include "polycrack/io/run_visuals.hpp"
+#include "polycrack/run/run_session.hpp"
 #include "polycrack/sim/compression_test.hpp"
 #include "polycrack/sim/system_builder.hpp"
 #include "polycrack/specimen/generator.hpp"
@@ -58,14 +57,6 @@ void installSignalHandlers(bool quiet) {
   sigaction(SIGTERM, &action, nullptr);
 }
 
-// Peak resident memory of this process so far [MiB]: getrusage's ru_maxrss (KiB on Linux). A
-// resumed run reports its own process, not the run before the interruption.
-double peakResidentMemoryMib() {
-  struct rusage usage {};
-  if (getrusage(RUSAGE_SELF, &usage) != 0) return 0.0;
-  return static_cast<double>(usage.ru_maxrss) / 1024.0;
-}
-
 fs::path outputDirectory(const RunOptions& o) {
   if (!o.out.empty()) return o.out;
   return fs::path("out") / fs::path(o.config).stem();
@@ -100,19 +91,8 @@ void printSpecimen(const Specimen& specimen, BondModel model) {
               specimen.subParticleCount, specimen.bonds.size(), bonds);
 }
 
-// Writes every output of the run as it stands (also after an interruption or instability).
-void writeRunOutputs(const fs::path& dir, const CompressionTest& test, const SimulationParameters& parameters,
-                     const Specimen& specimen, const RunFigures& figures, RunVisuals& visuals, bool plots) {
-  writeSeries(dir / "series.csv", test.series());
-  writeBreaks(dir / "breaks.csv", test.system().breaks);
-  visuals.writeFrame(test.system(), test.system().time, "final");
-  visuals.writeCrackPictures(test);
-  writeJson(dir / "summary.json", makeSummary(test, figures, parametersToJson(parameters), specimen.subParticleCount));
-  if (plots) visuals.writePlots();
-}
-
-// The run loop shared by `run` and `resume`: advances the test to its end or to an interruption,
-// keeps the last good state for an instability, writes frames and checkpoints, then every output.
+// The run of `run` and `resume`: the library's run policy (run/run_session) with this program's
+// progress bar, stop flag (the signal handlers) and messages.
 struct RunContext {
   fs::path dir;
   const SimulationParameters& parameters;
@@ -126,79 +106,29 @@ struct RunContext {
 };
 
 int runToEnd(RunContext& c) {
-  const fs::path checkpointFile = c.dir / kCheckpointFileName;
-  const std::int64_t vtkEvery = c.parameters.output.vtkEvery;
-  const std::int64_t checkpointEvery = c.parameters.output.checkpointEvery;
-  const auto start = std::chrono::steady_clock::now();
-  const auto wallSeconds = [&] {
-    return c.wallSecondsBefore + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  };
-  // The state after the last good output row, encoded (a few ms for thousands of particles).
-  std::string lastGood;
-  const auto keepLastGood = [&] {
-    encodeCheckpointPayload(c.test, c.parameters, {wallSeconds(), c.visuals.frames()}, &lastGood);
-  };
-  keepLastGood();
-
   ProgressReporter progress(ProgressReporter::detectMode(c.quiet));
   progress.setBaseline(c.test.progress(), c.test.system().stepCount);
-  while (!gInterrupted && c.test.advance()) {
-    const std::size_t rows = c.test.series().size();
-    const SeriesRow& r = c.test.series().back();
-    progress.update({c.test.progress(), r.displacement, r.load, r.brokenBars, r.step, c.test.system().particleCount()});
-    if (vtkEvery > 0 && rows % static_cast<std::size_t>(vtkEvery) == 0) {
-      c.visuals.writeFrame(c.test.system(), r.time, "");
-      writeSeries(c.dir / "series.csv", c.test.series());
-    }
-    keepLastGood();
-    if (checkpointEvery > 0 && rows % static_cast<std::size_t>(checkpointEvery) == 0) {
-      writeCheckpointFile(checkpointFile, sealCheckpoint(lastGood));
-      writeSeries(c.dir / "series.csv", c.test.series());
-      writeBreaks(c.dir / "breaks.csv", c.test.system().breaks);
-    }
-  }
+  RunControl control;
+  control.stop = &gInterrupted;
+  control.onRow = [&progress](const CompressionTest& test) {
+    const SeriesRow& r = test.series().back();
+    progress.update({test.progress(), r.displacement, r.load, r.brokenBars, r.step, test.system().particleCount()});
+  };
+  control.plots = c.plots;
+  control.threads = c.threads;
+  control.wallSecondsBefore = c.wallSecondsBefore;
+  const RunOutcome outcome = polycrack::runToEnd(c.dir, c.parameters, c.specimen, c.test, c.visuals, control);
   progress.finish();
 
-  RunFigures figures;
-  figures.threads = c.threads;
-  int status = kExitDone;
-  const EndReason reason = c.test.endReason();
-  if (reason == EndReason::Unstable) {
-    figures.endReason = endReasonName(reason);
-    figures.message = c.test.instability().message;
-    // Back to the last good state, exactly: its outputs are written and its checkpoint kept.
-    restoreCheckpointPayload(lastGood, "the last good state", c.test);
-    writeCheckpointFile(checkpointFile, sealCheckpoint(lastGood));
-    status = kExitUnstable;
-  } else if (reason != EndReason::Running) {
-    figures.endReason = endReasonName(reason);
-    // The run is complete: its final state replaces the last checkpoint (resume then has nothing
-    // to do); with checkpoints off, an older checkpoint (of an interruption) is removed.
-    if (checkpointEvery > 0) {
-      keepLastGood();
-      writeCheckpointFile(checkpointFile, sealCheckpoint(lastGood));
-    } else {
-      std::error_code ignored;
-      fs::remove(checkpointFile, ignored);
-    }
-  } else {
-    figures.endReason = "interrupted";
-    figures.message = "interrupted by a signal; outputs hold the state at the interruption; continue with "
-                      "`polycrack resume " + c.dir.string() + "`";
-    writeCheckpointFile(checkpointFile, sealCheckpoint(lastGood));
-    status = kExitInterrupted;
-  }
-  figures.wallSeconds = wallSeconds();
-  figures.peakMemoryMib = peakResidentMemoryMib();
-  writeRunOutputs(c.dir, c.test, c.parameters, c.specimen, figures, c.visuals, c.plots);
-
-  if (status == kExitUnstable) {
+  const RunFigures& figures = outcome.figures;
+  const fs::path checkpointFile = c.dir / kCheckpointFileName;
+  if (outcome.status == kExitUnstable) {
     std::fprintf(stderr,
                  "polycrack: unstable simulation: %s (the last good state, step %lld, is in %s/ and in %s)\n",
                  figures.message.c_str(), static_cast<long long>(c.test.system().stepCount), c.dir.c_str(),
                  checkpointFile.c_str());
   }
-  if (status == kExitInterrupted && !c.quiet) {
+  if (outcome.status == kExitInterrupted && !c.quiet) {
     std::fprintf(stderr, "polycrack: stopped at step %lld; checkpoint %s; continue with: polycrack resume %s\n",
                  static_cast<long long>(c.test.system().stepCount), checkpointFile.c_str(), c.dir.c_str());
   }
@@ -214,7 +144,7 @@ int runToEnd(RunContext& c) {
     }
     std::printf("outputs: %s/{summary.json,series.csv,breaks.csv,vtk/,pictures/}\n", c.dir.c_str());
   }
-  return status;
+  return outcome.status;
 }
 
 }  // namespace

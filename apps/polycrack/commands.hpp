@@ -3,6 +3,8 @@
 #include <string>
 #include <vector>
 
+#include "polycrack/run/run_status.hpp"
+
 namespace polycrack {
 struct SimulationParameters;
 struct Specimen;
@@ -10,11 +12,12 @@ struct Specimen;
 
 namespace polycrack::app {
 
-inline constexpr int kExitDone = 0;
-inline constexpr int kExitFailure = 1;      // an output could not be written (disk full, permissions)
-inline constexpr int kExitBadInput = 2;
-inline constexpr int kExitUnstable = 3;
-inline constexpr int kExitInterrupted = 130;
+// The exit status is the run's status (run/run_status.hpp), shared with the ensemble and Python.
+inline constexpr int kExitDone = kRunDone;
+inline constexpr int kExitFailure = kRunOutputError;
+inline constexpr int kExitBadInput = kRunBadInput;
+inline constexpr int kExitUnstable = kRunUnstable;
+inline constexpr int kExitInterrupted = kRunInterrupted;
 
 struct RunOptions {
   std::string config;

@@ -1,0 +1,115 @@
+// The library's run policy (run/run_session), as a front end other than the command line calls
+// it: a stop flag raised after some rows ends the run with kRunInterrupted and a checkpoint, and
+// the run resumed from that checkpoint writes the same series.csv and breaks.csv, byte for byte,
+// as the run that was never stopped; an unstable run rolls back to its last good row.
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <filesystem>
+
+#include "polycrack/io/checkpoint.hpp"
+#include "polycrack/run/run_session.hpp"
+#include "polycrack/specimen/generator.hpp"
+#include "support/process.hpp"
+#include "support/temp_dir.hpp"
+
+namespace polycrack {
+namespace {
+namespace fs = std::filesystem;
+using testing::readTextFile;
+
+// 64 particles of 5 mm, to collapse in a few hundred rows.
+SimulationParameters smallRun() {
+  SimulationParameters p;
+  p.specimen.width = 0.04;
+  p.specimen.height = 0.04;
+  p.specimen.particleSize = 0.005;
+  p.specimen.seed = 3;
+  p.run.maxDisplacement = 0.002;
+  p.output.every = 100;
+  p.output.vtkEvery = 0;
+  p.output.checkpointEvery = 0;
+  return p;
+}
+
+RunOutcome runIn(const fs::path& dir, const SimulationParameters& p, CompressionTest& test, const Specimen& specimen,
+                 const RunControl& control) {
+  RunVisuals visuals(dir, specimen, p);
+  return runToEnd(dir, p, specimen, test, visuals, control);
+}
+
+TEST(RunSession, StopFlagInterruptsAndTheResumedRunEqualsTheUninterruptedOne) {
+  testing::TempDir work("run_session", "stop");
+  const SimulationParameters p = smallRun();
+  const Specimen specimen = generateSpecimen(p.specimen);
+  RunControl control;
+  control.plots = false;
+
+  const fs::path straight = work.path() / "straight";
+  prepareOutputDirectory(straight, false);
+  CompressionTest whole(p, specimen);
+  ASSERT_EQ(runIn(straight, p, whole, specimen, control).status, kRunDone);
+  EXPECT_EQ(whole.endReason(), EndReason::Collapse);
+  EXPECT_FALSE(fs::exists(straight / kCheckpointFileName)) << "checkpoints off: none left behind";
+
+  // The flag is raised by the front end after the 7th row.
+  const fs::path stopped = work.path() / "stopped";
+  prepareOutputDirectory(stopped, false);
+  volatile std::sig_atomic_t stop = 0;
+  RunControl stopping = control;
+  stopping.stop = &stop;
+  stopping.onRow = [&stop](const CompressionTest& test) {
+    if (test.series().size() == 7) stop = 1;
+  };
+  CompressionTest first(p, specimen);
+  const RunOutcome interrupted = runIn(stopped, p, first, specimen, stopping);
+  EXPECT_EQ(interrupted.status, kRunInterrupted);
+  EXPECT_EQ(interrupted.figures.endReason, "interrupted");
+  EXPECT_EQ(first.series().size(), 7u);
+  ASSERT_TRUE(fs::exists(stopped / kCheckpointFileName));
+  EXPECT_TRUE(fs::exists(stopped / "summary.json")) << "the outputs hold the state at the interruption";
+
+  CompressionTest resumed(p, specimen);
+  const CheckpointRunInfo info = restoreCheckpoint(readCheckpointFile(stopped / kCheckpointFileName), resumed);
+  EXPECT_EQ(resumed.series().size(), 7u);
+  RunControl resuming = control;
+  resuming.wallSecondsBefore = info.wallSeconds;
+  RunVisuals visuals(stopped, specimen, p);
+  visuals.restoreFrames(info.frames);
+  ASSERT_EQ(runToEnd(stopped, p, specimen, resumed, visuals, resuming).status, kRunDone);
+  for (const char* file : {"series.csv", "breaks.csv"}) {
+    EXPECT_TRUE(readTextFile(straight / file) == readTextFile(stopped / file)) << file;
+  }
+}
+
+TEST(RunSession, UnstableRunRollsBackToTheLastGoodRow) {
+  testing::TempDir work("run_session", "unstable");
+  // No bonds, no damping, the largest safety factor, stiff contacts and a platen at 500 m/s (as
+  // regression/checkpoint_unstable_test.cpp): four good rows, unstable in the fifth.
+  SimulationParameters p = smallRun();
+  p.material.contactStiffness = 3.0e10;
+  p.run.maxDisplacement = 0.02;
+  p.material.normalDamping = 0.0;
+  p.material.tangentialDamping = 0.0;
+  p.bonds.model = BondModel::None;
+  p.loading.velocity = 500.0;
+  p.run.timeStepSafety = 1.0;
+  p.output.every = 10;
+  const Specimen specimen = generateSpecimen(p.specimen);
+  CompressionTest test(p, specimen);
+  std::size_t rowsSeen = 0;
+  RunControl control;
+  control.plots = false;
+  control.onRow = [&rowsSeen](const CompressionTest& t) { rowsSeen = t.series().size(); };
+  prepareOutputDirectory(work.path(), false);
+  const RunOutcome outcome = runIn(work.path(), p, test, specimen, control);
+  ASSERT_EQ(outcome.status, kRunUnstable);
+  ASSERT_EQ(rowsSeen, 4u);
+  EXPECT_FALSE(outcome.figures.message.empty());
+  EXPECT_EQ(test.series().size(), rowsSeen) << "restored to the last row that was recorded in good state";
+  EXPECT_EQ(test.series().back().step, test.system().stepCount);
+  EXPECT_TRUE(fs::exists(work.path() / kCheckpointFileName));
+}
+
+}  // namespace
+}  // namespace polycrack
