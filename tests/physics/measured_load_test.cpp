@@ -9,16 +9,13 @@
 
 #include "polycrack/sim/compression_test.hpp"
 #include "polycrack/specimen/generator.hpp"
+#include "support/small_run.hpp"
 
 namespace polycrack {
 namespace {
 
 SimulationParameters smallCompression(std::int64_t every) {
-  SimulationParameters p;
-  p.specimen.width = 0.04;
-  p.specimen.height = 0.04;
-  p.specimen.particleSize = 0.005;
-  p.specimen.seed = 3;
+  SimulationParameters p = testing::smallCompressionParameters();
   p.run.maxSteps = 600;
   p.output.every = every;
   return p;

@@ -12,6 +12,7 @@
 #include "polycrack/sim/energy_balance.hpp"
 #include "polycrack/specimen/generator.hpp"
 #include "support/process.hpp"
+#include "support/small_run.hpp"
 
 namespace polycrack {
 namespace {
@@ -76,10 +77,7 @@ TEST(Unstable, StopsWithStatus3AndHintAndLeavesAResumableCheckpoint) {
 }
 
 SimulationParameters smallTest() {
-  SimulationParameters p;
-  p.specimen.width = p.specimen.height = 0.04;
-  p.specimen.particleSize = 0.005;
-  p.specimen.seed = 3;
+  SimulationParameters p = testing::smallCompressionParameters();
   p.loading.velocity = 0.2;
   p.run.maxDisplacement = 0.002;
   p.output.every = 50;

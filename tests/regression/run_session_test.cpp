@@ -11,6 +11,7 @@
 #include "polycrack/run/run_session.hpp"
 #include "polycrack/specimen/generator.hpp"
 #include "support/process.hpp"
+#include "support/small_run.hpp"
 #include "support/temp_dir.hpp"
 
 namespace polycrack {
@@ -20,11 +21,7 @@ using testing::readTextFile;
 
 // 64 particles of 5 mm, to collapse in a few hundred rows.
 SimulationParameters smallRun() {
-  SimulationParameters p;
-  p.specimen.width = 0.04;
-  p.specimen.height = 0.04;
-  p.specimen.particleSize = 0.005;
-  p.specimen.seed = 3;
+  SimulationParameters p = testing::smallCompressionParameters();
   p.run.maxDisplacement = 0.002;
   p.output.every = 100;
   p.output.vtkEvery = 0;

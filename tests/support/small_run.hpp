@@ -5,7 +5,19 @@
 #include <string>
 #include <vector>
 
+#include "polycrack/sim/parameters.hpp"
+
 namespace polycrack::testing {
+
+// The same small specimen as parameters, for tests that run the library directly: a 4 cm square
+// of 5 mm particles (seed 3, 64 particles), the other parameters at their defaults.
+inline SimulationParameters smallCompressionParameters() {
+  SimulationParameters p;
+  p.specimen.width = p.specimen.height = 0.04;
+  p.specimen.particleSize = 0.005;
+  p.specimen.seed = 3;
+  return p;
+}
 
 inline std::vector<std::string> smallQuickRunOverrides() {
   return {"--set", "specimen.width=0.04", "--set", "specimen.height=0.04", "--set", "specimen.seed=3",
