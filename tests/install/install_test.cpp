@@ -11,7 +11,6 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <regex>
 #include <string>
 #include <vector>
 
@@ -132,9 +131,13 @@ TEST(Install, CMakeProjectFindsAndLinksTheLibrary) {
        (prefix / POLYCRACK_INSTALL_DOCDIR / "examples" / "quick.toml").string(), "--out", "generated"},
       root);
   ASSERT_EQ(generated.status, 0) << generated.err;
-  std::smatch count;
-  ASSERT_TRUE(std::regex_search(generated.out, count, std::regex("specimen: ([0-9]+) particles"))) << generated.out;
-  EXPECT_EQ(consumer.out, "specimen: " + count[1].str() + " particles\n");
+  // Its first line: "specimen: N particles (...)"; the consumer prints "specimen: N particles".
+  // (No std::regex: GCC 12 warns inside it under the sanitizer build's -O1.)
+  const std::string line = generated.out.substr(0, generated.out.find('\n'));
+  const std::size_t end = line.find(" particles");
+  ASSERT_EQ(line.rfind("specimen: ", 0), 0u) << generated.out;
+  ASSERT_NE(end, std::string::npos) << generated.out;
+  EXPECT_EQ(consumer.out, line.substr(0, end) + " particles\n");
 }
 
 }  // namespace
