@@ -8,7 +8,6 @@
 #include <optional>
 #include <string>
 #include <system_error>
-#include <utility>
 
 #include "commands.hpp"
 #include "polycrack/io/calibration_report.hpp"
@@ -100,31 +99,12 @@ int calibrateMaterial(const RunOptions& o) {
                 wallSeconds, result.compression.wallSeconds, result.brazilian.wallSeconds, dir.c_str());
     std::fflush(stdout);  // the table before the warnings
   }
-  for (const auto& [name, transits] : {std::pair{"compression", result.compressionTransitTimes},
-                                       std::pair{"brazilian", result.brazilianTransitTimes}}) {
-    if (transits < CalibrationResult::kMinTransitTimes) {
-      std::fprintf(stderr, "polycrack: warning: the %s test is not quasi-static: its peak came after %.1f transit times "
-                   "of the elastic wave (fewer than %.0f): lower loading.velocity\n", name, transits,
-                   CalibrationResult::kMinTransitTimes);
-    }
+  const std::vector<CalibrationVerdict> verdicts = calibrationVerdicts(result);
+  for (const CalibrationVerdict& v : verdicts) {
+    const bool failed = v.kind == CalibrationVerdict::Kind::Unstable;
+    std::fprintf(stderr, "polycrack: %s%s\n", failed ? "" : "warning: ", v.message.c_str());
   }
-  for (const auto& [name, run] : {std::pair{"compression", &result.compression}, std::pair{"brazilian", &result.brazilian}}) {
-    if (run->endReason == EndReason::Unstable) {
-      std::fprintf(stderr, "polycrack: unstable simulation in the %s test: %s\n", name, run->instability.c_str());
-      return kExitUnstable;
-    }
-    if (!run->peakReached()) {
-      char why[160];
-      if (run->endReason == EndReason::MaxSteps) {
-        std::snprintf(why, sizeof why, "run.max_steps = %lld: raise it", static_cast<long long>(parameters.run.maxSteps));
-      } else {
-        std::snprintf(why, sizeof why, "no failure by a nominal strain of %g", options.maxStrain);
-      }
-      std::fprintf(stderr, "polycrack: warning: the %s test ended (%s) before the load fell to %.0f %% of its peak: "
-                   "its strength is a lower bound\n", name, why, 100.0 * options.endLoadFraction);
-    }
-  }
-  return kExitDone;
+  return calibrationFailed(verdicts) ? kExitUnstable : kExitDone;
 }
 
 }  // namespace polycrack::app

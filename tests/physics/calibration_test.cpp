@@ -155,6 +155,42 @@ TEST(CalibrationFormulas, ElasticWindowStopsAtTheFirstBreak) {
   EXPECT_NEAR(fit.strainRatioRve, nu, 1e-12);
 }
 
+// The verdicts on constructed results: both tests collapsed within 100 transits: none; a test
+// after 10 transits: not quasi-static (a warning); the Brazilian test stopped by max_steps: its
+// strength a lower bound, with the key to raise; an unstable compression test: failed, and the
+// Brazilian test (not run) is not judged.
+TEST(CalibrationVerdicts, EachOutcomeGetsItsVerdictInOrder) {
+  using Kind = CalibrationVerdict::Kind;
+  CalibrationResult r;
+  r.maxSteps = 1234;
+  r.compression.endReason = r.brazilian.endReason = EndReason::Collapse;
+  r.compressionTransitTimes = r.brazilianTransitTimes = 100.0;
+  EXPECT_TRUE(calibrationVerdicts(r).empty());
+  EXPECT_FALSE(calibrationFailed(calibrationVerdicts(r)));
+
+  r.compressionTransitTimes = 10.0;
+  r.brazilian.endReason = EndReason::MaxSteps;
+  std::vector<CalibrationVerdict> v = calibrationVerdicts(r);
+  ASSERT_EQ(v.size(), 2u);
+  EXPECT_EQ(v[0].kind, Kind::NotQuasiStatic);
+  EXPECT_EQ(v[0].test, "compression");
+  EXPECT_NE(v[0].message.find("10.0 transit times"), std::string::npos) << v[0].message;
+  EXPECT_NE(v[0].message.find("loading.velocity"), std::string::npos) << v[0].message;
+  EXPECT_EQ(v[1].kind, Kind::PeakNotReached);
+  EXPECT_EQ(v[1].test, "brazilian");
+  EXPECT_NE(v[1].message.find("run.max_steps = 1234"), std::string::npos) << v[1].message;
+  EXPECT_FALSE(calibrationFailed(v)) << "warnings only";
+
+  r.compression.endReason = EndReason::Unstable;
+  r.compression.instability = "particle 7 overlaps";
+  v = calibrationVerdicts(r);
+  ASSERT_EQ(v.size(), 2u);
+  EXPECT_EQ(v[1].kind, Kind::Unstable);
+  EXPECT_NE(v[1].message.find("particle 7 overlaps"), std::string::npos);
+  EXPECT_TRUE(calibrationFailed(v));
+  EXPECT_STREQ(calibrationVerdictName(Kind::PeakNotReached), "peak_not_reached");
+}
+
 // Elasticity puts the largest tensile stress of a diametrically loaded disc on the loaded
 // diameter (Hertz 1883; Timoshenko & Goodier, Theory of Elasticity: the disc under diametral
 // compression): the bonds that break by the peak lie mostly within D/8 of it (at least half here; seeds 1-6 give 80-100 %), and the disc collapses

@@ -51,7 +51,7 @@ void checkJsonKeysAndSeries(const fs::path& dir) {
                           "compressive_strength_Pa", "compressive_peak_reached", "strain_at_peak",
                           "strain_at_peak_platen", "tensile_strength_Pa", "tensile_peak_reached", "strain_rate_per_s",
                           "elastic_fit", "compression_test", "brazilian_test", "quasi_static_min_transit_times",
-                          "config"}) {
+                          "verdicts", "config"}) {
     EXPECT_TRUE(j.contains(key)) << key;
   }
   // Physical sanity, not calibration targets (the defaults may change): E above 1 GPa, a
@@ -62,6 +62,8 @@ void checkJsonKeysAndSeries(const fs::path& dir) {
   EXPECT_TRUE(j["compressive_peak_reached"].get<bool>());
   EXPECT_TRUE(j["tensile_peak_reached"].get<bool>());
   EXPECT_GT(j["compressive_strength_Pa"].get<double>(), j["tensile_strength_Pa"].get<double>());
+  EXPECT_TRUE(j["verdicts"].is_array());
+  for (const nlohmann::json& v : j["verdicts"]) EXPECT_NE(v["kind"], "unstable") << v;
   EXPECT_DOUBLE_EQ(j["strain_rate_per_s"].get<double>(), 20.0);
   EXPECT_DOUBLE_EQ(j["compression_test"]["width_m"].get<double>(), 0.1);
 

@@ -78,6 +78,11 @@ nlohmann::json calibrationToJson(const CalibrationResult& r, const nlohmann::jso
   j["strain_per_row"] = o.strainPerRow;
   j["max_strain"] = o.maxStrain;
   j["end_load_fraction"] = o.endLoadFraction;
+  nlohmann::json verdicts = nlohmann::json::array();
+  for (const CalibrationVerdict& v : calibrationVerdicts(r)) {
+    verdicts.push_back({{"kind", calibrationVerdictName(v.kind)}, {"test", v.test}, {"message", v.message}});
+  }
+  j["verdicts"] = verdicts;
   j["config"] = config;
   return j;
 }

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
+#include <utility>
 
 #include "polycrack/analysis/linear_fit.hpp"
 #include "polycrack/core/assert.hpp"
@@ -162,6 +164,7 @@ CalibrationResult calibrate(const SimulationParameters& parameters, const Calibr
   result.options = options;
   result.strainRate = strainRate(parameters);
   result.thickness = parameters.specimen.thickness;
+  result.maxSteps = parameters.run.maxSteps;
   result.discDiameter = options.discDiameter * parameters.specimen.particleSize;
   const auto observe = [&](const char* name) {
     return TestObserver([&observer, name](const CompressionTest& test) {
@@ -200,6 +203,55 @@ CalibrationResult calibrate(const SimulationParameters& parameters, const Calibr
   }
   result.brazilianTransitTimes = transitTimes(b);
   return result;
+}
+
+std::vector<CalibrationVerdict> calibrationVerdicts(const CalibrationResult& result) {
+  using Kind = CalibrationVerdict::Kind;
+  std::vector<CalibrationVerdict> verdicts;
+  char line[400];
+  for (const auto& [name, transits] : {std::pair{"compression", result.compressionTransitTimes},
+                                       std::pair{"brazilian", result.brazilianTransitTimes}}) {
+    if (transits < CalibrationResult::kMinTransitTimes) {
+      std::snprintf(line, sizeof line, "the %s test is not quasi-static: its peak came after %.1f transit times of the "
+                    "elastic wave (fewer than %.0f): lower loading.velocity", name, transits,
+                    CalibrationResult::kMinTransitTimes);
+      verdicts.push_back({Kind::NotQuasiStatic, name, line});
+    }
+  }
+  for (const auto& [name, run] : {std::pair{"compression", &result.compression}, std::pair{"brazilian", &result.brazilian}}) {
+    if (run->endReason == EndReason::Unstable) {
+      verdicts.push_back({Kind::Unstable, name, "unstable simulation in the " + std::string(name) + " test: " + run->instability});
+      return verdicts;
+    }
+    if (!run->peakReached()) {
+      char why[160];
+      if (run->endReason == EndReason::MaxSteps) {
+        std::snprintf(why, sizeof why, "run.max_steps = %lld: raise it", static_cast<long long>(result.maxSteps));
+      } else {
+        std::snprintf(why, sizeof why, "no failure by a nominal strain of %g", result.options.maxStrain);
+      }
+      std::snprintf(line, sizeof line, "the %s test ended (%s) before the load fell to %.0f %% of its peak: its "
+                    "strength is a lower bound", name, why, 100.0 * result.options.endLoadFraction);
+      verdicts.push_back({Kind::PeakNotReached, name, line});
+    }
+  }
+  return verdicts;
+}
+
+bool calibrationFailed(const std::vector<CalibrationVerdict>& verdicts) {
+  for (const CalibrationVerdict& v : verdicts) {
+    if (v.kind == CalibrationVerdict::Kind::Unstable) return true;
+  }
+  return false;
+}
+
+const char* calibrationVerdictName(CalibrationVerdict::Kind kind) {
+  switch (kind) {
+    case CalibrationVerdict::Kind::NotQuasiStatic: return "not_quasi_static";
+    case CalibrationVerdict::Kind::Unstable: return "unstable";
+    case CalibrationVerdict::Kind::PeakNotReached: return "peak_not_reached";
+  }
+  return "unknown";
 }
 
 }  // namespace polycrack

@@ -85,6 +85,7 @@ struct CalibrationResult {
   // test, low when the disc crushes under the flats first [-].
   double brazilianCentralBreakFraction = 0.0;
   double thickness = 0.0;             // d [m]
+  std::int64_t maxSteps = 0;          // run.max_steps of the tests [-]
   // Time to the peak over the time an elastic wave takes to cross the specimen, height /
   // sqrt(E / rho), with E of the compression test: a test is quasi-static when this is large
   // (kMinTransitTimes); NaN when E was not measured [-].
@@ -128,5 +129,24 @@ double brazilianTensileStrength(double peakLoad, double diameter, double thickne
 using CalibrationObserver = std::function<void(const char* testName, const CompressionTest&)>;
 CalibrationResult calibrate(const SimulationParameters& parameters, const CalibrationOptions& options,
                             const CalibrationObserver& observer);
+
+// What a calibration's numbers are worth, for every front end to report (the command line prints
+// them, calibration.json lists them):
+//   NotQuasiStatic: a test's peak came after fewer than kMinTransitTimes elastic-wave transits;
+//   Unstable: a test became unstable (the calibration failed; nothing after it is judged);
+//   PeakNotReached: a test ended (max_steps, or no failure by options.maxStrain) before the load
+//                   fell to endLoadFraction of its peak, so its strength is a lower bound.
+// In that order: the quasi-static verdicts of both tests, then per test (compression, Brazilian)
+// an instability or an unreached peak.
+struct CalibrationVerdict {
+  enum class Kind { NotQuasiStatic, Unstable, PeakNotReached };
+  Kind kind = Kind::NotQuasiStatic;
+  std::string test;     // "compression" or "brazilian"
+  std::string message;  // one line, what it means and what to change
+};
+std::vector<CalibrationVerdict> calibrationVerdicts(const CalibrationResult& result);
+// Whether a test became unstable (the calibration failed; the other verdicts are warnings).
+bool calibrationFailed(const std::vector<CalibrationVerdict>& verdicts);
+const char* calibrationVerdictName(CalibrationVerdict::Kind kind);  // "not_quasi_static", ...
 
 }  // namespace polycrack
