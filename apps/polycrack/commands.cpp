@@ -1,6 +1,5 @@
 #include "commands.hpp"
 
-#include <omp.h>
 #include <signal.h>
 #include <unistd.h>
 
@@ -8,12 +7,11 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "polycrack/io/atomic_file.hpp"
 #include "polycrack/io/checkpoint.hpp"
 #include "polycrack/io/config.hpp"
 #include "polycrack/io/run_directory.hpp"
 #include "polycrack/io/run_visuals.hpp"
-#include "polycrack/run/run_session.hpp"
+#include "polycrack/run/run_request.hpp"
 #include "polycrack/sim/compression_test.hpp"
 #include "polycrack/sim/system_builder.hpp"
 #include "polycrack/specimen/generator.hpp"
@@ -65,22 +63,14 @@ fs::path outputDirectory(const RunOptions& o) {
 }  // namespace
 
 bool loadInput(const RunOptions& o, SimulationParameters* parameters, Specimen* specimen) {
-  try {
-    *parameters = loadConfig(o.config, o.overrides);
-    if (specimen != nullptr) *specimen = generateSpecimen(parameters->specimen);
-    return true;
-  } catch (const ConfigError& e) {
-    std::fprintf(stderr, "polycrack: %s\n", e.what());
-  } catch (const SpecimenError& e) {
-    std::fprintf(stderr, "polycrack: %s: %s\n", o.config.c_str(), e.what());
-  }
+  std::string error;
+  if (loadRunInput(o.config, o.overrides, parameters, specimen, &error)) return true;
+  std::fprintf(stderr, "polycrack: %s\n", error.c_str());
   return false;
 }
 
 int applyThreads(SimulationParameters& parameters, int threadsOption) {
-  if (threadsOption > 0) parameters.run.threads = threadsOption;
-  if (parameters.run.threads > 0) omp_set_num_threads(parameters.run.threads);
-  return omp_get_max_threads();
+  return polycrack::applyThreads(parameters, threadsOption);
 }
 
 namespace {
@@ -91,60 +81,53 @@ void printSpecimen(const Specimen& specimen, BondModel model) {
               specimen.subParticleCount, specimen.bonds.size(), bonds);
 }
 
-// The run of `run` and `resume`: the library's run policy (run/run_session) with this program's
+// The hooks of `run` and `resume` around the library's run (run/run_request): this program's
 // progress bar, stop flag (the signal handlers) and messages.
-struct RunContext {
-  fs::path dir;
-  const SimulationParameters& parameters;
-  const Specimen& specimen;
-  CompressionTest& test;
-  RunVisuals& visuals;
-  bool quiet = false;
-  bool plots = true;
-  int threads = 1;
-  double wallSecondsBefore = 0.0;  // of the runs before a resume [s]
+struct Terminal {
+  explicit Terminal(bool quiet) : quiet(quiet), progress(ProgressReporter::detectMode(quiet)) {}
+  bool quiet;
+  ProgressReporter progress;
 };
 
-int runToEnd(RunContext& c) {
-  ProgressReporter progress(ProgressReporter::detectMode(c.quiet));
-  progress.setBaseline(c.test.progress(), c.test.system().stepCount);
-  RunControl control;
-  control.stop = &gInterrupted;
-  control.onRow = [&progress](const CompressionTest& test) {
+RunHooks terminalHooks(Terminal& t, const fs::path& dir, bool plots) {
+  RunHooks hooks;
+  hooks.control.stop = &gInterrupted;
+  hooks.control.plots = plots;
+  hooks.control.onRow = [&t](const CompressionTest& test) {
     const SeriesRow& r = test.series().back();
-    progress.update({test.progress(), r.displacement, r.load, r.brokenBars, r.step, test.system().particleCount()});
+    t.progress.update({test.progress(), r.displacement, r.load, r.brokenBars, r.step, test.system().particleCount()});
   };
-  control.plots = c.plots;
-  control.threads = c.threads;
-  control.wallSecondsBefore = c.wallSecondsBefore;
-  const RunOutcome outcome = polycrack::runToEnd(c.dir, c.parameters, c.specimen, c.test, c.visuals, control);
-  progress.finish();
-
-  const RunFigures& figures = outcome.figures;
-  const fs::path checkpointFile = c.dir / kCheckpointFileName;
-  if (outcome.status == kExitUnstable) {
-    std::fprintf(stderr,
-                 "polycrack: unstable simulation: %s (the last good state, step %lld, is in %s/ and in %s)\n",
-                 figures.message.c_str(), static_cast<long long>(c.test.system().stepCount), c.dir.c_str(),
-                 checkpointFile.c_str());
-  }
-  if (outcome.status == kExitInterrupted && !c.quiet) {
-    std::fprintf(stderr, "polycrack: stopped at step %lld; checkpoint %s; continue with: polycrack resume %s\n",
-                 static_cast<long long>(c.test.system().stepCount), checkpointFile.c_str(), c.dir.c_str());
-  }
-  if (!c.quiet) {
-    const SeriesRow* peak = c.test.hasPeak() ? &c.test.peak() : nullptr;
-    std::printf("end: %s after %lld steps, %.1f s (%.3g particle-steps/s)\n", figures.endReason.c_str(),
-                static_cast<long long>(c.test.system().stepCount), figures.wallSeconds,
-                static_cast<double>(c.test.system().stepCount) * c.test.system().particleCount() / figures.wallSeconds);
-    if (peak != nullptr) {
-      std::printf("peak: %.1f kN = %.2f MPa at longitudinal strain %.3g per mille; broken bars %zu at peak, %zu at end\n",
-                  peak->load * 1e-3, peak->stress * 1e-6, -1e3 * peak->strainLong, peak->brokenBars,
-                  c.test.system().breaks.size());
+  hooks.onEnd = [&t, dir](const CompressionTest& test, const RunOutcome& outcome) {
+    t.progress.finish();
+    const RunFigures& figures = outcome.figures;
+    const fs::path checkpointFile = dir / kCheckpointFileName;
+    const long long steps = static_cast<long long>(test.system().stepCount);
+    if (outcome.status == kExitUnstable) {
+      std::fprintf(stderr, "polycrack: unstable simulation: %s (the last good state, step %lld, is in %s/ and in %s)\n",
+                   figures.message.c_str(), steps, dir.c_str(), checkpointFile.c_str());
     }
-    std::printf("outputs: %s/{summary.json,series.csv,breaks.csv,vtk/,pictures/}\n", c.dir.c_str());
-  }
-  return outcome.status;
+    if (outcome.status == kExitInterrupted && !t.quiet) {
+      std::fprintf(stderr, "polycrack: stopped at step %lld; checkpoint %s; continue with: polycrack resume %s\n", steps,
+                   checkpointFile.c_str(), dir.c_str());
+    }
+    if (t.quiet) return;
+    std::printf("end: %s after %lld steps, %.1f s (%.3g particle-steps/s)\n", figures.endReason.c_str(), steps,
+                figures.wallSeconds, static_cast<double>(steps) * test.system().particleCount() / figures.wallSeconds);
+    if (test.hasPeak()) {
+      const SeriesRow& peak = test.peak();
+      std::printf("peak: %.1f kN = %.2f MPa at longitudinal strain %.3g per mille; broken bars %zu at peak, %zu at end\n",
+                  peak.load * 1e-3, peak.stress * 1e-6, -1e3 * peak.strainLong, peak.brokenBars,
+                  test.system().breaks.size());
+    }
+    std::printf("outputs: %s/{summary.json,series.csv,breaks.csv,vtk/,pictures/}\n", dir.c_str());
+  };
+  return hooks;
+}
+
+int reportOf(const RunReport& report) {
+  if (!report.error.empty()) std::fprintf(stderr, "polycrack: %s\n", report.error.c_str());
+  if (!report.notice.empty()) std::printf("%s\n", report.notice.c_str());
+  return report.status;
 }
 
 }  // namespace
@@ -176,99 +159,36 @@ int generateSpecimenFiles(const RunOptions& o) {
 }
 
 int runCompressionTest(const RunOptions& o) {
-  SimulationParameters parameters;
-  Specimen specimen;
-  if (!loadInput(o, &parameters, &specimen)) return kExitBadInput;
-  const int threads = applyThreads(parameters, o.threads);
-  const fs::path dir = outputDirectory(o);
-  try {
-    prepareOutputDirectory(dir, o.force);
-  } catch (const OutputDirectoryError& e) {
-    std::error_code ec;
-    const bool resumable = fs::exists(dir / kCheckpointFileName, ec) && !fs::exists(dir / "summary.json", ec);
-    std::fprintf(stderr, "polycrack: %s%s%s\n", e.what(),
-                 resumable ? "; to continue its interrupted run: polycrack resume " : "",
-                 resumable ? dir.c_str() : "");
-    return kExitBadInput;
-  }
-  // From here on a signal stops the run cleanly (at step 0 if it comes during the set-up).
+  // From here on a signal stops the run cleanly (at step 0 if it comes during the set-up); bad
+  // input still ends with status 2 and writes nothing.
   installSignalHandlers(o.quiet);
-  writeFileAtomically(dir / "config.toml", parametersToToml(parameters));
-
-  CompressionTest test(parameters, specimen);
-  if (!o.quiet) {
-    printSpecimen(specimen, parameters.bonds.model);
+  const fs::path dir = outputDirectory(o);
+  Terminal terminal(o.quiet);
+  RunHooks hooks = terminalHooks(terminal, dir, !o.noPlots);
+  hooks.onStart = [&o, &dir, &terminal](const CompressionTest& test, const Specimen& specimen, int threads) {
+    terminal.progress.setBaseline(test.progress(), test.system().stepCount);
+    if (o.quiet) return;
+    printSpecimen(specimen, test.system().bondLaw.model);
     std::printf("time step dt = %.4g s (safety factor %.3g), %d thread%s, output in %s/\n", test.system().timeStep,
-                parameters.run.timeStepSafety, threads, threads == 1 ? "" : "s", dir.c_str());
-  }
-  RunVisuals visuals(dir, specimen, parameters);
-  visuals.writeSpecimen(test.system());
-  RunContext context{dir, parameters, specimen, test, visuals, o.quiet, !o.noPlots, threads, 0.0};
-  return runToEnd(context);
+                test.parameters().run.timeStepSafety, threads, threads == 1 ? "" : "s", dir.c_str());
+  };
+  return reportOf(runConfig({o.config, dir, o.overrides, o.threads, o.force}, hooks));
 }
 
 int resumeCompressionTest(const RunOptions& o) {
+  installSignalHandlers(o.quiet);
   const fs::path dir = o.out;
-  const fs::path file = dir / kCheckpointFileName;
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec)) {
-    std::fprintf(stderr, "polycrack: %s: no such run directory\n", dir.c_str());
-    return kExitBadInput;
-  }
-  if (!fs::exists(file, ec)) {
-    std::fprintf(stderr, "polycrack: %s: no checkpoint to resume from (the run is complete, or it ran with "
-                 "output.checkpoint_every = 0 and was not interrupted)\n", file.c_str());
-    return kExitBadInput;
-  }
-  Checkpoint checkpoint;
-  SimulationParameters parameters;
-  Specimen specimen;
-  try {
-    checkpoint = readCheckpointFile(file);
-    parameters = parseConfig(checkpoint.configToml, file.string() + " (its config)", {});
-    specimen = generateSpecimen(parameters.specimen);
-  } catch (const CheckpointError& e) {
-    std::fprintf(stderr, "polycrack: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const ConfigError& e) {
-    std::fprintf(stderr, "polycrack: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const SpecimenError& e) {
-    std::fprintf(stderr, "polycrack: %s: %s\n", file.c_str(), e.what());
-    return kExitBadInput;
-  }
-  const int threads = applyThreads(parameters, o.threads);
-  CompressionTest test(parameters, specimen);
-  CheckpointRunInfo info;
-  try {
-    info = restoreCheckpoint(checkpoint, test);
-  } catch (const CheckpointError& e) {
-    std::fprintf(stderr, "polycrack: %s\n", e.what());
-    return kExitBadInput;
-  }
-  if (test.endReason() != EndReason::Running) {
-    std::printf("%s: the run has already ended (%s at step %lld); nothing to resume\n", dir.c_str(),
-                endReasonName(test.endReason()), static_cast<long long>(test.system().stepCount));
-    return kExitDone;
-  }
-  for (const fs::path& d : {dir / "vtk", dir / "pictures"}) {
-    fs::create_directories(d, ec);
-    if (ec) {
-      std::fprintf(stderr, "polycrack: cannot create output directory '%s': %s\n", d.c_str(), ec.message().c_str());
-      return kExitBadInput;
-    }
-  }
-  if (!o.quiet) {
+  Terminal terminal(o.quiet);
+  RunHooks hooks = terminalHooks(terminal, dir, !o.noPlots);
+  hooks.onStart = [&o, &dir, &terminal](const CompressionTest& test, const Specimen&, int threads) {
+    terminal.progress.setBaseline(test.progress(), test.system().stepCount);
+    if (o.quiet) return;
     std::printf("resuming %s at step %lld (t = %.6g s, %zu series rows, %zu broken bars), %d thread%s\n", dir.c_str(),
                 static_cast<long long>(test.system().stepCount), test.system().time, test.series().size(),
                 test.system().breaks.size(), threads, threads == 1 ? "" : "s");
     std::fflush(stdout);
-  }
-  installSignalHandlers(o.quiet);
-  RunVisuals visuals(dir, specimen, parameters);
-  visuals.restoreFrames(std::move(info.frames));
-  RunContext context{dir, parameters, specimen, test, visuals, o.quiet, !o.noPlots, threads, info.wallSeconds};
-  return runToEnd(context);
+  };
+  return reportOf(resumeRun(dir, o.threads, hooks));
 }
 
 }  // namespace polycrack::app

@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "polycrack/io/checkpoint.hpp"
+#include "polycrack/run/run_request.hpp"
 #include "polycrack/run/run_session.hpp"
 #include "polycrack/specimen/generator.hpp"
 #include "support/process.hpp"
@@ -106,6 +107,57 @@ TEST(RunSession, UnstableRunRollsBackToTheLastGoodRow) {
   EXPECT_EQ(test.series().size(), rowsSeen) << "restored to the last row that was recorded in good state";
   EXPECT_EQ(test.series().back().step, test.system().stepCount);
   EXPECT_TRUE(fs::exists(work.path() / kCheckpointFileName));
+}
+
+// runConfig, what a front end other than the command line calls for `polycrack run CONFIG --out
+// DIR --set ...`: the same series.csv and breaks.csv, byte for byte, as the program; bad input is
+// status 2 with the program's one line (without its "polycrack: " prefix) and writes nothing.
+TEST(RunSession, RunConfigWritesWhatTheProgramWrites) {
+  testing::TempDir work("run_session", "config");
+  const std::string config = POLYCRACK_SOURCE_DIR "/examples/quick.toml";
+  std::vector<std::string> cli{"run", config, "--out", "program", "--quiet", "--no-plots"};
+  std::vector<std::string> overrides;
+  const std::vector<std::string> small = testing::smallQuickRunOverrides();
+  for (std::size_t k = 0; k + 1 < small.size(); k += 2) {
+    cli.push_back(small[k]);
+    cli.push_back(small[k + 1]);
+    overrides.push_back(small[k + 1]);
+  }
+  ASSERT_EQ(testing::runPolycrack(cli, work.path()).status, 0);
+  RunHooks hooks;
+  hooks.control.plots = false;
+  int started = 0, ended = 0;
+  hooks.onStart = [&started](const CompressionTest&, const Specimen& specimen, int threads) {
+    ++started;
+    EXPECT_EQ(specimen.particles.size(), 64u);
+    EXPECT_GE(threads, 1);
+  };
+  hooks.onEnd = [&ended](const CompressionTest& test, const RunOutcome& outcome) {
+    ++ended;
+    EXPECT_EQ(outcome.status, kRunDone);
+    EXPECT_EQ(test.endReason(), EndReason::Collapse);
+  };
+  const RunReport report = runConfig({config, work.path() / "library", overrides, 1, false}, hooks);
+  EXPECT_EQ(report.status, kRunDone);
+  EXPECT_TRUE(report.error.empty()) << report.error;
+  EXPECT_EQ(report.figures.endReason, "collapse");
+  EXPECT_EQ(started, 1);
+  EXPECT_EQ(ended, 1);
+  for (const char* file : {"series.csv", "breaks.csv"}) {
+    const std::string a = readTextFile(work.path() / "program" / file), b = readTextFile(work.path() / "library" / file);
+    EXPECT_FALSE(a.empty()) << file;
+    EXPECT_TRUE(a == b) << file;
+  }
+
+  const RunReport bad = runConfig({config, work.path() / "bad", {"material.friction=-1"}, 1, false}, hooks);
+  EXPECT_EQ(bad.status, kRunBadInput);
+  const testing::ProcessResult program =
+      testing::runPolycrack({"run", config, "--out", "bad", "--set", "material.friction=-1"}, work.path());
+  EXPECT_EQ(program.status, kRunBadInput);
+  EXPECT_EQ(program.err, "polycrack: " + bad.error + "\n");
+  EXPECT_NE(bad.error.find("material.friction"), std::string::npos) << bad.error;
+  EXPECT_FALSE(fs::exists(work.path() / "bad"));
+  EXPECT_EQ(ended, 1) << "no run, no end";
 }
 
 }  // namespace

@@ -79,6 +79,7 @@ class CompressionTest {
   // end criteria and the stability guards. Returns false once the run has ended.
   bool advance();
 
+  const SimulationParameters& parameters() const { return parameters_; }
   const System& system() const { return system_; }
   System& system() { return system_; }
   EndReason endReason() const { return endReason_; }

@@ -1,0 +1,130 @@
+#include "polycrack/run/run_request.hpp"
+
+#include <omp.h>
+
+#include <system_error>
+
+#include "polycrack/io/atomic_file.hpp"
+#include "polycrack/io/checkpoint.hpp"
+#include "polycrack/io/config.hpp"
+#include "polycrack/specimen/generator.hpp"
+
+namespace polycrack {
+namespace fs = std::filesystem;
+
+bool loadRunInput(const fs::path& config, const std::vector<std::string>& overrides, SimulationParameters* parameters,
+                  Specimen* specimen, std::string* error) {
+  try {
+    *parameters = loadConfig(config, overrides);
+    if (specimen != nullptr) *specimen = generateSpecimen(parameters->specimen);
+    return true;
+  } catch (const ConfigError& e) {
+    *error = e.what();
+  } catch (const SpecimenError& e) {
+    *error = config.string() + ": " + e.what();
+  }
+  return false;
+}
+
+int applyThreads(SimulationParameters& parameters, int threads) {
+  if (threads > 0) parameters.run.threads = threads;
+  if (parameters.run.threads > 0) omp_set_num_threads(parameters.run.threads);
+  return omp_get_max_threads();
+}
+
+namespace {
+
+RunReport badInput(std::string message) {
+  RunReport report;
+  report.status = kRunBadInput;
+  report.error = std::move(message);
+  return report;
+}
+
+RunReport runPrepared(const fs::path& dir, const SimulationParameters& parameters, const Specimen& specimen,
+                      CompressionTest& test, RunVisuals& visuals, RunControl control, const RunHooks& hooks) {
+  const RunOutcome outcome = runToEnd(dir, parameters, specimen, test, visuals, control);
+  if (hooks.onEnd) hooks.onEnd(test, outcome);
+  RunReport report;
+  report.status = outcome.status;
+  report.figures = outcome.figures;
+  return report;
+}
+
+}  // namespace
+
+RunReport runConfig(const RunRequest& request, const RunHooks& hooks) {
+  SimulationParameters parameters;
+  Specimen specimen;
+  std::string error;
+  if (!loadRunInput(request.config, request.overrides, &parameters, &specimen, &error)) return badInput(error);
+  const int threads = applyThreads(parameters, request.threads);
+  const fs::path& dir = request.out;
+  try {
+    prepareOutputDirectory(dir, request.force);
+  } catch (const OutputDirectoryError& e) {
+    std::error_code ec;
+    const bool resumable = fs::exists(dir / kCheckpointFileName, ec) && !fs::exists(dir / "summary.json", ec);
+    return badInput(std::string(e.what()) + (resumable ? "; to continue its interrupted run: polycrack resume " + dir.string() : ""));
+  }
+  writeFileAtomically(dir / "config.toml", parametersToToml(parameters));
+  CompressionTest test(parameters, specimen);
+  if (hooks.onStart) hooks.onStart(test, specimen, threads);
+  RunVisuals visuals(dir, specimen, parameters);
+  visuals.writeSpecimen(test.system());
+  RunControl control = hooks.control;
+  control.threads = threads;
+  control.wallSecondsBefore = 0.0;
+  return runPrepared(dir, parameters, specimen, test, visuals, control, hooks);
+}
+
+RunReport resumeRun(const fs::path& dir, int threadsOption, const RunHooks& hooks) {
+  const fs::path file = dir / kCheckpointFileName;
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return badInput(dir.string() + ": no such run directory");
+  if (!fs::exists(file, ec)) {
+    return badInput(file.string() + ": no checkpoint to resume from (the run is complete, or it ran with "
+                    "output.checkpoint_every = 0 and was not interrupted)");
+  }
+  Checkpoint checkpoint;
+  SimulationParameters parameters;
+  Specimen specimen;
+  try {
+    checkpoint = readCheckpointFile(file);
+    parameters = parseConfig(checkpoint.configToml, file.string() + " (its config)", {});
+    specimen = generateSpecimen(parameters.specimen);
+  } catch (const CheckpointError& e) {
+    return badInput(e.what());
+  } catch (const ConfigError& e) {
+    return badInput(e.what());
+  } catch (const SpecimenError& e) {
+    return badInput(file.string() + ": " + e.what());
+  }
+  const int threads = applyThreads(parameters, threadsOption);
+  CompressionTest test(parameters, specimen);
+  CheckpointRunInfo info;
+  try {
+    info = restoreCheckpoint(checkpoint, test);
+  } catch (const CheckpointError& e) {
+    return badInput(e.what());
+  }
+  if (test.endReason() != EndReason::Running) {
+    RunReport report;
+    report.notice = dir.string() + ": the run has already ended (" + endReasonName(test.endReason()) + " at step " +
+                    std::to_string(test.system().stepCount) + "); nothing to resume";
+    return report;
+  }
+  for (const fs::path& d : {dir / "vtk", dir / "pictures"}) {
+    fs::create_directories(d, ec);
+    if (ec) return badInput("cannot create output directory '" + d.string() + "': " + ec.message());
+  }
+  if (hooks.onStart) hooks.onStart(test, specimen, threads);
+  RunVisuals visuals(dir, specimen, parameters);
+  visuals.restoreFrames(std::move(info.frames));
+  RunControl control = hooks.control;
+  control.threads = threads;
+  control.wallSecondsBefore = info.wallSeconds;
+  return runPrepared(dir, parameters, specimen, test, visuals, control, hooks);
+}
+
+}  // namespace polycrack

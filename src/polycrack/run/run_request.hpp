@@ -1,0 +1,54 @@
+#pragma once
+// A run of a config into its run directory, whole: what `polycrack run CONFIG --out DIR --set ...`
+// and `polycrack resume DIR` do, for every front end (the command line, an ensemble's
+// realisations, a Python module). Bad input is reported, not printed: RunReport::error is the one
+// line the front end shows (status kRunBadInput); nothing is written before the input is valid.
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "polycrack/run/run_session.hpp"
+
+namespace polycrack {
+
+struct RunRequest {
+  std::filesystem::path config;        // the TOML config (docs/config.md)
+  std::filesystem::path out;           // the run directory
+  std::vector<std::string> overrides;  // "section.key=value", as --set
+  int threads = 0;                     // OpenMP threads; 0: run.threads of the config, else OpenMP's default
+  bool force = false;                  // overwrite a directory that holds another run
+};
+
+struct RunHooks {
+  RunControl control;  // the stop flag, onRow and plots (threads and wallSecondsBefore are set here)
+  // After the run directory is ready and the test is built, before the first step (the command
+  // line installs its signal handlers and prints the specimen and the time step). May be empty.
+  std::function<void(const CompressionTest&, const Specimen&, int threads)> onStart;
+  // After the run has ended and its outputs are written (the command line prints its summary).
+  std::function<void(const CompressionTest&, const RunOutcome&)> onEnd;
+};
+
+struct RunReport {
+  int status = kRunDone;
+  std::string error;   // one line for kRunBadInput (and an output error), without a program prefix
+  std::string notice;  // one line for a resume with nothing to do (status kRunDone)
+  RunFigures figures;  // of a run that ran
+};
+
+// Validates the request, prepares the run directory, writes config.toml and the specimen, and runs
+// the test to its end with the run policy (run_session). Throws what the writers throw.
+RunReport runConfig(const RunRequest& request, const RunHooks& hooks);
+
+// Continues the interrupted run in `dir` from its checkpoint, bit for bit.
+RunReport resumeRun(const std::filesystem::path& dir, int threads, const RunHooks& hooks);
+
+// The parameters and the specimen of a config with overrides. Returns false with *error set (the
+// config's own message, or "CONFIG: <what the generator refused>").
+bool loadRunInput(const std::filesystem::path& config, const std::vector<std::string>& overrides,
+                  SimulationParameters* parameters, Specimen* specimen, std::string* error);
+
+// Applies a thread count (over run.threads when positive) to OpenMP; returns the count in force.
+int applyThreads(SimulationParameters& parameters, int threads);
+
+}  // namespace polycrack
