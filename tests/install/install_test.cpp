@@ -75,7 +75,8 @@ TEST(Install, InstalledProgramDrawsEveryPictureFromAnywhere) {
     EXPECT_TRUE(fs::exists(pictures / picture)) << picture;
   }
   if (!pythonHasMatplotlib(root)) GTEST_SKIP() << "/usr/bin/python3 cannot import matplotlib: the plots are not checked";
-  EXPECT_EQ(run.err, "") << "no warning";
+  // No warning (under the sanitizers LeakSanitizer adds its summary of suppressions to stderr).
+  EXPECT_EQ(run.err.find("polycrack:"), std::string::npos) << run.err;
   for (const char* plot : {"stress_strain.png", "strain_ratio.png", "damage.png"}) {
     EXPECT_GT(fs::exists(pictures / plot) ? fs::file_size(pictures / plot) : 0u, 10000u) << plot;
   }
@@ -96,7 +97,7 @@ TEST(Install, InstalledProgramDrawsEveryPictureFromAnywhere) {
   const ProcessResult overridden = runExecutable(quickRun(prefix, "overridden"), elsewhere);
   ::unsetenv("POLYCRACK_SCRIPTS_DIR");
   EXPECT_EQ(overridden.status, 0) << overridden.err;
-  EXPECT_EQ(overridden.err, "");
+  EXPECT_EQ(overridden.err.find("polycrack:"), std::string::npos) << overridden.err;
   EXPECT_TRUE(fs::exists(elsewhere / "overridden" / "pictures" / "stress_strain.png"));
 }
 

@@ -92,7 +92,7 @@ void expectRunIntoDirectory(const std::string& name, const std::string& pattern)
   ASSERT_EQ(r.status, 0) << r.err;
   const bool plots = pythonHasMatplotlib(work);
   if (plots) {
-    EXPECT_EQ(r.err, "") << "no warning";
+    EXPECT_EQ(r.err.find("polycrack:"), std::string::npos) << "no warning: " << r.err;
   }
   // A '/' in the name (the absolute sentinel path) makes nested directories below work/.
   const fs::path dir = work / out;
@@ -119,7 +119,7 @@ TEST(OutputPaths, EnsembleWritesEverythingThereAndRunsNothing) {
   ASSERT_EQ(r.status, 0) << r.err;
   const bool plots = pythonHasMatplotlib(work);
   if (plots) {
-    EXPECT_EQ(r.err, "") << "no warning";
+    EXPECT_EQ(r.err.find("polycrack:"), std::string::npos) << "no warning: " << r.err;
   }
   const fs::path dir = work / out;
   const std::set<std::string> files = filesUnder(dir);
