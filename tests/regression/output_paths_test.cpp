@@ -145,8 +145,10 @@ TEST(OutputPaths, PlotFailureGivesTheScriptsOwnReason) {
   // One output interval: series.csv has one row, too few for a curve.
   const ProcessResult r = runPolycrack(smallRun("run", {"--out", "one row", "--set", "run.max_steps=100"}), work);
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(r.err, "polycrack: warning: the plots were not drawn: plot_run.py: " + (work / "one row" / "series.csv").string() +
-                       ": needs at least 2 rows\n");
+  // Its first line (the sanitizer build's LeakSanitizer may add its summary after it).
+  EXPECT_EQ(r.err.substr(0, r.err.find('\n') + 1),
+            "polycrack: warning: the plots were not drawn: plot_run.py: " + (work / "one row" / "series.csv").string() +
+                ": needs at least 2 rows\n");
   EXPECT_TRUE(fs::exists(work / "one row" / "pictures" / "crack_collapse.png"));
 }
 

@@ -154,7 +154,7 @@ TEST(RunSession, RunConfigWritesWhatTheProgramWrites) {
   const testing::ProcessResult program =
       testing::runPolycrack({"run", config, "--out", "bad", "--set", "material.friction=-1"}, work.path());
   EXPECT_EQ(program.status, kRunBadInput);
-  EXPECT_EQ(program.err, "polycrack: " + bad.error + "\n");
+  EXPECT_EQ(program.err.substr(0, program.err.find('\n') + 1), "polycrack: " + bad.error + "\n");
   EXPECT_NE(bad.error.find("material.friction"), std::string::npos) << bad.error;
   EXPECT_FALSE(fs::exists(work.path() / "bad"));
   EXPECT_EQ(ended, 1) << "no run, no end";
