@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
+#include <utility>
 
 #include "polycrack/analysis/linear_fit.hpp"
 #include "polycrack/core/assert.hpp"
@@ -100,11 +102,9 @@ VirtualTestRun runVirtualTest(SimulationParameters parameters, const Calibration
   VirtualTestRun run;
   run.series = test.series();
   run.breaks = test.system().breaks;
-  run.load = loadSignal(run.series, options.smoothingRows);
-  if (!run.load.empty()) {
-    run.peakRow = static_cast<std::size_t>(std::max_element(run.load.begin(), run.load.end()) - run.load.begin());
-    run.peakLoad = run.load[run.peakRow];
-    run.peakLoadRaw = test.peak().load;
+  if (test.hasPeak()) {
+    run.peakRow = test.peakRow();
+    run.peakLoad = test.peak().load;
   }
   run.endReason = test.endReason();
   run.instability = test.instability().message;
@@ -119,24 +119,7 @@ VirtualTestRun runVirtualTest(SimulationParameters parameters, const Calibration
   return run;
 }
 
-std::vector<double> loadSignal(const std::vector<SeriesRow>& series, int rows) {
-  POLYCRACK_ASSERT(rows >= 1 && rows % 2 == 1, "a centred window of an odd number of rows");
-  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(series.size()), half = rows / 2;
-  std::vector<double> load(series.size());
-  for (std::ptrdiff_t r = 0; r < n; ++r) {
-    const std::ptrdiff_t first = std::max<std::ptrdiff_t>(0, r - half), last = std::min(n - 1, r + half);
-    double sum = 0.0;
-    for (std::ptrdiff_t k = first; k <= last; ++k) {
-      sum += 0.5 * (series[static_cast<std::size_t>(k)].load + series[static_cast<std::size_t>(k)].loadLower);
-    }
-    load[static_cast<std::size_t>(r)] = sum / static_cast<double>(last - first + 1);
-  }
-  return load;
-}
-
-ElasticFit fitElastic(const std::vector<SeriesRow>& series, const std::vector<double>& load, double area,
-                      double peakStress, double low, double high) {
-  POLYCRACK_ASSERT(load.size() == series.size(), "one load per series row");
+ElasticFit fitElastic(const std::vector<SeriesRow>& series, double area, double peakStress, double low, double high) {
   ElasticFit fit;
   fit.stressLow = low * peakStress;
   fit.stressHigh = high * peakStress;
@@ -145,7 +128,7 @@ ElasticFit fitElastic(const std::vector<SeriesRow>& series, const std::vector<do
   std::size_t ratioCount = 0;
   for (std::size_t r = 0; r < series.size() && series[r].brokenBars == 0; ++r) {
     const SeriesRow& row = series[r];
-    const double sigma = load[r] / area;
+    const double sigma = row.load / area;
     if (sigma < fit.stressLow || sigma > fit.stressHigh) continue;
     stress.push_back(sigma);
     strain.push_back(-row.strainLong);  // compression positive
@@ -181,6 +164,7 @@ CalibrationResult calibrate(const SimulationParameters& parameters, const Calibr
   result.options = options;
   result.strainRate = strainRate(parameters);
   result.thickness = parameters.specimen.thickness;
+  result.maxSteps = parameters.run.maxSteps;
   result.discDiameter = options.discDiameter * parameters.specimen.particleSize;
   const auto observe = [&](const char* name) {
     return TestObserver([&observer, name](const CompressionTest& test) {
@@ -193,8 +177,7 @@ CalibrationResult calibrate(const SimulationParameters& parameters, const Calibr
   if (!c.series.empty()) {
     const double area = c.width * result.thickness;
     result.compressiveStrength = c.peakLoad / area;
-    result.elastic = fitElastic(c.series, c.load, area, result.compressiveStrength, options.elasticLow,
-                                options.elasticHigh);
+    result.elastic = fitElastic(c.series, area, result.compressiveStrength, options.elasticLow, options.elasticHigh);
     result.strainAtPeak = c.peak().strainLong;
     result.strainAtPeakPlaten = c.peak().strainLongPlaten;
   }
@@ -220,6 +203,55 @@ CalibrationResult calibrate(const SimulationParameters& parameters, const Calibr
   }
   result.brazilianTransitTimes = transitTimes(b);
   return result;
+}
+
+std::vector<CalibrationVerdict> calibrationVerdicts(const CalibrationResult& result) {
+  using Kind = CalibrationVerdict::Kind;
+  std::vector<CalibrationVerdict> verdicts;
+  char line[400];
+  for (const auto& [name, transits] : {std::pair{"compression", result.compressionTransitTimes},
+                                       std::pair{"brazilian", result.brazilianTransitTimes}}) {
+    if (transits < CalibrationResult::kMinTransitTimes) {
+      std::snprintf(line, sizeof line, "the %s test is not quasi-static: its peak came after %.1f transit times of the "
+                    "elastic wave (fewer than %.0f): lower loading.velocity", name, transits,
+                    CalibrationResult::kMinTransitTimes);
+      verdicts.push_back({Kind::NotQuasiStatic, name, line});
+    }
+  }
+  for (const auto& [name, run] : {std::pair{"compression", &result.compression}, std::pair{"brazilian", &result.brazilian}}) {
+    if (run->endReason == EndReason::Unstable) {
+      verdicts.push_back({Kind::Unstable, name, "unstable simulation in the " + std::string(name) + " test: " + run->instability});
+      return verdicts;
+    }
+    if (!run->peakReached()) {
+      char why[160];
+      if (run->endReason == EndReason::MaxSteps) {
+        std::snprintf(why, sizeof why, "run.max_steps = %lld: raise it", static_cast<long long>(result.maxSteps));
+      } else {
+        std::snprintf(why, sizeof why, "no failure by a nominal strain of %g", result.options.maxStrain);
+      }
+      std::snprintf(line, sizeof line, "the %s test ended (%s) before the load fell to %.0f %% of its peak: its "
+                    "strength is a lower bound", name, why, 100.0 * result.options.endLoadFraction);
+      verdicts.push_back({Kind::PeakNotReached, name, line});
+    }
+  }
+  return verdicts;
+}
+
+bool calibrationFailed(const std::vector<CalibrationVerdict>& verdicts) {
+  for (const CalibrationVerdict& v : verdicts) {
+    if (v.kind == CalibrationVerdict::Kind::Unstable) return true;
+  }
+  return false;
+}
+
+const char* calibrationVerdictName(CalibrationVerdict::Kind kind) {
+  switch (kind) {
+    case CalibrationVerdict::Kind::NotQuasiStatic: return "not_quasi_static";
+    case CalibrationVerdict::Kind::Unstable: return "unstable";
+    case CalibrationVerdict::Kind::PeakNotReached: return "peak_not_reached";
+  }
+  return "unknown";
 }
 
 }  // namespace polycrack

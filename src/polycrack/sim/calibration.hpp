@@ -31,21 +31,15 @@ struct CalibrationOptions {
   double endLoadFraction = 0.5;    // past the peak, stop below this fraction of the peak load [-]
   double elasticLow = 0.1;         // elastic window: stress from elasticLow * peak stress ...
   double elasticHigh = 0.4;        // ... to elasticHigh * peak stress, and before the first break [-]
-  int smoothingRows = 5;           // rows of the centred moving average of the load signal [-] (odd)
 };
 
-// One virtual test as it ran. Its load signal is the mean of the two platen loads (the
-// specimen's rigid-body bouncing between the platens' contact springs loads one while it unloads
-// the other and cancels), smoothed by a centred moving average over smoothingRows series rows
-// (stress waves from breaking bars; 5 rows are 5e-5 of nominal strain, a few percent of the
-// strain to the peak). The peak is the maximum of that signal.
+// One virtual test as it ran. Its load and its peak are those of every run (SeriesRow): the
+// load of a row is the interval mean of the two platens' mean load, the peak the largest row.
 struct VirtualTestRun {
   std::vector<SeriesRow> series;
-  std::vector<double> load;         // the load signal, one per series row [N]
   std::vector<BondBreak> breaks;    // every broken bond, in order
-  std::size_t peakRow = 0;          // row of the maximum of `load`
+  std::size_t peakRow = 0;          // row of the largest load
   double peakLoad = 0.0;            // [N]
-  double peakLoadRaw = 0.0;         // the highest upper-platen load of any row [N] (`polycrack run`'s peak)
   EndReason endReason = EndReason::Running;
   std::string instability;          // the instability message when endReason is Unstable
   std::size_t particles = 0;
@@ -91,6 +85,7 @@ struct CalibrationResult {
   // test, low when the disc crushes under the flats first [-].
   double brazilianCentralBreakFraction = 0.0;
   double thickness = 0.0;             // d [m]
+  std::int64_t maxSteps = 0;          // run.max_steps of the tests [-]
   // Time to the peak over the time an elastic wave takes to cross the specimen, height /
   // sqrt(E / rho), with E of the compression test: a test is quasi-static when this is large
   // (kMinTransitTimes); NaN when E was not measured [-].
@@ -120,15 +115,10 @@ using TestObserver = std::function<void(const CompressionTest&)>;
 VirtualTestRun runVirtualTest(SimulationParameters parameters, const CalibrationOptions& options,
                               const TestObserver& onRow);
 
-// The load signal of VirtualTestRun: mean of the two platen loads, centred moving average over
-// `rows` rows (fewer at the ends of the series) [N].
-std::vector<double> loadSignal(const std::vector<SeriesRow>& series, int rows);
-
-// Least-squares fits over the rows whose stress, load[r] / area (area = width d [m^2]), lies in
+// Least-squares fits over the rows whose stress, load / area (area = width d [m^2]), lies in
 // [low, high] * peakStress and that precede the first broken bar (ASTM C469 takes its chord
 // modulus up to 40 % of the strength).
-ElasticFit fitElastic(const std::vector<SeriesRow>& series, const std::vector<double>& load, double area,
-                      double peakStress, double low, double high);
+ElasticFit fitElastic(const std::vector<SeriesRow>& series, double area, double peakStress, double low, double high);
 
 // Splitting tensile strength of a disc (ASTM C496, ISRM 1978): f_t = 2 P / (pi D d) [Pa].
 double brazilianTensileStrength(double peakLoad, double diameter, double thickness);
@@ -139,5 +129,24 @@ double brazilianTensileStrength(double peakLoad, double diameter, double thickne
 using CalibrationObserver = std::function<void(const char* testName, const CompressionTest&)>;
 CalibrationResult calibrate(const SimulationParameters& parameters, const CalibrationOptions& options,
                             const CalibrationObserver& observer);
+
+// What a calibration's numbers are worth, for every front end to report (the command line prints
+// them, calibration.json lists them):
+//   NotQuasiStatic: a test's peak came after fewer than kMinTransitTimes elastic-wave transits;
+//   Unstable: a test became unstable (the calibration failed; nothing after it is judged);
+//   PeakNotReached: a test ended (max_steps, or no failure by options.maxStrain) before the load
+//                   fell to endLoadFraction of its peak, so its strength is a lower bound.
+// In that order: the quasi-static verdicts of both tests, then per test (compression, Brazilian)
+// an instability or an unreached peak.
+struct CalibrationVerdict {
+  enum class Kind { NotQuasiStatic, Unstable, PeakNotReached };
+  Kind kind = Kind::NotQuasiStatic;
+  std::string test;     // "compression" or "brazilian"
+  std::string message;  // one line, what it means and what to change
+};
+std::vector<CalibrationVerdict> calibrationVerdicts(const CalibrationResult& result);
+// Whether a test became unstable (the calibration failed; the other verdicts are warnings).
+bool calibrationFailed(const std::vector<CalibrationVerdict>& verdicts);
+const char* calibrationVerdictName(CalibrationVerdict::Kind kind);  // "not_quasi_static", ...
 
 }  // namespace polycrack
