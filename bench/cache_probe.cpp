@@ -109,6 +109,6 @@ int main(int argc, char** argv) {
   const NarrowPhaseStatistics& np = s.narrowPhaseStatistics;
   std::printf("last step's pairs: circle %zu  separating vector %zu  axis %zu  clipped %zu\n", np.separatedByCircle,
               np.separatedByVector, np.separatedByAxis, np.clipped);
-  std::printf("check: x_0 = %.17g, upper platen reaction = %.17g\n", s.position[0].x, s.walls[1].reaction.y);
+  std::printf("check: x_0 = %.17g, upper platen reaction = %.17g\n", s.position[0].x, s.bodies[1].reaction.y);
   return 0;
 }

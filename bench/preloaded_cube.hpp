@@ -11,7 +11,7 @@ namespace polycrack::bench {
 // rows, output.every steps apart, record the travel).
 inline void preload(CompressionTest& test) {
   const double target = 0.4e-3 * test.initialHeight();
-  while (test.series().empty() || test.series().back().displacement < target) test.advance();
+  while (test.series().empty() || test.series().last(channel::kDisplacement) < target) test.advance();
 }
 
 inline CompressionTest preloadedCube(double particleSize, BondModel model = BondModel::Bar) {

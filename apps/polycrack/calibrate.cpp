@@ -33,13 +33,12 @@ class CalibrationProgress {
       current_ = testName;
       const System& s = test.system();
       std::printf("%s test: %zu particles, %zu bonds, dt = %.4g s, platen at %.4g m/s, one row per %lld steps\n",
-                  testName, static_cast<std::size_t>(s.particleCount()), s.bonds.size(), s.timeStep, -s.walls[test.wallUpper()].velocity.y,
-                  static_cast<long long>(test.series().front().step));
+                  testName, static_cast<std::size_t>(s.particleCount()), s.bonds.size(), s.timeStep, -s.bodies[test.wallUpper()].velocity.y,
+                  static_cast<long long>(test.series().at(0, channel::kStep)));
       std::fflush(stdout);
       reporter_.emplace(ProgressReporter::detectMode(false));
     }
-    const SeriesRow& r = test.series().back();
-    reporter_->update({test.progress(), r.displacement, r.load, r.brokenBars, r.step, test.system().particleCount()});
+    reporter_->update(progressOf(test));
   }
   void finish() {
     if (reporter_) reporter_->finish();

@@ -94,8 +94,7 @@ RunHooks terminalHooks(Terminal& t, const fs::path& dir, bool plots) {
   hooks.control.stop = &gInterrupted;
   hooks.control.plots = plots;
   hooks.control.onRow = [&t](const CompressionTest& test) {
-    const SeriesRow& r = test.series().back();
-    t.progress.update({test.progress(), r.displacement, r.load, r.brokenBars, r.step, test.system().particleCount()});
+    t.progress.update(progressOf(test));
   };
   hooks.onEnd = [&t, dir](const CompressionTest& test, const RunOutcome& outcome) {
     t.progress.finish();
@@ -114,9 +113,9 @@ RunHooks terminalHooks(Terminal& t, const fs::path& dir, bool plots) {
     std::printf("end: %s after %lld steps, %.1f s (%.3g particle-steps/s)\n", figures.endReason.c_str(), steps,
                 figures.wallSeconds, static_cast<double>(steps) * test.system().particleCount() / figures.wallSeconds);
     if (test.hasPeak()) {
-      const SeriesRow& peak = test.peak();
       std::printf("peak: %.1f kN = %.2f MPa at longitudinal strain %.3g per mille; broken bars %zu at peak, %zu at end\n",
-                  peak.load * 1e-3, peak.stress * 1e-6, -1e3 * peak.strainLong, peak.brokenBars,
+                  test.atPeak(channel::kLoad) * 1e-3, test.atPeak(channel::kStress) * 1e-6,
+                  -1e3 * test.atPeak(channel::kStrainLong), static_cast<std::size_t>(test.atPeak(channel::kBrokenBars)),
                   test.system().breaks.size());
     }
     std::printf("outputs: %s/{summary.json,series.csv,breaks.csv,vtk/,pictures/}\n", dir.c_str());
@@ -184,7 +183,7 @@ int resumeCompressionTest(const RunOptions& o) {
     terminal.progress.setBaseline(test.progress(), test.system().stepCount);
     if (o.quiet) return;
     std::printf("resuming %s at step %lld (t = %.6g s, %zu series rows, %zu broken bars), %d thread%s\n", dir.c_str(),
-                static_cast<long long>(test.system().stepCount), test.system().time, test.series().size(),
+                static_cast<long long>(test.system().stepCount), test.system().time, test.series().rowCount(),
                 test.system().breaks.size(), threads, threads == 1 ? "" : "s");
     std::fflush(stdout);
   };

@@ -5,7 +5,19 @@
 #include <algorithm>
 #include <string>
 
+#include "polycrack/sim/compression_test.hpp"
+
 namespace polycrack::app {
+
+ProgressSample progressOf(const CompressionTest& test) {
+  const Series& series = test.series();
+  return {test.progress(),
+          series.last(channel::kDisplacement),
+          series.last(channel::kLoad),
+          static_cast<std::size_t>(series.last(channel::kBrokenBars)),
+          static_cast<std::int64_t>(series.last(channel::kStep)),
+          test.system().particleCount()};
+}
 
 ProgressReporter::ProgressReporter(Mode mode)
     : mode_(mode), start_(std::chrono::steady_clock::now()), lastPrint_(start_) {}

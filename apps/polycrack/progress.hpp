@@ -6,6 +6,10 @@
 #include <cstdint>
 #include <cstdio>
 
+namespace polycrack {
+class CompressionTest;
+}
+
 namespace polycrack::app {
 
 struct ProgressSample {
@@ -16,6 +20,9 @@ struct ProgressSample {
   std::int64_t steps = 0;
   std::size_t particles = 0;
 };
+
+// The sample of a test's last series row (channels displacement_m, load_N, broken_bars, step).
+ProgressSample progressOf(const CompressionTest& test);
 
 class ProgressReporter {
  public:

@@ -37,7 +37,7 @@ SimulationParameters coarse(double disorder, double contactStiffness) {
 ElasticFit elasticFit(const SimulationParameters& p, const CalibrationOptions& o) {
   const VirtualTestRun run = runVirtualTest(compressionTestParameters(p, o), o, {});
   EXPECT_EQ(run.endReason, EndReason::MaxDisplacement);
-  EXPECT_EQ(run.series.back().brokenBars, 0u);
+  EXPECT_EQ(run.series.last(channel::kBrokenBars), 0.0);
   const double area = run.width * p.specimen.thickness;
   const ElasticFit f = fitElastic(run.series, area, run.peakLoad / area, o.elasticLow, o.elasticHigh);
   return f;
@@ -133,19 +133,20 @@ TEST(CalibrationFormulas, LeastSquaresLineIsExactOnALine) {
 // The elastic window: rows in [0.1, 0.4] x the peak stress, before the first broken bar.
 TEST(CalibrationFormulas, ElasticWindowStopsAtTheFirstBreak) {
   const double modulus = 20.0e9, nu = 0.2;
-  std::vector<SeriesRow> rows;
+  Series rows(compressionChannels());
+  std::vector<double> r(rows.channelCount(), 0.0);
+  const auto set = [&](const char* name, double value) { r[rows.channel(name)] = value; };
   for (int k = 0; k <= 100; ++k) {
-    SeriesRow r;
     const double eps = 1e-5 * k;
-    r.strainLong = -eps;
-    r.strainLongPlaten = -1.25 * eps;
-    r.strainLat = nu * eps;
-    r.stress = modulus * eps;
-    r.load = r.stress * 0.01;  // area 0.01 m^2
-    r.loadLower = r.load;
-    r.strainRatioRve = nu;
-    r.brokenBars = k >= 30 ? 1u : 0u;  // first break at 30 % of the peak
-    rows.push_back(r);
+    set(channel::kStrainLong, -eps);
+    set(channel::kStrainLongPlaten, -1.25 * eps);
+    set(channel::kStrainLat, nu * eps);
+    set(channel::kStress, modulus * eps);
+    set(channel::kLoad, modulus * eps * 0.01);  // area 0.01 m^2
+    set(channel::kLoadLower, modulus * eps * 0.01);
+    set(channel::kStrainRatioRve, nu);
+    set(channel::kBrokenBars, k >= 30 ? 1.0 : 0.0);  // first break at 30 % of the peak
+    rows.append(r);
   }
   const ElasticFit fit = fitElastic(rows, 0.01, modulus * 1e-3, 0.1, 0.4);
   EXPECT_EQ(fit.rows, 20u);  // rows 10..29
@@ -206,7 +207,7 @@ TEST(CalibrationBrazilian, SmallDiscSplitsAlongTheLoadedDiameter) {
   std::size_t central = 0, total = 0;
   const double diameter = 12.0 * p.specimen.particleSize;
   for (const BondBreak& b : run.breaks) {
-    if (b.step > run.peak().step) continue;
+    if (static_cast<double>(b.step) > run.atPeak(channel::kStep)) continue;
     ++total;
     if (std::abs(b.midpoint.x - 0.5 * run.width) < diameter / 8.0) ++central;
   }

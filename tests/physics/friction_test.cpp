@@ -4,7 +4,7 @@
 //                    (m gamma_t v = m g sin(alpha), m_red = m against a platen);
 //   tan(alpha) > mu: once m gamma_t v exceeds mu m g cos(alpha) it slides with the Coulomb
 //                    acceleration a = g (sin(alpha) - mu cos(alpha)).
-// With the platen's tangential spring (Wall::shearStiffness, Cundall-Strack) the square sticks
+// With the platen's tangential spring (Body::shearStiffness, Cundall-Strack) the square sticks
 // below the friction angle (no creep), and slides with the same Coulomb acceleration above it.
 #include <gtest/gtest.h>
 
@@ -49,8 +49,8 @@ Slope makeSlope(double alphaRad, double mu, double shearStiffness = 0.0) {
   // Start at the static overlap depth delta = m g cos(alpha) / k_eff.
   const double depth = m * kGravity * std::cos(alphaRad) / kEff;
   addParticle(s, map(testing::rectangle({0.0, kSide / 2 - depth}, kSide, kSide)), 2400.0);
-  s.walls.push_back(testing::wall(map(testing::rectangle({0.0, -0.05}, 2.0, 0.1)), mu));
-  s.walls.back().shearStiffness = shearStiffness;
+  s.bodies.push_back(testing::wall(map(testing::rectangle({0.0, -0.05}, 2.0, 0.1)), mu));
+  s.bodies.back().shearStiffness = shearStiffness;
   s.timeStep = stableTimeStep(s, 0.2);
   slope.downhill = toWorld.apply({1.0, 0.0});
   return slope;

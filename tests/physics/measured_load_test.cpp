@@ -21,7 +21,7 @@ SimulationParameters smallCompression(std::int64_t every) {
   return p;
 }
 
-std::vector<SeriesRow> runRows(std::int64_t every, std::vector<Vec2>* finalPositions) {
+Series runRows(std::int64_t every, std::vector<Vec2>* finalPositions) {
   const SimulationParameters p = smallCompression(every);
   CompressionTest test(p, generateSpecimen(p.specimen));
   while (test.advance()) {
@@ -33,10 +33,18 @@ std::vector<SeriesRow> runRows(std::int64_t every, std::vector<Vec2>* finalPosit
 TEST(MeasuredLoad, RowLoadIsTheIntervalMeanOfBothPlatens) {
   constexpr std::int64_t kEvery = 50;
   std::vector<Vec2> perStepEnd, perRowEnd;
-  const std::vector<SeriesRow> perStep = runRows(1, &perStepEnd);
-  const std::vector<SeriesRow> rows = runRows(kEvery, &perRowEnd);
-  ASSERT_EQ(perStep.size(), 600u);
-  ASSERT_EQ(rows.size(), 600u / kEvery);
+  const Series perStepSeries = runRows(1, &perStepEnd);
+  const Series rowSeries = runRows(kEvery, &perRowEnd);
+  ASSERT_EQ(perStepSeries.rowCount(), 600u);
+  ASSERT_EQ(rowSeries.rowCount(), 600u / kEvery);
+  struct Loads {
+    std::vector<double> load, loadUpper, loadLower, step;
+  };
+  const auto loadsOf = [](const Series& s) {
+    return Loads{s.column(channel::kLoad), s.column(channel::kLoadUpper), s.column(channel::kLoadLower),
+                 s.column(channel::kStep)};
+  };
+  const Loads perStep = loadsOf(perStepSeries), rows = loadsOf(rowSeries);
   // Recording at another cadence leaves the trajectory bit for bit unchanged.
   ASSERT_EQ(perStepEnd.size(), perRowEnd.size());
   for (std::size_t i = 0; i < perStepEnd.size(); ++i) {
@@ -44,30 +52,30 @@ TEST(MeasuredLoad, RowLoadIsTheIntervalMeanOfBothPlatens) {
     ASSERT_EQ(perStepEnd[i].y, perRowEnd[i].y);
   }
   double largest = -INFINITY;
-  for (std::size_t r = 0; r < rows.size(); ++r) {
+  for (std::size_t r = 0; r < rows.load.size(); ++r) {
     double upper = 0.0, lower = 0.0;
     for (std::size_t k = r * kEvery; k < (r + 1) * kEvery; ++k) {
-      upper += perStep[k].loadUpper;
-      lower += perStep[k].loadLower;
+      upper += perStep.loadUpper[k];
+      lower += perStep.loadLower[k];
       // One step: the row's load is that step's mean of the two platens.
-      EXPECT_EQ(perStep[k].load, 0.5 * (perStep[k].loadUpper + perStep[k].loadLower));
+      EXPECT_EQ(perStep.load[k], 0.5 * (perStep.loadUpper[k] + perStep.loadLower[k]));
     }
     upper /= kEvery;
     lower /= kEvery;
     const double scale = std::abs(upper) + std::abs(lower) + 1e-300;
-    EXPECT_NEAR(rows[r].loadUpper, upper, 1e-12 * scale) << "row " << r;
-    EXPECT_NEAR(rows[r].loadLower, lower, 1e-12 * scale) << "row " << r;
-    EXPECT_NEAR(rows[r].load, 0.5 * (upper + lower), 1e-12 * scale) << "row " << r;
-    EXPECT_EQ(rows[r].step, static_cast<std::int64_t>((r + 1) * kEvery));
-    largest = std::max(largest, rows[r].load);
+    EXPECT_NEAR(rows.loadUpper[r], upper, 1e-12 * scale) << "row " << r;
+    EXPECT_NEAR(rows.loadLower[r], lower, 1e-12 * scale) << "row " << r;
+    EXPECT_NEAR(rows.load[r], 0.5 * (upper + lower), 1e-12 * scale) << "row " << r;
+    EXPECT_EQ(rows.step[r], static_cast<double>((r + 1) * kEvery));
+    largest = std::max(largest, rows.load[r]);
   }
-  EXPECT_GT(rows.back().load, 0.0) << "the specimen is loaded (compression positive)";
+  EXPECT_GT(rows.load.back(), 0.0) << "the specimen is loaded (compression positive)";
   // The peak is the largest row.
   const SimulationParameters p = smallCompression(kEvery);
   CompressionTest test(p, generateSpecimen(p.specimen));
   while (test.advance()) {
   }
-  EXPECT_EQ(test.peak().load, largest);
+  EXPECT_EQ(test.atPeak(channel::kLoad), largest);
 }
 
 }  // namespace

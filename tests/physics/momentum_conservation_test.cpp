@@ -1,5 +1,5 @@
 // A free bonded lattice keeps its linear and angular momentum (docs/model.md sections 3, 4, 6).
-// No walls, no damping, no gravity: every force of the step is internal (bonds and contacts,
+// No bodies, no damping, no gravity: every force of the step is internal (bonds and contacts,
 // each written once and applied to both particles with opposite signs), and each bond's and
 // contact's forces and couples have no net torque about any point. Velocity Verlet then keeps
 //   P = sum m v   and   L = sum (m x cross v + theta omega)   (about the origin)
@@ -84,7 +84,7 @@ class MomentumConservation : public ::testing::TestWithParam<BeamTheory> {};
 TEST_P(MomentumConservation, FreeBondedLatticeKeepsLinearAndAngularMomentum) {
   const SimulationParameters p = freeLatticeParameters(GetParam());
   System s = buildSystem(generateSpecimen(p.specimen), p);
-  ASSERT_TRUE(s.walls.empty());
+  ASSERT_TRUE(s.bodies.empty());
   s.timeStep = stableTimeStep(s, p.run.timeStepSafety);
   launch(s, 11, 0.5);
   const MomentumDrift drift = runFree(s);

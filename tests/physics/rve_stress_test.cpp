@@ -53,15 +53,16 @@ TEST(RveStress, UniaxialCompressionAtRestGivesTheAppliedStressInTheInterior) {
   // parameters at the standard 0.1 m/s, the peak of this specimen is 283 kN at 117 um, so the
   // load held here (about 59 kN) is about 20 % of the peak, in the elastic branch.
   const double travel = 4e-4 * p.specimen.height;
-  while (test.advance() && test.series().back().displacement < travel) {
+  while (test.advance() && test.series().last(channel::kDisplacement) < travel) {
   }
   ASSERT_EQ(test.endReason(), EndReason::Running);
   System& s = test.system();
-  s.walls[test.wallUpper()].velocity = {};
+  s.bodies[test.wallUpper()].control.kind = BodyControlKind::Fixed;  // hold the platen
+  s.bodies[test.wallUpper()].velocity = {};
 
   // Hold and relax until the kinetic energy is below 1e-6 of the work done on the specimen
   // (blocks of 100 steps, at most 5000 steps; about 1000 are needed).
-  const double work = 0.5 * s.walls[test.wallUpper()].reaction.y * travel;
+  const double work = 0.5 * s.bodies[test.wallUpper()].reaction.y * travel;
   int blocks = 0;
   for (; blocks < 50 && !(kineticEnergy(s) < 1e-6 * work && blocks > 0); ++blocks) {
     for (int n = 0; n < 100; ++n) {
@@ -71,8 +72,8 @@ TEST(RveStress, UniaxialCompressionAtRestGivesTheAppliedStressInTheInterior) {
   }
   ASSERT_LT(kineticEnergy(s), 1e-6 * work) << "not at rest after " << blocks * 100 << " steps";
   EXPECT_EQ(s.breaks.size(), 0u) << "the patch test must stay elastic";
-  const double load = s.walls[test.wallUpper()].reaction.y;
-  const double loadLower = -s.walls[test.wallLower()].reaction.y;
+  const double load = s.bodies[test.wallUpper()].reaction.y;
+  const double loadLower = -s.bodies[test.wallLower()].reaction.y;
   ASSERT_GT(load, 0.0);
   EXPECT_NEAR(loadLower / load, 1.0, 0.01) << "both platens carry the same load at rest";
 

@@ -36,9 +36,9 @@ TEST(Settling, FloorReactionEqualsWeightAtRest) {
     }
   }
   const double floorFriction = 0.5;
-  s.walls.push_back(testing::wall(testing::rectangle({width / 2, -0.05}, width + 0.2, 0.1), floorFriction));
-  s.walls.push_back(testing::wall(testing::rectangle({-0.05, 0.2}, 0.1, 0.6), 0.0));
-  s.walls.push_back(testing::wall(testing::rectangle({width + 0.05, 0.2}, 0.1, 0.6), 0.0));
+  s.bodies.push_back(testing::wall(testing::rectangle({width / 2, -0.05}, width + 0.2, 0.1), floorFriction));
+  s.bodies.push_back(testing::wall(testing::rectangle({-0.05, 0.2}, 0.1, 0.6), 0.0));
+  s.bodies.push_back(testing::wall(testing::rectangle({width + 0.05, 0.2}, 0.1, 0.6), 0.0));
   s.timeStep = stableTimeStep(s, 0.3);
   double weight = 0.0;
   for (double m : s.mass) weight += m * kGravity;
@@ -57,7 +57,7 @@ TEST(Settling, FloorReactionEqualsWeightAtRest) {
   int samples = 0;
   while (s.time < settleTime + 0.1) {
     step(s);
-    sum += s.walls[0].reaction.y;
+    sum += s.bodies[0].reaction.y;
     ++samples;
   }
   const double floorLoad = -sum / samples;  // the particles push the floor down

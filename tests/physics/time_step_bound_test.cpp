@@ -4,7 +4,7 @@
 // The stiffness K is the tangent of the step's own force routine (computeForces) by central
 // differences, over x, y and the rotation of every particle, on a lattice compressed by 1e-3
 // (positions drawn towards the centre; the bonds shortened, every shared edge a contact with
-// an overlap) and held in a box of four fixed walls; M = diag(m, m, theta). The largest
+// an overlap) and held in a box of four fixed bodies; M = diag(m, m, theta). The largest
 // eigenvalue of M^-1 K is that of the symmetric M^-1/2 K_sym M^-1/2 (K_sym the symmetric part of
 // the tangent), found by cyclic Jacobi rotations. The bound must lie above it and not more than
 // 4x above it, on a regular lattice, a random one and one with slivers (a notched outline whose
@@ -69,20 +69,20 @@ CompressedLattice compressedLattice(const SimulationParameters& p, double compre
     lo = {std::min(lo.x, v.x), std::min(lo.y, v.y)};
     hi = {std::max(hi.x, v.x), std::max(hi.y, v.y)};
   }
-  // four walls along the bounding box, a wall's thickness outside it
+  // four bodies along the bounding box, a wall's thickness outside it
   const Vec2 size = hi - lo, centre = 0.5 * (lo + hi);
   const double t = size.x;
-  s.walls.push_back(testing::wall(testing::rectangle({centre.x, lo.y - 0.5 * t}, 3.0 * t, t), 0.1));
-  s.walls.push_back(testing::wall(testing::rectangle({centre.x, hi.y + 0.5 * t}, 3.0 * t, t), 0.1));
-  s.walls.push_back(testing::wall(testing::rectangle({lo.x - 0.5 * t, centre.y}, t, 3.0 * t), 0.1));
-  s.walls.push_back(testing::wall(testing::rectangle({hi.x + 0.5 * t, centre.y}, t, 3.0 * t), 0.1));
+  s.bodies.push_back(testing::wall(testing::rectangle({centre.x, lo.y - 0.5 * t}, 3.0 * t, t), 0.1));
+  s.bodies.push_back(testing::wall(testing::rectangle({centre.x, hi.y + 0.5 * t}, 3.0 * t, t), 0.1));
+  s.bodies.push_back(testing::wall(testing::rectangle({lo.x - 0.5 * t, centre.y}, t, 3.0 * t), 0.1));
+  s.bodies.push_back(testing::wall(testing::rectangle({hi.x + 0.5 * t, centre.y}, t, 3.0 * t), 0.1));
   c.boundLimit = stabilityLimit(particleFrequencyBounds(s));
   // compression: the particles towards the centre (the outline by kCompression / 2 of the size),
-  // the walls inwards by kCompression of the size
+  // the bodies inwards by kCompression of the size
   for (std::uint32_t i = 0; i < s.particleCount(); ++i) s.position[i] = centre + (1.0 - compression) * (s.position[i] - centre);
   const Vec2 inwards[4] = {{0, 1}, {0, -1}, {1, 0}, {-1, 0}};
   for (int w = 0; w < 4; ++w) {
-    for (int v = 0; v < s.walls[w].polygon.count; ++v) s.walls[w].polygon[v] += compression * size.x * inwards[w];
+    for (int v = 0; v < s.bodies[w].polygon.count; ++v) s.bodies[w].polygon[v] += compression * size.x * inwards[w];
   }
   return c;
 }

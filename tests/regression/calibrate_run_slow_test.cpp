@@ -67,7 +67,7 @@ void checkJsonKeysAndSeries(const fs::path& dir) {
   EXPECT_DOUBLE_EQ(j["strain_rate_per_s"].get<double>(), 20.0);
   EXPECT_DOUBLE_EQ(j["compression_test"]["width_m"].get<double>(), 0.1);
 
-  // The peak is the largest load_N of the series (the run's own definition, SeriesRow): f_c is
+  // The peak is the largest load_N of the series (the run's own definition, channel load_N): f_c is
   // it over the side d = 0.1 x 0.1 m^2, f_t = 2 P_max / (pi D d) with D = 30 a = 0.15 m; load_N
   // is the mean of the two platens' columns.
   const auto peakOf = [](const CsvTable& t) {

@@ -102,7 +102,7 @@ TEST(Unstable, KineticEnergyGuardNamesStepParticleAndHint) {
   EXPECT_NE(report.message.find("at step 200"), std::string::npos) << report.message;
   EXPECT_NE(report.message.find("particle " + std::to_string(report.particle)), std::string::npos) << report.message;
   EXPECT_NE(report.message.find("reduce run.time_step_safety"), std::string::npos) << report.message;
-  EXPECT_EQ(test.series().size(), 3u) << "no row of the unstable interval";
+  EXPECT_EQ(test.series().rowCount(), 3u) << "no row of the unstable interval";
 }
 
 // The guard's margin in a sound run: the kinetic energy stays well below the energy put in.

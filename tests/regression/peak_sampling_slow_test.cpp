@@ -22,7 +22,7 @@ double peakLoad(std::int64_t every) {
   }
   EXPECT_EQ(test.endReason(), EndReason::Collapse);
   EXPECT_GT(test.peakRow() + 1, 50u) << "the peak is resolved by many rows";
-  return test.peak().load;
+  return test.atPeak(channel::kLoad);
 }
 
 TEST(PeakSampling, QuickExamplePeakIndependentOfTheOutputInterval) {

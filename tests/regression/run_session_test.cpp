@@ -57,19 +57,19 @@ TEST(RunSession, StopFlagInterruptsAndTheResumedRunEqualsTheUninterruptedOne) {
   RunControl stopping = control;
   stopping.stop = &stop;
   stopping.onRow = [&stop](const CompressionTest& test) {
-    if (test.series().size() == 7) stop = 1;
+    if (test.series().rowCount() == 7) stop = 1;
   };
   CompressionTest first(p, specimen);
   const RunOutcome interrupted = runIn(stopped, p, first, specimen, stopping);
   EXPECT_EQ(interrupted.status, kRunInterrupted);
   EXPECT_EQ(interrupted.figures.endReason, "interrupted");
-  EXPECT_EQ(first.series().size(), 7u);
+  EXPECT_EQ(first.series().rowCount(), 7u);
   ASSERT_TRUE(fs::exists(stopped / kCheckpointFileName));
   EXPECT_TRUE(fs::exists(stopped / "summary.json")) << "the outputs hold the state at the interruption";
 
   CompressionTest resumed(p, specimen);
   const CheckpointRunInfo info = restoreCheckpoint(readCheckpointFile(stopped / kCheckpointFileName), resumed);
-  EXPECT_EQ(resumed.series().size(), 7u);
+  EXPECT_EQ(resumed.series().rowCount(), 7u);
   RunControl resuming = control;
   resuming.wallSecondsBefore = info.wallSeconds;
   RunVisuals visuals(stopped, specimen, p);
@@ -98,14 +98,14 @@ TEST(RunSession, UnstableRunRollsBackToTheLastGoodRow) {
   std::size_t rowsSeen = 0;
   RunControl control;
   control.plots = false;
-  control.onRow = [&rowsSeen](const CompressionTest& t) { rowsSeen = t.series().size(); };
+  control.onRow = [&rowsSeen](const CompressionTest& t) { rowsSeen = t.series().rowCount(); };
   prepareOutputDirectory(work.path(), false);
   const RunOutcome outcome = runIn(work.path(), p, test, specimen, control);
   ASSERT_EQ(outcome.status, kRunUnstable);
   ASSERT_GT(rowsSeen, 1u) << "good rows before the instability";
   EXPECT_FALSE(outcome.figures.message.empty());
-  EXPECT_EQ(test.series().size(), rowsSeen) << "restored to the last row that was recorded in good state";
-  EXPECT_EQ(test.series().back().step, test.system().stepCount);
+  EXPECT_EQ(test.series().rowCount(), rowsSeen) << "restored to the last row that was recorded in good state";
+  EXPECT_EQ(test.series().last(channel::kStep), static_cast<double>(test.system().stepCount));
   EXPECT_TRUE(fs::exists(work.path() / kCheckpointFileName));
 }
 

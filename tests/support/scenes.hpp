@@ -44,11 +44,13 @@ inline ConvexPolygon randomConvexPolygon(Rng& rng, int n, double r, Vec2 c) {
   return p;
 }
 
-// A wall (infinite mass) from a polygon.
-inline Wall wall(const ConvexPolygon& polygon, double friction, Vec2 velocity = {}) {
-  Wall w;
+// A wall (a rigid body of infinite mass) from a polygon, moving at a prescribed velocity.
+inline Body wall(const ConvexPolygon& polygon, double friction, Vec2 velocity = {}) {
+  Body w;
   w.polygon = polygon;
   w.friction = friction;
+  w.control.kind = BodyControlKind::Velocity;
+  w.control.velocity = velocity;
   w.velocity = velocity;
   return w;
 }

@@ -221,7 +221,7 @@ TEST(RveStress, BoundarySumOverOutsideForcesWithSymmetrisationOnAHandBuiltScene)
   scene.contact(BlockScene::at(0, 0), BlockScene::at(1, 0), {0.5 * cell, 0.0}, {1.0e6, 0.0});
   addBond(s, BlockScene::at(0, 1), BlockScene::at(0, 2), cell, 3.0e10);
   s.bonds.forceOnFirst.back() = {0.0, -500.0};
-  s.walls.push_back(testing::wall(testing::rectangle({0.0, -0.1}, 0.2, 0.1), 0.0));
+  s.bodies.push_back(testing::wall(testing::rectangle({0.0, -0.1}, 0.2, 0.1), 0.0));
   s.contacts.wallCandidates.wall.push_back(0);
   s.contacts.wallCandidates.particle.push_back(BlockScene::at(-1, -1));
   ContactSlot platen;

@@ -95,13 +95,13 @@ TEST(ShearSpring, TimeStepCountsTheSpringOnTheFreeBody) {
   s.thickness = kThickness;
   s.contactLaw = {0.0, kThickness, 0.0, 0.0, kFriction};
   addParticle(s, testing::rectangle({0.0, 0.0}, 0.01, 0.01), 2400.0);
-  Wall w = testing::wall(testing::rectangle({0.0, -0.05}, 1.0, 0.1), kFriction);
+  Body w = testing::wall(testing::rectangle({0.0, -0.05}, 1.0, 0.1), kFriction);
   w.shearStiffness = kShearStiffness;
-  s.walls.push_back(w);
+  s.bodies.push_back(w);
   const double m = 2400.0 * 1e-4 * kThickness;
   const double expected = 0.5 * 2.0 / std::sqrt(6.0 * kShearStiffness * kThickness / m);
   EXPECT_NEAR(stableTimeStep(s, 0.5), expected, 1e-9 * expected);
-  s.walls[0].shearStiffness = 0.0;
+  s.bodies[0].shearStiffness = 0.0;
   EXPECT_TRUE(std::isinf(stableTimeStep(s, 0.5)));  // nothing else is stiff
 }
 

@@ -103,7 +103,7 @@ void expectRestoredTestsContinueBitForBit(const SimulationParameters& p, const S
     while (resumed.advance()) {
     }
     EXPECT_EQ(resumed.endReason(), reference.endReason());
-    EXPECT_EQ(resumed.series().size(), reference.series().size());
+    EXPECT_EQ(resumed.series().rowCount(), reference.series().rowCount());
     EXPECT_EQ(resumed.system().breaks.size(), reference.system().breaks.size());
     // The whole state at the end, series rows, breaks, snapshots and RVE fields included.
     EXPECT_TRUE(payloadOf(resumed, reread) == payloadOf(reference, p)) << "the continued run differs";

@@ -63,38 +63,39 @@ Outcome runToCollapse(const SimulationParameters& p) {
   Outcome o;
   o.end = test.endReason();
   o.particles = test.system().particleCount();
-  const std::vector<SeriesRow>& rows = test.series();
+  const Series& series = test.series();
+  const std::vector<double> load = series.column(channel::kLoad), ratio = series.column(channel::kStrainRatio);
   const std::size_t peakRow = test.peakRow();
-  const double peak = rows[peakRow].load;
-  o.peakStress = rows[peakRow].stress;
-  o.strainAtPeak = -rows[peakRow].strainLong;
+  const double peak = load[peakRow];
+  o.peakStress = test.atPeak(channel::kStress);
+  o.strainAtPeak = -test.atPeak(channel::kStrainLong);
   double sum = 0.0;
   int n = 0;
   for (std::size_t r = 0; r <= peakRow; ++r) {
-    const double f = rows[r].load / peak;
-    if (f >= 0.2 && f <= 0.4 && std::isfinite(rows[r].strainRatio)) {
-      sum += rows[r].strainRatio;
+    const double f = load[r] / peak;
+    if (f >= 0.2 && f <= 0.4 && std::isfinite(ratio[r])) {
+      sum += ratio[r];
       ++n;
     }
   }
   o.ratioReference = n > 0 ? sum / n : NAN;
   for (std::size_t r = 0; r <= peakRow; ++r) {
-    const double f = rows[r].load / peak;
-    if (f >= 0.2 && f <= 0.7 && std::isfinite(rows[r].strainRatio)) {
+    const double f = load[r] / peak;
+    if (f >= 0.2 && f <= 0.7 && std::isfinite(ratio[r])) {
       o.ratioDeviation70 =
-          std::max(o.ratioDeviation70, std::abs(rows[r].strainRatio / o.ratioReference - 1.0));
+          std::max(o.ratioDeviation70, std::abs(ratio[r] / o.ratioReference - 1.0));
     }
   }
-  for (std::size_t r = peakRow + 1; r < rows.size(); ++r) {
-    if (rows[r].load >= 0.3 * peak && std::isfinite(rows[r].strainRatio)) {
-      o.ratioPostPeakMax = std::max(o.ratioPostPeakMax, rows[r].strainRatio);
+  for (std::size_t r = peakRow + 1; r < load.size(); ++r) {
+    if (load[r] >= 0.3 * peak && std::isfinite(ratio[r])) {
+      o.ratioPostPeakMax = std::max(o.ratioPostPeakMax, ratio[r]);
     }
   }
   const std::vector<BondBreak>& breaks = test.system().breaks;
   o.breaks = breaks.size();
   std::size_t early = 0;
   for (const BondBreak& b : breaks) {
-    if (b.step <= rows[peakRow].step && b.load < 0.8 * peak) ++early;
+    if (static_cast<double>(b.step) <= test.atPeak(channel::kStep) && b.load < 0.8 * peak) ++early;
   }
   o.breaksBefore80 = o.breaks > 0 ? static_cast<double>(early) / static_cast<double>(o.breaks) : 1.0;
   o.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

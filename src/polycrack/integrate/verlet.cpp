@@ -22,7 +22,7 @@ inline void move(System& s, std::size_t i, double dt) {
 
 void moveWalls(System& s) {
   const double dt = s.timeStep;
-  for (Wall& w : s.walls) {
+  for (Body& w : s.bodies) {
     const Vec2 shift = dt * w.velocity;
     for (int v = 0; v < w.polygon.count; ++v) w.polygon[v] += shift;
     w.displacement += shift;

@@ -20,12 +20,12 @@ nlohmann::json testToJson(const VirtualTestRun& run) {
   j["steps"] = run.steps;
   j["dt_s"] = run.timeStep;
   j["platen_velocity_m_per_s"] = run.platenVelocity;
-  j["series_rows"] = run.series.size();
+  j["series_rows"] = run.series.rowCount();
   j["end_reason"] = endReasonName(run.endReason);
   j["peak_reached"] = run.peakReached();
   j["peak_load_N"] = run.series.empty() ? nlohmann::json() : nlohmann::json(run.peakLoad);
   j["peak_row"] = run.peakRow;
-  j["broken_bars_at_peak"] = run.series.empty() ? 0 : run.peak().brokenBars;
+  j["broken_bars_at_peak"] = run.series.empty() ? 0 : static_cast<std::size_t>(run.atPeak(channel::kBrokenBars));
   j["wall_s"] = run.wallSeconds;
   if (!run.instability.empty()) j["message"] = run.instability;
   return j;
@@ -127,7 +127,7 @@ std::string calibrationTable(const CalibrationResult& r) {
   row("tensile strength f_t", fixed(haveB ? r.tensileStrength : NAN, 1e-6, "%.3f"), "MPa",
       b.peakReached() ? "Brazilian: 2 P_max / (pi D d)" : (haveB ? "NOT REACHED: the highest load, a lower bound" : "not run"));
   std::snprintf(how, sizeof how, "of the %zu bonds broken by the Brazilian peak, within D/8 of the loaded diameter",
-                haveB ? b.peak().brokenBars : std::size_t{0});
+                haveB ? static_cast<std::size_t>(b.atPeak(channel::kBrokenBars)) : std::size_t{0});
   row("central breaks", fixed(haveB ? r.brazilianCentralBreakFraction : NAN, 100.0, "%.0f"), "%", how);
   row("f_c / f_t", fixed(haveC && haveB ? r.compressiveStrength / r.tensileStrength : NAN, 1.0, "%.2f"), "-", "");
   std::snprintf(how, sizeof how, "time to the peak / wave transit time H / sqrt(E / rho); quasi-static above %.0f",

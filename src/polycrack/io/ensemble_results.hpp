@@ -27,7 +27,7 @@ struct RealisationRecord {
   // From summary.json; NaN when the run wrote none (bad input).
   double particles = kNotAvailable;
   double peakLoad = kNotAvailable;        // [N]
-  double peakStress = kNotAvailable;      // [Pa], positive in compression (SeriesRow)
+  double peakStress = kNotAvailable;      // [Pa], positive in compression (channel stress_Pa)
   double strainAtPeak = kNotAvailable;    // [-], negative in compression
   double brokenBarsFinal = kNotAvailable;
 };

@@ -26,15 +26,11 @@ void prepareOutputDirectory(const fs::path& dir, bool force) {
   }
 }
 
-void writeSeries(const fs::path& file, const std::vector<SeriesRow>& rows) {
-  CsvTable table({"time_s", "displacement_m", "load_N", "stress_Pa", "strain_long", "strain_lat", "strain_ratio",
-                  "broken_bars", "kinetic_energy_J", "contacts", "step", "load_lower_N", "strain_long_platen",
-                  "strain_ratio_rve", "load_upper_N"});
-  for (const SeriesRow& r : rows) {
-    table.addRow({r.time, r.displacement, r.load, r.stress, r.strainLong, r.strainLat, r.strainRatio,
-                  static_cast<double>(r.brokenBars), r.kineticEnergy, static_cast<double>(r.contacts),
-                  static_cast<double>(r.step), r.loadLower, r.strainLongPlaten, r.strainRatioRve, r.loadUpper});
-  }
+void writeSeries(const fs::path& file, const Series& series) {
+  std::vector<std::string> names;
+  for (const Channel& c : series.channels()) names.push_back(c.name);
+  CsvTable table(std::move(names));
+  for (std::size_t r = 0; r < series.rowCount(); ++r) table.addRow(series.row(r));
   table.writeAtomically(file);
 }
 
@@ -63,11 +59,18 @@ nlohmann::json makeSummary(const CompressionTest& test, const RunFigures& figure
                                   : 0.0;
   j["peak_memory_mib"] = figures.peakMemoryMib;
   const bool hasPeak = test.hasPeak();
-  j["peak_load_N"] = hasPeak ? test.peak().load : 0.0;
-  j["peak_stress_Pa"] = hasPeak ? test.peak().stress : 0.0;
-  j["strain_at_peak"] = hasPeak ? test.peak().strainLong : 0.0;
-  j["displacement_at_peak_m"] = hasPeak ? test.peak().displacement : 0.0;
-  j["broken_bars_at_peak"] = hasPeak ? test.peak().brokenBars : 0;
+  // Read by channel name: a test without a channel leaves its key out.
+  const Series& series = test.series();
+  const auto atPeak = [&](const char* key, const char* channelName) {
+    if (series.hasChannel(channelName)) j[key] = hasPeak ? test.atPeak(channelName) : 0.0;
+  };
+  atPeak("peak_load_N", channel::kLoad);
+  atPeak("peak_stress_Pa", channel::kStress);
+  atPeak("strain_at_peak", channel::kStrainLong);
+  atPeak("displacement_at_peak_m", channel::kDisplacement);
+  if (series.hasChannel(channel::kBrokenBars)) {
+    j["broken_bars_at_peak"] = hasPeak ? static_cast<std::size_t>(test.atPeak(channel::kBrokenBars)) : 0;
+  }
   j["broken_bars_final"] = s.breaks.size();
   j["end_reason"] = figures.endReason;
   if (!figures.message.empty()) j["message"] = figures.message;

@@ -23,11 +23,10 @@ class OutputDirectoryError : public std::runtime_error {
 // series.csv or vtk/) is refused unless `force`, in which case the old run files are removed.
 void prepareOutputDirectory(const std::filesystem::path& dir, bool force);
 
-// series.csv: one row per output interval. Columns, in order: time_s, displacement_m, load_N,
-// stress_Pa, strain_long, strain_lat, strain_ratio, broken_bars, kinetic_energy_J, contacts,
-// then step, load_lower_N, strain_long_platen, strain_ratio_rve (-<eps_xx> / <eps_yy> of the RVE
-// strains over the central gauge region; nan where no particle there has an RVE value).
-void writeSeries(const std::filesystem::path& file, const std::vector<SeriesRow>& rows);
+// series.csv: one row per output interval, one column per channel of the test's series, in the
+// series' order, headed by the channel names (the compression test's: sim/compression_test.hpp,
+// compressionChannels(); docs/config.md lists them).
+void writeSeries(const std::filesystem::path& file, const Series& series);
 
 // breaks.csv: every broken bar: time_s, x_m, y_m, angle_rad, load_N, then step, bond, strain.
 void writeBreaks(const std::filesystem::path& file, const std::vector<BondBreak>& breaks);

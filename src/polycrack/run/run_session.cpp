@@ -48,10 +48,10 @@ RunOutcome runToEnd(const fs::path& dir, const SimulationParameters& parameters,
   keepLastGood();
 
   while (!stopRequested(control) && test.advance()) {
-    const std::size_t rows = test.series().size();
+    const std::size_t rows = test.series().rowCount();
     if (control.onRow) control.onRow(test);
     if (vtkEvery > 0 && rows % static_cast<std::size_t>(vtkEvery) == 0) {
-      visuals.writeFrame(test.system(), test.series().back().time, "");
+      visuals.writeFrame(test.system(), test.series().last(channel::kTime), "");
       writeSeries(dir / "series.csv", test.series());
     }
     keepLastGood();

@@ -104,7 +104,7 @@ VirtualTestRun runVirtualTest(SimulationParameters parameters, const Calibration
   run.breaks = test.system().breaks;
   if (test.hasPeak()) {
     run.peakRow = test.peakRow();
-    run.peakLoad = test.peak().load;
+    run.peakLoad = test.atPeak(channel::kLoad);
   }
   run.endReason = test.endReason();
   run.instability = test.instability().message;
@@ -119,23 +119,26 @@ VirtualTestRun runVirtualTest(SimulationParameters parameters, const Calibration
   return run;
 }
 
-ElasticFit fitElastic(const std::vector<SeriesRow>& series, double area, double peakStress, double low, double high) {
+ElasticFit fitElastic(const Series& series, double area, double peakStress, double low, double high) {
   ElasticFit fit;
   fit.stressLow = low * peakStress;
   fit.stressHigh = high * peakStress;
   std::vector<double> stress, strain, strainPlaten, strainLateral;
   double ratioSum = 0.0;
   std::size_t ratioCount = 0;
-  for (std::size_t r = 0; r < series.size() && series[r].brokenBars == 0; ++r) {
-    const SeriesRow& row = series[r];
-    const double sigma = row.load / area;
+  const std::size_t broken = series.channel(channel::kBrokenBars), load = series.channel(channel::kLoad);
+  const std::size_t strainLong = series.channel(channel::kStrainLong), strainLat = series.channel(channel::kStrainLat);
+  const std::size_t strainPlatenChannel = series.channel(channel::kStrainLongPlaten);
+  const std::size_t ratioRve = series.channel(channel::kStrainRatioRve);
+  for (std::size_t r = 0; r < series.rowCount() && series.at(r, broken) == 0.0; ++r) {
+    const double sigma = series.at(r, load) / area;
     if (sigma < fit.stressLow || sigma > fit.stressHigh) continue;
     stress.push_back(sigma);
-    strain.push_back(-row.strainLong);  // compression positive
-    strainPlaten.push_back(-row.strainLongPlaten);
-    strainLateral.push_back(row.strainLat);
-    if (std::isfinite(row.strainRatioRve)) {
-      ratioSum += row.strainRatioRve;
+    strain.push_back(-series.at(r, strainLong));  // compression positive
+    strainPlaten.push_back(-series.at(r, strainPlatenChannel));
+    strainLateral.push_back(series.at(r, strainLat));
+    if (std::isfinite(series.at(r, ratioRve))) {
+      ratioSum += series.at(r, ratioRve);
       ++ratioCount;
     }
   }
@@ -178,12 +181,12 @@ CalibrationResult calibrate(const SimulationParameters& parameters, const Calibr
     const double area = c.width * result.thickness;
     result.compressiveStrength = c.peakLoad / area;
     result.elastic = fitElastic(c.series, area, result.compressiveStrength, options.elasticLow, options.elasticHigh);
-    result.strainAtPeak = c.peak().strainLong;
-    result.strainAtPeakPlaten = c.peak().strainLongPlaten;
+    result.strainAtPeak = c.atPeak(channel::kStrainLong);
+    result.strainAtPeakPlaten = c.atPeak(channel::kStrainLongPlaten);
   }
   const double waveSpeed = std::sqrt(result.elastic.youngsModulus / parameters.material.density);  // NaN if no E
   const auto transitTimes = [waveSpeed](const VirtualTestRun& run) {
-    return run.series.empty() ? ElasticFit::kNaN : run.peak().time / (run.height / waveSpeed);
+    return run.series.empty() ? ElasticFit::kNaN : run.atPeak(channel::kTime) / (run.height / waveSpeed);
   };
   result.compressionTransitTimes = transitTimes(c);
   if (c.endReason == EndReason::Unstable) return result;
@@ -195,7 +198,7 @@ CalibrationResult calibrate(const SimulationParameters& parameters, const Calibr
     const double xCentre = 0.5 * b.width;  // the disc's bounding box starts at x = 0
     std::size_t central = 0, total = 0;
     for (const BondBreak& k : b.breaks) {
-      if (k.step > b.peak().step) continue;
+      if (static_cast<double>(k.step) > b.atPeak(channel::kStep)) continue;
       ++total;
       if (std::abs(k.midpoint.x - xCentre) < 0.125 * result.discDiameter) ++central;
     }

@@ -33,10 +33,11 @@ struct CalibrationOptions {
   double elasticHigh = 0.4;        // ... to elasticHigh * peak stress, and before the first break [-]
 };
 
-// One virtual test as it ran. Its load and its peak are those of every run (SeriesRow): the
-// load of a row is the interval mean of the two platens' mean load, the peak the largest row.
+// One virtual test as it ran. Its load and its peak are those of every run (the channel load_N of
+// sim/compression_test.hpp): the load of a row is the interval mean of the two platens' mean
+// load, the peak the largest row.
 struct VirtualTestRun {
-  std::vector<SeriesRow> series;
+  Series series;                    // the test's channels (compressionChannels())
   std::vector<BondBreak> breaks;    // every broken bond, in order
   std::size_t peakRow = 0;          // row of the largest load
   double peakLoad = 0.0;            // [N]
@@ -52,7 +53,8 @@ struct VirtualTestRun {
   double wallSeconds = 0.0;         // [s]
   // Past the peak and collapsed (load below endLoadFraction of the peak, with broken bars).
   bool peakReached() const { return endReason == EndReason::Collapse; }
-  const SeriesRow& peak() const { return series[peakRow]; }
+  // A channel's value at the peak row (the series must not be empty).
+  double atPeak(std::string_view channelName) const { return series.at(peakRow, channelName); }
 };
 
 // Linear fits over the elastic window of a compression series.
@@ -118,7 +120,7 @@ VirtualTestRun runVirtualTest(SimulationParameters parameters, const Calibration
 // Least-squares fits over the rows whose stress, load / area (area = width d [m^2]), lies in
 // [low, high] * peakStress and that precede the first broken bar (ASTM C469 takes its chord
 // modulus up to 40 % of the strength).
-ElasticFit fitElastic(const std::vector<SeriesRow>& series, double area, double peakStress, double low, double high);
+ElasticFit fitElastic(const Series& series, double area, double peakStress, double low, double high);
 
 // Splitting tensile strength of a disc (ASTM C496, ISRM 1978): f_t = 2 P / (pi D d) [Pa].
 double brazilianTensileStrength(double peakLoad, double diameter, double thickness);

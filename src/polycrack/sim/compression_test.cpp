@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "polycrack/sim/body_control.hpp"
 #include "polycrack/sim/energy_balance.hpp"
 #include "polycrack/sim/step.hpp"
 #include "polycrack/sim/system_builder.hpp"
@@ -20,6 +21,26 @@ const char* endReasonName(EndReason reason) {
     case EndReason::Unstable: return "unstable";
   }
   return "unknown";
+}
+
+std::vector<Channel> compressionChannels() {
+  return {
+      {channel::kTime, "time [s]"},
+      {channel::kDisplacement, "upper platen travel, downwards positive [m]"},
+      {channel::kLoad, "(load_upper_N + load_lower_N) / 2, compression positive [N]"},
+      {channel::kStress, "load / (specimen width * thickness), compression positive [Pa]"},
+      {channel::kStrainLong, "longitudinal band gauge, negative in compression [-]"},
+      {channel::kStrainLat, "lateral band gauge [-]"},
+      {channel::kStrainRatio, "-strain_lat / strain_long [-]"},
+      {channel::kBrokenBars, "bonds broken since the start [count]"},
+      {channel::kKineticEnergy, "kinetic energy of the particles [J]"},
+      {channel::kContacts, "active particle-particle and particle-body contacts [count]"},
+      {channel::kStep, "time steps since the start [count]"},
+      {channel::kLoadLower, "interval mean of the particles' force on the lower platen, downwards [N]"},
+      {channel::kStrainLongPlaten, "-displacement / initial height [-]"},
+      {channel::kStrainRatioRve, "-<eps_xx> / <eps_yy> of the RVE strains over the central gauge region [-], NaN when none"},
+      {channel::kLoadUpper, "interval mean of the particles' force on the upper platen, upwards [N]"},
+  };
 }
 
 namespace {
@@ -40,7 +61,7 @@ ConvexPolygon platenPolygon(double xCentre, double width, double face, double th
 }  // namespace
 
 CompressionTest::CompressionTest(const SimulationParameters& parameters, const Specimen& specimen)
-    : parameters_(parameters), system_(buildSystem(specimen, parameters)) {
+    : parameters_(parameters), system_(buildSystem(specimen, parameters)), series_(compressionChannels()) {
   Vec2 lo = specimen.outline[0], hi = specimen.outline[0];
   for (const Vec2& v : specimen.outline) {
     lo.x = std::min(lo.x, v.x); lo.y = std::min(lo.y, v.y);
@@ -50,19 +71,30 @@ CompressionTest::CompressionTest(const SimulationParameters& parameters, const S
   initialHeight_ = hi.y - lo.y;
   const double xCentre = 0.5 * (lo.x + hi.x);
   const double platenThickness = 0.5 * initialHeight_;
-  Wall lower, upper;
+  // The rig: a fixed lower platen and an upper platen at the prescribed speed (sim/body.hpp).
+  Body lower, upper;
+  lower.name = "lower_platen";
   lower.polygon = platenPolygon(xCentre, width_, lo.y, platenThickness, true);
-  lower.friction = parameters.loading.platenFriction;
+  lower.axis = {0.0, 1.0};
+  lower.control.kind = BodyControlKind::Fixed;
+  upper.name = "upper_platen";
   upper.polygon = platenPolygon(xCentre, width_, hi.y, platenThickness, false);
-  upper.friction = parameters.loading.platenFriction;
-  lower.shearStiffness = upper.shearStiffness = parameters.loading.platenShearStiffness;
-  upper.velocity = {0.0, -parameters.loading.velocity};
-  system_.walls = {lower, upper};
+  upper.axis = {0.0, -1.0};
+  upper.control.kind = BodyControlKind::Velocity;
+  upper.control.velocity = {0.0, -parameters.loading.velocity};
+  for (Body* platen : {&lower, &upper}) {
+    platen->friction = parameters.loading.platenFriction;
+    platen->shearStiffness = parameters.loading.platenShearStiffness;
+  }
+  system_.bodies = {lower, upper};
+  updateBodyControls(system_);
   // Gauge bands two particle sizes deep (at least 5 % of the specimen size).
   const double band = std::max(2.0 * parameters.specimen.particleSize, 0.05 * std::min(width_, initialHeight_));
   gauges_ = makeGaugeBands(system_, lo, hi, band);
   rve_ = RveAnalysis(system_, specimen.outline, rveRadius(parameters));
   rveGauge_ = centralParticles(system_, lo, hi, 0.5);
+  reactionBefore_.resize(system_.bodies.size());
+  displacementBefore_.resize(system_.bodies.size());
   system_.timeStep = stableTimeStep(system_, parameters.run.timeStepSafety);
   computeForces(system_);
   rve_.evaluate(system_, &fields_);
@@ -73,41 +105,43 @@ StateSnapshot CompressionTest::snapshot(const std::string& label) const {
   s.label = label;
   s.step = system_.stepCount;
   s.time = system_.time;
-  s.load = series_.empty() ? instantaneousLoad() : series_.back().load;
+  s.load = series_.empty() ? instantaneousLoad() : series_.last(channel::kLoad);
   s.position = system_.position;
   s.angle = system_.angle;
   s.velocity = system_.velocity;
   s.angularVelocity = system_.angularVelocity;
   s.broken = system_.bonds.broken;
-  for (const Wall& w : system_.walls) s.platens.push_back(w.polygon);
+  for (const Body& w : system_.bodies) s.platens.push_back(w.polygon);
   s.fields = fields_;
   return s;
 }
 
 double CompressionTest::instantaneousLoad() const {
-  return 0.5 * (system_.walls[wallUpper()].reaction.y - system_.walls[wallLower()].reaction.y);
+  return 0.5 * (system_.bodies[wallUpper()].reaction.y - system_.bodies[wallLower()].reaction.y);
 }
 
-SeriesRow CompressionTest::measure(double loadUpper, double loadLower) const {
+void CompressionTest::measure(double loadUpper, double loadLower) {
   const System& s = system_;
-  SeriesRow row;
-  row.step = s.stepCount;
-  row.time = s.time;
-  row.displacement = -s.walls[wallUpper()].displacement.y;
-  row.loadUpper = loadUpper;
-  row.loadLower = loadLower;
-  row.load = 0.5 * (loadUpper + loadLower);
-  row.stress = row.load / (width_ * s.thickness);
+  const double displacement = -s.bodies[wallUpper()].displacement.y;
+  const double load = 0.5 * (loadUpper + loadLower);
   const GaugeStrains g = measureGauges(s, gauges_);
-  row.strainLong = g.longitudinal;
-  row.strainLat = g.lateral;
-  row.strainRatio = g.ratio;
-  row.strainLongPlaten = -row.displacement / initialHeight_;
-  row.brokenBars = s.breaks.size();
-  row.kineticEnergy = kineticEnergy(s);
-  row.contacts = s.contacts.activeCount;
-  row.strainRatioRve = rveStrainRatio(fields_, rveGauge_);
-  return row;
+  // In the order of compressionChannels().
+  const double row[] = {s.time,
+                        displacement,
+                        load,
+                        load / (width_ * s.thickness),
+                        g.longitudinal,
+                        g.lateral,
+                        g.ratio,
+                        static_cast<double>(s.breaks.size()),
+                        kineticEnergy(s),
+                        static_cast<double>(s.contacts.activeCount),
+                        static_cast<double>(s.stepCount),
+                        loadLower,
+                        -displacement / initialHeight_,
+                        rveStrainRatio(fields_, rveGauge_),
+                        loadUpper};
+  series_.append(row);
 }
 
 bool CompressionTest::checkStability() {
@@ -171,13 +205,12 @@ bool CompressionTest::checkStability() {
 
 double CompressionTest::progress() const {
   if (series_.empty()) return 0.0;
-  const SeriesRow& last = series_.back();
-  double p = std::max(last.displacement / parameters_.run.maxDisplacement,
-                      static_cast<double>(last.step) / static_cast<double>(parameters_.run.maxSteps));
-  const double peakLoad = peak().load;
-  if (peakLoad > 0.0 && peakRow_ + 1 < series_.size()) {
+  double p = std::max(series_.last(channel::kDisplacement) / parameters_.run.maxDisplacement,
+                      series_.last(channel::kStep) / static_cast<double>(parameters_.run.maxSteps));
+  const double peakLoad = atPeak(channel::kLoad);
+  if (peakLoad > 0.0 && peakRow_ + 1 < series_.rowCount()) {
     // Past the peak: the load falls from the peak towards end_load_fraction of it.
-    const double fall = (peakLoad - last.load) / ((1.0 - parameters_.run.endLoadFraction) * peakLoad);
+    const double fall = (peakLoad - series_.last(channel::kLoad)) / ((1.0 - parameters_.run.endLoadFraction) * peakLoad);
     p = std::max(p, std::clamp(fall, 0.0, 1.0));
   }
   return std::clamp(p, 0.0, 1.0);
@@ -191,18 +224,17 @@ bool CompressionTest::advance() {
   double upperSum = 0.0, lowerSum = 0.0;
   for (std::int64_t n = 0; n < steps; ++n) {
     const std::size_t breaksBefore = system_.breaks.size();
-    Vec2 reactionBefore[2], displacementBefore[2];
-    for (std::size_t w = 0; w < 2 && w < system_.walls.size(); ++w) {
-      reactionBefore[w] = system_.walls[w].reaction;
-      displacementBefore[w] = system_.walls[w].displacement;
+    for (std::size_t b = 0; b < system_.bodies.size(); ++b) {
+      reactionBefore_[b] = system_.bodies[b].reaction;
+      displacementBefore_[b] = system_.bodies[b].displacement;
     }
     step(system_);
-    for (std::size_t w = 0; w < 2 && w < system_.walls.size(); ++w) {
-      const Wall& wall = system_.walls[w];
-      platenWork_ += wallStepWork(reactionBefore[w], wall.reaction, displacementBefore[w], wall.displacement);
+    for (std::size_t b = 0; b < system_.bodies.size(); ++b) {
+      const Body& body = system_.bodies[b];
+      platenWork_ += wallStepWork(reactionBefore_[b], body.reaction, displacementBefore_[b], body.displacement);
     }
-    upperSum += system_.walls[wallUpper()].reaction.y;
-    lowerSum -= system_.walls[wallLower()].reaction.y;
+    upperSum += system_.bodies[wallUpper()].reaction.y;
+    lowerSum -= system_.bodies[wallLower()].reaction.y;
     // Breaks of this step happened under the load of this step.
     for (std::size_t b = breaksBefore; b < system_.breaks.size(); ++b) system_.breaks[b].load = instantaneousLoad();
   }
@@ -212,25 +244,26 @@ bool CompressionTest::advance() {
   }
   rve_.evaluate(system_, &fields_);
   const double stepsInInterval = static_cast<double>(steps);
-  series_.push_back(measure(upperSum / stepsInInterval, lowerSum / stepsInInterval));
-  const SeriesRow& row = series_.back();
-  const std::size_t rowIndex = series_.size() - 1;
-  if (row.load > series_[peakRow_].load || rowIndex == 0) {
+  measure(upperSum / stepsInInterval, lowerSum / stepsInInterval);
+  const std::size_t rowIndex = series_.rowCount() - 1;
+  const std::size_t loadChannel = series_.channel(channel::kLoad);
+  const double load = series_.at(rowIndex, loadChannel);
+  if (rowIndex == 0 || load > series_.at(peakRow_, loadChannel)) {
     peakRow_ = rowIndex;
     peakSnapshot_ = snapshot("peak");
     postPeakSnapshot_ = {};
   }
-  const double peakLoad = series_[peakRow_].load;
+  const double peakLoad = series_.at(peakRow_, loadChannel);
   const bool pastPeak = rowIndex > peakRow_ && peakLoad > 0.0;
-  if (pastPeak && !postPeakSnapshot_.valid() && row.load < kPostPeakFraction * peakLoad) {
+  if (pastPeak && !postPeakSnapshot_.valid() && load < kPostPeakFraction * peakLoad) {
     postPeakSnapshot_ = snapshot("post-peak");
   }
   // Collapse: past the peak, below end_load_fraction of it, and damaged (a load dip from a
   // stress wave before any bond has broken is not a collapse).
-  const bool damaged = system_.bonds.size() == 0 || row.brokenBars > 0;
-  if (pastPeak && damaged && row.load < run.endLoadFraction * peakLoad) {
+  const bool damaged = system_.bonds.size() == 0 || !system_.breaks.empty();
+  if (pastPeak && damaged && load < run.endLoadFraction * peakLoad) {
     endReason_ = EndReason::Collapse;
-  } else if (row.displacement >= run.maxDisplacement) {
+  } else if (series_.at(rowIndex, channel::kDisplacement) >= run.maxDisplacement) {
     endReason_ = EndReason::MaxDisplacement;
   } else if (system_.stepCount >= run.maxSteps) {
     endReason_ = EndReason::MaxSteps;

@@ -10,6 +10,7 @@
 #include "polycrack/analysis/gauges.hpp"
 #include "polycrack/analysis/rve_fields.hpp"
 #include "polycrack/sim/parameters.hpp"
+#include "polycrack/sim/series.hpp"
 #include "polycrack/sim/system.hpp"
 #include "polycrack/specimen/specimen.hpp"
 
@@ -21,30 +22,32 @@ class BinaryReader;
 enum class EndReason { Running, Collapse, MaxDisplacement, MaxSteps, Unstable };
 const char* endReasonName(EndReason reason);
 
-// One row of series.csv, recorded at the end of an output interval (output.every steps).
-// Signs: loads and the nominal stress are positive in compression (what a testing machine
-// reports); strains, like the RVE stresses and strains, are positive in tension (mechanics).
-// The load of a row is the mean over the steps of its interval of the mean of the two platens'
-// loads (docs/model.md section 7, "The measured load"); kinematic quantities (displacement,
-// strains) are the state at the end of the interval.
-struct SeriesRow {
-  std::int64_t step = 0;
-  double time = 0.0;              // [s]
-  double displacement = 0.0;      // upper platen travel, downwards positive [m]
-  double load = 0.0;              // (loadUpper + loadLower) / 2, compression positive [N]
-  double loadUpper = 0.0;         // interval mean of the particles' force on the upper platen, upwards [N]
-  double loadLower = 0.0;         // interval mean of the particles' force on the lower platen, downwards [N]
-  double stress = 0.0;            // load / (specimen width * thickness), compression positive [Pa]
-  double strainLong = 0.0;        // band gauge, negative in compression [-]
-  double strainLongPlaten = 0.0;  // -displacement / initial height [-]
-  double strainLat = 0.0;         // band gauge [-]
-  double strainRatio = 0.0;       // -strain_lat / strain_long [-]
-  std::size_t brokenBars = 0;
-  double kineticEnergy = 0.0;     // [J]
-  std::size_t contacts = 0;       // active particle-particle and particle-platen contacts
-  double strainRatioRve = 0.0;    // -<eps_xx> / <eps_yy> of the RVE strains over the central
-                                  // gauge region [-] (analysis/rve_fields), NaN when none there
-};
+// The channels of the compression test (sim/series.hpp; the columns of series.csv, in this
+// order), recorded at the end of each output interval (output.every steps). Signs: loads and the
+// nominal stress are positive in compression (what a testing machine reports); strains, like
+// the RVE stresses and strains, are positive in tension (mechanics). The load of a row is the
+// mean over the steps of its interval of the mean of the two platens' loads (docs/model.md
+// section 7, "The measured load"); kinematic quantities (displacement, strains) are the state at
+// the end of the interval.
+namespace channel {
+inline constexpr const char* kTime = "time_s";
+inline constexpr const char* kDisplacement = "displacement_m";
+inline constexpr const char* kLoad = "load_N";
+inline constexpr const char* kStress = "stress_Pa";
+inline constexpr const char* kStrainLong = "strain_long";
+inline constexpr const char* kStrainLat = "strain_lat";
+inline constexpr const char* kStrainRatio = "strain_ratio";
+inline constexpr const char* kBrokenBars = "broken_bars";
+inline constexpr const char* kKineticEnergy = "kinetic_energy_J";
+inline constexpr const char* kContacts = "contacts";
+inline constexpr const char* kStep = "step";
+inline constexpr const char* kLoadLower = "load_lower_N";
+inline constexpr const char* kStrainLongPlaten = "strain_long_platen";
+inline constexpr const char* kStrainRatioRve = "strain_ratio_rve";
+inline constexpr const char* kLoadUpper = "load_upper_N";
+}  // namespace channel
+
+std::vector<Channel> compressionChannels();
 
 // Positions and damage at one moment, enough to draw the crack pattern.
 struct StateSnapshot {
@@ -83,10 +86,12 @@ class CompressionTest {
   const System& system() const { return system_; }
   System& system() { return system_; }
   EndReason endReason() const { return endReason_; }
-  const std::vector<SeriesRow>& series() const { return series_; }
+  // The measurements, one row per output interval (compressionChannels()).
+  const Series& series() const { return series_; }
   std::size_t peakRow() const { return peakRow_; }
-  const SeriesRow& peak() const { return series_[peakRow_]; }
   bool hasPeak() const { return !series_.empty(); }
+  // A channel's value at the peak row (the row of the largest load_N; hasPeak() must hold).
+  double atPeak(std::string_view channelName) const { return series_.at(peakRow_, channelName); }
   double initialHeight() const { return initialHeight_; }
   double specimenWidth() const { return width_; }
   double progress() const;  // 0..1 of the nearest end criterion (for the progress bar)
@@ -123,16 +128,16 @@ class CompressionTest {
   // energy 1/2 M v^2 of the whole specimen at the platen speed, a floor for the start). Energy
   // conservation gives KE <= work put in, up to the integrator's small error.
   static constexpr double kMaxKineticEnergyRatio = 10.0;
-  // Work done by the platens on the particles since the start [J] (trapezoidal in the reaction).
+  // Work done by the bodies on the particles since the start [J] (trapezoidal in the reaction).
   double platenWork() const { return platenWork_; }
 
   std::size_t wallUpper() const { return 1; }
   std::size_t wallLower() const { return 0; }
 
  private:
-  // The row of the current state; loadUpper and loadLower are the interval means of the two
-  // platens' loads [N] (advance() sums them over the steps of the interval).
-  SeriesRow measure(double loadUpper, double loadLower) const;
+  // Appends the row of the current state; loadUpper and loadLower are the interval means of the
+  // two platens' loads [N] (advance() sums them over the steps of the interval).
+  void measure(double loadUpper, double loadLower);
   // The test's load at this step (the mean of the two platens' loads) [N]: what a break records.
   double instantaneousLoad() const;
   bool checkStability();
@@ -145,12 +150,13 @@ class CompressionTest {
   std::vector<std::uint32_t> rveGauge_;   // central gauge region of strainRatioRve
   double initialHeight_ = 0.0;
   double width_ = 0.0;
-  std::vector<SeriesRow> series_;
+  Series series_;
   std::size_t peakRow_ = 0;
   EndReason endReason_ = EndReason::Running;
   InstabilityReport instability_;
   StateSnapshot peakSnapshot_, postPeakSnapshot_;
   double platenWork_ = 0.0;  // [J]
+  std::vector<Vec2> reactionBefore_, displacementBefore_;  // per body, scratch of advance()
 };
 
 }  // namespace polycrack

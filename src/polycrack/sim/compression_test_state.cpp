@@ -1,5 +1,5 @@
 // CompressionTest::saveState / loadState (checkpoints, io/checkpoint). Saved: the System's
-// evolving state (sim/system_state), the series rows, the peak row, the end reason and the
+// evolving state (sim/system_state), the series (its channel names and rows), the peak row, the end reason and the
 // instability report, the RVE fields of the last row, the three snapshots of the pictures and
 // the platen work of the kinetic-energy guard. Not saved, because the constructor rebuilds them
 // bit for bit from the same parameters and specimen: the parameters, the gauge bands, the RVE
@@ -14,45 +14,6 @@ namespace polycrack {
 namespace {
 
 constexpr std::uint32_t kTestTag = sectionTag("TEST");
-
-void saveRow(BinaryWriter& out, const SeriesRow& r) {
-  out.i64(r.step);
-  out.f64(r.time);
-  out.f64(r.displacement);
-  out.f64(r.load);
-  out.f64(r.loadUpper);
-  out.f64(r.loadLower);
-  out.f64(r.stress);
-  out.f64(r.strainLong);
-  out.f64(r.strainLongPlaten);
-  out.f64(r.strainLat);
-  out.f64(r.strainRatio);
-  out.size(r.brokenBars);
-  out.f64(r.kineticEnergy);
-  out.size(r.contacts);
-  out.f64(r.strainRatioRve);
-}
-constexpr std::size_t kRowBytes = 15 * 8;
-
-SeriesRow loadRow(BinaryReader& in) {
-  SeriesRow r;
-  r.step = in.i64();
-  r.time = in.f64();
-  r.displacement = in.f64();
-  r.load = in.f64();
-  r.loadUpper = in.f64();
-  r.loadLower = in.f64();
-  r.stress = in.f64();
-  r.strainLong = in.f64();
-  r.strainLongPlaten = in.f64();
-  r.strainLat = in.f64();
-  r.strainRatio = in.f64();
-  r.brokenBars = static_cast<std::size_t>(in.u64());
-  r.kineticEnergy = in.f64();
-  r.contacts = static_cast<std::size_t>(in.u64());
-  r.strainRatioRve = in.f64();
-  return r;
-}
 
 void saveFields(BinaryWriter& out, const RveFields& f) {
   out.array(f.stressXx);
@@ -125,8 +86,7 @@ void loadSnapshot(BinaryReader& in, StateSnapshot* s, std::size_t particles, std
 void CompressionTest::saveState(BinaryWriter& out) const {
   const std::size_t section = out.beginSection(kTestTag);
   saveSystemState(out, system_);
-  out.size(series_.size());
-  for (const SeriesRow& r : series_) saveRow(out, r);
+  series_.save(out);
   out.size(peakRow_);
   out.u32(static_cast<std::uint32_t>(endReason_));
   out.i64(instability_.step);
@@ -143,12 +103,9 @@ void CompressionTest::loadState(BinaryReader& outer) {
   BinaryReader in = outer.section(kTestTag, "TEST");
   loadSystemState(in, system_);
   const std::size_t particles = system_.particleCount(), bonds = system_.bonds.size();
-  const std::size_t rows = in.count(kRowBytes);
-  series_.clear();
-  series_.reserve(rows);
-  for (std::size_t r = 0; r < rows; ++r) series_.push_back(loadRow(in));
+  series_.load(in);
   peakRow_ = static_cast<std::size_t>(in.u64());
-  if (!(peakRow_ == 0 || peakRow_ < series_.size())) in.fail("peak row out of range");
+  if (!(peakRow_ == 0 || peakRow_ < series_.rowCount())) in.fail("peak row out of range");
   const std::uint32_t reason = in.u32();
   if (reason > static_cast<std::uint32_t>(EndReason::Unstable)) in.fail("unknown end reason");
   endReason_ = static_cast<EndReason>(reason);

@@ -1,7 +1,7 @@
 #pragma once
 // Energy bookkeeping for the kinetic-energy guard of the compression test (no I/O, reads the
 // System only). With a stress-free start and dissipative damping,
-//   kinetic + elastic + dissipated = work of the walls + work of gravity and point loads,
+//   kinetic + elastic + dissipated = work of the bodies + work of gravity and point loads,
 // so the kinetic energy can never exceed the work put in; the explicit integrator adds an error
 // of order (omega dt)^2. A kinetic energy far above the work put in is a numerical blow-up.
 #include <cstdint>
@@ -11,7 +11,7 @@
 namespace polycrack {
 struct System;
 
-// Work of the walls on the particles during one step [J], trapezoidal in the reaction:
+// Work of the bodies on the particles during one step [J], trapezoidal in the reaction:
 //   W = -1/2 (R_before + R_after) . (d_after - d_before)
 // with R the force of the particles on the wall and d the wall's displacement.
 double wallStepWork(Vec2 reactionBefore, Vec2 reactionAfter, Vec2 displacementBefore, Vec2 displacementAfter);

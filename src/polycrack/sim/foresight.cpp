@@ -13,15 +13,15 @@ ForesightResult foresightStudy(const SimulationParameters& parameters, const Spe
   ForesightResult result;
   result.loadFraction = loadFraction;
   CompressionTest test(parameters, specimen);
-  // Loads are positive in compression (SeriesRow).
+  // Loads are positive in compression (channel load_N, sim/compression_test.hpp).
   const double threshold = loadFraction * peakLoad;
-  const auto atThreshold = [&] { return !test.series().empty() && test.series().back().load >= threshold; };
+  const auto atThreshold = [&] { return !test.series().empty() && test.series().last(channel::kLoad) >= threshold; };
   bool reached = false;
   while (!reached && test.advance()) reached = atThreshold();
   reached = reached || atThreshold();
   if (!reached) return result;
-  result.step = test.series().back().step;
-  result.load = test.series().back().load;
+  result.step = static_cast<std::int64_t>(test.series().last(channel::kStep));
+  result.load = test.series().last(channel::kLoad);
 
   const System& system = test.system();
   std::vector<std::uint8_t> nextToCrack(system.particleCount(), 0);

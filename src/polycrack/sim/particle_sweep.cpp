@@ -212,7 +212,7 @@ void sweepParticles(System& s) {
     }
   }
   s.narrowPhaseStatistics = {byCircle, byVector, byAxis, clipped};
-  s.contacts.activeCount = activePairs + late.activePairs;  // the walls' active slots are added by the caller
+  s.contacts.activeCount = activePairs + late.activePairs;  // the bodies' active slots are added by the caller
   if (newBreaks > 0) recordBreaks(s);
 }
 

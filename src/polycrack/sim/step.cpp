@@ -6,6 +6,7 @@
 #include "polycrack/force/bond_forces.hpp"
 #include "polycrack/geometry/convex_intersection.hpp"
 #include "polycrack/integrate/verlet.hpp"
+#include "polycrack/sim/body_control.hpp"
 #include "polycrack/sim/particle_sweep.hpp"
 #include "polycrack/sim/system.hpp"
 #include "polycrack/core/parallel.hpp"
@@ -41,14 +42,15 @@ inline Vec2 pointVelocity(const System& s, std::uint32_t i, Vec2 x) {
   return s.velocity[i] + s.angularVelocity[i] * perp(x - s.position[i]);
 }
 
-// Stage "walls": candidates by bounding box, clipping, the same contact law with the particle's
+// Stage "bodies": candidates by bounding box, clipping, the same contact law with the particle's
 // mass and the wall's friction (with the wall's tangential springs if it has them). Writes the
 // wall slots and the springs' history.
 void evaluateWallContacts(System& s) {
   WallCandidates& candidates = s.contacts.wallCandidates;
   candidates.clear();
-  for (std::uint32_t w = 0; w < s.walls.size(); ++w) {
-    const ConvexPolygon& poly = s.walls[w].polygon;
+  for (std::uint32_t w = 0; w < s.bodies.size(); ++w) {
+    const ConvexPolygon& poly = s.bodies[w].polygon;
+    if (poly.count == 0) continue;  // a grip without a jaw: no contacts
     Vec2 lo = poly[0], hi = poly[0];
     for (int v = 1; v < poly.count; ++v) {
       lo.x = std::min(lo.x, poly[v].x); lo.y = std::min(lo.y, poly[v].y);
@@ -66,15 +68,15 @@ void evaluateWallContacts(System& s) {
   slots.resize(candidates.size());
   const PolygonArray& world = s.worldPolygon;
   const std::int64_t n = static_cast<std::int64_t>(candidates.size());
-  for (Wall& wall : s.walls) {
+  for (Body& wall : s.bodies) {
     if (wall.shearStiffness > 0.0 && wall.shearHistory.size() != s.particleCount()) {
-      wall.shearHistory.assign(s.particleCount(), WallShearHistory{});  // once, at the first evaluation
+      wall.shearHistory.assign(s.particleCount(), BodyShearHistory{});  // once, at the first evaluation
     }
   }
 #pragma omp parallel for schedule(static) if (n >= parallelMinimumItems())
   for (std::int64_t kk = 0; kk < n; ++kk) {
     const std::size_t k = static_cast<std::size_t>(kk);
-    Wall& wall = s.walls[candidates.wall[k]];  // each (wall, particle) is one candidate: no race
+    Body& wall = s.bodies[candidates.wall[k]];  // each (wall, particle) is one candidate: no race
     const std::uint32_t q = candidates.particle[k];
     ContactSlot& c = slots[k];
     ContactGeometry g;
@@ -86,7 +88,7 @@ void evaluateWallContacts(System& s) {
     const Vec2 relativeVelocity = pointVelocity(s, q, c.point) - wall.velocity;
     const double l = characteristicLengthWall(s.equivalentRadius[q]);
     if (wall.shearStiffness > 0.0) {
-      WallShearHistory& h = wall.shearHistory[q];
+      BodyShearHistory& h = wall.shearHistory[q];
       if (h.step != s.stepCount) h.before = h.step == s.stepCount - 1 ? h.after : ShearSpring{};
       h.after = h.before;
       c.force = shearSpringForce(s.contactLaw, wall.shearStiffness, c.area, c.normal, l, s.mass[q], relativeVelocity,
@@ -108,16 +110,16 @@ void evaluateWallContacts(System& s) {
   });
 }
 
-// The walls' reactions, summed in slot order; returns the number of active wall slots.
+// The bodies' reactions, summed in slot order; returns the number of active wall slots.
 std::size_t sumWallReactions(System& s) {
-  for (Wall& w : s.walls) w.reaction = {};
+  for (Body& w : s.bodies) w.reaction = {};
   const std::vector<ContactSlot>& wallPairs = s.contacts.wallPairs;
   std::size_t active = 0;
   for (std::size_t k = 0; k < wallPairs.size(); ++k) {
     const ContactSlot& c = wallPairs[k];
     if (!c.active) continue;
     ++active;
-    s.walls[s.contacts.wallCandidates.wall[k]].reaction -= c.force;
+    s.bodies[s.contacts.wallCandidates.wall[k]].reaction -= c.force;
   }
   return active;
 }
@@ -163,6 +165,7 @@ void computeForces(System& s) {
   evaluateWallContacts(s);    // before the sweep, whose gather adds the wall slots
   const std::size_t activeWalls = sumWallReactions(s);
   sweepParticles(s);          // pairs, bonds and the gather (sim/particle_sweep)
+  addGripReactions(s);        // what the specimen pulls on the gripped particles (sim/body_control)
   s.contacts.activeCount += activeWalls;
 }
 
@@ -172,6 +175,7 @@ void step(System& s) {
   ++s.stepCount;
   computeForces(s);
   halfKick(s);
+  updateBodyControls(s);      // the bodies' velocities for the next drift (sim/body_control)
 }
 
 }  // namespace polycrack

@@ -1,10 +1,11 @@
 #pragma once
 // The time step: velocity Stoermer-Verlet (docs/model.md section 6) around the force pipeline.
 //   halfKick   v += dt/2 * (F/m + g),  omega += dt/2 * tau/theta         (reads forces at t)
-//   drift      x += dt v,  phi += dt omega,  walls move with their velocity
-//   forces     world polygons -> broad phase -> narrow phase -> contact law -> walls
-//              -> bonds -> gather                          (positions t+dt, velocities t+dt/2)
+//   drift      x += dt v,  phi += dt omega,  bodies move with their velocity
+//   forces     world polygons -> broad phase -> narrow phase -> contact law -> bodies
+//              -> bonds -> gather -> grip reactions        (positions t+dt, velocities t+dt/2)
 //   halfKick   with the forces at t+dt
+//   controls   the bodies' velocities for the next drift (fixed, prescribed, servo; grips)
 // Velocity-dependent forces (damping, friction) see the half-step velocities.
 namespace polycrack {
 struct System;

@@ -11,32 +11,11 @@
 #include "polycrack/contact/pair_memory.hpp"
 #include "polycrack/force/bonds.hpp"
 #include "polycrack/force/contact_law.hpp"
+#include "polycrack/sim/body.hpp"
 #include "polycrack/geometry/convex_polygon.hpp"
 #include "polycrack/geometry/polygon_array.hpp"
 
 namespace polycrack {
-
-// The tangential spring of one particle against a wall: xi before and after the force
-// evaluation of step `step`. Evaluating the same step twice gives the same force, and a contact
-// that was not active in the step before starts from xi = 0.
-struct WallShearHistory {
-  ShearSpring before;
-  ShearSpring after;
-  std::int64_t step = -2;
-};
-
-// Rigid wall or platen: a convex polygon of infinite mass moving with a prescribed velocity.
-struct Wall {
-  ConvexPolygon polygon;        // current world polygon [m]
-  Vec2 velocity{};              // prescribed [m/s]
-  double friction = 0.0;        // Coulomb coefficient against particles [-]
-  // k_s [Pa] of a tangential spring per contact (force/contact_law.hpp shearSpringForce, static
-  // friction); 0: the paper's viscous, Coulomb-capped law (contactForce).
-  double shearStiffness = 0.0;
-  Vec2 displacement{};          // travel since the start [m]
-  Vec2 reaction{};              // force the particles exert on the wall in the last step [N]
-  std::vector<WallShearHistory> shearHistory;  // per particle, when shearStiffness > 0
-};
 
 // Bonds of each particle (CSR), for the gather by particle: entries[start[i] .. start[i + 1])
 // = 2 k + role (0: first, 1: second of bond k), in increasing k. And the bonds each particle is
@@ -70,8 +49,8 @@ struct System {
   PolygonArray localPolygon;             // shape[i].local, flat: what the world-polygon stage reads
   std::vector<Vec2> initialPosition;     // [m] (cold, for displacements)
 
-  // --- rigid walls and platens ---
-  std::vector<Wall> walls;
+  // --- the rig's rigid bodies (sim/body.hpp) ---
+  std::vector<Body> bodies;
 
   // --- bonds (bars or beams), flagged when broken, never erased ---
   BondArrays bonds;

@@ -67,7 +67,7 @@ void saveSystemState(BinaryWriter& out, const System& s) {
   const std::size_t section = out.beginSection(kSystemTag);
   out.size(s.particleCount());
   out.size(s.bonds.size());
-  out.size(s.walls.size());
+  out.size(s.bodies.size());
   // particles
   out.array(s.position);
   out.array(s.velocity);
@@ -76,16 +76,21 @@ void saveSystemState(BinaryWriter& out, const System& s) {
   out.array(s.externalForce);
   out.array(s.force);
   out.array(s.torque);
-  // walls
-  for (const Wall& w : s.walls) {
+  // bodies
+  for (const Body& w : s.bodies) {
     savePolygon(out, w.polygon);
     out.vec2(w.velocity);
     out.f64(w.friction);
     out.f64(w.shearStiffness);
     out.vec2(w.displacement);
     out.vec2(w.reaction);
+    // The rig's control: the kind and the grip are fixed by the test (checked on loading), the
+    // servo's filtered force is state.
+    out.u32(static_cast<std::uint32_t>(w.control.kind));
+    out.f64(w.control.servo.filteredForce);
+    out.size(w.gripped.size());
     out.size(w.shearHistory.size());
-    for (const WallShearHistory& h : w.shearHistory) {
+    for (const BodyShearHistory& h : w.shearHistory) {
       out.vec2(h.before.elongation);
       out.vec2(h.after.elongation);
       out.i64(h.step);
@@ -146,10 +151,10 @@ void saveSystemState(BinaryWriter& out, const System& s) {
 
 void loadSystemState(BinaryReader& outer, System& s) {
   BinaryReader in = outer.section(kSystemTag, "SYST");
-  const std::size_t n = s.particleCount(), bonds = s.bonds.size(), walls = s.walls.size();
+  const std::size_t n = s.particleCount(), bonds = s.bonds.size(), bodies = s.bodies.size();
   if (in.u64() != n) in.fail("particle count differs from the regenerated specimen's " + std::to_string(n));
   if (in.u64() != bonds) in.fail("bond count differs from the regenerated specimen's " + std::to_string(bonds));
-  if (in.u64() != walls) in.fail("wall count differs from the test's " + std::to_string(walls));
+  if (in.u64() != bodies) in.fail("body count differs from the test's " + std::to_string(bodies));
   // particles
   in.arrayOfSize(&s.position, n, "position");
   in.arrayOfSize(&s.velocity, n, "velocity");
@@ -158,18 +163,25 @@ void loadSystemState(BinaryReader& outer, System& s) {
   in.arrayOfSize(&s.externalForce, n, "external force");
   in.arrayOfSize(&s.force, n, "force");
   in.arrayOfSize(&s.torque, n, "torque");
-  // walls
-  for (Wall& w : s.walls) {
+  // bodies
+  for (Body& w : s.bodies) {
     w.polygon = loadPolygon(in);
     w.velocity = in.vec2();
     w.friction = in.f64();
     w.shearStiffness = in.f64();
     w.displacement = in.vec2();
     w.reaction = in.vec2();
+    if (in.u32() != static_cast<std::uint32_t>(w.control.kind)) {
+      in.fail("body '" + w.name + "' has another control than the test's " + bodyControlName(w.control.kind));
+    }
+    w.control.servo.filteredForce = in.f64();
+    if (in.u64() != w.gripped.size()) {
+      in.fail("body '" + w.name + "' grips another number of particles than the test's " + std::to_string(w.gripped.size()));
+    }
     const std::size_t springs = in.count(16 + 16 + 8);
-    if (springs != 0 && springs != n) in.fail("a wall's tangential springs are not one per particle");
+    if (springs != 0 && springs != n) in.fail("a body's tangential springs are not one per particle");
     w.shearHistory.resize(springs);
-    for (WallShearHistory& h : w.shearHistory) {
+    for (BodyShearHistory& h : w.shearHistory) {
       h.before.elongation = in.vec2();
       h.after.elongation = in.vec2();
       h.step = in.i64();
@@ -209,7 +221,7 @@ void loadSystemState(BinaryReader& outer, System& s) {
   loadSlots(in, &s.contacts.particlePairs, s.candidates.size(), "particle contacts");
   in.array(&s.contacts.wallCandidates.wall);
   in.arrayOfSize(&s.contacts.wallCandidates.particle, s.contacts.wallCandidates.wall.size(), "wall candidates");
-  checkIndices(in, s.contacts.wallCandidates.wall, walls, "wall candidates");
+  checkIndices(in, s.contacts.wallCandidates.wall, bodies, "wall candidates");
   checkIndices(in, s.contacts.wallCandidates.particle, n, "wall candidates");
   loadSlots(in, &s.contacts.wallPairs, s.contacts.wallCandidates.size(), "wall contacts");
   s.contacts.activeCount = static_cast<std::size_t>(in.u64());

@@ -162,7 +162,7 @@ void addContacts(const System& s, const std::vector<double>& rho, RowBlocks* row
   const ContactLaw& law = s.contactLaw;
   const std::uint32_t n = s.particleCount();
   double shearStiffness = 0.0;  // the platens' k_s [Pa], the largest
-  for (const Wall& w : s.walls) shearStiffness = std::max(shearStiffness, w.shearStiffness);
+  for (const Body& w : s.bodies) shearStiffness = std::max(shearStiffness, w.shearStiffness);
   std::vector<ConvexPolygon> world(n);
   std::vector<std::uint32_t> edgeStart(n + 1, 0);
   for (std::uint32_t i = 0; i < n; ++i) {
