@@ -31,7 +31,7 @@
 
 #include "polycrack/io/checkpoint.hpp"
 #include "polycrack/io/config.hpp"
-#include "polycrack/sim/compression_test.hpp"
+#include "polycrack/experiments/lab_test.hpp"
 #include "polycrack/sim/step.hpp"
 #include "polycrack/specimen/generator.hpp"
 #include "preloaded_cube.hpp"
@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
   const int warm = std::atoi(argv[2]), measured = std::atoi(argv[3]);
   const SimulationParameters p = loadConfig(
       "examples/cube.toml", {"specimen.particle_size=" + a, "output.every=100", "run.max_steps=100000000"});
-  CompressionTest test(p, generateSpecimen(p.specimen));
+  LabTest test(p, generateSpecimen(p.specimen));
   if (argc == 5) {
     const std::filesystem::path file = argv[4];
     std::string payload;

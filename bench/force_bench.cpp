@@ -91,7 +91,7 @@ BENCHMARK(BM_ContactForce);
 // One evaluation of every bond of the preloaded cube (particle size a = argument in micrometres).
 void bondForces(benchmark::State& state, BondModel model) {
   // preloaded once per size and model (repetitions reuse it: the stage leaves positions unchanged)
-  static std::map<std::pair<std::int64_t, BondModel>, CompressionTest> tests;
+  static std::map<std::pair<std::int64_t, BondModel>, LabTest> tests;
   const auto key = std::make_pair(state.range(0), model);
   auto it = tests.find(key);
   if (it == tests.end()) {

@@ -6,7 +6,7 @@
 // time per step / particles), particles, contacts.
 #include <benchmark/benchmark.h>
 
-#include "polycrack/sim/compression_test.hpp"
+#include "polycrack/experiments/lab_test.hpp"
 #include "polycrack/sim/step.hpp"
 #include "polycrack/specimen/generator.hpp"
 
@@ -21,7 +21,7 @@ void BM_StepScaling(benchmark::State& state) {
   p.material.normalDamping = 1.0e5;
   p.material.tangentialDamping = 1.0e5;
   p.bonds.damping = 1.0e5;
-  CompressionTest test(p, generateSpecimen(p.specimen));
+  LabTest test(p, generateSpecimen(p.specimen));
   System& s = test.system();
   for (int k = 0; k < kWarmUpSteps; ++k) step(s);
   for (auto _ : state) step(s);

@@ -12,7 +12,7 @@ namespace {
 
 void BM_CompressionStep(benchmark::State& state) {
   const double particleSize = static_cast<double>(state.range(0)) * 1e-6;
-  CompressionTest test = bench::preloadedCube(particleSize);
+  LabTest test = bench::preloadedCube(particleSize);
   System& s = test.system();
   for (auto _ : state) step(s);
   const double particles = s.particleCount();

@@ -26,14 +26,14 @@ class CalibrationProgress {
  public:
   explicit CalibrationProgress(bool quiet) : quiet_(quiet) {}
 
-  void operator()(const char* testName, const CompressionTest& test) {
+  void operator()(const char* testName, const LabTest& test) {
     if (quiet_) return;
     if (testName != current_) {
       if (reporter_) reporter_->finish();
       current_ = testName;
       const System& s = test.system();
       std::printf("%s test: %zu particles, %zu bonds, dt = %.4g s, platen at %.4g m/s, one row per %lld steps\n",
-                  testName, static_cast<std::size_t>(s.particleCount()), s.bonds.size(), s.timeStep, -s.bodies[test.wallUpper()].velocity.y,
+                  testName, static_cast<std::size_t>(s.particleCount()), s.bonds.size(), s.timeStep, test.parameters().loading.velocity,
                   static_cast<long long>(test.series().at(0, channel::kStep)));
       std::fflush(stdout);
       reporter_.emplace(ProgressReporter::detectMode(false));
@@ -81,7 +81,7 @@ int calibrateMaterial(const RunOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   CalibrationResult result;
   try {
-    result = calibrate(parameters, options, [&](const char* name, const CompressionTest& test) { progress(name, test); });
+    result = calibrate(parameters, options, [&](const char* name, const LabTest& test) { progress(name, test); });
   } catch (const SpecimenError& e) {
     progress.finish();
     std::fprintf(stderr, "polycrack: %s: a calibration specimen: %s\n", o.config.c_str(), e.what());

@@ -12,7 +12,7 @@
 #include "polycrack/io/run_directory.hpp"
 #include "polycrack/io/run_visuals.hpp"
 #include "polycrack/run/run_request.hpp"
-#include "polycrack/sim/compression_test.hpp"
+#include "polycrack/experiments/lab_test.hpp"
 #include "polycrack/sim/system_builder.hpp"
 #include "polycrack/specimen/generator.hpp"
 #include "progress.hpp"
@@ -93,10 +93,10 @@ RunHooks terminalHooks(Terminal& t, const fs::path& dir, bool plots) {
   RunHooks hooks;
   hooks.control.stop = &gInterrupted;
   hooks.control.plots = plots;
-  hooks.control.onRow = [&t](const CompressionTest& test) {
+  hooks.control.onRow = [&t](const LabTest& test) {
     t.progress.update(progressOf(test));
   };
-  hooks.onEnd = [&t, dir](const CompressionTest& test, const RunOutcome& outcome) {
+  hooks.onEnd = [&t, dir](const LabTest& test, const RunOutcome& outcome) {
     t.progress.finish();
     const RunFigures& figures = outcome.figures;
     const fs::path checkpointFile = dir / kCheckpointFileName;
@@ -164,7 +164,7 @@ int runCompressionTest(const RunOptions& o) {
   const fs::path dir = outputDirectory(o);
   Terminal terminal(o.quiet);
   RunHooks hooks = terminalHooks(terminal, dir, !o.noPlots);
-  hooks.onStart = [&o, &dir, &terminal](const CompressionTest& test, const Specimen& specimen, int threads) {
+  hooks.onStart = [&o, &dir, &terminal](const LabTest& test, const Specimen& specimen, int threads) {
     terminal.progress.setBaseline(test.progress(), test.system().stepCount);
     if (o.quiet) return;
     printSpecimen(specimen, test.system().bondLaw.model);
@@ -179,7 +179,7 @@ int resumeCompressionTest(const RunOptions& o) {
   const fs::path dir = o.out;
   Terminal terminal(o.quiet);
   RunHooks hooks = terminalHooks(terminal, dir, !o.noPlots);
-  hooks.onStart = [&o, &dir, &terminal](const CompressionTest& test, const Specimen&, int threads) {
+  hooks.onStart = [&o, &dir, &terminal](const LabTest& test, const Specimen&, int threads) {
     terminal.progress.setBaseline(test.progress(), test.system().stepCount);
     if (o.quiet) return;
     std::printf("resuming %s at step %lld (t = %.6g s, %zu series rows, %zu broken bars), %d thread%s\n", dir.c_str(),

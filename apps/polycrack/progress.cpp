@@ -5,11 +5,11 @@
 #include <algorithm>
 #include <string>
 
-#include "polycrack/sim/compression_test.hpp"
+#include "polycrack/experiments/lab_test.hpp"
 
 namespace polycrack::app {
 
-ProgressSample progressOf(const CompressionTest& test) {
+ProgressSample progressOf(const LabTest& test) {
   const Series& series = test.series();
   return {test.progress(),
           series.last(channel::kDisplacement),

@@ -6,7 +6,7 @@
 
 #include <cstring>
 
-#include "polycrack/sim/compression_test.hpp"
+#include "polycrack/experiments/lab_test.hpp"
 #include "polycrack/specimen/generator.hpp"
 
 namespace polycrack {
@@ -39,7 +39,7 @@ std::uint64_t runWithThreads(int threads) {
   p.bonds.maxStrain = 1e-5;
   p.output.every = 100;
   p.run.maxSteps = 200;
-  CompressionTest test(p, generateSpecimen(p.specimen));
+  LabTest test(p, generateSpecimen(p.specimen));
   while (test.advance()) {
   }
   EXPECT_GT(test.system().breaks.size(), 0u) << "the test must exercise breaking";

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "polycrack/experiments/compression.hpp"
 #include "polycrack/analysis/linear_fit.hpp"
 #include "polycrack/geometry/convex_polygon.hpp"
 #include "polycrack/specimen/outline.hpp"

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <vector>
 
-#include "polycrack/sim/compression_test.hpp"
+#include "polycrack/experiments/lab_test.hpp"
 #include "polycrack/specimen/generator.hpp"
 #include "support/small_run.hpp"
 
@@ -23,7 +23,7 @@ SimulationParameters smallCompression(std::int64_t every) {
 
 Series runRows(std::int64_t every, std::vector<Vec2>* finalPositions) {
   const SimulationParameters p = smallCompression(every);
-  CompressionTest test(p, generateSpecimen(p.specimen));
+  LabTest test(p, generateSpecimen(p.specimen));
   while (test.advance()) {
   }
   *finalPositions = test.system().position;
@@ -72,7 +72,7 @@ TEST(MeasuredLoad, RowLoadIsTheIntervalMeanOfBothPlatens) {
   EXPECT_GT(rows.load.back(), 0.0) << "the specimen is loaded (compression positive)";
   // The peak is the largest row.
   const SimulationParameters p = smallCompression(kEvery);
-  CompressionTest test(p, generateSpecimen(p.specimen));
+  LabTest test(p, generateSpecimen(p.specimen));
   while (test.advance()) {
   }
   EXPECT_EQ(test.atPeak(channel::kLoad), largest);

@@ -9,7 +9,8 @@
 #include <cstdio>
 
 #include "polycrack/analysis/rve_fields.hpp"
-#include "polycrack/sim/compression_test.hpp"
+#include "polycrack/experiments/compression.hpp"
+#include "polycrack/experiments/lab_test.hpp"
 #include "polycrack/sim/step.hpp"
 #include "polycrack/specimen/generator.hpp"
 
@@ -47,7 +48,7 @@ TEST(RveStress, UniaxialCompressionAtRestGivesTheAppliedStressInTheInterior) {
   p.loading.velocity = 0.5;  // fast loading, then held and relaxed
   p.output.every = 50;
   const Specimen specimen = generateSpecimen(p.specimen);
-  CompressionTest test(p, specimen);
+  LabTest test(p, specimen);
 
   // Load to a platen travel of 0.4 per mille of the height (24 um). Measured once with these
   // parameters at the standard 0.1 m/s, the peak of this specimen is 283 kN at 117 um, so the
@@ -57,12 +58,14 @@ TEST(RveStress, UniaxialCompressionAtRestGivesTheAppliedStressInTheInterior) {
   }
   ASSERT_EQ(test.endReason(), EndReason::Running);
   System& s = test.system();
-  s.bodies[test.wallUpper()].control.kind = BodyControlKind::Fixed;  // hold the platen
-  s.bodies[test.wallUpper()].velocity = {};
+  const std::size_t upper = test.bodyIndex(CompressionExperiment::kUpperPlaten);
+  const std::size_t lower = test.bodyIndex(CompressionExperiment::kLowerPlaten);
+  s.bodies[upper].control.kind = BodyControlKind::Fixed;  // hold the platen
+  s.bodies[upper].velocity = {};
 
   // Hold and relax until the kinetic energy is below 1e-6 of the work done on the specimen
   // (blocks of 100 steps, at most 5000 steps; about 1000 are needed).
-  const double work = 0.5 * s.bodies[test.wallUpper()].reaction.y * travel;
+  const double work = 0.5 * s.bodies[upper].reaction.y * travel;
   int blocks = 0;
   for (; blocks < 50 && !(kineticEnergy(s) < 1e-6 * work && blocks > 0); ++blocks) {
     for (int n = 0; n < 100; ++n) {
@@ -72,8 +75,8 @@ TEST(RveStress, UniaxialCompressionAtRestGivesTheAppliedStressInTheInterior) {
   }
   ASSERT_LT(kineticEnergy(s), 1e-6 * work) << "not at rest after " << blocks * 100 << " steps";
   EXPECT_EQ(s.breaks.size(), 0u) << "the patch test must stay elastic";
-  const double load = s.bodies[test.wallUpper()].reaction.y;
-  const double loadLower = -s.bodies[test.wallLower()].reaction.y;
+  const double load = s.bodies[upper].reaction.y;
+  const double loadLower = -s.bodies[lower].reaction.y;
   ASSERT_GT(load, 0.0);
   EXPECT_NEAR(loadLower / load, 1.0, 0.01) << "both platens carry the same load at rest";
 

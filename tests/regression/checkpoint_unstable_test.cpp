@@ -8,7 +8,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "polycrack/sim/compression_test.hpp"
+#include "polycrack/experiments/lab_test.hpp"
 #include "polycrack/sim/energy_balance.hpp"
 #include "polycrack/specimen/generator.hpp"
 #include "support/process.hpp"
@@ -90,7 +90,7 @@ SimulationParameters smallTest() {
 // so far about 1e-3 J) trips the kinetic-energy guard at the next row.
 TEST(Unstable, KineticEnergyGuardNamesStepParticleAndHint) {
   const SimulationParameters p = smallTest();
-  CompressionTest test(p, generateSpecimen(p.specimen));
+  LabTest test(p, generateSpecimen(p.specimen));
   for (int row = 0; row < 3; ++row) ASSERT_TRUE(test.advance());
   const std::uint32_t thrown = 27;
   test.system().velocity[thrown] = {50.0, 0.0};
@@ -108,18 +108,18 @@ TEST(Unstable, KineticEnergyGuardNamesStepParticleAndHint) {
 // The guard's margin in a sound run: the kinetic energy stays well below the energy put in.
 TEST(Unstable, KineticEnergyStaysFarBelowTheGuardInASoundRun) {
   const SimulationParameters p = smallTest();
-  CompressionTest test(p, generateSpecimen(p.specimen));
+  LabTest test(p, generateSpecimen(p.specimen));
   const double startFloor = 0.5 * totalMass(test.system()) * p.loading.velocity * p.loading.velocity;
   double worst = 0.0;
   while (test.advance()) {
-    const double input = std::max(test.platenWork() + externalLoadWork(test.system()), 0.0) + startFloor;
+    const double input = std::max(test.bodyWork() + externalLoadWork(test.system()), 0.0) + startFloor;
     worst = std::max(worst, kineticEnergy(test.system()) / input);
   }
   EXPECT_EQ(test.endReason(), EndReason::Collapse);
-  EXPECT_GT(test.platenWork(), 0.0);
+  EXPECT_GT(test.bodyWork(), 0.0);
   EXPECT_LT(worst, 0.5) << "kinetic energy / energy put in";
   std::printf("largest kinetic energy / energy put in: %.3g (guard at %g)\n", worst,
-              CompressionTest::kMaxKineticEnergyRatio);
+              LabTest::kMaxKineticEnergyRatio);
 }
 
 }  // namespace

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "polycrack/io/config.hpp"
-#include "polycrack/sim/compression_test.hpp"
+#include "polycrack/experiments/lab_test.hpp"
 #include "polycrack/specimen/generator.hpp"
 
 namespace polycrack {
@@ -17,7 +17,7 @@ namespace {
 double peakLoad(std::int64_t every) {
   const SimulationParameters p = loadConfig(POLYCRACK_SOURCE_DIR "/examples/quick.toml",
                                             {"output.every=" + std::to_string(every), "run.end_load_fraction=0.9"});
-  CompressionTest test(p, generateSpecimen(p.specimen));
+  LabTest test(p, generateSpecimen(p.specimen));
   while (test.advance()) {
   }
   EXPECT_EQ(test.endReason(), EndReason::Collapse);

@@ -30,7 +30,7 @@ SimulationParameters smallRun() {
   return p;
 }
 
-RunOutcome runIn(const fs::path& dir, const SimulationParameters& p, CompressionTest& test, const Specimen& specimen,
+RunOutcome runIn(const fs::path& dir, const SimulationParameters& p, LabTest& test, const Specimen& specimen,
                  const RunControl& control) {
   RunVisuals visuals(dir, specimen, p);
   return runToEnd(dir, p, specimen, test, visuals, control);
@@ -45,7 +45,7 @@ TEST(RunSession, StopFlagInterruptsAndTheResumedRunEqualsTheUninterruptedOne) {
 
   const fs::path straight = work.path() / "straight";
   prepareOutputDirectory(straight, false);
-  CompressionTest whole(p, specimen);
+  LabTest whole(p, specimen);
   ASSERT_EQ(runIn(straight, p, whole, specimen, control).status, kRunDone);
   EXPECT_EQ(whole.endReason(), EndReason::Collapse);
   EXPECT_FALSE(fs::exists(straight / kCheckpointFileName)) << "checkpoints off: none left behind";
@@ -56,10 +56,10 @@ TEST(RunSession, StopFlagInterruptsAndTheResumedRunEqualsTheUninterruptedOne) {
   volatile std::sig_atomic_t stop = 0;
   RunControl stopping = control;
   stopping.stop = &stop;
-  stopping.onRow = [&stop](const CompressionTest& test) {
+  stopping.onRow = [&stop](const LabTest& test) {
     if (test.series().rowCount() == 7) stop = 1;
   };
-  CompressionTest first(p, specimen);
+  LabTest first(p, specimen);
   const RunOutcome interrupted = runIn(stopped, p, first, specimen, stopping);
   EXPECT_EQ(interrupted.status, kRunInterrupted);
   EXPECT_EQ(interrupted.figures.endReason, "interrupted");
@@ -67,7 +67,7 @@ TEST(RunSession, StopFlagInterruptsAndTheResumedRunEqualsTheUninterruptedOne) {
   ASSERT_TRUE(fs::exists(stopped / kCheckpointFileName));
   EXPECT_TRUE(fs::exists(stopped / "summary.json")) << "the outputs hold the state at the interruption";
 
-  CompressionTest resumed(p, specimen);
+  LabTest resumed(p, specimen);
   const CheckpointRunInfo info = restoreCheckpoint(readCheckpointFile(stopped / kCheckpointFileName), resumed);
   EXPECT_EQ(resumed.series().rowCount(), 7u);
   RunControl resuming = control;
@@ -94,11 +94,11 @@ TEST(RunSession, UnstableRunRollsBackToTheLastGoodRow) {
   p.run.timeStepSafety = 1.0;
   p.output.every = 10;
   const Specimen specimen = generateSpecimen(p.specimen);
-  CompressionTest test(p, specimen);
+  LabTest test(p, specimen);
   std::size_t rowsSeen = 0;
   RunControl control;
   control.plots = false;
-  control.onRow = [&rowsSeen](const CompressionTest& t) { rowsSeen = t.series().rowCount(); };
+  control.onRow = [&rowsSeen](const LabTest& t) { rowsSeen = t.series().rowCount(); };
   prepareOutputDirectory(work.path(), false);
   const RunOutcome outcome = runIn(work.path(), p, test, specimen, control);
   ASSERT_EQ(outcome.status, kRunUnstable);
@@ -127,12 +127,12 @@ TEST(RunSession, RunConfigWritesWhatTheProgramWrites) {
   RunHooks hooks;
   hooks.control.plots = false;
   int started = 0, ended = 0;
-  hooks.onStart = [&started](const CompressionTest&, const Specimen& specimen, int threads) {
+  hooks.onStart = [&started](const LabTest&, const Specimen& specimen, int threads) {
     ++started;
     EXPECT_EQ(specimen.particles.size(), 64u);
     EXPECT_GE(threads, 1);
   };
-  hooks.onEnd = [&ended](const CompressionTest& test, const RunOutcome& outcome) {
+  hooks.onEnd = [&ended](const LabTest& test, const RunOutcome& outcome) {
     ++ended;
     EXPECT_EQ(outcome.status, kRunDone);
     EXPECT_EQ(test.endReason(), EndReason::Collapse);

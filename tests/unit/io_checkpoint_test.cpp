@@ -1,4 +1,4 @@
-// Checkpoints in process (io/checkpoint, sim/system_state, sim/compression_test_state): a test
+// Checkpoints in process (io/checkpoint, sim/system_state, experiments/lab_test_state): a test
 // restored from a checkpoint re-encodes to the same bytes and continues bit for bit as the run
 // it was taken from; every kind of damage is refused with a message; malformed payloads with a
 // valid checksum throw and never crash.
@@ -28,7 +28,7 @@ SimulationParameters smallParameters(std::uint64_t seed = 3) {
   return p;
 }
 
-std::string payloadOf(const CompressionTest& test, const SimulationParameters& p) {
+std::string payloadOf(const LabTest& test, const SimulationParameters& p) {
   std::string payload;
   encodeCheckpointPayload(test, p, {1.5, {{0.25, "particles_000000100.vtp", 0}, {0.25, "bars_000000100.vtp", 1}}},
                           &payload);
@@ -59,7 +59,7 @@ class Checkpoints : public ::testing::Test {
 
   // The sealed checkpoint after `rows` rows.
   static std::string checkpointAfter(std::size_t rows) {
-    CompressionTest test(parameters(), specimen());
+    LabTest test(parameters(), specimen());
     for (std::size_t r = 0; r < rows; ++r) EXPECT_TRUE(test.advance());
     return sealCheckpoint(payloadOf(test, parameters()));
   }
@@ -74,7 +74,7 @@ Specimen* Checkpoints::specimen_ = nullptr;
 // and after the peak: each restored test re-encodes to the checkpoint's bytes and ends in the
 // same state, bit for bit.
 void expectRestoredTestsContinueBitForBit(const SimulationParameters& p, const Specimen& specimen) {
-  CompressionTest reference(p, specimen);
+  LabTest reference(p, specimen);
   while (reference.advance()) {
   }
   ASSERT_EQ(reference.endReason(), EndReason::Collapse);
@@ -82,7 +82,7 @@ void expectRestoredTestsContinueBitForBit(const SimulationParameters& p, const S
 
   for (std::size_t rows : {0u, 3u, 9u, 13u}) {
     SCOPED_TRACE("checkpoint after row " + std::to_string(rows));
-    CompressionTest interrupted(p, specimen);
+    LabTest interrupted(p, specimen);
     for (std::size_t r = 0; r < rows; ++r) ASSERT_TRUE(interrupted.advance());
     const std::string sealed = sealCheckpoint(payloadOf(interrupted, p));
     const Checkpoint checkpoint = decodeCheckpoint(sealed, "test.bin");
@@ -91,7 +91,7 @@ void expectRestoredTestsContinueBitForBit(const SimulationParameters& p, const S
     const SimulationParameters reread = parseConfig(checkpoint.configToml, "test.bin", {});
     EXPECT_EQ(parametersToJson(reread), parametersToJson(p)) << "the config round-trips";
 
-    CompressionTest resumed(reread, generateSpecimen(reread.specimen));
+    LabTest resumed(reread, generateSpecimen(reread.specimen));
     const CheckpointRunInfo info = restoreCheckpoint(checkpoint, resumed);
     EXPECT_EQ(info.wallSeconds, 1.5);
     ASSERT_EQ(info.frames.size(), 2u);
@@ -177,13 +177,13 @@ TEST_F(Checkpoints, AnotherSpecimenIsRefused) {
   const Checkpoint checkpoint = decodeCheckpoint(checkpointAfter(2), "cp.bin");
   // Same counts, other lattice: only the fingerprint can tell.
   const SimulationParameters other = smallParameters(4);
-  CompressionTest test(other, generateSpecimen(other.specimen));
-  ASSERT_EQ(test.system().particleCount(), CompressionTest(parameters(), specimen()).system().particleCount());
+  LabTest test(other, generateSpecimen(other.specimen));
+  ASSERT_EQ(test.system().particleCount(), LabTest(parameters(), specimen()).system().particleCount());
   EXPECT_NE(messageOf([&] { (void)restoreCheckpoint(checkpoint, test); }).find("differs from the one it was written from"),
             std::string::npos);
   SimulationParameters finer = smallParameters();
   finer.specimen.particleSize = 0.004;
-  CompressionTest finerTest(finer, generateSpecimen(finer.specimen));
+  LabTest finerTest(finer, generateSpecimen(finer.specimen));
   EXPECT_NE(messageOf([&] { (void)restoreCheckpoint(checkpoint, finerTest); }).find("cannot resume"), std::string::npos);
 }
 
@@ -192,7 +192,7 @@ TEST_F(Checkpoints, AnotherSpecimenIsRefused) {
 // nothing is allocated beyond the size of the payload (checked by the sanitizers in CI).
 TEST_F(Checkpoints, MalformedPayloadBehindAValidChecksumNeverCrashes) {
   const std::string payload = decodeCheckpoint(checkpointAfter(9), "cp.bin").payload;
-  CompressionTest scratch(parameters(), specimen());
+  LabTest scratch(parameters(), specimen());
   std::size_t refused = 0, tried = 0;
   for (std::size_t cut = 0; cut < payload.size(); cut += 1 + payload.size() / 300) {
     ++tried;

@@ -24,7 +24,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "polycrack/sim/compression_test.hpp"
+#include "polycrack/experiments/lab_test.hpp"
 #include "polycrack/specimen/generator.hpp"
 
 namespace polycrack {
@@ -57,7 +57,7 @@ SimulationParameters validationParameters(double size, double particleSize, std:
 
 Outcome runToCollapse(const SimulationParameters& p) {
   const auto start = std::chrono::steady_clock::now();
-  CompressionTest test(p, generateSpecimen(p.specimen));
+  LabTest test(p, generateSpecimen(p.specimen));
   while (test.advance()) {
   }
   Outcome o;

@@ -31,7 +31,7 @@ std::uint64_t little(std::string_view data, std::size_t at, std::size_t bytes) {
 
 }  // namespace
 
-void encodeCheckpointPayload(const CompressionTest& test, const SimulationParameters& parameters,
+void encodeCheckpointPayload(const LabTest& test, const SimulationParameters& parameters,
                              const CheckpointRunInfo& info, std::string* out) {
   out->clear();
   BinaryWriter w(out);
@@ -142,7 +142,7 @@ Checkpoint readCheckpointFile(const std::filesystem::path& file) {
 }
 
 CheckpointRunInfo restoreCheckpointPayload(std::string_view payload, const std::string& source,
-                                           CompressionTest& test) {
+                                           LabTest& test) {
   CheckpointRunInfo info;
   try {
     BinaryReader r(payload, "checkpoint");
@@ -178,7 +178,7 @@ CheckpointRunInfo restoreCheckpointPayload(std::string_view payload, const std::
   return info;
 }
 
-CheckpointRunInfo restoreCheckpoint(const Checkpoint& checkpoint, CompressionTest& test) {
+CheckpointRunInfo restoreCheckpoint(const Checkpoint& checkpoint, LabTest& test) {
   return restoreCheckpointPayload(checkpoint.payload, checkpoint.source, test);
 }
 

@@ -14,12 +14,12 @@
 //                   string  writer ("polycrack 0.1.0")
 //                   string  config: the resolved parameters as TOML (parametersToToml)
 //                   section "SPEC": particle count, bond count, systemFingerprint
-//                   section "TEST": CompressionTest::saveState (the System inside, "SYST")
+//                   section "TEST": LabTest::saveState (the System inside, "SYST")
 //                   section "RUN ": wall seconds so far, the frames of vtk/run.pvd
 // A string is a u64 length and the bytes; a section a u32 tag, a u64 length and the content.
 //
 // Resuming: parse the config, regenerate the specimen (bit-reproducible), construct the
-// CompressionTest, then restoreCheckpoint() loads the state over it; the fingerprint proves that
+// LabTest, then restoreCheckpoint() loads the state over it; the fingerprint proves that
 // the regenerated specimen is the one the checkpoint was written from.
 #include <cstdint>
 #include <filesystem>
@@ -29,7 +29,7 @@
 #include <vector>
 
 #include "polycrack/io/pvd_collection.hpp"
-#include "polycrack/sim/compression_test.hpp"
+#include "polycrack/experiments/lab_test.hpp"
 #include "polycrack/sim/parameters.hpp"
 
 namespace polycrack {
@@ -60,7 +60,7 @@ struct CheckpointRunInfo {
 // The payload of a checkpoint of `test` (cheap enough to take at every output row: the command
 // line keeps the last good state this way and writes it when the run becomes unstable).
 // `out` is cleared first and its capacity reused.
-void encodeCheckpointPayload(const CompressionTest& test, const SimulationParameters& parameters,
+void encodeCheckpointPayload(const LabTest& test, const SimulationParameters& parameters,
                              const CheckpointRunInfo& info, std::string* out);
 // Header + payload: the bytes of checkpoint.bin.
 std::string sealCheckpoint(std::string_view payload);
@@ -86,9 +86,9 @@ Checkpoint readCheckpointFile(const std::filesystem::path& file);
 // Loads the state of `checkpoint` into `test`, which must have been constructed from the
 // parameters of checkpoint.configToml and the specimen they generate. Returns the run info.
 // Throws CheckpointError (the test is then partly overwritten and must be discarded).
-CheckpointRunInfo restoreCheckpoint(const Checkpoint& checkpoint, CompressionTest& test);
+CheckpointRunInfo restoreCheckpoint(const Checkpoint& checkpoint, LabTest& test);
 // The same from a payload of encodeCheckpointPayload.
 CheckpointRunInfo restoreCheckpointPayload(std::string_view payload, const std::string& source,
-                                           CompressionTest& test);
+                                           LabTest& test);
 
 }  // namespace polycrack

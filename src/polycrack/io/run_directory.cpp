@@ -43,7 +43,7 @@ void writeBreaks(const fs::path& file, const std::vector<BondBreak>& breaks) {
   table.writeAtomically(file);
 }
 
-nlohmann::json makeSummary(const CompressionTest& test, const RunFigures& figures, const nlohmann::json& config,
+nlohmann::json makeSummary(const LabTest& test, const RunFigures& figures, const nlohmann::json& config,
                            std::size_t subParticles) {
   const System& s = test.system();
   nlohmann::json j;

@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "polycrack/sim/compression_test.hpp"
+#include "polycrack/experiments/lab_test.hpp"
 
 namespace polycrack {
 
@@ -24,7 +24,7 @@ class OutputDirectoryError : public std::runtime_error {
 void prepareOutputDirectory(const std::filesystem::path& dir, bool force);
 
 // series.csv: one row per output interval, one column per channel of the test's series, in the
-// series' order, headed by the channel names (the compression test's: sim/compression_test.hpp,
+// series' order, headed by the channel names (the compression test's: experiments/lab_test.hpp,
 // compressionChannels(); docs/config.md lists them).
 void writeSeries(const std::filesystem::path& file, const Series& series);
 
@@ -39,7 +39,7 @@ struct RunFigures {
   std::string endReason;
   std::string message;  // instability or interruption message, empty otherwise
 };
-nlohmann::json makeSummary(const CompressionTest& test, const RunFigures& figures, const nlohmann::json& config,
+nlohmann::json makeSummary(const LabTest& test, const RunFigures& figures, const nlohmann::json& config,
                            std::size_t subParticles);
 void writeJson(const std::filesystem::path& file, const nlohmann::json& json);
 

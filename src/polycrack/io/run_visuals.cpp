@@ -157,7 +157,7 @@ void RunVisuals::writeCrackPicture(const System& s, const StateSnapshot& snap, c
   writePicture(dir_ / "pictures" / file, scene);
 }
 
-void RunVisuals::writeCrackPictures(const CompressionTest& test) {
+void RunVisuals::writeCrackPictures(const LabTest& test) {
   const System& s = test.system();
   const auto describe = [&](const char* what, const StateSnapshot& snap) {
     char b[200];
@@ -212,7 +212,7 @@ void RunVisuals::writeFieldPicture(const System& s, const StateSnapshot& snap, c
   }
 }
 
-void RunVisuals::writeFieldPictures(const CompressionTest& test) {
+void RunVisuals::writeFieldPictures(const LabTest& test) {
   const System& s = test.system();
   if (test.peakSnapshot().valid()) writeFieldPicture(s, test.peakSnapshot(), "peak", "at the peak");
   if (test.postPeakSnapshot().valid()) writeFieldPicture(s, test.postPeakSnapshot(), "post_peak", "post-peak");

@@ -20,7 +20,7 @@
 
 #include "polycrack/analysis/rve_fields.hpp"
 #include "polycrack/io/pvd_collection.hpp"
-#include "polycrack/sim/compression_test.hpp"
+#include "polycrack/experiments/lab_test.hpp"
 #include "polycrack/sim/parameters.hpp"
 #include "polycrack/specimen/specimen.hpp"
 
@@ -35,10 +35,10 @@ class RunVisuals {
   void writeFrame(const System& system, double time_s, const std::string& tag);
   // Crack patterns at the peak, in the post-peak branch (if reached) and at the end, then the
   // field maps of the same three states (writeFieldPictures).
-  void writeCrackPictures(const CompressionTest& test);
+  void writeCrackPictures(const LabTest& test);
   // sigma_yy and eps_xx maps at the peak, in the post-peak branch (if reached) and at the end,
   // from the RVE fields the snapshots carry.
-  void writeFieldPictures(const CompressionTest& test);
+  void writeFieldPictures(const LabTest& test);
   // Runs plot_run.py DIR with /usr/bin/python3 (io/plot_process: no shell); when it fails, prints
   // a warning with the script's own reason (does not fail).
   void writePlots();

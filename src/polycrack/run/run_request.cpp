@@ -42,7 +42,7 @@ RunReport badInput(std::string message) {
 }
 
 RunReport runPrepared(const fs::path& dir, const SimulationParameters& parameters, const Specimen& specimen,
-                      CompressionTest& test, RunVisuals& visuals, RunControl control, const RunHooks& hooks) {
+                      LabTest& test, RunVisuals& visuals, RunControl control, const RunHooks& hooks) {
   const RunOutcome outcome = runToEnd(dir, parameters, specimen, test, visuals, control);
   if (hooks.onEnd) hooks.onEnd(test, outcome);
   RunReport report;
@@ -68,7 +68,7 @@ RunReport runConfig(const RunRequest& request, const RunHooks& hooks) {
     return badInput(std::string(e.what()) + (resumable ? "; to continue its interrupted run: polycrack resume " + dir.string() : ""));
   }
   writeFileAtomically(dir / "config.toml", parametersToToml(parameters));
-  CompressionTest test(parameters, specimen);
+  LabTest test(parameters, specimen);
   if (hooks.onStart) hooks.onStart(test, specimen, threads);
   RunVisuals visuals(dir, specimen, parameters);
   visuals.writeSpecimen(test.system());
@@ -101,7 +101,7 @@ RunReport resumeRun(const fs::path& dir, int threadsOption, const RunHooks& hook
     return badInput(file.string() + ": " + e.what());
   }
   const int threads = applyThreads(parameters, threadsOption);
-  CompressionTest test(parameters, specimen);
+  LabTest test(parameters, specimen);
   CheckpointRunInfo info;
   try {
     info = restoreCheckpoint(checkpoint, test);

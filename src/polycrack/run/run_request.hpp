@@ -24,9 +24,9 @@ struct RunHooks {
   RunControl control;  // the stop flag, onRow and plots (threads and wallSecondsBefore are set here)
   // After the run directory is ready and the test is built, before the first step (the command
   // line installs its signal handlers and prints the specimen and the time step). May be empty.
-  std::function<void(const CompressionTest&, const Specimen&, int threads)> onStart;
+  std::function<void(const LabTest&, const Specimen&, int threads)> onStart;
   // After the run has ended and its outputs are written (the command line prints its summary).
-  std::function<void(const CompressionTest&, const RunOutcome&)> onEnd;
+  std::function<void(const LabTest&, const RunOutcome&)> onEnd;
 };
 
 struct RunReport {

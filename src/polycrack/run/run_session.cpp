@@ -13,7 +13,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // Writes every output of the run as it stands (also after an interruption or instability).
-void writeRunOutputs(const fs::path& dir, const CompressionTest& test, const SimulationParameters& parameters,
+void writeRunOutputs(const fs::path& dir, const LabTest& test, const SimulationParameters& parameters,
                      const Specimen& specimen, const RunFigures& figures, RunVisuals& visuals, bool plots) {
   writeSeries(dir / "series.csv", test.series());
   writeBreaks(dir / "breaks.csv", test.system().breaks);
@@ -34,7 +34,7 @@ double peakResidentMemoryMib() {
 }
 
 RunOutcome runToEnd(const fs::path& dir, const SimulationParameters& parameters, const Specimen& specimen,
-                    CompressionTest& test, RunVisuals& visuals, const RunControl& control) {
+                    LabTest& test, RunVisuals& visuals, const RunControl& control) {
   const fs::path checkpointFile = dir / kCheckpointFileName;
   const std::int64_t vtkEvery = parameters.output.vtkEvery;
   const std::int64_t checkpointEvery = parameters.output.checkpointEvery;

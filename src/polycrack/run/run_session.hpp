@@ -12,7 +12,7 @@
 #include "polycrack/io/run_directory.hpp"
 #include "polycrack/io/run_visuals.hpp"
 #include "polycrack/run/run_status.hpp"
-#include "polycrack/sim/compression_test.hpp"
+#include "polycrack/experiments/lab_test.hpp"
 #include "polycrack/sim/parameters.hpp"
 #include "polycrack/specimen/specimen.hpp"
 
@@ -23,7 +23,7 @@ struct RunControl {
   // the current output interval with kRunInterrupted and a checkpoint. May be null.
   const volatile std::sig_atomic_t* stop = nullptr;
   // Called after every series row (a progress bar). May be empty.
-  std::function<void(const CompressionTest&)> onRow;
+  std::function<void(const LabTest&)> onRow;
   bool plots = true;               // draw the matplotlib plots at the end
   int threads = 1;                 // reported in summary.json
   double wallSecondsBefore = 0.0;  // wall time of the runs before a resume [s]
@@ -39,7 +39,7 @@ struct RunOutcome {
 // instability the test is restored to the last good state, whose outputs and checkpoint are
 // written. Throws what the writers throw (std::runtime_error: an output could not be written).
 RunOutcome runToEnd(const std::filesystem::path& dir, const SimulationParameters& parameters,
-                    const Specimen& specimen, CompressionTest& test, RunVisuals& visuals, const RunControl& control);
+                    const Specimen& specimen, LabTest& test, RunVisuals& visuals, const RunControl& control);
 
 // Peak resident memory of this process so far [MiB]: getrusage's ru_maxrss (KiB on Linux).
 double peakResidentMemoryMib();

@@ -91,7 +91,7 @@ VirtualTestRun runVirtualTest(SimulationParameters parameters, const Calibration
   parameters.output.every = std::max<std::int64_t>(1, std::llround(rowTime / timeStep));
 
   const auto start = std::chrono::steady_clock::now();
-  CompressionTest test(parameters, specimen);
+  LabTest test(parameters, specimen);
   POLYCRACK_ASSERT(test.system().timeStep == timeStep, "the test's time step is the one predicted");
   bool running = true;
   while (running) {
@@ -170,7 +170,7 @@ CalibrationResult calibrate(const SimulationParameters& parameters, const Calibr
   result.maxSteps = parameters.run.maxSteps;
   result.discDiameter = options.discDiameter * parameters.specimen.particleSize;
   const auto observe = [&](const char* name) {
-    return TestObserver([&observer, name](const CompressionTest& test) {
+    return TestObserver([&observer, name](const LabTest& test) {
       if (observer) observer(name, test);
     });
   };

@@ -1,7 +1,7 @@
 #pragma once
 // Calibration: small virtual laboratory tests that turn the micro parameters of a config
 // ([material], [bonds], specimen.particle_size, disorder, seed) into the macroscopic properties a
-// user matches to a concrete (docs/calibration.md). Both tests are CompressionTest runs (the same
+// user matches to a concrete (docs/calibration.md). Both tests are LabTest runs (the same
 // platens, gauges and end criteria as `polycrack run`) on specimens of their own:
 //   1. uniaxial compression of a square of side compressionSide * a: Young's modulus E and the
 //      Poisson-like ratio nu from a linear fit over the elastic window, the compressive strength
@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "polycrack/sim/compression_test.hpp"
+#include "polycrack/experiments/lab_test.hpp"
 #include "polycrack/sim/parameters.hpp"
 
 namespace polycrack {
@@ -34,7 +34,7 @@ struct CalibrationOptions {
 };
 
 // One virtual test as it ran. Its load and its peak are those of every run (the channel load_N of
-// sim/compression_test.hpp): the load of a row is the interval mean of the two platens' mean
+// experiments/lab_test.hpp): the load of a row is the interval mean of the two platens' mean
 // load, the peak the largest row.
 struct VirtualTestRun {
   Series series;                    // the test's channels (compressionChannels())
@@ -110,10 +110,10 @@ SimulationParameters brazilianTestParameters(const SimulationParameters& base, c
 // horizontal chords of length flatWidth * diameter at the top and the bottom (loading flats).
 std::vector<Vec2> flattenedDiscOutline(Vec2 centre, double diameter, double flatWidth, int sides);
 
-// Generates the specimen of `parameters` and runs its CompressionTest to its end, one series row
+// Generates the specimen of `parameters` and runs its LabTest to its end, one series row
 // per strainPerRow of platen travel over the specimen height; `onRow` (may be empty) is called
 // after every row. Throws SpecimenError if the specimen cannot be generated.
-using TestObserver = std::function<void(const CompressionTest&)>;
+using TestObserver = std::function<void(const LabTest&)>;
 VirtualTestRun runVirtualTest(SimulationParameters parameters, const CalibrationOptions& options,
                               const TestObserver& onRow);
 
@@ -128,7 +128,7 @@ double brazilianTensileStrength(double peakLoad, double diameter, double thickne
 // Both tests and the evaluation. `observer(testName, test)` is called after every series row
 // ("compression", then "brazilian"); the Brazilian test is skipped when the compression test
 // became unstable.
-using CalibrationObserver = std::function<void(const char* testName, const CompressionTest&)>;
+using CalibrationObserver = std::function<void(const char* testName, const LabTest&)>;
 CalibrationResult calibrate(const SimulationParameters& parameters, const CalibrationOptions& options,
                             const CalibrationObserver& observer);
 

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "polycrack/analysis/roc.hpp"
-#include "polycrack/sim/compression_test.hpp"
+#include "polycrack/experiments/lab_test.hpp"
 
 namespace polycrack {
 
@@ -12,8 +12,8 @@ ForesightResult foresightStudy(const SimulationParameters& parameters, const Spe
                                double loadFraction, std::span<const std::uint32_t> brokenBonds) {
   ForesightResult result;
   result.loadFraction = loadFraction;
-  CompressionTest test(parameters, specimen);
-  // Loads are positive in compression (channel load_N, sim/compression_test.hpp).
+  LabTest test(parameters, specimen);
+  // Loads are positive in compression (channel load_N, experiments/lab_test.hpp).
   const double threshold = loadFraction * peakLoad;
   const auto atThreshold = [&] { return !test.series().empty() && test.series().last(channel::kLoad) >= threshold; };
   bool reached = false;

@@ -1,10 +1,11 @@
-#include "polycrack/sim/compression_test.hpp"
+#include "polycrack/experiments/lab_test.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
+#include <string>
 
-#include "polycrack/sim/body_control.hpp"
 #include "polycrack/sim/energy_balance.hpp"
 #include "polycrack/sim/step.hpp"
 #include "polycrack/sim/system_builder.hpp"
@@ -23,89 +24,46 @@ const char* endReasonName(EndReason reason) {
   return "unknown";
 }
 
-std::vector<Channel> compressionChannels() {
-  return {
-      {channel::kTime, "time [s]"},
-      {channel::kDisplacement, "upper platen travel, downwards positive [m]"},
-      {channel::kLoad, "(load_upper_N + load_lower_N) / 2, compression positive [N]"},
-      {channel::kStress, "load / (specimen width * thickness), compression positive [Pa]"},
-      {channel::kStrainLong, "longitudinal band gauge, negative in compression [-]"},
-      {channel::kStrainLat, "lateral band gauge [-]"},
-      {channel::kStrainRatio, "-strain_lat / strain_long [-]"},
-      {channel::kBrokenBars, "bonds broken since the start [count]"},
-      {channel::kKineticEnergy, "kinetic energy of the particles [J]"},
-      {channel::kContacts, "active particle-particle and particle-body contacts [count]"},
-      {channel::kStep, "time steps since the start [count]"},
-      {channel::kLoadLower, "interval mean of the particles' force on the lower platen, downwards [N]"},
-      {channel::kStrainLongPlaten, "-displacement / initial height [-]"},
-      {channel::kStrainRatioRve, "-<eps_xx> / <eps_yy> of the RVE strains over the central gauge region [-], NaN when none"},
-      {channel::kLoadUpper, "interval mean of the particles' force on the upper platen, upwards [N]"},
-  };
-}
+LabTest::LabTest(const SimulationParameters& parameters, const Specimen& specimen)
+    : LabTest(parameters, specimen, makeExperiment(parameters)) {}
 
-namespace {
-
-// Platen: a rectangle three specimen widths wide (the specimen may spread sideways) and half a
-// specimen height thick, its inner face on the line y = face.
-ConvexPolygon platenPolygon(double xCentre, double width, double face, double thickness, bool below) {
-  const double x0 = xCentre - 1.5 * width, x1 = xCentre + 1.5 * width;
-  const double y0 = below ? face - thickness : face, y1 = below ? face : face + thickness;
-  ConvexPolygon p;
-  p.push({x0, y0});
-  p.push({x1, y0});
-  p.push({x1, y1});
-  p.push({x0, y1});
-  return p;
-}
-
-}  // namespace
-
-CompressionTest::CompressionTest(const SimulationParameters& parameters, const Specimen& specimen)
-    : parameters_(parameters), system_(buildSystem(specimen, parameters)), series_(compressionChannels()) {
+LabTest::LabTest(const SimulationParameters& parameters, const Specimen& specimen,
+                 std::unique_ptr<Experiment> experiment)
+    : parameters_(parameters),
+      experiment_(std::move(experiment)),
+      system_(buildSystem(specimen, parameters)),
+      series_(experiment_->channels()) {
+  experiment_->assemble(system_, specimen);
+  reactionBefore_.resize(system_.bodies.size());
+  displacementBefore_.resize(system_.bodies.size());
+  intervalSample_.resize(experiment_->intervalQuantities());
+  intervalSum_.resize(experiment_->intervalQuantities());
+  row_.resize(series_.channelCount());
   Vec2 lo = specimen.outline[0], hi = specimen.outline[0];
   for (const Vec2& v : specimen.outline) {
     lo.x = std::min(lo.x, v.x); lo.y = std::min(lo.y, v.y);
     hi.x = std::max(hi.x, v.x); hi.y = std::max(hi.y, v.y);
   }
-  width_ = hi.x - lo.x;
-  initialHeight_ = hi.y - lo.y;
-  const double xCentre = 0.5 * (lo.x + hi.x);
-  const double platenThickness = 0.5 * initialHeight_;
-  // The rig: a fixed lower platen and an upper platen at the prescribed speed (sim/body.hpp).
-  Body lower, upper;
-  lower.name = "lower_platen";
-  lower.polygon = platenPolygon(xCentre, width_, lo.y, platenThickness, true);
-  lower.axis = {0.0, 1.0};
-  lower.control.kind = BodyControlKind::Fixed;
-  upper.name = "upper_platen";
-  upper.polygon = platenPolygon(xCentre, width_, hi.y, platenThickness, false);
-  upper.axis = {0.0, -1.0};
-  upper.control.kind = BodyControlKind::Velocity;
-  upper.control.velocity = {0.0, -parameters.loading.velocity};
-  for (Body* platen : {&lower, &upper}) {
-    platen->friction = parameters.loading.platenFriction;
-    platen->shearStiffness = parameters.loading.platenShearStiffness;
-  }
-  system_.bodies = {lower, upper};
-  updateBodyControls(system_);
-  // Gauge bands two particle sizes deep (at least 5 % of the specimen size).
-  const double band = std::max(2.0 * parameters.specimen.particleSize, 0.05 * std::min(width_, initialHeight_));
-  gauges_ = makeGaugeBands(system_, lo, hi, band);
   rve_ = RveAnalysis(system_, specimen.outline, rveRadius(parameters));
   rveGauge_ = centralParticles(system_, lo, hi, 0.5);
-  reactionBefore_.resize(system_.bodies.size());
-  displacementBefore_.resize(system_.bodies.size());
   system_.timeStep = stableTimeStep(system_, parameters.run.timeStepSafety);
   computeForces(system_);
   rve_.evaluate(system_, &fields_);
 }
 
-StateSnapshot CompressionTest::snapshot(const std::string& label) const {
+std::size_t LabTest::bodyIndex(std::string_view name) const {
+  for (std::size_t b = 0; b < system_.bodies.size(); ++b) {
+    if (system_.bodies[b].name == name) return b;
+  }
+  throw std::out_of_range("the test has no body '" + std::string(name) + "'");
+}
+
+StateSnapshot LabTest::snapshot(const std::string& label) const {
   StateSnapshot s;
   s.label = label;
   s.step = system_.stepCount;
   s.time = system_.time;
-  s.load = series_.empty() ? instantaneousLoad() : series_.last(channel::kLoad);
+  s.load = series_.empty() ? experiment_->instantaneousLoad(system_) : series_.last(channel::kLoad);
   s.position = system_.position;
   s.angle = system_.angle;
   s.velocity = system_.velocity;
@@ -116,35 +74,7 @@ StateSnapshot CompressionTest::snapshot(const std::string& label) const {
   return s;
 }
 
-double CompressionTest::instantaneousLoad() const {
-  return 0.5 * (system_.bodies[wallUpper()].reaction.y - system_.bodies[wallLower()].reaction.y);
-}
-
-void CompressionTest::measure(double loadUpper, double loadLower) {
-  const System& s = system_;
-  const double displacement = -s.bodies[wallUpper()].displacement.y;
-  const double load = 0.5 * (loadUpper + loadLower);
-  const GaugeStrains g = measureGauges(s, gauges_);
-  // In the order of compressionChannels().
-  const double row[] = {s.time,
-                        displacement,
-                        load,
-                        load / (width_ * s.thickness),
-                        g.longitudinal,
-                        g.lateral,
-                        g.ratio,
-                        static_cast<double>(s.breaks.size()),
-                        kineticEnergy(s),
-                        static_cast<double>(s.contacts.activeCount),
-                        static_cast<double>(s.stepCount),
-                        loadLower,
-                        -displacement / initialHeight_,
-                        rveStrainRatio(fields_, rveGauge_),
-                        loadUpper};
-  series_.append(row);
-}
-
-bool CompressionTest::checkStability() {
+bool LabTest::checkStability() {
   const System& s = system_;
   char buffer[400];
   for (std::uint32_t i = 0; i < s.particleCount(); ++i) {
@@ -163,7 +93,7 @@ bool CompressionTest::checkStability() {
   // Runaway kinetic energy: far above the energy put in (energy_balance.hpp).
   const double kinetic = kineticEnergy(s);
   const double startFloor = 0.5 * totalMass(s) * parameters_.loading.velocity * parameters_.loading.velocity;
-  const double input = platenWork_ + externalLoadWork(s);
+  const double input = bodyWork_ + externalLoadWork(s);
   if (!(kinetic <= kMaxKineticEnergyRatio * (std::max(input, 0.0) + startFloor))) {
     double speed = 0.0;
     const std::uint32_t i = mostEnergeticParticle(s, &speed);
@@ -203,7 +133,7 @@ bool CompressionTest::checkStability() {
   return true;
 }
 
-double CompressionTest::progress() const {
+double LabTest::progress() const {
   if (series_.empty()) return 0.0;
   double p = std::max(series_.last(channel::kDisplacement) / parameters_.run.maxDisplacement,
                       series_.last(channel::kStep) / static_cast<double>(parameters_.run.maxSteps));
@@ -216,12 +146,13 @@ double CompressionTest::progress() const {
   return std::clamp(p, 0.0, 1.0);
 }
 
-bool CompressionTest::advance() {
+bool LabTest::advance() {
   if (endReason_ != EndReason::Running) return false;
   const RunParameters& run = parameters_.run;
   const std::int64_t steps = std::min(parameters_.output.every, run.maxSteps - system_.stepCount);
-  // The platens' loads summed over the interval (a load cell's average; docs/model.md section 7).
-  double upperSum = 0.0, lowerSum = 0.0;
+  // The experiment's interval quantities (the platens' loads) summed over the interval (a load
+  // cell's average; docs/model.md section 7).
+  std::fill(intervalSum_.begin(), intervalSum_.end(), 0.0);
   for (std::int64_t n = 0; n < steps; ++n) {
     const std::size_t breaksBefore = system_.breaks.size();
     for (std::size_t b = 0; b < system_.bodies.size(); ++b) {
@@ -231,12 +162,15 @@ bool CompressionTest::advance() {
     step(system_);
     for (std::size_t b = 0; b < system_.bodies.size(); ++b) {
       const Body& body = system_.bodies[b];
-      platenWork_ += wallStepWork(reactionBefore_[b], body.reaction, displacementBefore_[b], body.displacement);
+      bodyWork_ += wallStepWork(reactionBefore_[b], body.reaction, displacementBefore_[b], body.displacement);
     }
-    upperSum += system_.bodies[wallUpper()].reaction.y;
-    lowerSum -= system_.bodies[wallLower()].reaction.y;
+    experiment_->sampleInterval(system_, intervalSample_);
+    for (std::size_t q = 0; q < intervalSum_.size(); ++q) intervalSum_[q] += intervalSample_[q];
     // Breaks of this step happened under the load of this step.
-    for (std::size_t b = breaksBefore; b < system_.breaks.size(); ++b) system_.breaks[b].load = instantaneousLoad();
+    if (system_.breaks.size() > breaksBefore) {
+      const double load = experiment_->instantaneousLoad(system_);
+      for (std::size_t b = breaksBefore; b < system_.breaks.size(); ++b) system_.breaks[b].load = load;
+    }
   }
   if (!checkStability()) {
     endReason_ = EndReason::Unstable;
@@ -244,7 +178,9 @@ bool CompressionTest::advance() {
   }
   rve_.evaluate(system_, &fields_);
   const double stepsInInterval = static_cast<double>(steps);
-  measure(upperSum / stepsInInterval, lowerSum / stepsInInterval);
+  for (double& sum : intervalSum_) sum /= stepsInInterval;  // the interval means
+  experiment_->measure(system_, MeasurementContext{fields_, rveGauge_}, intervalSum_, row_);
+  series_.append(row_);
   const std::size_t rowIndex = series_.rowCount() - 1;
   const std::size_t loadChannel = series_.channel(channel::kLoad);
   const double load = series_.at(rowIndex, loadChannel);

@@ -1,13 +1,14 @@
-// CompressionTest::saveState / loadState (checkpoints, io/checkpoint). Saved: the System's
+// LabTest::saveState / loadState (checkpoints, io/checkpoint). Saved: the System's
 // evolving state (sim/system_state), the series (its channel names and rows), the peak row, the end reason and the
 // instability report, the RVE fields of the last row, the three snapshots of the pictures and
-// the platen work of the kinetic-energy guard. Not saved, because the constructor rebuilds them
-// bit for bit from the same parameters and specimen: the parameters, the gauge bands, the RVE
-// analysis and its central gauge region, the specimen's height and width.
+// the bodies' work of the kinetic-energy guard. Not saved, because the constructor rebuilds them
+// bit for bit from the same parameters and specimen: the parameters, the experiment (its
+// bodies' constant data, gauge bands, specimen size), the RVE analysis and its central gauge
+// region.
 #include <string>
 
 #include "polycrack/core/binary_stream.hpp"
-#include "polycrack/sim/compression_test.hpp"
+#include "polycrack/experiments/lab_test.hpp"
 #include "polycrack/sim/system_state.hpp"
 
 namespace polycrack {
@@ -83,7 +84,7 @@ void loadSnapshot(BinaryReader& in, StateSnapshot* s, std::size_t particles, std
 
 }  // namespace
 
-void CompressionTest::saveState(BinaryWriter& out) const {
+void LabTest::saveState(BinaryWriter& out) const {
   const std::size_t section = out.beginSection(kTestTag);
   saveSystemState(out, system_);
   series_.save(out);
@@ -95,11 +96,11 @@ void CompressionTest::saveState(BinaryWriter& out) const {
   saveFields(out, fields_);
   saveSnapshot(out, peakSnapshot_);
   saveSnapshot(out, postPeakSnapshot_);
-  out.f64(platenWork_);
+  out.f64(bodyWork_);
   out.endSection(section);
 }
 
-void CompressionTest::loadState(BinaryReader& outer) {
+void LabTest::loadState(BinaryReader& outer) {
   BinaryReader in = outer.section(kTestTag, "TEST");
   loadSystemState(in, system_);
   const std::size_t particles = system_.particleCount(), bonds = system_.bonds.size();
@@ -115,7 +116,7 @@ void CompressionTest::loadState(BinaryReader& outer) {
   loadFields(in, &fields_, particles);
   loadSnapshot(in, &peakSnapshot_, particles, bonds);
   loadSnapshot(in, &postPeakSnapshot_, particles, bonds);
-  platenWork_ = in.f64();
+  bodyWork_ = in.f64();
   in.expectEnd();
 }
 

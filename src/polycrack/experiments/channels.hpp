@@ -1,0 +1,28 @@
+#pragma once
+// The names of the measurement channels (sim/series.hpp) that the tests record and the writers,
+// the summary and the pictures read. A name carries its unit. Signs: loads and nominal stresses
+// are positive in compression for the compression test (what a testing machine reports);
+// strains, like the RVE stresses and strains, are positive in tension (mechanics).
+namespace polycrack::channel {
+
+// Every test: the clock, the moving body's travel, the test's load (the peak is the row of the
+// largest load_N), the damage and the state.
+inline constexpr const char* kTime = "time_s";
+inline constexpr const char* kDisplacement = "displacement_m";
+inline constexpr const char* kLoad = "load_N";
+inline constexpr const char* kStress = "stress_Pa";
+inline constexpr const char* kBrokenBars = "broken_bars";
+inline constexpr const char* kKineticEnergy = "kinetic_energy_J";
+inline constexpr const char* kContacts = "contacts";
+inline constexpr const char* kStep = "step";
+
+// Compression (experiments/compression.hpp).
+inline constexpr const char* kStrainLong = "strain_long";
+inline constexpr const char* kStrainLat = "strain_lat";
+inline constexpr const char* kStrainRatio = "strain_ratio";
+inline constexpr const char* kLoadLower = "load_lower_N";
+inline constexpr const char* kStrainLongPlaten = "strain_long_platen";
+inline constexpr const char* kStrainRatioRve = "strain_ratio_rve";
+inline constexpr const char* kLoadUpper = "load_upper_N";
+
+}  // namespace polycrack::channel
