@@ -6,6 +6,7 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 
 #include "polycrack/io/checkpoint.hpp"
 #include "polycrack/io/config.hpp"
@@ -131,6 +132,17 @@ int reportOf(const RunReport& report) {
 }
 
 }  // namespace
+
+RunHooks quietRunHooks(const fs::path& dir, bool plots) {
+  installSignalHandlers(true);
+  const auto terminal = std::make_shared<Terminal>(true);
+  RunHooks hooks = terminalHooks(*terminal, dir, plots);
+  // onStart owns the Terminal that onRow and onEnd refer to: it lives as long as the hooks.
+  hooks.onStart = [terminal](const CompressionTest& test, const Specimen&, int) {
+    terminal->progress.setBaseline(test.progress(), test.system().stepCount);
+  };
+  return hooks;
+}
 
 int checkConfig(const RunOptions& o) {
   SimulationParameters parameters;

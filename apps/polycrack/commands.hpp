@@ -1,11 +1,13 @@
 #pragma once
 // The subcommands of the polycrack command line.
+#include <filesystem>
 #include <string>
 #include <vector>
 
 #include "polycrack/run/run_status.hpp"
 
 namespace polycrack {
+struct RunHooks;
 struct SimulationParameters;
 struct Specimen;
 }  // namespace polycrack
@@ -36,6 +38,10 @@ bool loadInput(const RunOptions& options, SimulationParameters* parameters, Spec
 int applyThreads(SimulationParameters& parameters, int threadsOption);
 
 int runCompressionTest(const RunOptions& options);
+// The hooks of a run into `dir` as `polycrack run --quiet` has them (an ensemble's realisation):
+// the signal handlers (installed here) as the stop flag, `plots`, and on stderr the message of an
+// unstable run.
+RunHooks quietRunHooks(const std::filesystem::path& dir, bool plots);
 int generateSpecimenFiles(const RunOptions& options);
 int checkConfig(const RunOptions& options);
 // `polycrack resume DIR`: options.out is DIR; threads and quiet as for run.

@@ -1,0 +1,27 @@
+#pragma once
+// The foresight study of an ensemble's realisations (`--foresight-load F`, sim/foresight.hpp,
+// docs/ensembles.md) on their run directories: runs/<name>/foresight.json per completed
+// realisation, and in DIR foresight.csv and foresight_statistics.csv.
+#include <filesystem>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "polycrack/io/ensemble_results.hpp"
+#include "polycrack/run/ensemble_plan.hpp"
+
+namespace polycrack {
+
+// The study of the completed run in `runDir` at `loadFraction` (0, 1], into runDir/foresight.json,
+// unless that already holds the same load fraction; `threads` > 0 sets OpenMP's thread count.
+// Returns "" or the warning line (a failed study is a warning: the realisation itself is done).
+std::string ensureForesight(const std::filesystem::path& runDir, double loadFraction, int threads);
+
+// foresight.csv (one row per completed realisation with a foresight.json: seed, [swept value,]
+// load_fraction, step, load_N, particles, positives, auc_eps_xx, run) and foresight_statistics.csv
+// (per swept value: realisations, auc_mean, auc_std, auc_min, auc_max) in `ensembleDir`, from the
+// records of `finished`. Returns the AUC statistics per swept value, in plan order.
+std::vector<SampleStatistics> writeForesightTables(const std::filesystem::path& ensembleDir, const EnsemblePlan& plan,
+                                                   std::span<const RealisationRecord> finished);
+
+}  // namespace polycrack
