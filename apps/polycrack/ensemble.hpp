@@ -2,8 +2,10 @@
 // `polycrack ensemble CONFIG.toml --seeds A-B [--sweep section.key=v1,v2,...] --out DIR`: many
 // realisations of one compression test (seed x swept value), spread over MPI ranks with dynamic
 // work sharing (work_sharing.hpp), each in its own run directory DIR/runs/<value>_seed<k>/ made by
-// the same code as `polycrack run`, then the aggregates in DIR (io/ensemble_results.hpp) and the
-// pictures (scripts/plot_ensemble.py). docs/ensembles.md.
+// the same code as `polycrack run`, then the aggregates in DIR and the pictures
+// (scripts/plot_ensemble.py). The plan, the restart, the runs and the aggregation are the
+// library's (run/ensemble_plan.hpp, run/ensemble_run.hpp); this program adds the options, the
+// transport and the messages. docs/ensembles.md.
 #include <string>
 #include <vector>
 
