@@ -137,7 +137,7 @@ RunHooks quietRunHooks(const fs::path& dir, bool plots) {
   const auto terminal = std::make_shared<Terminal>(true);
   RunHooks hooks = terminalHooks(*terminal, dir, plots);
   // onStart owns the Terminal that onRow and onEnd refer to: it lives as long as the hooks.
-  hooks.onStart = [terminal](const CompressionTest& test, const Specimen&, int) {
+  hooks.onStart = [terminal](const LabTest& test, const Specimen&, int) {
     terminal->progress.setBaseline(test.progress(), test.system().stepCount);
   };
   return hooks;
@@ -169,7 +169,7 @@ int generateSpecimenFiles(const RunOptions& o) {
   return kExitDone;
 }
 
-int runCompressionTest(const RunOptions& o) {
+int runLabTest(const RunOptions& o) {
   // From here on a signal stops the run cleanly (at step 0 if it comes during the set-up); bad
   // input still ends with status 2 and writes nothing.
   installSignalHandlers(o.quiet);
@@ -186,7 +186,7 @@ int runCompressionTest(const RunOptions& o) {
   return reportOf(runConfig({o.config, dir, o.overrides, o.threads, o.force}, hooks));
 }
 
-int resumeCompressionTest(const RunOptions& o) {
+int resumeLabTest(const RunOptions& o) {
   installSignalHandlers(o.quiet);
   const fs::path dir = o.out;
   Terminal terminal(o.quiet);

@@ -37,7 +37,7 @@ bool loadInput(const RunOptions& options, SimulationParameters* parameters, Spec
 // Applies --threads (over run.threads) to OpenMP; returns the thread count used.
 int applyThreads(SimulationParameters& parameters, int threadsOption);
 
-int runCompressionTest(const RunOptions& options);
+int runLabTest(const RunOptions& options);
 // The hooks of a run into `dir` as `polycrack run --quiet` has them (an ensemble's realisation):
 // the signal handlers (installed here) as the stop flag, `plots`, and on stderr the message of an
 // unstable run.
@@ -45,7 +45,7 @@ RunHooks quietRunHooks(const std::filesystem::path& dir, bool plots);
 int generateSpecimenFiles(const RunOptions& options);
 int checkConfig(const RunOptions& options);
 // `polycrack resume DIR`: options.out is DIR; threads and quiet as for run.
-int resumeCompressionTest(const RunOptions& options);
+int resumeLabTest(const RunOptions& options);
 // `polycrack calibrate CONFIG`: the virtual laboratory tests (calibrate.cpp, docs/calibration.md).
 int calibrateMaterial(const RunOptions& options);
 

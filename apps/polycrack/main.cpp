@@ -96,10 +96,10 @@ int main(int argc, char** argv) {
     return kExitBadInput;
   }
   try {
-    if (runCommand->parsed()) return runCompressionTest(run);
+    if (runCommand->parsed()) return runLabTest(run);
     if (generateCommand->parsed()) return generateSpecimenFiles(generate);
     if (checkCommand->parsed()) return checkConfig(check);
-    if (resumeCommand->parsed()) return resumeCompressionTest(resume);
+    if (resumeCommand->parsed()) return resumeLabTest(resume);
     if (calibrateCommand->parsed()) return calibrateMaterial(calibrate);
     if (ensembleCommand->parsed()) return runEnsemble(ensemble);
   } catch (const std::exception& e) {
