@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-#include "polycrack/io/config.hpp"
+#include "polycrack/io/config/config.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view input(reinterpret_cast<const char*>(data), size);

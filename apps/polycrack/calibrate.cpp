@@ -1,5 +1,5 @@
 // `polycrack calibrate CONFIG.toml [--out DIR] [--set k=v]... [--threads N] [--quiet]`: the
-// virtual laboratory tests of sim/calibration on the micro parameters of CONFIG, the table of the
+// virtual laboratory tests of studies/calibration on the micro parameters of CONFIG, the table of the
 // macroscopic properties on stdout, calibration.json and the two test series in DIR
 // (docs/calibration.md).
 #include <chrono>
@@ -10,10 +10,10 @@
 #include <system_error>
 
 #include "commands.hpp"
-#include "polycrack/io/calibration_report.hpp"
-#include "polycrack/io/config.hpp"
-#include "polycrack/io/config_keys.hpp"
-#include "polycrack/sim/calibration.hpp"
+#include "polycrack/io/reports/calibration_report.hpp"
+#include "polycrack/io/config/config.hpp"
+#include "polycrack/io/config/config_keys.hpp"
+#include "polycrack/studies/calibration.hpp"
 #include "polycrack/specimen/generator.hpp"
 #include "progress.hpp"
 

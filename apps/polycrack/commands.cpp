@@ -8,10 +8,10 @@
 #include <filesystem>
 #include <memory>
 
-#include "polycrack/io/checkpoint.hpp"
-#include "polycrack/io/config.hpp"
-#include "polycrack/io/run_directory.hpp"
-#include "polycrack/io/run_visuals.hpp"
+#include "polycrack/io/checkpoint/checkpoint.hpp"
+#include "polycrack/io/config/config.hpp"
+#include "polycrack/io/reports/run_directory.hpp"
+#include "polycrack/io/reports/run_visuals.hpp"
 #include "polycrack/run/run_request.hpp"
 #include "polycrack/experiments/lab_test.hpp"
 #include "polycrack/sim/system_builder.hpp"

@@ -23,7 +23,7 @@ struct EnsembleOptions {
   std::vector<std::string> overrides;   // --set for every realisation
   int threads = 0;                      // OpenMP threads per realisation; 0: cores / processes on the machine
   double cellSize = 0.0;                // [m] cell of the crack-probability map; 0: specimen.particle_size
-  double foresightLoad = 0.0;           // F of the foresight study (sim/foresight.hpp); 0: none
+  double foresightLoad = 0.0;           // F of the foresight study (studies/foresight.hpp); 0: none
   bool quiet = false;
   bool noPlots = false;
 };

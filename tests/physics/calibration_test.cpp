@@ -1,7 +1,7 @@
-// The virtual laboratory tests of `polycrack calibrate` (sim/calibration) against closed forms:
+// The virtual laboratory tests of `polycrack calibrate` (studies/calibration) against closed forms:
 // the modulus of the regular square lattice, its zero lateral ratio, the scaling of E with the
 // stiffnesses, the elastic-window fit and the Brazilian formula (docs/calibration.md).
-#include "polycrack/sim/calibration.hpp"
+#include "polycrack/studies/calibration.hpp"
 
 #include <gtest/gtest.h>
 

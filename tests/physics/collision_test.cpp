@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "polycrack/sim/step.hpp"
-#include "polycrack/sim/system.hpp"
+#include "polycrack/model/system.hpp"
 #include "support/scenes.hpp"
 
 namespace polycrack {

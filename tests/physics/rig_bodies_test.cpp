@@ -1,4 +1,4 @@
-// The test rig's bodies behave as their controls say (sim/body.hpp, sim/body_control): a servo
+// The test rig's bodies behave as their controls say (model/body.hpp, sim/body_control): a servo
 // holds a constant force on an elastic block once reached; a grip moved at a constant speed pulls
 // a bonded block without slip; a fixed support's reaction balances the applied load in
 // equilibrium; a run whose bodies have servo state resumes from a saved state bit for bit. The

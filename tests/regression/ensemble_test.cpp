@@ -21,7 +21,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "polycrack/io/csv_writer.hpp"
+#include "polycrack/io/formats/csv_writer.hpp"
 #include "support/process.hpp"
 
 namespace polycrack {

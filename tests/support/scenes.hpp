@@ -4,7 +4,7 @@
 
 #include "polycrack/core/rng.hpp"
 #include "polycrack/geometry/convex_polygon.hpp"
-#include "polycrack/sim/system.hpp"
+#include "polycrack/model/system.hpp"
 
 namespace polycrack::testing {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "polycrack/sim/parameters.hpp"
+#include "polycrack/model/parameters.hpp"
 
 namespace polycrack::testing {
 

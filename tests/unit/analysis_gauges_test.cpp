@@ -10,7 +10,7 @@
 #include <cmath>
 
 #include "polycrack/analysis/gauges.hpp"
-#include "polycrack/sim/system.hpp"
+#include "polycrack/model/system.hpp"
 #include "polycrack/sim/system_builder.hpp"
 #include "polycrack/specimen/generator.hpp"
 

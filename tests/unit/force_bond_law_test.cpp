@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "polycrack/force/bonds.hpp"
-#include "polycrack/sim/parameters.hpp"
-#include "polycrack/sim/system.hpp"
+#include "polycrack/model/parameters.hpp"
+#include "polycrack/model/system.hpp"
 
 namespace polycrack {
 namespace {

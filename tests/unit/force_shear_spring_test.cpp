@@ -8,7 +8,7 @@
 #include <cmath>
 
 #include "polycrack/force/contact_law.hpp"
-#include "polycrack/sim/system.hpp"
+#include "polycrack/model/system.hpp"
 #include "polycrack/sim/time_step.hpp"
 #include "support/scenes.hpp"
 

@@ -1,4 +1,4 @@
-// io/ensemble_results: sample statistics against closed forms, run directory names, the CSV
+// io/reports/ensemble_results: sample statistics against closed forms, run directory names, the CSV
 // layouts, and the crack-probability map of hand-made breaks.csv files.
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "polycrack/io/ensemble_results.hpp"
+#include "polycrack/io/reports/ensemble_results.hpp"
 
 namespace polycrack {
 namespace {

@@ -1,6 +1,6 @@
 #include "polycrack/analysis/gauges.hpp"
 
-#include "polycrack/sim/system.hpp"
+#include "polycrack/model/system.hpp"
 
 namespace polycrack {
 namespace {

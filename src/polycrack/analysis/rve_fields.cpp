@@ -9,8 +9,8 @@
 #endif
 
 #include "polycrack/core/parallel.hpp"
-#include "polycrack/sim/parameters.hpp"
-#include "polycrack/sim/system.hpp"
+#include "polycrack/model/parameters.hpp"
+#include "polycrack/model/system.hpp"
 
 namespace polycrack {
 namespace {

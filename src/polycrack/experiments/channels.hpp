@@ -1,5 +1,5 @@
 #pragma once
-// The names of the measurement channels (sim/series.hpp) that the tests record and the writers,
+// The names of the measurement channels (model/series.hpp) that the tests record and the writers,
 // the summary and the pictures read. A name carries its unit. Signs: loads and nominal stresses
 // are positive in compression for the compression test (what a testing machine reports);
 // strains, like the RVE stresses and strains, are positive in tension (mechanics).

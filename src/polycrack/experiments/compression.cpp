@@ -55,7 +55,7 @@ void CompressionExperiment::assemble(System& system, const Specimen& specimen) {
   initialHeight_ = hi.y - lo.y;
   const double xCentre = 0.5 * (lo.x + hi.x);
   const double platenThickness = 0.5 * initialHeight_;
-  // The rig: a fixed lower platen and an upper platen at the prescribed speed (sim/body.hpp).
+  // The rig: a fixed lower platen and an upper platen at the prescribed speed (model/body.hpp).
   Body lower, upper;
   lower.name = kLowerPlaten;
   lower.polygon = platenPolygon(xCentre, width_, lo.y, platenThickness, true);

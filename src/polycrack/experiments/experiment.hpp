@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "polycrack/analysis/rve_fields.hpp"
-#include "polycrack/sim/parameters.hpp"
-#include "polycrack/sim/series.hpp"
-#include "polycrack/sim/system.hpp"
+#include "polycrack/model/parameters.hpp"
+#include "polycrack/model/series.hpp"
+#include "polycrack/model/system.hpp"
 #include "polycrack/specimen/specimen.hpp"
 
 namespace polycrack {

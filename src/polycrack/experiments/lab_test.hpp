@@ -14,9 +14,9 @@
 #include "polycrack/analysis/rve_fields.hpp"
 #include "polycrack/experiments/channels.hpp"
 #include "polycrack/experiments/experiment.hpp"
-#include "polycrack/sim/parameters.hpp"
-#include "polycrack/sim/series.hpp"
-#include "polycrack/sim/system.hpp"
+#include "polycrack/model/parameters.hpp"
+#include "polycrack/model/series.hpp"
+#include "polycrack/model/system.hpp"
 #include "polycrack/specimen/specimen.hpp"
 
 namespace polycrack {
@@ -110,7 +110,7 @@ class LabTest {
   // Work done by the bodies on the particles since the start [J] (trapezoidal in the reaction).
   double bodyWork() const { return bodyWork_; }
 
-  // Index of the body of that name (sim/body.hpp); throws std::out_of_range when there is none.
+  // Index of the body of that name (model/body.hpp); throws std::out_of_range when there is none.
   std::size_t bodyIndex(std::string_view name) const;
 
  private:

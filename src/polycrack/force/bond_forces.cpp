@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "polycrack/sim/system.hpp"
+#include "polycrack/model/system.hpp"
 #include "polycrack/core/parallel.hpp"
 
 namespace polycrack {

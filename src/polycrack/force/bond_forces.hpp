@@ -2,7 +2,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "polycrack/sim/parameters.hpp"
+#include "polycrack/model/parameters.hpp"
 
 namespace polycrack {
 struct System;

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "polycrack/core/vec2.hpp"
-#include "polycrack/sim/parameters.hpp"
+#include "polycrack/model/parameters.hpp"
 
 namespace polycrack {
 

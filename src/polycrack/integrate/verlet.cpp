@@ -2,7 +2,7 @@
 
 #include <cstdint>
 
-#include "polycrack/sim/system.hpp"
+#include "polycrack/model/system.hpp"
 #include "polycrack/core/parallel.hpp"
 
 namespace polycrack {

@@ -9,12 +9,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "polycrack/io/atomic_file.hpp"
-#include "polycrack/io/config.hpp"
-#include "polycrack/io/csv_writer.hpp"
-#include "polycrack/io/number_format.hpp"
+#include "polycrack/io/formats/atomic_file.hpp"
+#include "polycrack/io/config/config.hpp"
+#include "polycrack/io/formats/csv_writer.hpp"
+#include "polycrack/io/formats/number_format.hpp"
 #include "polycrack/run/run_status.hpp"
-#include "polycrack/sim/foresight.hpp"
+#include "polycrack/studies/foresight.hpp"
 #include "polycrack/specimen/generator.hpp"
 
 namespace polycrack {

@@ -1,5 +1,5 @@
 #pragma once
-// The foresight study of an ensemble's realisations (`--foresight-load F`, sim/foresight.hpp,
+// The foresight study of an ensemble's realisations (`--foresight-load F`, studies/foresight.hpp,
 // docs/ensembles.md) on their run directories: runs/<name>/foresight.json per completed
 // realisation, and in DIR foresight.csv and foresight_statistics.csv.
 #include <filesystem>
@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "polycrack/io/ensemble_results.hpp"
+#include "polycrack/io/reports/ensemble_results.hpp"
 #include "polycrack/run/ensemble_plan.hpp"
 
 namespace polycrack {

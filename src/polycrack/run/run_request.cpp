@@ -4,9 +4,9 @@
 
 #include <system_error>
 
-#include "polycrack/io/atomic_file.hpp"
-#include "polycrack/io/checkpoint.hpp"
-#include "polycrack/io/config.hpp"
+#include "polycrack/io/formats/atomic_file.hpp"
+#include "polycrack/io/checkpoint/checkpoint.hpp"
+#include "polycrack/io/config/config.hpp"
 #include "polycrack/specimen/generator.hpp"
 
 namespace polycrack {

@@ -5,8 +5,8 @@
 #include <chrono>
 #include <string>
 
-#include "polycrack/io/checkpoint.hpp"
-#include "polycrack/io/config.hpp"
+#include "polycrack/io/checkpoint/checkpoint.hpp"
+#include "polycrack/io/config/config.hpp"
 
 namespace polycrack {
 namespace fs = std::filesystem;

@@ -3,17 +3,17 @@
 // Python module): run a test to its end in its run directory, keeping the last good state of
 // every output row, rolling back to it on an instability, writing VTK frames and checkpoints at
 // their cadence (output.vtk_every, output.checkpoint_every rows), stopping cleanly when the
-// front end raises its stop flag, and writing every output at the end (io/run_directory,
-// io/run_visuals). The front end parses, starts, shows progress (RunControl::onRow) and prints.
+// front end raises its stop flag, and writing every output at the end (io/reports/run_directory,
+// io/reports/run_visuals). The front end parses, starts, shows progress (RunControl::onRow) and prints.
 #include <csignal>
 #include <filesystem>
 #include <functional>
 
-#include "polycrack/io/run_directory.hpp"
-#include "polycrack/io/run_visuals.hpp"
+#include "polycrack/io/reports/run_directory.hpp"
+#include "polycrack/io/reports/run_visuals.hpp"
 #include "polycrack/run/run_status.hpp"
 #include "polycrack/experiments/lab_test.hpp"
-#include "polycrack/sim/parameters.hpp"
+#include "polycrack/model/parameters.hpp"
 #include "polycrack/specimen/specimen.hpp"
 
 namespace polycrack {

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "polycrack/sim/system.hpp"
+#include "polycrack/model/system.hpp"
 
 namespace polycrack {
 

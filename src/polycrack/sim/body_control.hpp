@@ -1,5 +1,5 @@
 #pragma once
-// The rig's stages (sim/body.hpp): the grips' reactions after the forces, and the controls that
+// The rig's stages (model/body.hpp): the grips' reactions after the forces, and the controls that
 // set every body's velocity for the next drift. Called by the step (sim/step.cpp); the order of
 // the bodies is the order of their indices, so the results do not depend on the thread count.
 #include <cstddef>
@@ -21,7 +21,7 @@ void gripParticles(System& system, std::size_t body, std::vector<std::uint32_t> 
 void addGripReactions(System& system);
 
 // Stage "controls", after the last half kick of a step (and once when a test is assembled): the
-// velocity of every body from its control (sim/body.hpp: a servo from the reactions of this
+// velocity of every body from its control (model/body.hpp: a servo from the reactions of this
 // step), and the velocity of the particles it grips.
 void updateBodyControls(System& system);
 

@@ -1,6 +1,6 @@
 #include "polycrack/sim/energy_balance.hpp"
 
-#include "polycrack/sim/system.hpp"
+#include "polycrack/model/system.hpp"
 
 namespace polycrack {
 

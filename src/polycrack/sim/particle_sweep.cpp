@@ -13,7 +13,7 @@
 #include "polycrack/core/parallel.hpp"
 #include "polycrack/force/bond_forces.hpp"
 #include "polycrack/force/contact_law.hpp"
-#include "polycrack/sim/system.hpp"
+#include "polycrack/model/system.hpp"
 
 namespace polycrack {
 namespace {

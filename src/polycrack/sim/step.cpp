@@ -8,7 +8,7 @@
 #include "polycrack/integrate/verlet.hpp"
 #include "polycrack/sim/body_control.hpp"
 #include "polycrack/sim/particle_sweep.hpp"
-#include "polycrack/sim/system.hpp"
+#include "polycrack/model/system.hpp"
 #include "polycrack/core/parallel.hpp"
 
 namespace polycrack {

@@ -3,8 +3,8 @@
 // and thickness, raised for the few that would set the step, run.mass_scaling), the bond
 // lattice of the chosen model, the contact and bond laws, gravity.
 // Walls and the time step are the caller's (the test driver adds its platens first).
-#include "polycrack/sim/parameters.hpp"
-#include "polycrack/sim/system.hpp"
+#include "polycrack/model/parameters.hpp"
+#include "polycrack/model/system.hpp"
 #include "polycrack/specimen/specimen.hpp"
 
 namespace polycrack {

@@ -1,5 +1,5 @@
 #pragma once
-// The evolving state of a System in binary form (checkpoints, io/checkpoint): everything that a
+// The evolving state of a System in binary form (checkpoints, io/checkpoint/checkpoint): everything that a
 // step reads and that is not rebuilt from the specimen and the parameters.
 //   saved:   positions, velocities, angles, angular velocities, external loads, forces and
 //            torques of the last evaluation; bodies (polygon, velocity, friction, displacement,
@@ -17,7 +17,7 @@
 #include <cstdint>
 
 #include "polycrack/core/binary_stream.hpp"
-#include "polycrack/sim/system.hpp"
+#include "polycrack/model/system.hpp"
 
 namespace polycrack {
 

@@ -4,7 +4,7 @@
 #include <array>
 #include <cmath>
 
-#include "polycrack/sim/system.hpp"
+#include "polycrack/model/system.hpp"
 #include "polycrack/specimen/bond_topology.hpp"
 #include "polycrack/specimen/tolerances.hpp"
 

@@ -3,7 +3,7 @@
 // particle trim to the outline, and the bond sites.
 #include <stdexcept>
 
-#include "polycrack/sim/parameters.hpp"
+#include "polycrack/model/parameters.hpp"
 #include "polycrack/specimen/specimen.hpp"
 
 namespace polycrack {

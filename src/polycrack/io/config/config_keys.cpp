@@ -1,0 +1,259 @@
+#include "polycrack/io/config/config_keys.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <type_traits>
+
+#include "polycrack/io/formats/number_format.hpp"
+
+namespace polycrack {
+namespace {
+
+using P = SimulationParameters;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Interval shorthands: (0, upper], [0, upper], (0, 1), ...
+constexpr ConfigRange positive(double upper = kInf) { return {0.0, false, upper, true}; }
+constexpr ConfigRange nonNegative(double upper = kInf) { return {0.0, true, upper, true}; }
+constexpr ConfigRange atLeast(double lower) { return {lower, true, kInf, true}; }
+constexpr ConfigRange between(double lower, double upper) { return {lower, true, upper, true}; }
+
+// Generous limits that only reject values no concrete test can mean (typing slips such as
+// 1e99); sizes in m, moduli in Pa, rates in 1/s.
+constexpr double kMaxLength = 1.0e3;        // [m]
+constexpr double kMaxModulus = 1.0e15;      // [Pa]
+constexpr double kMaxRate = 1.0e12;         // [1/s]
+constexpr double kMaxFriction = 100.0;      // [-]
+constexpr double kMaxGravity = 1.0e4;       // [m/s^2] per component
+constexpr double kMaxDensity = 1.0e5;       // [kg/m^3]
+constexpr double kMaxVelocity = 1.0e3;      // [m/s]
+
+const ConfigKey kKeys[] = {
+    // [specimen]
+    {"specimen.width", "m", positive(kMaxLength), "", "width (x) of the rectangular specimen [0, width] x [0, height]",
+     [](P& p) -> ConfigField { return &p.specimen.width; }},
+    {"specimen.height", "m", positive(kMaxLength), "", "height (y, the loading direction) of the rectangular specimen",
+     [](P& p) -> ConfigField { return &p.specimen.height; }},
+    {"specimen.thickness", "m", positive(kMaxLength), "", "thickness d of the 2D body (out of plane)",
+     [](P& p) -> ConfigField { return &p.specimen.thickness; }},
+    {"specimen.outline", "m", between(-kMaxLength, kMaxLength),
+     "a simple polygon of 3 to 10000 vertices; width and height, if given, must equal its bounding box",
+     "outline [[x, y], ...] of any simple polygon (convex or concave); replaces width x height",
+     [](P& p) -> ConfigField { return &p.specimen.outline; }},
+    {"specimen.particle_size", "m", positive(kMaxLength),
+     "<= the smaller side of the specimen; at most 1e7 lattice cells",
+     "nominal particle size a: cell size of the random lattice",
+     [](P& p) -> ConfigField { return &p.specimen.particleSize; }},
+    {"specimen.disorder", "-", positive(1.0), "",
+     "lattice disorder xi: side of the point sub-square / a (towards 0 regular, 1 full random lattice)",
+     [](P& p) -> ConfigField { return &p.specimen.disorder; }},
+    {"specimen.seed", "-", atLeast(0.0), "", "seed of the random stream of the lattice points",
+     [](P& p) -> ConfigField { return &p.specimen.seed; }},
+    // [material]
+    {"material.density", "kg/m^3", positive(kMaxDensity), "", "particle density rho",
+     [](P& p) -> ConfigField { return &p.material.density; }},
+    {"material.contact_stiffness", "Pa", positive(kMaxModulus), "",
+     "contact stiffness k of the overlap law F_n = k d A / l",
+     [](P& p) -> ConfigField { return &p.material.contactStiffness; }},
+    {"material.normal_damping", "1/s", nonNegative(kMaxRate), "",
+     "normal damping rate gamma_n: F = -m_red gamma_n v_n",
+     [](P& p) -> ConfigField { return &p.material.normalDamping; }},
+    {"material.tangential_damping", "1/s", nonNegative(kMaxRate), "",
+     "tangential damping rate gamma_t: F_t = -m_red gamma_t v_t, capped by friction",
+     [](P& p) -> ConfigField { return &p.material.tangentialDamping; }},
+    {"material.friction", "-", nonNegative(kMaxFriction), "", "particle-particle Coulomb friction coefficient mu",
+     [](P& p) -> ConfigField { return &p.material.friction; }},
+    // [bonds]
+    {"bonds.model", "-", {}, "", "cohesion between neighbours: bar lattice, beams, or none",
+     [](P& p) -> ConfigField { return &p.bonds.model; }},
+    {"bonds.stiffness", "Pa", positive(kMaxModulus), "",
+     "bond modulus E_b: axial stiffness E_b A_b / L0, beams also bending E_b I_b / L0",
+     [](P& p) -> ConfigField { return &p.bonds.stiffness; }},
+    {"bonds.max_strain", "-", positive(1.0), "", "tensile strain eps_max at which a bond breaks",
+     [](P& p) -> ConfigField { return &p.bonds.maxStrain; }},
+    {"bonds.max_rotation", "rad", positive(std::numbers::pi), "", "end rotation th_max in the beam break rule",
+     [](P& p) -> ConfigField { return &p.bonds.maxRotation; }},
+    {"bonds.damping", "1/s", nonNegative(kMaxRate), "", "bond axial damping rate c: F = m_red c dL/dt",
+     [](P& p) -> ConfigField { return &p.bonds.damping; }},
+    {"bonds.beam_theory", "-", {}, "",
+     "beam element: shear-flexible Timoshenko, or Euler-Bernoulli (Timoshenko with Phi = 0)",
+     [](P& p) -> ConfigField { return &p.bonds.beamTheory; }},
+    {"bonds.poisson_ratio", "-", {-1.0, false, 0.5, true}, "",
+     "Poisson's ratio nu_b of the bond material: shear modulus G_b = E_b / (2 (1 + nu_b)) of Timoshenko beams",
+     [](P& p) -> ConfigField { return &p.bonds.poissonRatio; }},
+    {"bonds.shear_factor", "-", positive(1.0), "",
+     "shear correction kappa of Timoshenko beams, shear area kappa A_b (5/6: rectangular section); "
+     "Phi = 12 E_b I_b / (kappa G_b A_b L0^2)",
+     [](P& p) -> ConfigField { return &p.bonds.shearFactor; }},
+    // [loading]
+    {"loading.velocity", "m/s", positive(kMaxVelocity), "", "speed of the upper platen, downwards",
+     [](P& p) -> ConfigField { return &p.loading.velocity; }},
+    {"loading.platen_friction", "-", nonNegative(kMaxFriction), "", "platen-particle Coulomb friction coefficient",
+     [](P& p) -> ConfigField { return &p.loading.platenFriction; }},
+    {"loading.platen_shear_stiffness", "Pa", nonNegative(kMaxModulus), "",
+     "tangential spring k_s of a particle-platen contact, F_t = -k_s d xi capped by mu F_n (static friction); "
+     "0 = the paper's viscous, Coulomb-capped law",
+     [](P& p) -> ConfigField { return &p.loading.platenShearStiffness; }},
+    // [world]
+    {"world.gravity", "m/s^2", between(-kMaxGravity, kMaxGravity), "", "gravitational acceleration [gx, gy]",
+     [](P& p) -> ConfigField { return &p.world.gravity; }},
+    // [run]
+    {"run.time_step_safety", "-", positive(1.0), "",
+     "safety factor c of the time step: dt = c times the stability limit of the bound on the highest frequency",
+     [](P& p) -> ConfigField { return &p.run.timeStepSafety; }},
+    {"run.mass_scaling", "-", {0.0, true, 1.0, false}, "",
+     "particles whose stability limit is below this fraction of the median limit get the mass (and polar inertia) "
+     "that lifts them to it; 0 = off",
+     [](P& p) -> ConfigField { return &p.run.massScaling; }},
+    {"run.end_load_fraction", "-", {0.0, false, 1.0, false}, "",
+     "after the peak, stop when the load falls below this fraction of the peak load",
+     [](P& p) -> ConfigField { return &p.run.endLoadFraction; }},
+    {"run.max_displacement", "m", positive(kMaxLength), "", "stop when the upper platen has moved this far",
+     [](P& p) -> ConfigField { return &p.run.maxDisplacement; }},
+    {"run.max_steps", "-", atLeast(1.0), "", "stop after this many time steps",
+     [](P& p) -> ConfigField { return &p.run.maxSteps; }},
+    {"run.threads", "-", between(0.0, 1024.0), "", "worker threads, 0 = OpenMP default (--threads overrides)",
+     [](P& p) -> ConfigField { return &p.run.threads; }},
+    // [output]
+    {"output.every", "time steps", atLeast(1.0), "", "one row of series.csv every this many time steps",
+     [](P& p) -> ConfigField { return &p.output.every; }},
+    {"output.vtk_every", "output rows", atLeast(0.0), "", "a VTK frame every this many series rows, 0 = none",
+     [](P& p) -> ConfigField { return &p.output.vtkEvery; }},
+    {"output.checkpoint_every", "output rows", atLeast(0.0), "",
+     "a checkpoint every this many series rows, 0 = none",
+     [](P& p) -> ConfigField { return &p.output.checkpointEvery; }},
+    // [analysis]
+    {"analysis.rve_radius", "m", nonNegative(kMaxLength), "< half the smaller side of the specimen",
+     "radius r of the representative volume element of the stress/strain fields, 0 = 4 x particle_size",
+     [](P& p) -> ConfigField { return &p.analysis.rveRadius; }},
+};
+
+template <class... Ts>
+struct Overloaded : Ts... {
+  using Ts::operator()...;
+};
+template <class... Ts>
+Overloaded(Ts...) -> Overloaded<Ts...>;
+
+std::string intervalText(const ConfigRange& r) {
+  const bool lowerBounded = r.lower > -kInf, upperBounded = r.upper < kInf;
+  const std::string lower = formatBound(r.lower), upper = formatBound(r.upper);
+  if (lowerBounded && upperBounded) {
+    return std::string(r.lowerIncluded ? "[" : "(") + lower + ", " + upper + (r.upperIncluded ? "]" : ")");
+  }
+  if (lowerBounded) return std::string(r.lowerIncluded ? ">= " : "> ") + lower;
+  if (upperBounded) return std::string(r.upperIncluded ? "<= " : "< ") + upper;
+  return "any finite number";
+}
+
+// The names of an enum key's values, quoted, joined by `separator`: "\"bar\" | \"beam\" | \"none\"".
+template <class Enum>
+std::string enumNames(const Enum* field, const char* separator) {
+  std::string names;
+  for (const NamedValue<Enum>& named : namedValues(field)) {
+    names.append(names.empty() ? "\"" : std::string(separator) + "\"").append(named.name).append("\"");
+  }
+  return names;
+}
+
+std::string formatPoint(Vec2 v) {
+  std::string text = "[";
+  text.append(formatTomlFloat(v.x)).append(", ").append(formatTomlFloat(v.y)).append("]");
+  return text;
+}
+
+}  // namespace
+
+std::string formatBound(double bound) {
+  if (std::abs(bound) < 1.0e7 && bound == std::floor(bound)) return std::to_string(static_cast<long long>(bound));
+  return formatRoundTrip(bound);
+}
+
+std::span<const ConfigKey> configKeys() { return kKeys; }
+
+const ConfigKey* findConfigKey(std::string_view name) {
+  for (const ConfigKey& key : kKeys) {
+    if (key.name == name) return &key;
+  }
+  return nullptr;
+}
+
+std::vector<std::string_view> configSections() {
+  std::vector<std::string_view> sections;
+  for (const ConfigKey& key : kKeys) {
+    if (sections.empty() || sections.back() != key.section()) sections.push_back(key.section());
+  }
+  return sections;
+}
+
+ConfigField readField(const ConfigKey& key, const SimulationParameters& parameters) {
+  // The accessor only forms a pointer; callers of readField read through it and never write.
+  return key.field(const_cast<SimulationParameters&>(parameters));
+}
+
+std::string rangeText(const ConfigKey& key) {
+  SimulationParameters probe;
+  std::string text = std::visit(
+      Overloaded{
+          [&](double*) { return intervalText(key.range); },
+          [&](std::int64_t*) { return intervalText(key.range) + " (integer)"; },
+          [&](std::uint64_t*) { return intervalText(key.range) + " (integer)"; },
+          [&](int*) { return intervalText(key.range) + " (integer)"; },
+          [&]<class Enum>(Enum* field) requires std::is_enum_v<Enum> { return enumNames(field, " | "); },
+          [&](Vec2*) { return "each component " + intervalText(key.range); },
+          [&](std::vector<Vec2>*) { return "coordinates " + intervalText(key.range); },
+      },
+      key.field(probe));
+  if (!key.rule.empty()) text += "; " + std::string(key.rule);
+  return text;
+}
+
+std::string expectedText(const ConfigKey& key) {
+  SimulationParameters probe;
+  const std::string unit = std::string("(").append(key.unit).append(")");
+  return std::visit(Overloaded{
+                        [&](double*) { return "a number " + unit; },
+                        [&](std::int64_t*) { return "an integer " + unit; },
+                        [&](std::uint64_t*) { return "an integer " + unit; },
+                        [&](int*) { return "an integer " + unit; },
+                        [&]<class Enum>(Enum* field) requires std::is_enum_v<Enum> {
+                          return "a string, one of " + enumNames(field, ", ");
+                        },
+                        [&](Vec2*) { return "an array [x, y] of two numbers " + unit; },
+                        [&](std::vector<Vec2>*) { return "an array of points [[x, y], ...] " + unit; },
+                    },
+                    key.field(probe));
+}
+
+std::string formatKeyValue(const ConfigKey& key, const SimulationParameters& parameters) {
+  return std::visit(Overloaded{
+                        [](const double* v) { return formatTomlFloat(*v); },
+                        [](const std::int64_t* v) { return std::to_string(*v); },
+                        [](const std::uint64_t* v) { return std::to_string(*v); },
+                        [](const int* v) { return std::to_string(*v); },
+                        []<class Enum>(const Enum* v) requires std::is_enum_v<Enum> {
+                          return std::string("\"").append(valueName(*v)).append("\"");
+                        },
+                        [](const Vec2* v) { return formatPoint(*v); },
+                        [](const std::vector<Vec2>* v) {
+                          std::string text = "[";
+                          for (std::size_t i = 0; i < v->size(); ++i) text += (i ? ", " : "") + formatPoint((*v)[i]);
+                          return text + "]";
+                        },
+                    },
+                    readField(key, parameters));
+}
+
+std::string defaultText(const ConfigKey& key) {
+  const SimulationParameters defaults;
+  if (std::holds_alternative<std::vector<Vec2>*>(readField(key, defaults))) return "none";
+  return formatKeyValue(key, defaults);
+}
+
+std::string formatTomlFloat(double value) {
+  std::string text = formatRoundTrip(value);
+  if (text.find_first_of(".eni") == std::string::npos) text += ".0";
+  return text;
+}
+
+}  // namespace polycrack

@@ -1,0 +1,101 @@
+#pragma once
+// The table of config keys (docs/config.md): one descriptor per TOML key, used for reading,
+// validation, `polycrack check`, the resolved config in summary.json, the documentation test and
+// the nearest-key suggestion. The default of a key is the default of its SimulationParameters
+// field (model/parameters.hpp), so the two cannot disagree.
+#include <cstdint>
+#include <limits>
+#include <span>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "polycrack/model/parameters.hpp"
+
+namespace polycrack {
+
+// The field of SimulationParameters a key reads and writes; its type fixes the TOML type:
+// double* a number (integer or float), the integer types an integer, an enum (BondModel*,
+// BeamTheory*) one of its names (kBondModelNames, ...), Vec2* an array [x, y],
+// std::vector<Vec2>* an array of [x, y] arrays.
+using ConfigField = std::variant<double*, std::int64_t*, std::uint64_t*, int*, BondModel*, BeamTheory*, Vec2*,
+                                 std::vector<Vec2>*>;
+
+// Allowed interval of a number, of an integer, or of each component of a vector or point.
+struct ConfigRange {
+  double lower = -std::numeric_limits<double>::infinity();
+  bool lowerIncluded = true;
+  double upper = std::numeric_limits<double>::infinity();  // infinity: no upper bound
+  bool upperIncluded = true;
+};
+
+struct ConfigKey {
+  std::string_view name;     // "section.key" as in TOML
+  std::string_view unit;     // SI unit, "-" when dimensionless
+  ConfigRange range;         // checked for every number of the value
+  std::string_view rule;     // an extra rule that involves other keys ("" when none)
+  std::string_view meaning;  // one line
+  ConfigField (*field)(SimulationParameters&);
+
+  std::string_view section() const { return name.substr(0, name.find('.')); }
+  std::string_view leaf() const { return name.substr(name.find('.') + 1); }
+};
+
+// Every key, grouped by section in the order of docs/config.md.
+std::span<const ConfigKey> configKeys();
+// The key named `name` ("specimen.width"), or nullptr.
+const ConfigKey* findConfigKey(std::string_view name);
+// The section names in table order ("specimen", "material", ...).
+std::vector<std::string_view> configSections();
+
+// What is allowed, as text: "> 0", "(0, 1]", ">= 0 (integer)", "\"bar\" | \"beam\" | \"none\"",
+// followed by "; " and the rule when there is one.
+std::string rangeText(const ConfigKey& key);
+// A short name of the expected TOML type with the unit: "a number (m)", "an integer (-)".
+std::string expectedText(const ConfigKey& key);
+
+// The value of the key in `parameters`, as TOML text ("0.1", "2400.0", "\"bar\"", "[0.0, -9.81]",
+// "[[0.0, 0.0], [0.1, 0.0], ...]"; an empty outline gives "[]").
+std::string formatKeyValue(const ConfigKey& key, const SimulationParameters& parameters);
+// The default of the key as documented: formatKeyValue of SimulationParameters{}, except the
+// outline, whose default is "none" (the width x height rectangle).
+std::string defaultText(const ConfigKey& key);
+// The field of the key in a read-only parameter set (for getters).
+ConfigField readField(const ConfigKey& key, const SimulationParameters& parameters);
+
+// The values of an enumerated key as written in TOML, in the order rangeText lists them.
+template <class Enum>
+struct NamedValue {
+  Enum value;
+  std::string_view name;
+};
+inline constexpr NamedValue<BondModel> kBondModelNames[] = {
+    {BondModel::Bar, "bar"}, {BondModel::Beam, "beam"}, {BondModel::None, "none"}};
+inline constexpr NamedValue<BeamTheory> kBeamTheoryNames[] = {
+    {BeamTheory::Timoshenko, "timoshenko"}, {BeamTheory::EulerBernoulli, "euler_bernoulli"}};
+inline std::span<const NamedValue<BondModel>> namedValues(const BondModel*) { return kBondModelNames; }
+inline std::span<const NamedValue<BeamTheory>> namedValues(const BeamTheory*) { return kBeamTheoryNames; }
+
+// The TOML name of an enum value ("beam", "timoshenko").
+template <class Enum>
+std::string_view valueName(Enum value) {
+  for (const NamedValue<Enum>& named : namedValues(static_cast<const Enum*>(nullptr))) {
+    if (named.value == value) return named.name;
+  }
+  return {};
+}
+inline std::string_view bondModelName(BondModel model) { return valueName(model); }
+
+// A bound of a range as text: integers below 1e7 in full ("100000"), otherwise round-trip exact.
+std::string formatBound(double bound);
+
+// TOML float text of a double: round-trip exact, always with a '.' or an exponent ("2400.0").
+std::string formatTomlFloat(double value);
+
+// Outline limits checked by the reader.
+inline constexpr std::size_t kMaxOutlineVertices = 10000;
+// Upper limit on the lattice cells (bounding box / particle_size^2), i.e. on the particle count.
+inline constexpr double kMaxLatticeCells = 1.0e7;
+
+}  // namespace polycrack

@@ -1,0 +1,527 @@
+// loadConfig / parseConfig: TOML text -> validated SimulationParameters (config.hpp).
+//
+// Order of the checks, so that the first error a user sees is the first one in the file:
+//   1. the file: exists, readable, a text file (no NUL byte), at most 4 MiB, not empty;
+//   2. TOML syntax (line:column from toml++), then the syntax of each --set;
+//   3. every key of the file in file order: known (else the nearest key), type, finite, range;
+//      keys that a --set overrides are skipped;
+//   4. every --set in command-line order, the same checks;
+//   5. the rules between keys (outline, particle size against the specimen, RVE radius).
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <map>
+#include <optional>
+#include <type_traits>
+
+#include "polycrack/io/config/config.hpp"
+#include "polycrack/io/config/config_keys.hpp"
+#include "polycrack/io/config/nearest_name.hpp"
+#include "polycrack/io/formats/number_format.hpp"
+#include "polycrack/specimen/outline.hpp"
+
+namespace polycrack {
+namespace {
+
+constexpr std::size_t kMaxConfigBytes = 4u << 20;
+// Floats with an integral value are accepted for integer keys up to 2^53 (exact in a double).
+constexpr double kMaxExactInteger = 9007199254740992.0;
+
+template <class... Ts>
+struct Overloaded : Ts... {
+  using Ts::operator()...;
+};
+template <class... Ts>
+Overloaded(Ts...) -> Overloaded<Ts...>;
+
+[[noreturn]] void fail(const std::string& message) { throw ConfigError(message); }
+
+// One line, at most `limit` characters, control characters shown as '?'.
+std::string shorten(std::string_view text, std::size_t limit = 60) {
+  std::string out;
+  for (char c : text.substr(0, limit)) out += (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) ? '?' : c;
+  if (text.size() > limit) out += "...";
+  return out;
+}
+
+std::string quotedText(std::string_view text) { return std::string("\"") + shorten(text, 40) + "\""; }
+
+// One-line TOML-like text of a value, for messages.
+std::string nodeText(const toml::node& node, int depth = 0) {
+  if (const auto* s = node.as_string()) return quotedText(s->get());
+  if (const auto* i = node.as_integer()) return std::to_string(i->get());
+  if (const auto* f = node.as_floating_point()) return formatTomlFloat(f->get());
+  if (const auto* b = node.as_boolean()) return b->get() ? "true" : "false";
+  if (const auto* a = node.as_array()) {
+    if (depth > 3) return "[...]";
+    std::string text = "[";
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      if (text.size() > 60) return text + "...]";
+      text += (i ? ", " : "") + nodeText(*a->get(i), depth + 1);
+    }
+    return text + "]";
+  }
+  if (node.is_table()) return "{...}";
+  std::string text;  // dates and times
+  if (const auto* d = node.as_date())
+    text = std::to_string(d->get().year) + "-" + std::to_string(d->get().month) + "-" +
+           std::to_string(d->get().day);
+  return text.empty() ? std::string("a date/time") : text;
+}
+
+std::string typeName(const toml::node& node) {
+  switch (node.type()) {
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::integer:
+      return "an integer";
+    case toml::node_type::floating_point:
+      return "a float";
+    case toml::node_type::boolean:
+      return "a boolean";
+    case toml::node_type::array:
+      return node.as_array()->empty() ? "an empty array" : "an array";
+    case toml::node_type::table:
+      return "a table";
+    case toml::node_type::date:
+      return "a date";
+    case toml::node_type::time:
+      return "a time";
+    case toml::node_type::date_time:
+      return "a date-time";
+    default:
+      return "nothing";
+  }
+}
+
+std::string unitSuffix(const ConfigKey& key) {
+  std::string suffix;
+  if (key.unit != "-") suffix.append(" ").append(key.unit);
+  return suffix;
+}
+
+// "<origin>: <key> = <value> <unit>: <allowed>"
+// `note` follows the unit, e.g. " (default)".
+[[noreturn]] void failValue(const std::string& origin, const ConfigKey& key, const std::string& valueText,
+                            const std::string& allowed, const std::string& note = "") {
+  fail(origin + ": " + std::string(key.name) + " = " + valueText + unitSuffix(key) + note + ": " + allowed);
+}
+
+[[noreturn]] void failType(const std::string& origin, const ConfigKey& key, const toml::node& node) {
+  std::string got = typeName(node);
+  if (!node.is_table() && !(node.is_array() && node.as_array()->empty())) got += " " + nodeText(node);
+  fail(origin + ": " + std::string(key.name) + ": expected " + expectedText(key) + ", got " + got);
+}
+
+std::string suggestKey(std::string_view name) {
+  name = name.substr(0, 200);
+  std::vector<std::string_view> names, leaves;
+  for (const ConfigKey& key : configKeys()) {
+    names.push_back(key.name);
+    leaves.push_back(key.leaf());
+  }
+  std::string_view best = nearestName(name, names);
+  if (best.empty()) {  // right key in the wrong section ("material.seed", or "width" at the top)
+    const std::size_t dot = name.rfind('.');
+    const std::string_view leaf = dot == std::string_view::npos ? name : name.substr(dot + 1);
+    const std::string_view nearestLeaf = nearestName(leaf, leaves);
+    for (std::size_t k = 0; k < leaves.size() && !nearestLeaf.empty(); ++k) {
+      if (leaves[k] == nearestLeaf) {
+        best = names[k];
+        break;
+      }
+    }
+  }
+  if (best.empty())
+    return " (no similar key; every key is listed in docs/config.md and by `polycrack check`)";
+  return " (did you mean '" + std::string(best) + "'?)";
+}
+
+std::string suggestSection(std::string_view section) {
+  const std::vector<std::string_view> sections = configSections();
+  const std::string_view best = nearestName(section.substr(0, 200), sections);
+  if (!best.empty()) return " (did you mean [" + std::string(best) + "]?)";
+  std::string all;
+  for (std::string_view s : sections) all += (all.empty() ? "[" : ", [") + std::string(s) + "]";
+  return " (the sections are " + all + ")";
+}
+
+// --- one value --------------------------------------------------------------------------------
+
+std::optional<double> numberOf(const toml::node& node) {
+  if (const auto* f = node.as_floating_point()) return f->get();
+  if (const auto* i = node.as_integer()) return static_cast<double>(i->get());
+  return std::nullopt;
+}
+
+// Empty when `value` is allowed by `range`, else what is allowed ("must be > 0").
+std::string rangeViolation(const ConfigRange& range, double value) {
+  if (!std::isfinite(value)) return "must be a finite number";
+  if (value < range.lower || (value == range.lower && !range.lowerIncluded)) {
+    return std::string(range.lowerIncluded ? "must be >= " : "must be > ") + formatBound(range.lower);
+  }
+  if (value > range.upper || (value == range.upper && !range.upperIncluded)) {
+    return std::string(range.upperIncluded ? "must be <= " : "must be < ") + formatBound(range.upper);
+  }
+  return {};
+}
+
+double readNumber(const ConfigKey& key, const toml::node& node, const std::string& origin) {
+  const std::optional<double> value = numberOf(node);
+  if (!value) failType(origin, key, node);
+  if (std::string problem = rangeViolation(key.range, *value); !problem.empty())
+    failValue(origin, key, nodeText(node), problem);
+  return *value;
+}
+
+std::int64_t readInteger(const ConfigKey& key, const toml::node& node, const std::string& origin) {
+  std::int64_t value = 0;
+  if (const auto* i = node.as_integer()) {
+    value = i->get();
+  } else if (const auto* f = node.as_floating_point()) {
+    const double x = f->get();
+    if (!std::isfinite(x)) failValue(origin, key, nodeText(node), "must be a finite integer");
+    if (x != std::floor(x)) {
+      fail(origin + ": " + std::string(key.name) + ": expected " + expectedText(key) + ", got a float " +
+           nodeText(node));
+    }
+    if (std::abs(x) > kMaxExactInteger) {
+      failValue(
+          origin, key, nodeText(node),
+          "too large for an integer written as a float (at most 2^53); write the digits, e.g. 1_000_000");
+    }
+    value = static_cast<std::int64_t>(x);
+  } else {
+    failType(origin, key, node);
+  }
+  // Compare as doubles: exact for the bounds used (0, 1, 1024, infinity).
+  if (std::string problem = rangeViolation(key.range, static_cast<double>(value)); !problem.empty()) {
+    failValue(origin, key, nodeText(node), problem);
+  }
+  return value;
+}
+
+// An array [x, y]. `what` describes it for the type error; `label` names it in range errors
+// ("world.gravity", "specimen.outline: vertex 3"), `part` names x and y ("each component").
+Vec2 readPoint(const ConfigKey& key, const toml::node& node, const std::string& origin,
+               const std::string& what, const std::string& label, const char* part) {
+  const toml::array* array = node.as_array();
+  if (array == nullptr || array->size() != 2 || !numberOf(*array->get(0)) || !numberOf(*array->get(1))) {
+    fail(origin + ": " + std::string(key.name) + ": expected " + what + ", got " + typeName(node) +
+         (node.is_table() ? "" : " " + nodeText(node)));
+  }
+  const Vec2 point{*numberOf(*array->get(0)), *numberOf(*array->get(1))};
+  for (double component : {point.x, point.y}) {
+    if (std::string problem = rangeViolation(key.range, component); !problem.empty()) {
+      fail(origin + ": " + label + " = " + nodeText(node) + unitSuffix(key) + ": " + part + " " + problem);
+    }
+  }
+  return point;
+}
+
+void readValue(const ConfigKey& key, const toml::node& node, const std::string& origin,
+               SimulationParameters& p) {
+  std::visit(
+      Overloaded{
+          [&](double* field) { *field = readNumber(key, node, origin); },
+          [&](std::int64_t* field) { *field = readInteger(key, node, origin); },
+          [&](std::uint64_t* field) { *field = static_cast<std::uint64_t>(readInteger(key, node, origin)); },
+          [&](int* field) { *field = static_cast<int>(readInteger(key, node, origin)); },
+          [&]<class Enum>(Enum* field) requires std::is_enum_v<Enum> {
+            const auto* text = node.as_string();
+            if (text == nullptr) failType(origin, key, node);
+            const std::string& name = text->get();
+            for (const NamedValue<Enum>& named : namedValues(field)) {
+              if (named.name == name) {
+                *field = named.value;
+                return;
+              }
+            }
+            failValue(origin, key, quotedText(name), "must be one of " + rangeText(key));
+          },
+          [&](Vec2* field) {
+            const std::string what = "an array [x, y] of two numbers (" + std::string(key.unit) + ")";
+            *field = readPoint(key, node, origin, what, std::string(key.name), "each component");
+          },
+          [&](std::vector<Vec2>* field) {
+            const toml::array* array = node.as_array();
+            if (array == nullptr) failType(origin, key, node);
+            if (array->size() < 3 || array->size() > kMaxOutlineVertices) {
+              failValue(origin, key, nodeText(node),
+                        "needs 3 to " + std::to_string(kMaxOutlineVertices) + " vertices [x, y], got " +
+                            std::to_string(array->size()));
+            }
+            std::vector<Vec2> outline;
+            outline.reserve(array->size());
+            for (std::size_t i = 0; i < array->size(); ++i) {
+              outline.push_back(readPoint(
+                  key, *array->get(i), origin, "every vertex to be an array [x, y] of two numbers (m)",
+                  std::string(key.name) + ": vertex " + std::to_string(i), "each coordinate"));
+            }
+            *field = std::move(outline);
+          },
+      },
+      key.field(p));
+}
+
+// --- the file and the overrides --------------------------------------------------------------
+
+std::string readFile(const std::filesystem::path& file) {
+  const std::string name = file.string();
+  std::error_code error;
+  if (std::filesystem::is_directory(file, error))
+    fail(name + ": is a directory, expected a TOML config file");
+  std::FILE* stream = std::fopen(file.c_str(), "rb");
+  if (stream == nullptr) fail(name + ": cannot open the config file: " + std::strerror(errno));
+  std::string content;
+  char buffer[65536];
+  std::size_t got = 0;
+  while ((got = std::fread(buffer, 1, sizeof buffer, stream)) > 0) {
+    content.append(buffer, got);
+    if (content.size() > kMaxConfigBytes) {
+      std::fclose(stream);
+      fail(name + ": larger than 4 MiB, not a config file");
+    }
+  }
+  const bool readError = std::ferror(stream) != 0;
+  std::fclose(stream);
+  if (readError) fail(name + ": cannot read the config file");
+  return content;
+}
+
+struct Override {
+  const ConfigKey* key = nullptr;
+  const toml::node* value = nullptr;  // in `documents`
+  std::string origin;                 // "--set specimen.seed=7"
+};
+
+std::string trim(std::string_view text) {
+  const std::size_t begin = text.find_first_not_of(" \t");
+  if (begin == std::string_view::npos) return {};
+  const std::size_t end = text.find_last_not_of(" \t");
+  return std::string(text.substr(begin, end - begin + 1));
+}
+
+// Parses "section.key=value"; the value document is kept alive in `documents`.
+Override parseOverride(const std::string& argument, std::vector<toml::table>& documents) {
+  Override result;
+  result.origin = "--set " + shorten(argument, 80);
+  const std::size_t equals = argument.find('=');
+  if (equals == std::string::npos)
+    fail(result.origin + ": expected section.key=value, e.g. --set specimen.seed=7");
+  const std::string name = trim(std::string_view(argument).substr(0, equals));
+  const std::string text = trim(std::string_view(argument).substr(equals + 1));
+  result.key = findConfigKey(name);
+  if (result.key == nullptr) {
+    if (name.find('.') == std::string::npos)
+      fail(result.origin + ": expected section.key=value, got the key '" + shorten(name) + "'" +
+           suggestKey(name));
+    fail(result.origin + ": unknown key '" + shorten(name) + "'" + suggestKey(name));
+  }
+  if (text.empty())
+    fail(result.origin + ": " + name + ": missing value, expected " + expectedText(*result.key));
+  if (text.find_first_of("\r\n") != std::string::npos)
+    fail(result.origin + ": the value must be on one line");
+  toml::table document;
+  try {
+    document = toml::parse("value = " + text, result.origin);
+  } catch (const toml::parse_error& error) {
+    // A bare word is a string (--set bonds.model=beam); anything else that starts like a TOML
+    // value (quote, bracket, brace) is reported as the syntax error it is.
+    if (std::string_view("\"'[{").find(text.front()) != std::string_view::npos) {
+      fail(result.origin + ": not a TOML value: " + std::string(error.description()));
+    }
+    document = toml::table{};
+    document.insert("value", text);
+  }
+  if (document.size() != 1 || document.get("value") == nullptr)
+    fail(result.origin + ": not a single TOML value");
+  documents.push_back(std::move(document));
+  result.value = documents.back().get("value");
+  return result;
+}
+
+// One key = value of the file, or a problem at a position.
+struct FileEntry {
+  toml::source_position position;
+  std::string name;  // "specimen.width"
+  const toml::node* value = nullptr;
+  std::string problem;  // non-empty: the error message (without the position)
+};
+
+std::vector<FileEntry> fileEntries(const toml::table& document) {
+  std::vector<FileEntry> entries;
+  const std::vector<std::string_view> sections = configSections();
+  for (auto&& [sectionKey, sectionNode] : document) {
+    const std::string section(sectionKey.str());
+    const bool knownSection = std::find(sections.begin(), sections.end(), section) != sections.end();
+    FileEntry entry{sectionKey.source().begin, section, &sectionNode, {}};
+    if (!knownSection) {
+      entry.problem = sectionNode.is_table()
+                          ? "unknown section [" + shorten(section) + "]" + suggestSection(section)
+                          : "unknown key '" + shorten(section) + "'" + suggestKey(section);
+      entries.push_back(std::move(entry));
+      continue;
+    }
+    const toml::table* table = sectionNode.as_table();
+    if (table == nullptr) {
+      entry.problem = section + ": expected a section [" + section + "], got " + typeName(sectionNode);
+      entries.push_back(std::move(entry));
+      continue;
+    }
+    for (auto&& [key, value] : *table) {
+      FileEntry item{key.source().begin, section + "." + std::string(key.str()), &value, {}};
+      if (findConfigKey(item.name) == nullptr)
+        item.problem = "unknown key '" + shorten(item.name) + "'" + suggestKey(item.name);
+      entries.push_back(std::move(item));
+    }
+  }
+  std::stable_sort(entries.begin(), entries.end(), [](const FileEntry& a, const FileEntry& b) {
+    return a.position.line != b.position.line ? a.position.line < b.position.line
+                                              : a.position.column < b.position.column;
+  });
+  return entries;
+}
+
+// --- rules between keys ----------------------------------------------------------------------
+
+struct Provenance {
+  std::string source;                                // the file name, for defaults
+  std::map<const ConfigKey*, std::string> originOf;  // keys that were given
+  std::string origin(const ConfigKey* key) const {
+    const auto it = originOf.find(key);
+    return it == originOf.end() ? source : it->second;
+  }
+  // " (default)" after the value of a key that was not given.
+  std::string defaultNote(const ConfigKey* key) const { return originOf.count(key) ? "" : " (default)"; }
+  bool given(const ConfigKey* key) const { return originOf.count(key) != 0; }
+};
+
+const ConfigKey& keyNamed(std::string_view name) {
+  const ConfigKey* key = findConfigKey(name);
+  if (key == nullptr) std::abort();  // the rules below name keys of the table
+  return *key;
+}
+
+void checkRules(SimulationParameters& p, const Provenance& from) {
+  const ConfigKey& outlineKey = keyNamed("specimen.outline");
+  const ConfigKey& widthKey = keyNamed("specimen.width");
+  const ConfigKey& heightKey = keyNamed("specimen.height");
+  const ConfigKey& sizeKey = keyNamed("specimen.particle_size");
+  const ConfigKey& rveKey = keyNamed("analysis.rve_radius");
+  // Fails with the current value of `key`, blaming where it came from.
+  auto failKey = [&](const ConfigKey& key, const std::string& allowed) {
+    failValue(from.origin(&key), key, shorten(formatKeyValue(key, p)), allowed, from.defaultNote(&key));
+  };
+
+  // Outline: a simple polygon; it sets width and height to its bounding box.
+  if (!p.specimen.outline.empty()) {
+    const std::string problem = outlineProblem(p.specimen.outline);
+    if (!problem.empty()) failKey(outlineKey, problem);
+    Vec2 lo = p.specimen.outline.front(), hi = lo;
+    for (const Vec2& v : p.specimen.outline) {
+      lo = {std::min(lo.x, v.x), std::min(lo.y, v.y)};
+      hi = {std::max(hi.x, v.x), std::max(hi.y, v.y)};
+    }
+    const double boxSide[2] = {hi.x - lo.x, hi.y - lo.y};
+    const ConfigKey* sideKey[2] = {&widthKey, &heightKey};
+    double* side[2] = {&p.specimen.width, &p.specimen.height};
+    for (int k = 0; k < 2; ++k) {
+      if (std::string problem = rangeViolation(sideKey[k]->range, boxSide[k]); !problem.empty()) {
+        failKey(outlineKey, std::string("its bounding box is ") + formatRoundTrip(boxSide[k]) + " m " +
+                                (k == 0 ? "wide" : "high") + ", the " + std::string(sideKey[k]->leaf()) +
+                                " " + problem);
+      }
+      const bool agrees = std::abs(*side[k] - boxSide[k]) <= 1e-9 * std::max(std::abs(*side[k]), boxSide[k]);
+      if (from.given(sideKey[k]) && !agrees) {
+        failKey(*sideKey[k], "must equal the " + std::string(k == 0 ? "width" : "height") +
+                                 " of the bounding box of specimen.outline (" + formatRoundTrip(boxSide[k]) +
+                                 " m), or be left out");
+      }
+      *side[k] = boxSide[k];
+    }
+  }
+
+  // Particle size against the specimen, and the number of lattice cells it gives.
+  const double smallerSide = std::min(p.specimen.width, p.specimen.height);
+  const double a = p.specimen.particleSize;
+  if (a > smallerSide) {
+    failKey(sizeKey, "must be <= " + formatRoundTrip(smallerSide) + " m, the smaller side of the specimen");
+  }
+  const double cells = std::ceil(p.specimen.width / a) * std::ceil(p.specimen.height / a);
+  if (cells > kMaxLatticeCells) {
+    const double smallest = std::sqrt(p.specimen.width * p.specimen.height / kMaxLatticeCells);
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "gives %.3g lattice cells (particles), at most %.3g allowed: use >= %.3g m", cells,
+                  kMaxLatticeCells, smallest * 1.001);
+    failKey(sizeKey, text);
+  }
+
+  // A representative volume element must fit inside the specimen.
+  if (p.analysis.rveRadius > 0.0 && !(p.analysis.rveRadius < 0.5 * smallerSide)) {
+    failKey(rveKey,
+            "must be < " + formatRoundTrip(0.5 * smallerSide) + " m, half the smaller side of the specimen");
+  }
+}
+
+}  // namespace
+
+SimulationParameters parseConfig(std::string_view tomlText, std::string_view sourceName,
+                                 const std::vector<std::string>& overrides) {
+  const std::string source(sourceName);
+  if (const std::size_t nul = tomlText.find('\0'); nul != std::string_view::npos) {
+    fail(source + ": not a text file (a zero byte at offset " + std::to_string(nul) +
+         "), expected a TOML config");
+  }
+  toml::table document;
+  try {
+    document = toml::parse(tomlText, source);
+  } catch (const toml::parse_error& error) {
+    const toml::source_position at = error.source().begin;
+    fail(source + ":" + std::to_string(at.line) + ":" + std::to_string(at.column) +
+         ": TOML syntax error: " + shorten(error.description(), 160));
+  }
+  if (document.empty()) {
+    fail(source +
+         ": the file has no settings; to run with every default, write a section header such as [specimen]");
+  }
+
+  std::vector<toml::table> overrideDocuments;
+  overrideDocuments.reserve(overrides.size());
+  std::vector<Override> parsedOverrides;
+  for (const std::string& argument : overrides)
+    parsedOverrides.push_back(parseOverride(argument, overrideDocuments));
+
+  SimulationParameters parameters;
+  Provenance provenance{source, {}};
+  for (const FileEntry& entry : fileEntries(document)) {
+    const std::string origin =
+        entry.position.line ? source + ":" + std::to_string(entry.position.line) : source;
+    if (!entry.problem.empty()) fail(origin + ": " + entry.problem);
+    const ConfigKey* key = findConfigKey(entry.name);
+    const bool overridden = std::any_of(parsedOverrides.begin(), parsedOverrides.end(),
+                                        [&](const Override& o) { return o.key == key; });
+    if (overridden) continue;
+    readValue(*key, *entry.value, origin, parameters);
+    provenance.originOf[key] = origin;
+  }
+  for (const Override& override : parsedOverrides) {
+    readValue(*override.key, *override.value, override.origin, parameters);
+    provenance.originOf[override.key] = override.origin;
+  }
+  checkRules(parameters, provenance);
+  return parameters;
+}
+
+SimulationParameters loadConfig(const std::filesystem::path& file,
+                                const std::vector<std::string>& overrides) {
+  const std::string content = readFile(file);
+  return parseConfig(content, file.string(), overrides);
+}
+
+}  // namespace polycrack

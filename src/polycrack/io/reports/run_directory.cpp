@@ -1,0 +1,83 @@
+#include "polycrack/io/reports/run_directory.hpp"
+
+#include <system_error>
+
+#include "polycrack/io/formats/atomic_file.hpp"
+#include "polycrack/io/formats/csv_writer.hpp"
+
+namespace polycrack {
+namespace fs = std::filesystem;
+
+void prepareOutputDirectory(const fs::path& dir, bool force) {
+  std::error_code ec;
+  const bool holdsRun = fs::exists(dir / "summary.json", ec) || fs::exists(dir / "series.csv", ec) ||
+                        fs::exists(dir / "vtk", ec) || fs::exists(dir / "checkpoint.bin", ec);
+  if (holdsRun && !force) {
+    throw OutputDirectoryError("output directory '" + dir.string() +
+                               "' holds another run: choose another --out or add --force to overwrite it");
+  }
+  if (holdsRun) {
+    for (const char* name : {"summary.json", "series.csv", "breaks.csv", "config.toml", "checkpoint.bin"}) fs::remove(dir / name, ec);
+    for (const char* name : {"vtk", "pictures"}) fs::remove_all(dir / name, ec);
+  }
+  for (const fs::path& d : {dir, dir / "vtk", dir / "pictures"}) {
+    fs::create_directories(d, ec);
+    if (ec) throw OutputDirectoryError("cannot create output directory '" + d.string() + "': " + ec.message());
+  }
+}
+
+void writeSeries(const fs::path& file, const Series& series) {
+  std::vector<std::string> names;
+  for (const Channel& c : series.channels()) names.push_back(c.name);
+  CsvTable table(std::move(names));
+  for (std::size_t r = 0; r < series.rowCount(); ++r) table.addRow(series.row(r));
+  table.writeAtomically(file);
+}
+
+void writeBreaks(const fs::path& file, const std::vector<BondBreak>& breaks) {
+  CsvTable table({"time_s", "x_m", "y_m", "angle_rad", "load_N", "step", "bond", "strain"});
+  for (const BondBreak& b : breaks) {
+    table.addRow({b.time, b.midpoint.x, b.midpoint.y, b.angle, b.load, static_cast<double>(b.step),
+                  static_cast<double>(b.bond), b.strain});
+  }
+  table.writeAtomically(file);
+}
+
+nlohmann::json makeSummary(const LabTest& test, const RunFigures& figures, const nlohmann::json& config,
+                           std::size_t subParticles) {
+  const System& s = test.system();
+  nlohmann::json j;
+  j["particles"] = s.particleCount();
+  j["sub_particles"] = subParticles;
+  j["bars"] = s.bonds.size();
+  j["steps"] = s.stepCount;
+  j["dt_s"] = s.timeStep;
+  j["wall_s"] = figures.wallSeconds;
+  j["threads"] = figures.threads;
+  j["particle_steps_per_s"] = figures.wallSeconds > 0.0
+                                  ? static_cast<double>(s.stepCount) * s.particleCount() / figures.wallSeconds
+                                  : 0.0;
+  j["peak_memory_mib"] = figures.peakMemoryMib;
+  const bool hasPeak = test.hasPeak();
+  // Read by channel name: a test without a channel leaves its key out.
+  const Series& series = test.series();
+  const auto atPeak = [&](const char* key, const char* channelName) {
+    if (series.hasChannel(channelName)) j[key] = hasPeak ? test.atPeak(channelName) : 0.0;
+  };
+  atPeak("peak_load_N", channel::kLoad);
+  atPeak("peak_stress_Pa", channel::kStress);
+  atPeak("strain_at_peak", channel::kStrainLong);
+  atPeak("displacement_at_peak_m", channel::kDisplacement);
+  if (series.hasChannel(channel::kBrokenBars)) {
+    j["broken_bars_at_peak"] = hasPeak ? static_cast<std::size_t>(test.atPeak(channel::kBrokenBars)) : 0;
+  }
+  j["broken_bars_final"] = s.breaks.size();
+  j["end_reason"] = figures.endReason;
+  if (!figures.message.empty()) j["message"] = figures.message;
+  j["config"] = config;
+  return j;
+}
+
+void writeJson(const fs::path& file, const nlohmann::json& json) { writeFileAtomically(file, json.dump(2) + "\n"); }
+
+}  // namespace polycrack

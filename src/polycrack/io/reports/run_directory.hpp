@@ -1,0 +1,46 @@
+#pragma once
+// The output directory of a run and its tables (names are a contract, issue 4):
+//   DIR/summary.json  DIR/series.csv  DIR/breaks.csv  DIR/config.toml  DIR/vtk/  DIR/pictures/
+// Every file is written whole to a temporary name and renamed (io/formats/atomic_file).
+#include <filesystem>
+#include <stdexcept>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "polycrack/experiments/lab_test.hpp"
+
+namespace polycrack {
+
+// The output directory cannot be used (exists from another run without --force, or cannot be
+// created). The message names the directory and what to do.
+class OutputDirectoryError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Creates `dir` (and vtk/, pictures/). A directory that already holds a run (summary.json,
+// series.csv or vtk/) is refused unless `force`, in which case the old run files are removed.
+void prepareOutputDirectory(const std::filesystem::path& dir, bool force);
+
+// series.csv: one row per output interval, one column per channel of the test's series, in the
+// series' order, headed by the channel names (the compression test's: experiments/lab_test.hpp,
+// compressionChannels(); docs/config.md lists them).
+void writeSeries(const std::filesystem::path& file, const Series& series);
+
+// breaks.csv: every broken bar: time_s, x_m, y_m, angle_rad, load_N, then step, bond, strain.
+void writeBreaks(const std::filesystem::path& file, const std::vector<BondBreak>& breaks);
+
+// summary.json of a finished (or stopped) run.
+struct RunFigures {
+  double wallSeconds = 0.0;
+  int threads = 1;
+  double peakMemoryMib = 0.0;  // peak resident memory of this process [MiB] (getrusage ru_maxrss)
+  std::string endReason;
+  std::string message;  // instability or interruption message, empty otherwise
+};
+nlohmann::json makeSummary(const LabTest& test, const RunFigures& figures, const nlohmann::json& config,
+                           std::size_t subParticles);
+void writeJson(const std::filesystem::path& file, const nlohmann::json& json);
+
+}  // namespace polycrack

@@ -1,0 +1,228 @@
+#include "polycrack/io/reports/run_visuals.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "polycrack/io/reports/picture.hpp"
+#include "polycrack/io/reports/plot_process.hpp"
+#include "polycrack/io/formats/vtk_writer.hpp"
+
+namespace polycrack {
+namespace fs = std::filesystem;
+namespace {
+
+// World polygons of a state given by positions and angles.
+std::vector<ConvexPolygon> placedPolygons(const System& s, const std::vector<Vec2>& position,
+                                          const std::vector<double>& angle) {
+  std::vector<ConvexPolygon> polygons(s.particleCount());
+  for (std::uint32_t i = 0; i < s.particleCount(); ++i) {
+    placeShape(s.shape[i], position[i], Rotation::fromAngle(angle[i]), &polygons[i]);
+  }
+  return polygons;
+}
+
+std::vector<WorldBox> platenBoxes(const std::vector<ConvexPolygon>& platens) {
+  std::vector<WorldBox> boxes;
+  for (const ConvexPolygon& p : platens) {
+    WorldBox b{p[0], p[0]};
+    for (int v = 1; v < p.count; ++v) {
+      b.min.x = std::min(b.min.x, p[v].x); b.min.y = std::min(b.min.y, p[v].y);
+      b.max.x = std::max(b.max.x, p[v].x); b.max.y = std::max(b.max.y, p[v].y);
+    }
+    boxes.push_back(b);
+  }
+  return boxes;
+}
+
+// Platen boxes cut to a band just outside the specimen, so that the picture shows the
+// specimen large and the platens as bars above and below it.
+std::vector<WorldBox> visiblePlatens(const std::vector<ConvexPolygon>& platens, const System& s) {
+  std::vector<WorldBox> boxes = platenBoxes(platens);
+  double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+  for (const Vec2& x : s.initialPosition) {
+    x0 = std::min(x0, x.x); x1 = std::max(x1, x.x);
+    y0 = std::min(y0, x.y); y1 = std::max(y1, x.y);
+  }
+  const double margin = 0.15 * (x1 - x0);
+  for (WorldBox& b : boxes) {
+    const bool below = b.min.y + b.max.y < y0 + y1;  // the platen's centre is below the specimen's
+    b.min.x = std::max(b.min.x, x0 - margin);
+    b.max.x = std::min(b.max.x, x1 + margin);
+    const double band = 0.04 * (x1 - x0);
+    if (below) b.min.y = b.max.y - band; else b.max.y = b.min.y + band;
+  }
+  return boxes;
+}
+
+// The 98th percentile of |value| over the finite values (0 when there is none): the half range
+// of a diverging colour map that a few extreme values next to cracks do not dominate.
+double robustMagnitude(const std::vector<double>& values) {
+  std::vector<double> magnitudes;
+  magnitudes.reserve(values.size());
+  for (double v : values) {
+    if (std::isfinite(v)) magnitudes.push_back(std::abs(v));
+  }
+  if (magnitudes.empty()) return 0.0;
+  const std::size_t k = static_cast<std::size_t>(0.98 * static_cast<double>(magnitudes.size() - 1));
+  std::nth_element(magnitudes.begin(), magnitudes.begin() + static_cast<std::ptrdiff_t>(k), magnitudes.end());
+  return magnitudes[k];
+}
+
+}  // namespace
+
+std::vector<double> particleDamage(const System& s, const std::vector<std::uint8_t>& broken) {
+  std::vector<double> total(s.particleCount(), 0.0), damaged(s.particleCount(), 0.0);
+  for (std::size_t k = 0; k < s.bonds.size(); ++k) {
+    for (std::uint32_t i : {s.bonds.first[k], s.bonds.second[k]}) {
+      total[i] += 1.0;
+      damaged[i] += broken[k];
+    }
+  }
+  for (std::size_t i = 0; i < total.size(); ++i) damaged[i] = total[i] > 0.0 ? damaged[i] / total[i] : 0.0;
+  return damaged;
+}
+
+RunVisuals::RunVisuals(fs::path dir, const Specimen& specimen, const SimulationParameters& parameters)
+    : dir_(std::move(dir)),
+      collection_(dir_ / "vtk" / "run.pvd"),
+      outline_(specimen.outline),
+      rveRadius_(rveRadius(parameters)) {}
+
+void RunVisuals::writeSpecimen(const System& s) {
+  writeSpecimenVtp(dir_ / "vtk" / "specimen.vtp", s.worldPolygon, s.position, s.bonds.first, s.bonds.second);
+  PictureScene scene;
+  scene.title = "specimen: " + std::to_string(s.particleCount()) + " particles, " + std::to_string(s.bonds.size()) +
+                " bars";
+  scene.polygons = s.worldPolygon;
+  scene.centroids = s.position;
+  scene.barFirst = s.bonds.first;
+  scene.barSecond = s.bonds.second;
+  scene.barBroken = s.bonds.broken;
+  writePicture(dir_ / "pictures" / "specimen.png", scene);
+}
+
+void RunVisuals::writeFrame(const System& s, double time_s, const std::string& tag) {
+  char name[64];
+  if (tag.empty()) std::snprintf(name, sizeof name, "%09lld", static_cast<long long>(s.stepCount));
+  else std::snprintf(name, sizeof name, "%s", tag.c_str());
+  const std::string particles = std::string("particles_") + name + ".vtp";
+  const std::string bars = std::string("bars_") + name + ".vtp";
+  const std::uint32_t n = s.particleCount();
+  std::vector<double> velocity(2 * n), displacement(2 * n), rotation(n);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    velocity[2 * i] = s.velocity[i].x;
+    velocity[2 * i + 1] = s.velocity[i].y;
+    displacement[2 * i] = s.position[i].x - s.initialPosition[i].x;
+    displacement[2 * i + 1] = s.position[i].y - s.initialPosition[i].y;
+    rotation[i] = s.angle[i];
+  }
+  const std::vector<double> damage = particleDamage(s, s.bonds.broken);
+  if (rve_.particleCount() != n) rve_ = RveAnalysis(s, outline_, rveRadius_);
+  rve_.evaluate(s, &frameFields_);
+  const RveFields& f = frameFields_;
+  const CellField fields[] = {{"velocity", 2, velocity}, {"displacement", 2, displacement},
+                              {"rotation", 1, rotation}, {"damage", 1, damage},
+                              {"sigma_xx", 1, f.stressXx}, {"sigma_yy", 1, f.stressYy},
+                              {"sigma_xy", 1, f.stressXy}, {"eps_xx", 1, f.strainXx},
+                              {"eps_yy", 1, f.strainYy}, {"eps_xy", 1, f.strainXy}};
+  VtkOptions options;
+  options.time_s = time_s;
+  writeParticlesVtp(dir_ / "vtk" / particles, s.worldPolygon, fields, options);
+  const CellField barFields[] = {{"strain", 1, s.bonds.strain}};
+  writeBarsVtp(dir_ / "vtk" / bars, s.position, s.bonds.first, s.bonds.second, s.bonds.broken, barFields, options);
+  collection_.add(time_s, particles, 0);
+  collection_.add(time_s, bars, 1);
+}
+
+void RunVisuals::writeCrackPicture(const System& s, const StateSnapshot& snap, const std::string& file,
+                                   const std::string& title) {
+  const std::vector<ConvexPolygon> polygons = placedPolygons(s, snap.position, snap.angle);
+  const std::vector<double> damage = particleDamage(s, snap.broken);
+  const std::vector<WorldBox> platens = visiblePlatens(snap.platens, s);
+  PictureScene scene;
+  scene.title = title;
+  scene.polygons = polygons;
+  scene.values = damage;
+  scene.valueMin = 0.0;
+  scene.valueMax = 1.0;
+  scene.valueName = "damage (broken fraction of bars)";
+  scene.valueUnit = "-";
+  scene.centroids = snap.position;
+  scene.barFirst = s.bonds.first;
+  scene.barSecond = s.bonds.second;
+  scene.barBroken = snap.broken;
+  scene.drawIntactBars = false;
+  scene.platens = platens;
+  writePicture(dir_ / "pictures" / file, scene);
+}
+
+void RunVisuals::writeCrackPictures(const LabTest& test) {
+  const System& s = test.system();
+  const auto describe = [&](const char* what, const StateSnapshot& snap) {
+    char b[200];
+    std::size_t broken = 0;
+    for (std::uint8_t x : snap.broken) broken += x;
+    std::snprintf(b, sizeof b, "%s: load %.1f kN, %zu broken bars, t = %.3g ms", what, snap.load * 1e-3, broken,
+                  snap.time * 1e3);
+    return std::string(b);
+  };
+  if (test.peakSnapshot().valid()) writeCrackPicture(s, test.peakSnapshot(), "crack_peak.png", describe("peak", test.peakSnapshot()));
+  if (test.postPeakSnapshot().valid()) {
+    writeCrackPicture(s, test.postPeakSnapshot(), "crack_post_peak.png", describe("post-peak", test.postPeakSnapshot()));
+  }
+  const StateSnapshot end = test.snapshot("end");
+  writeCrackPicture(s, end, "crack_collapse.png", describe("end", end));
+  writeFieldPictures(test);
+}
+
+void RunVisuals::writeFieldPicture(const System& s, const StateSnapshot& snap, const std::string& suffix,
+                                   const std::string& when) {
+  if (snap.fields.size() != s.particleCount()) return;  // a snapshot without RVE fields
+  const std::vector<ConvexPolygon> polygons = placedPolygons(s, snap.position, snap.angle);
+  const std::vector<WorldBox> platens = visiblePlatens(snap.platens, s);
+  std::vector<double> strainPerMille(snap.fields.strainXx.size());
+  for (std::size_t i = 0; i < strainPerMille.size(); ++i) strainPerMille[i] = 1e3 * snap.fields.strainXx[i];
+  struct Map {
+    const char* field;  // file name prefix and title
+    const char* name;   // colour bar label
+    const char* unit;
+    const std::vector<double>* values;
+  };
+  const Map maps[] = {{"sigma_yy", "sigma_yy", "Pa", &snap.fields.stressYy},
+                      {"eps_xx", "eps_xx [per mille]", "-", &strainPerMille}};
+  for (const Map& map : maps) {
+    char title[200];
+    std::snprintf(title, sizeof title, "%s %s: load %.1f kN, t = %.3g ms (RVE r = %.3g mm)", map.field,
+                  when.c_str(), snap.load * 1e-3, snap.time * 1e3, rveRadius_ * 1e3);
+    PictureScene scene;
+    scene.title = title;
+    scene.polygons = polygons;
+    scene.values = *map.values;
+    scene.colormap = Colormap::Diverging;
+    const double half = robustMagnitude(*map.values);
+    if (half > 0.0) {
+      scene.valueMin = -half;
+      scene.valueMax = half;
+    }
+    scene.valueName = map.name;
+    scene.valueUnit = map.unit;
+    scene.platens = platens;
+    writePicture(dir_ / "pictures" / (std::string(map.field) + "_" + suffix + ".png"), scene);
+  }
+}
+
+void RunVisuals::writeFieldPictures(const LabTest& test) {
+  const System& s = test.system();
+  if (test.peakSnapshot().valid()) writeFieldPicture(s, test.peakSnapshot(), "peak", "at the peak");
+  if (test.postPeakSnapshot().valid()) writeFieldPicture(s, test.postPeakSnapshot(), "post_peak", "post-peak");
+  writeFieldPicture(s, test.snapshot("end"), "collapse", "at the end");
+}
+
+void RunVisuals::writePlots() {
+  if (const std::optional<std::string> failure = runPlotScript("plot_run.py", dir_)) {
+    std::fprintf(stderr, "polycrack: warning: the plots were not drawn: %s\n", failure->c_str());
+  }
+}
+
+}  // namespace polycrack

@@ -1,0 +1,69 @@
+#pragma once
+// The ParaView files and pictures of a run directory (names are a contract, issues 3 and 4):
+//   vtk/specimen.vtp                               the specimen as generated (particles + bars)
+//   vtk/particles_NNNNNN.vtp, vtk/bars_NNNNNN.vtp  frames, collected over time in vtk/run.pvd
+//   pictures/specimen.png                          particles and bars as generated
+//   pictures/crack_peak.png, crack_post_peak.png, crack_collapse.png   crack patterns
+//   pictures/sigma_yy_peak.png, sigma_yy_post_peak.png, sigma_yy_collapse.png   RVE stress maps
+//   pictures/eps_xx_peak.png, eps_xx_post_peak.png, eps_xx_collapse.png         RVE strain maps
+//   pictures/stress_strain.png, strain_ratio.png, damage.png           plots (scripts/plot_run.py)
+// Particle cell fields: velocity [m/s], displacement [m], rotation [rad], damage [-] (broken
+// fraction of the particle's bars), and the RVE averages of analysis/rve_fields: sigma_xx,
+// sigma_yy, sigma_xy [Pa] (tension positive) and eps_xx, eps_yy, eps_xy [-], NaN where a
+// particle has no RVE value (its RVE leaves the specimen, or its boundary is open).
+// The field maps (paper Figs. 6 and 7) draw the particles in their deformed positions, coloured
+// by a diverging map centred at 0 (range +- the 98th percentile of |value|, so that a few
+// extreme RVEs next to cracks do not wash out the rest), particles without a value in grey.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "polycrack/analysis/rve_fields.hpp"
+#include "polycrack/io/formats/pvd_collection.hpp"
+#include "polycrack/experiments/lab_test.hpp"
+#include "polycrack/model/parameters.hpp"
+#include "polycrack/specimen/specimen.hpp"
+
+namespace polycrack {
+
+class RunVisuals {
+ public:
+  RunVisuals(std::filesystem::path dir, const Specimen& specimen, const SimulationParameters& parameters);
+
+  void writeSpecimen(const System& system);
+  // One frame of the current state; `tag` "" numbers the frame by its step.
+  void writeFrame(const System& system, double time_s, const std::string& tag);
+  // Crack patterns at the peak, in the post-peak branch (if reached) and at the end, then the
+  // field maps of the same three states (writeFieldPictures).
+  void writeCrackPictures(const LabTest& test);
+  // sigma_yy and eps_xx maps at the peak, in the post-peak branch (if reached) and at the end,
+  // from the RVE fields the snapshots carry.
+  void writeFieldPictures(const LabTest& test);
+  // Runs plot_run.py DIR with /usr/bin/python3 (io/reports/plot_process: no shell); when it fails, prints
+  // a warning with the script's own reason (does not fail).
+  void writePlots();
+
+  // The frames listed in vtk/run.pvd so far; restoreFrames replaces them and rewrites run.pvd
+  // (resume: the list as it was at the checkpoint).
+  const std::vector<PvdEntry>& frames() const { return collection_.entries(); }
+  void restoreFrames(std::vector<PvdEntry> frames) { collection_.reset(std::move(frames)); }
+
+ private:
+  void writeCrackPicture(const System& system, const StateSnapshot& snapshot, const std::string& file,
+                         const std::string& title);
+  void writeFieldPicture(const System& system, const StateSnapshot& snapshot, const std::string& suffix,
+                         const std::string& when);
+
+  std::filesystem::path dir_;
+  PvdCollection collection_;
+  std::vector<double> barsPerParticle_;
+  std::vector<Vec2> outline_;   // the specimen's initial outline, for the RVE analysis
+  double rveRadius_ = 0.0;      // [m]
+  RveAnalysis rve_;             // built at the first frame (it needs the System)
+  RveFields frameFields_;
+};
+
+// Broken fraction of each particle's bars [-] (0 for a particle without bars).
+std::vector<double> particleDamage(const System& system, const std::vector<std::uint8_t>& broken);
+
+}  // namespace polycrack

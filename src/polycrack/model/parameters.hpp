@@ -1,0 +1,101 @@
+#pragma once
+// The physical and numerical parameters of a simulation, as plain values in SI units.
+// io/config/config reads them from TOML (docs/config.md) and validates them; below that boundary they
+// are trusted (asserts only). Defaults are the documented defaults of the config keys.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "polycrack/core/vec2.hpp"
+
+namespace polycrack {
+
+// [specimen]
+struct SpecimenParameters {
+  double width = 0.1;              // [m] (0, inf), used when `outline` is empty
+  double height = 0.1;             // [m] (0, inf)
+  double thickness = 0.1;          // d [m] (0, inf): constant thickness of the 2D body
+  std::vector<Vec2> outline;       // [m] simple polygon, CCW or CW; empty = width x height box
+  double particleSize = 1.4e-3;    // a [m] (0, min(width, height)]: VRL cell size
+  double disorder = 1.0;           // xi [-] (0, 1]: side of the point sub-square / a
+  std::uint64_t seed = 1;          // random stream of the VRL points
+};
+
+// [material]: contact law, docs/model.md section 4.
+struct MaterialParameters {
+  double density = 2400.0;            // rho [kg/m^3] (0, inf)
+  double contactStiffness = 4.375e9;  // k [Pa] (0, inf): F_n = k d A / l (docs/model.md: calibration)
+  double normalDamping = 1.0e5;       // gamma_n [1/s] [0, inf)
+  double tangentialDamping = 1.0e5;   // gamma_t [1/s] [0, inf)
+  double friction = 0.3;              // mu [-] [0, inf): particle-particle Coulomb coefficient
+};
+
+enum class BondModel { None, Bar, Beam };
+
+// The beam element (docs/model.md section 3): shear-flexible (Timoshenko) or shear-rigid
+// (Euler-Bernoulli, which is the Timoshenko element with Phi = 0).
+enum class BeamTheory { Timoshenko, EulerBernoulli };
+
+// [bonds]: docs/model.md section 3.
+struct BondParameters {
+  BondModel model = BondModel::Beam;  // calibrated default (docs/model.md: calibration)
+  double stiffness = 17.5e9;          // E_b [Pa] (0, inf): axial E_b A_b / L0, bending E_b I_b / L0
+  double maxStrain = 0.003;           // eps_max [-] (0, inf): tensile break strain
+  double maxRotation = 0.003;         // th_max [rad] (0, inf): beam break rotation
+  double damping = 1.0e5;             // axial damping rate [1/s] [0, inf): F = m_red * c * dL/dt
+  BeamTheory beamTheory = BeamTheory::Timoshenko;  // beams: shear-flexible (calibrated default) or rigid
+  double poissonRatio = -0.9;         // nu_b [-] (-1, 0.5]: G_b = E_b / (2 (1 + nu_b)) (Timoshenko);
+                                      // calibrated: G_b = 5 E_b (docs/model.md: calibration)
+  double shearFactor = 5.0 / 6.0;     // kappa [-] (0, 1]: shear area kappa A_b, 5/6 for the
+                                      // rectangular section h x d (Timoshenko)
+};
+
+// [loading]
+struct LoadingParameters {
+  double velocity = 0.1;              // [m/s] (0, inf): upper platen, downwards
+  double platenFriction = 0.1;        // [-] [0, inf): platen-particle Coulomb coefficient
+  double platenShearStiffness = 0.0;  // k_s [Pa] [0, inf): tangential spring F_t = -k_s d xi at the
+                                      // platens (static friction); 0 = the paper's viscous law
+};
+
+// [world]
+struct WorldParameters {
+  Vec2 gravity{0.0, 0.0};             // [m/s^2]
+};
+
+// [run]
+struct RunParameters {
+  double timeStepSafety = 0.25;       // c [-] (0, 1]: dt = c * the bound's stability limit (sim/time_step)
+  double massScaling = 0.5;           // [-] [0, 1): particles whose stability limit is below this
+                                      // fraction of the median get the mass that lifts them to it
+                                      // (sim/time_step scaleLightParticles); 0 = off
+  double endLoadFraction = 0.2;       // [-] (0, 1): stop after the peak below this * peak load
+  double maxDisplacement = 0.005;     // [m] (0, inf): stop at this platen travel
+  std::int64_t maxSteps = 10'000'000; // [-] (0, inf)
+  int threads = 0;                    // [-] 0 = OpenMP default
+};
+
+// [output]
+struct OutputParameters {
+  std::int64_t every = 500;           // [time steps] (0, inf): one series row per interval
+  std::int64_t vtkEvery = 20;         // [output rows] [0, inf): a VTK frame every n rows, 0 = off
+  std::int64_t checkpointEvery = 100; // [output rows] [0, inf): a checkpoint every n rows, 0 = off
+};
+
+// [analysis]
+struct AnalysisParameters {
+  double rveRadius = 0.0;             // [m] [0, inf): 0 = 4 x particle_size
+};
+
+struct SimulationParameters {
+  SpecimenParameters specimen;
+  MaterialParameters material;
+  BondParameters bonds;
+  LoadingParameters loading;
+  WorldParameters world;
+  RunParameters run;
+  OutputParameters output;
+  AnalysisParameters analysis;
+};
+
+}  // namespace polycrack

@@ -1,0 +1,87 @@
+#pragma once
+// The System owns every array of a simulation (docs/style.md: plain arrays addressed by uint32_t
+// index, hot state apart from cold reference data, scratch buffers reused by every step).
+// The step pipeline (sim/step) reads and writes it; analysis only reads it.
+#include <cstdint>
+#include <vector>
+
+#include "polycrack/contact/contact_list.hpp"
+#include "polycrack/contact/narrow_phase.hpp"
+#include "polycrack/contact/neighbour_list.hpp"
+#include "polycrack/contact/pair_memory.hpp"
+#include "polycrack/force/bonds.hpp"
+#include "polycrack/force/contact_law.hpp"
+#include "polycrack/model/body.hpp"
+#include "polycrack/geometry/convex_polygon.hpp"
+#include "polycrack/geometry/polygon_array.hpp"
+
+namespace polycrack {
+
+// Bonds of each particle (CSR), for the gather by particle: entries[start[i] .. start[i + 1])
+// = 2 k + role (0: first, 1: second of bond k), in increasing k. And the bonds each particle is
+// the first of, for their evaluation: asFirst[firstStart[i] .. firstStart[i + 1]) = k, increasing.
+struct BondIncidence {
+  std::vector<std::uint32_t> start;
+  std::vector<std::uint32_t> entries;
+  std::vector<std::uint32_t> firstStart;
+  std::vector<std::uint32_t> asFirst;
+  std::size_t bondCount = 0;  // bonds when built
+};
+
+struct System {
+  // --- particles: hot state (read/written every step) ---
+  std::vector<Vec2> position;         // centroid [m]
+  std::vector<Vec2> velocity;         // [m/s]
+  std::vector<double> angle;          // rotation since the reference shape [rad]
+  std::vector<double> angularVelocity;  // [rad/s]
+  std::vector<Vec2> externalForce;    // prescribed point load at the centroid [N], usually 0
+  std::vector<Vec2> force;            // total force of the last evaluation [N]
+  std::vector<double> torque;         // about the centroid [N m]
+  PolygonArray worldPolygon;          // cached world vertices of the current positions (flat)
+
+  // --- particles: constants ---
+  std::vector<double> mass;           // m = rho A d [kg]
+  std::vector<double> inverseMass;    // [1/kg]
+  std::vector<double> inverseInertia; // 1 / (rho d J_z) [1/(kg m^2)]
+  std::vector<double> equivalentRadius;  // r = sqrt(A / pi) [m]
+  std::vector<double> boundingRadius;    // [m]
+  std::vector<ParticleShape> shape;      // reference shape about the centroid (cold)
+  PolygonArray localPolygon;             // shape[i].local, flat: what the world-polygon stage reads
+  std::vector<Vec2> initialPosition;     // [m] (cold, for displacements)
+
+  // --- the rig's rigid bodies (model/body.hpp) ---
+  std::vector<Body> bodies;
+
+  // --- bonds (bars or beams), flagged when broken, never erased ---
+  BondArrays bonds;
+  std::vector<BondBreak> breaks;      // every break in the order it happened
+
+  // --- models and constants ---
+  ContactLaw contactLaw;
+  BondLaw bondLaw;
+  double thickness = 0.1;             // d [m]
+  Vec2 gravity{};                     // [m/s^2]
+  double timeStep = 0.0;              // dt [s]
+  double time = 0.0;                  // [s]
+  std::int64_t stepCount = 0;
+
+  // --- scratch of the step pipeline (sized once, reused) ---
+  NeighbourList neighbours;           // Verlet list with a skin: rebuilt when stale
+  CandidatePairs candidates;          // the list's pairs, sorted by (first, second)
+  std::vector<PairMemory> pairMemory; // per candidate: what the narrow phase remembers
+  ContactList contacts;               // slot k <-> candidate k
+  BondIncidence bondIncidence;        // built at the first gather
+  NarrowPhaseStatistics narrowPhaseStatistics;  // of the last force evaluation
+  std::vector<std::uint32_t> sweepDeferredEnd;  // per thread of the sweep (sim/particle_sweep)
+
+  std::uint32_t particleCount() const { return static_cast<std::uint32_t>(position.size()); }
+};
+
+// Appends a particle with the given world polygon (convex, CCW) and density rho [kg/m^3];
+// the System's thickness must be set before. Returns its index.
+std::uint32_t addParticle(System& system, const ConvexPolygon& worldPolygon, double density);
+
+// Total kinetic energy, translational plus rotational [J].
+double kineticEnergy(const System& system);
+
+}  // namespace polycrack

@@ -1,0 +1,260 @@
+#include "polycrack/studies/calibration.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <utility>
+
+#include "polycrack/analysis/linear_fit.hpp"
+#include "polycrack/core/assert.hpp"
+#include "polycrack/sim/system_builder.hpp"
+#include "polycrack/sim/time_step.hpp"
+#include "polycrack/specimen/generator.hpp"
+#include "polycrack/specimen/outline.hpp"
+
+namespace polycrack {
+namespace {
+
+// Nominal strain rate of the config's own test [1/s]: platen speed over specimen height.
+double strainRate(const SimulationParameters& base) { return base.loading.velocity / base.specimen.height; }
+
+// What both virtual tests change in the config.
+SimulationParameters virtualTestBase(const SimulationParameters& base, const CalibrationOptions& options) {
+  SimulationParameters p = base;
+  p.world.gravity = {0.0, 0.0};
+  p.analysis.rveRadius = 0.0;  // 4 a, always inside the small specimens
+  p.run.endLoadFraction = options.endLoadFraction;
+  return p;
+}
+
+}  // namespace
+
+SimulationParameters compressionTestParameters(const SimulationParameters& base, const CalibrationOptions& options) {
+  POLYCRACK_ASSERT(options.compressionSide >= 8.0, "compression specimen of at least 8 particle sizes");
+  SimulationParameters p = virtualTestBase(base, options);
+  const double side = options.compressionSide * base.specimen.particleSize;
+  p.specimen.outline.clear();
+  p.specimen.width = side;
+  p.specimen.height = side;
+  p.loading.velocity = strainRate(base) * side;
+  p.run.maxDisplacement = options.maxStrain * side;
+  return p;
+}
+
+SimulationParameters brazilianTestParameters(const SimulationParameters& base, const CalibrationOptions& options) {
+  POLYCRACK_ASSERT(options.discDiameter >= 10.0, "disc of at least 10 particle sizes");
+  SimulationParameters p = virtualTestBase(base, options);
+  const double diameter = options.discDiameter * base.specimen.particleSize;
+  const double halfHeight = 0.5 * diameter * std::sqrt(1.0 - options.flatWidth * options.flatWidth);
+  p.specimen.outline =
+      flattenedDiscOutline({0.5 * diameter, halfHeight}, diameter, options.flatWidth, options.discSides);
+  p.specimen.width = diameter;
+  p.specimen.height = 2.0 * halfHeight;
+  p.loading.velocity = strainRate(base) * diameter;
+  p.run.maxDisplacement = options.maxStrain * diameter;
+  return p;
+}
+
+// Flats at polar angles pi/2 +- alpha and -pi/2 +- alpha with sin(alpha) = flatWidth (chord
+// 2 R sin(alpha) = flatWidth D). The two arcs in between, each from -pi/2 + alpha to pi/2 - alpha
+// (right) and pi/2 + alpha to 3 pi/2 - alpha (left), get an even number of equal segments about
+// 2 pi / sides long, so that the outline is symmetric about both axes and x = +-R are vertices
+// (bounding box exactly D wide). Counter-clockwise.
+std::vector<Vec2> flattenedDiscOutline(Vec2 centre, double diameter, double flatWidth, int sides) {
+  POLYCRACK_ASSERT(flatWidth > 0.0 && flatWidth < 0.5 && sides >= 8, "a disc with two narrow flats");
+  const double pi = std::numbers::pi;
+  const double radius = 0.5 * diameter;
+  const double alpha = std::asin(flatWidth);
+  const double span = pi - 2.0 * alpha;
+  int segments = static_cast<int>(std::ceil(span / (2.0 * pi / sides)));
+  segments += segments % 2;
+  std::vector<Vec2> outline;
+  for (const double start : {-0.5 * pi + alpha, 0.5 * pi + alpha}) {
+    for (int k = 0; k <= segments; ++k) {
+      const double theta = start + span * k / segments;
+      outline.push_back(centre + radius * Vec2{std::cos(theta), std::sin(theta)});
+    }
+  }
+  return outline;
+}
+
+VirtualTestRun runVirtualTest(SimulationParameters parameters, const CalibrationOptions& options,
+                              const TestObserver& onRow) {
+  const Specimen specimen = generateSpecimen(parameters.specimen);
+  Vec2 lo, hi;
+  outlineBounds(specimen.outline, &lo, &hi);
+  // One row per strainPerRow of platen travel: the time step of the test decides the steps.
+  const double timeStep = stableTimeStep(buildSystem(specimen, parameters), parameters.run.timeStepSafety);
+  const double rowTime = options.strainPerRow * (hi.y - lo.y) / parameters.loading.velocity;
+  parameters.output.every = std::max<std::int64_t>(1, std::llround(rowTime / timeStep));
+
+  const auto start = std::chrono::steady_clock::now();
+  LabTest test(parameters, specimen);
+  POLYCRACK_ASSERT(test.system().timeStep == timeStep, "the test's time step is the one predicted");
+  bool running = true;
+  while (running) {
+    running = test.advance();
+    if (onRow && !test.series().empty()) onRow(test);
+  }
+
+  VirtualTestRun run;
+  run.series = test.series();
+  run.breaks = test.system().breaks;
+  if (test.hasPeak()) {
+    run.peakRow = test.peakRow();
+    run.peakLoad = test.atPeak(channel::kLoad);
+  }
+  run.endReason = test.endReason();
+  run.instability = test.instability().message;
+  run.particles = test.system().particleCount();
+  run.bonds = test.system().bonds.size();
+  run.steps = test.system().stepCount;
+  run.timeStep = timeStep;
+  run.platenVelocity = parameters.loading.velocity;
+  run.width = hi.x - lo.x;
+  run.height = hi.y - lo.y;
+  run.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return run;
+}
+
+ElasticFit fitElastic(const Series& series, double area, double peakStress, double low, double high) {
+  ElasticFit fit;
+  fit.stressLow = low * peakStress;
+  fit.stressHigh = high * peakStress;
+  std::vector<double> stress, strain, strainPlaten, strainLateral;
+  double ratioSum = 0.0;
+  std::size_t ratioCount = 0;
+  const std::size_t broken = series.channel(channel::kBrokenBars), load = series.channel(channel::kLoad);
+  const std::size_t strainLong = series.channel(channel::kStrainLong), strainLat = series.channel(channel::kStrainLat);
+  const std::size_t strainPlatenChannel = series.channel(channel::kStrainLongPlaten);
+  const std::size_t ratioRve = series.channel(channel::kStrainRatioRve);
+  for (std::size_t r = 0; r < series.rowCount() && series.at(r, broken) == 0.0; ++r) {
+    const double sigma = series.at(r, load) / area;
+    if (sigma < fit.stressLow || sigma > fit.stressHigh) continue;
+    stress.push_back(sigma);
+    strain.push_back(-series.at(r, strainLong));  // compression positive
+    strainPlaten.push_back(-series.at(r, strainPlatenChannel));
+    strainLateral.push_back(series.at(r, strainLat));
+    if (std::isfinite(series.at(r, ratioRve))) {
+      ratioSum += series.at(r, ratioRve);
+      ++ratioCount;
+    }
+  }
+  fit.rows = stress.size();
+  if (!fit.valid()) return fit;
+  const LinearFit modulus = fitLine(strain, stress);
+  const LinearFit modulusPlaten = fitLine(strainPlaten, stress);
+  const LinearFit lateral = fitLine(strain, strainLateral);  // d eps_lat / d (-eps_long) = nu
+  if (modulus.valid()) {
+    fit.youngsModulus = modulus.slope;
+    fit.r2 = modulus.r2;
+  }
+  if (modulusPlaten.valid()) fit.youngsModulusPlaten = modulusPlaten.slope;
+  if (lateral.valid()) fit.poissonRatio = lateral.slope;
+  if (ratioCount > 0) fit.strainRatioRve = ratioSum / static_cast<double>(ratioCount);
+  return fit;
+}
+
+double brazilianTensileStrength(double peakLoad, double diameter, double thickness) {
+  return 2.0 * peakLoad / (std::numbers::pi * diameter * thickness);
+}
+
+CalibrationResult calibrate(const SimulationParameters& parameters, const CalibrationOptions& options,
+                            const CalibrationObserver& observer) {
+  CalibrationResult result;
+  result.options = options;
+  result.strainRate = strainRate(parameters);
+  result.thickness = parameters.specimen.thickness;
+  result.maxSteps = parameters.run.maxSteps;
+  result.discDiameter = options.discDiameter * parameters.specimen.particleSize;
+  const auto observe = [&](const char* name) {
+    return TestObserver([&observer, name](const LabTest& test) {
+      if (observer) observer(name, test);
+    });
+  };
+
+  result.compression = runVirtualTest(compressionTestParameters(parameters, options), options, observe("compression"));
+  const VirtualTestRun& c = result.compression;
+  if (!c.series.empty()) {
+    const double area = c.width * result.thickness;
+    result.compressiveStrength = c.peakLoad / area;
+    result.elastic = fitElastic(c.series, area, result.compressiveStrength, options.elasticLow, options.elasticHigh);
+    result.strainAtPeak = c.atPeak(channel::kStrainLong);
+    result.strainAtPeakPlaten = c.atPeak(channel::kStrainLongPlaten);
+  }
+  const double waveSpeed = std::sqrt(result.elastic.youngsModulus / parameters.material.density);  // NaN if no E
+  const auto transitTimes = [waveSpeed](const VirtualTestRun& run) {
+    return run.series.empty() ? ElasticFit::kNaN : run.atPeak(channel::kTime) / (run.height / waveSpeed);
+  };
+  result.compressionTransitTimes = transitTimes(c);
+  if (c.endReason == EndReason::Unstable) return result;
+
+  result.brazilian = runVirtualTest(brazilianTestParameters(parameters, options), options, observe("brazilian"));
+  const VirtualTestRun& b = result.brazilian;
+  if (!b.series.empty()) {
+    result.tensileStrength = brazilianTensileStrength(b.peakLoad, result.discDiameter, result.thickness);
+    const double xCentre = 0.5 * b.width;  // the disc's bounding box starts at x = 0
+    std::size_t central = 0, total = 0;
+    for (const BondBreak& k : b.breaks) {
+      if (static_cast<double>(k.step) > b.atPeak(channel::kStep)) continue;
+      ++total;
+      if (std::abs(k.midpoint.x - xCentre) < 0.125 * result.discDiameter) ++central;
+    }
+    result.brazilianCentralBreakFraction = total > 0 ? static_cast<double>(central) / static_cast<double>(total) : 0.0;
+  }
+  result.brazilianTransitTimes = transitTimes(b);
+  return result;
+}
+
+std::vector<CalibrationVerdict> calibrationVerdicts(const CalibrationResult& result) {
+  using Kind = CalibrationVerdict::Kind;
+  std::vector<CalibrationVerdict> verdicts;
+  char line[400];
+  for (const auto& [name, transits] : {std::pair{"compression", result.compressionTransitTimes},
+                                       std::pair{"brazilian", result.brazilianTransitTimes}}) {
+    if (transits < CalibrationResult::kMinTransitTimes) {
+      std::snprintf(line, sizeof line, "the %s test is not quasi-static: its peak came after %.1f transit times of the "
+                    "elastic wave (fewer than %.0f): lower loading.velocity", name, transits,
+                    CalibrationResult::kMinTransitTimes);
+      verdicts.push_back({Kind::NotQuasiStatic, name, line});
+    }
+  }
+  for (const auto& [name, run] : {std::pair{"compression", &result.compression}, std::pair{"brazilian", &result.brazilian}}) {
+    if (run->endReason == EndReason::Unstable) {
+      verdicts.push_back({Kind::Unstable, name, "unstable simulation in the " + std::string(name) + " test: " + run->instability});
+      return verdicts;
+    }
+    if (!run->peakReached()) {
+      char why[160];
+      if (run->endReason == EndReason::MaxSteps) {
+        std::snprintf(why, sizeof why, "run.max_steps = %lld: raise it", static_cast<long long>(result.maxSteps));
+      } else {
+        std::snprintf(why, sizeof why, "no failure by a nominal strain of %g", result.options.maxStrain);
+      }
+      std::snprintf(line, sizeof line, "the %s test ended (%s) before the load fell to %.0f %% of its peak: its "
+                    "strength is a lower bound", name, why, 100.0 * result.options.endLoadFraction);
+      verdicts.push_back({Kind::PeakNotReached, name, line});
+    }
+  }
+  return verdicts;
+}
+
+bool calibrationFailed(const std::vector<CalibrationVerdict>& verdicts) {
+  for (const CalibrationVerdict& v : verdicts) {
+    if (v.kind == CalibrationVerdict::Kind::Unstable) return true;
+  }
+  return false;
+}
+
+const char* calibrationVerdictName(CalibrationVerdict::Kind kind) {
+  switch (kind) {
+    case CalibrationVerdict::Kind::NotQuasiStatic: return "not_quasi_static";
+    case CalibrationVerdict::Kind::Unstable: return "unstable";
+    case CalibrationVerdict::Kind::PeakNotReached: return "peak_not_reached";
+  }
+  return "unknown";
+}
+
+}  // namespace polycrack
