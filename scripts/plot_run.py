@@ -1,14 +1,17 @@
 #!/usr/bin/python3
 """Plots of one polycrack run: plot_run.py RUN_DIR
 
-Reads RUN_DIR/series.csv (time_s, displacement_m, load_N, stress_Pa, strain_long, strain_lat,
-strain_ratio, broken_bars, kinetic_energy_J, contacts, optional strain_ratio_rve) and
-RUN_DIR/breaks.csv (time_s, x_m, y_m, angle_rad, load_N), and writes into RUN_DIR/pictures/:
+Reads RUN_DIR/series.csv (the channels of the run's test: every test has time_s, displacement_m,
+load_N, stress_Pa, broken_bars, kinetic_energy_J, contacts; the compression test also
+strain_long, strain_lat, strain_ratio, optional strain_ratio_rve) and RUN_DIR/breaks.csv
+(time_s, x_m, y_m, angle_rad, load_N), and writes into RUN_DIR/pictures/:
 
-  stress_strain.png  compressive stress [MPa] against longitudinal strain [per mille], peak marked
-  strain_ratio.png   lateral / longitudinal strain ratio against load / peak load (paper Fig. 4),
-                     laboratory band 0.15-0.22 shaded, pre-peak and post-peak branches
-  damage.png         broken bars against load / peak load and against time (paper Fig. 5)
+  stress_strain.png      compression: stress [MPa] against longitudinal strain [per mille], peak marked
+  strain_ratio.png       compression: lateral / longitudinal strain ratio against load / peak load
+                         (paper Fig. 4), laboratory band 0.15-0.22 shaded, pre- and post-peak branches
+  load_displacement.png  every other test: load [kN] against the moving body's travel [mm], with
+                         the test's nominal stress on the right axis, peak marked
+  damage.png             broken bars against load / peak load and against time (paper Fig. 5)
 
 Runs with Debian's /usr/bin/python3 (matplotlib, numpy). Each PNG is written to a temporary name
 and renamed into place. Exit status 0 on success, 2 with a one-line message for bad input.
@@ -22,8 +25,9 @@ try:
 except ImportError:  # reported by main()
     np = None
 
-SERIES_COLUMNS = ["time_s", "displacement_m", "load_N", "stress_Pa", "strain_long", "strain_lat",
-                  "strain_ratio", "broken_bars", "kinetic_energy_J", "contacts"]
+SERIES_COLUMNS = ["time_s", "displacement_m", "load_N", "stress_Pa", "broken_bars", "kinetic_energy_J", "contacts"]
+COMPRESSION_COLUMNS = ["strain_long", "strain_lat", "strain_ratio"]
+TEST_TITLES = {"compression": "compression", "brazilian": "Brazilian splitting", "tension": "direct tension"}
 BREAKS_COLUMNS = ["time_s", "x_m", "y_m", "angle_rad", "load_N"]
 LAB_RATIO_BAND = (0.15, 0.22)  # lateral/longitudinal strain ratio of normal concrete (docs/model.md 8)
 
@@ -90,6 +94,41 @@ def plot_stress_strain(plt, series, peak, path):
     figure.tight_layout()
     save(figure, path)
     plt.close(figure)
+
+
+def plot_load_displacement(plt, series, peak, test, path):
+    travel = series["displacement_m"] * 1e3   # [mm]
+    load = series["load_N"] / 1e3              # [kN]
+    figure, axes = plt.subplots(figsize=(6, 4.5))
+    axes.plot(travel, load, color="tab:blue", lw=1.5, label="simulation")
+    strength = series["stress_Pa"][peak] / 1e6
+    axes.plot([travel[peak]], [load[peak]], "o", color="tab:red",
+              label=f"peak {load[peak]:.3g} kN: strength {strength:.3g} MPa")
+    axes.set_xlabel("travel of the moving body [mm]")
+    axes.set_ylabel("load [kN]")
+    axes.set_title(f"Load-displacement curve ({TEST_TITLES.get(test, test)})")
+    axes.set_xlim(left=0.0)
+    axes.set_ylim(bottom=min(0.0, float(np.nanmin(load))))
+    stress_axes = axes.twinx()
+    ratio = series["stress_Pa"][peak] / series["load_N"][peak] if series["load_N"][peak] else 0.0
+    low, high = axes.get_ylim()
+    stress_axes.set_ylim(low * 1e3 * ratio / 1e6, high * 1e3 * ratio / 1e6)
+    stress_axes.set_ylabel("nominal stress [MPa]")
+    axes.grid(True, alpha=0.3)
+    axes.legend(loc="best")
+    figure.tight_layout()
+    save(figure, path)
+    plt.close(figure)
+
+
+def test_kind(run_dir):
+    """The test of the run (summary.json's "test"; compression for older runs)."""
+    import json
+    try:
+        with open(os.path.join(run_dir, "summary.json"), encoding="utf-8") as f:
+            return str(json.load(f).get("test", "compression"))
+    except (OSError, ValueError):
+        return "compression"
 
 
 def plot_strain_ratio(plt, series, peak, load_fraction, path):
@@ -196,8 +235,11 @@ def main(argv):
     pictures = os.path.join(run_dir, "pictures")
     os.makedirs(pictures, exist_ok=True)
     load_fraction = magnitude / peak_load
-    plot_stress_strain(plt, series, peak, os.path.join(pictures, "stress_strain.png"))
-    plot_strain_ratio(plt, series, peak, load_fraction, os.path.join(pictures, "strain_ratio.png"))
+    if all(name in series for name in COMPRESSION_COLUMNS):
+        plot_stress_strain(plt, series, peak, os.path.join(pictures, "stress_strain.png"))
+        plot_strain_ratio(plt, series, peak, load_fraction, os.path.join(pictures, "strain_ratio.png"))
+    else:
+        plot_load_displacement(plt, series, peak, test_kind(run_dir), os.path.join(pictures, "load_displacement.png"))
     plot_damage(plt, series, breaks, peak, peak_load, os.path.join(pictures, "damage.png"))
     return 0
 

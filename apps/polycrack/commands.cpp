@@ -114,10 +114,17 @@ RunHooks terminalHooks(Terminal& t, const fs::path& dir, bool plots) {
     std::printf("end: %s after %lld steps, %.1f s (%.3g particle-steps/s)\n", figures.endReason.c_str(), steps,
                 figures.wallSeconds, static_cast<double>(steps) * test.system().particleCount() / figures.wallSeconds);
     if (test.hasPeak()) {
-      std::printf("peak: %.1f kN = %.2f MPa at longitudinal strain %.3g per mille; broken bars %zu at peak, %zu at end\n",
-                  test.atPeak(channel::kLoad) * 1e-3, test.atPeak(channel::kStress) * 1e-6,
-                  -1e3 * test.atPeak(channel::kStrainLong), static_cast<std::size_t>(test.atPeak(channel::kBrokenBars)),
-                  test.system().breaks.size());
+      if (test.series().hasChannel(channel::kStrainLong)) {
+        std::printf("peak: %.1f kN = %.2f MPa at longitudinal strain %.3g per mille; broken bars %zu at peak, %zu at end\n",
+                    test.atPeak(channel::kLoad) * 1e-3, test.atPeak(channel::kStress) * 1e-6,
+                    -1e3 * test.atPeak(channel::kStrainLong), static_cast<std::size_t>(test.atPeak(channel::kBrokenBars)),
+                    test.system().breaks.size());
+      } else {
+        std::printf("peak: %.1f kN, %s strength %.3g MPa at %.3g mm; broken bars %zu at peak, %zu at end\n",
+                    test.atPeak(channel::kLoad) * 1e-3, test.experiment().kind(), test.atPeak(channel::kStress) * 1e-6,
+                    test.atPeak(channel::kDisplacement) * 1e3,
+                    static_cast<std::size_t>(test.atPeak(channel::kBrokenBars)), test.system().breaks.size());
+      }
     }
     std::printf("outputs: %s/{summary.json,series.csv,breaks.csv,vtk/,pictures/}\n", dir.c_str());
   };

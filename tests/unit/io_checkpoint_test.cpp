@@ -77,10 +77,14 @@ void expectRestoredTestsContinueBitForBit(const SimulationParameters& p, const S
   LabTest reference(p, specimen);
   while (reference.advance()) {
   }
-  ASSERT_EQ(reference.endReason(), EndReason::Collapse);
+  ASSERT_TRUE(reference.endReason() == EndReason::Collapse || reference.endReason() == EndReason::Separated)
+      << endReasonName(reference.endReason());
   ASSERT_GT(reference.system().breaks.size(), 0u);
 
-  for (std::size_t rows : {0u, 3u, 9u, 13u}) {
+  // Before any break, around the first breaks and after the peak (of the compression test's 16
+  // rows: 0, 3, 9, 13).
+  const std::size_t n = reference.series().rowCount();
+  for (std::size_t rows : {std::size_t{0}, 3 * n / 16, 9 * n / 16, 13 * n / 16}) {
     SCOPED_TRACE("checkpoint after row " + std::to_string(rows));
     LabTest interrupted(p, specimen);
     for (std::size_t r = 0; r < rows; ++r) ASSERT_TRUE(interrupted.advance());
@@ -111,6 +115,32 @@ void expectRestoredTestsContinueBitForBit(const SimulationParameters& p, const S
 }
 
 TEST_F(Checkpoints, RestoredTestContinuesBitForBit) { expectRestoredTestsContinueBitForBit(parameters(), specimen()); }
+
+// The other tests of the rig (experiments/): the strips of a Brazilian disc, and the grips of a
+// tension prism, whose glued particles and end criterion (separation) are state of the test.
+TEST(CheckpointsOfTheRig, RestoredBrazilianTestContinuesBitForBit) {
+  SimulationParameters p;
+  p.test.kind = TestKind::Brazilian;
+  p.specimen.diameter = p.specimen.width = p.specimen.height = 0.04;
+  p.specimen.disc = true;
+  p.specimen.particleSize = 0.004;
+  p.loading.velocity = 1.0;
+  p.run.maxDisplacement = 0.001;
+  p.output.every = 100;
+  expectRestoredTestsContinueBitForBit(p, generateSpecimen(p.specimen));
+}
+
+TEST(CheckpointsOfTheRig, RestoredTensionTestContinuesBitForBit) {
+  SimulationParameters p;
+  p.test.kind = TestKind::Tension;
+  p.specimen.width = 0.02;
+  p.specimen.height = 0.04;
+  p.specimen.particleSize = 0.0025;
+  p.loading.velocity = 1.0;
+  p.run.maxDisplacement = 0.001;
+  p.output.every = 50;
+  expectRestoredTestsContinueBitForBit(p, generateSpecimen(p.specimen));
+}
 
 TEST_F(Checkpoints, RestoredTestWithPlatenSpringsContinuesBitForBit) {
   // The platens' tangential springs are history: xi of every platen contact is in the checkpoint.

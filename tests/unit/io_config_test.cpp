@@ -192,6 +192,43 @@ std::vector<BadInput> badInputs() {
        "[bonds]\nbeam_theory = \"reissner\"\n",
        {},
        "bonds.beam_theory = \"reissner\": must be one of \"timoshenko\" | \"euler_bernoulli\""},
+      {"UnknownTestKind",
+       "[test]\nkind = \"shear\"\n",
+       {},
+       "test.kind = \"shear\": must be one of \"compression\" | \"brazilian\" | \"tension\""},
+      {"DiameterInCompression",
+       "[specimen]\ndiameter = 0.1\n",
+       {},
+       "cube.toml:2: specimen.diameter does not apply to test.kind = \"compression\""},
+      {"WidthInBrazilian",
+       "[test]\nkind = \"brazilian\"\n[specimen]\nwidth = 0.1\n",
+       {},
+       "cube.toml:4: specimen.width does not apply to test.kind = \"brazilian\""},
+      {"StripWidthInTension",
+       "[test]\nkind = \"tension\"\n",
+       {"loading.strip_width=0.01"},
+       "--set loading.strip_width=0.01: loading.strip_width does not apply to test.kind = \"tension\""},
+      {"PlatenFrictionInTension",
+       "[test]\nkind = \"tension\"\n[loading]\nplaten_friction = 0.2\n",
+       {},
+       "loading.platen_friction does not apply to test.kind = \"tension\""},
+      {"GripLengthInBrazilian",
+       "[loading]\ngrip_length = 0.01\n",
+       {"test.kind=\"brazilian\""},
+       "loading.grip_length does not apply to test.kind = \"brazilian\""},
+      {"StripAsWideAsTheDisc",
+       "[test]\nkind = \"brazilian\"\n[specimen]\ndiameter = 0.05\n[loading]\nstrip_width = 0.05\n",
+       {},
+       "loading.strip_width = 0.05 m: must be < 0.05 m, the disc's diameter"},
+      {"GripsOverlap",
+       "[test]\nkind = \"tension\"\n[specimen]\nheight = 0.04\nwidth = 0.02\nparticle_size = 0.005\n"
+       "[loading]\ngrip_length = 0.02\n",
+       {},
+       "loading.grip_length = 0.02 m: must be < 0.02 m, half the specimen height"},
+      {"ParticleLargerThanTheDisc",
+       "[test]\nkind = \"brazilian\"\n[specimen]\ndiameter = 0.01\nparticle_size = 0.02\n",
+       {},
+       "specimen.particle_size = 0.02 m: must be <= 0.01 m, the smaller side of the specimen"},
       {"PoissonRatioAboveHalf",
        "[bonds]\npoisson_ratio = 0.6\n",
        {},
@@ -455,6 +492,28 @@ checkpoint_every = 7
 rve_radius = 0.01
 )";
 
+// The keys of the Brazilian and the tension tests, set to values that are not their defaults
+// (test.kind = "compression", the default, in kEveryKey).
+const char* kBrazilianKeys = R"(
+[test]
+kind = "brazilian"
+[specimen]
+diameter = 0.06
+particle_size = 0.003
+[loading]
+strip_width = 0.005
+)";
+const char* kTensionKeys = R"(
+[test]
+kind = "tension"
+[specimen]
+width = 0.04
+height = 0.08
+particle_size = 0.004
+[loading]
+grip_length = 0.01
+)";
+
 TEST(ioConfig, ReadsEveryKey) {
   const SimulationParameters p = parseConfig(kEveryKey, "every.toml", {});
   EXPECT_EQ(p.specimen.width, 0.08);
@@ -491,11 +550,27 @@ TEST(ioConfig, ReadsEveryKey) {
   EXPECT_EQ(p.output.vtkEvery, 0);
   EXPECT_EQ(p.output.checkpointEvery, 7);
   EXPECT_EQ(p.analysis.rveRadius, 0.01);
-  // The config above covers the whole table: every key differs from its default.
+  // The keys of the other tests.
+  const SimulationParameters brazilian = parseConfig(kBrazilianKeys, "brazilian.toml", {});
+  EXPECT_EQ(brazilian.test.kind, TestKind::Brazilian);
+  EXPECT_EQ(brazilian.specimen.diameter, 0.06);
+  EXPECT_TRUE(brazilian.specimen.disc);
+  EXPECT_EQ(brazilian.specimen.width, 0.06);  // the disc's bounding box
+  EXPECT_EQ(brazilian.specimen.height, 0.06);
+  EXPECT_EQ(brazilian.loading.stripWidth, 0.005);
+  const SimulationParameters tension = parseConfig(kTensionKeys, "tension.toml", {});
+  EXPECT_EQ(tension.test.kind, TestKind::Tension);
+  EXPECT_EQ(tension.loading.gripLength, 0.01);
+  EXPECT_FALSE(tension.specimen.disc);
+  // The three configs cover the whole table: every key differs from its default in the config of
+  // a test it applies to.
   const SimulationParameters defaults;
   for (const ConfigKey& key : configKeys()) {
-    EXPECT_NE(formatKeyValue(key, p), formatKeyValue(key, defaults))
-        << key.name << " is not covered by the test config";
+    bool covered = false;
+    for (const SimulationParameters* q : {&p, &brazilian, &tension}) {
+      covered = covered || (key.appliesTo(q->test.kind) && formatKeyValue(key, *q) != formatKeyValue(key, defaults));
+    }
+    EXPECT_TRUE(covered) << key.name << " is not covered by the test configs";
   }
 }
 
@@ -543,9 +618,14 @@ TEST(ioConfig, DescribeListsEveryKeyWithUnitAndMeaning) {
   std::vector<std::string> lines;
   std::istringstream in(text);
   for (std::string line; std::getline(in, line);) lines.push_back(line);
-  ASSERT_EQ(lines.size(), configKeys().size());
+  // The keys of the compression test (kEveryKey's), in table order.
+  std::vector<const ConfigKey*> keys;
+  for (const ConfigKey& key : configKeys()) {
+    if (key.appliesTo(p.test.kind)) keys.push_back(&key);
+  }
+  ASSERT_EQ(lines.size(), keys.size());
   for (std::size_t k = 0; k < lines.size(); ++k) {
-    const ConfigKey& key = configKeys()[k];
+    const ConfigKey& key = *keys[k];
     const std::string& line = lines[k];
     EXPECT_EQ(line.rfind(std::string(key.name) + " = ", 0), 0u) << line;
     const std::size_t comment = line.find("  # ");
@@ -579,11 +659,11 @@ std::string jsonToToml(const nlohmann::json& json) {
 }
 
 TEST(ioConfig, JsonRoundTripsThroughTheReader) {
-  for (const char* config :
-       {kEveryKey, "[specimen]\n", "[specimen]\nwidth = 0.1000000000000001\nseed = 18446744073\n"}) {
+  for (const char* config : {kEveryKey, "[specimen]\n", "[specimen]\nwidth = 0.1000000000000001\nseed = 18446744073\n",
+                             kBrazilianKeys, kTensionKeys}) {
     const SimulationParameters p = parseConfig(config, "a.toml", {});
     const nlohmann::json json = parametersToJson(p);
-    EXPECT_EQ(json.size(), 8u);
+    EXPECT_EQ(json.size(), 9u);  // the sections, [test] first
     const SimulationParameters back = parseConfig(jsonToToml(json), "from-json.toml", {});
     expectSameParameters(back, p);
     EXPECT_EQ(parametersToJson(back), json);

@@ -67,7 +67,11 @@ TEST(specimenVoronoiOracle, InteriorCellsEqualTheDualOfCgalsDelaunayTriangulatio
       const double oracleArea = signedArea(oracle.data(), static_cast<int>(oracle.size()));
       const double area = signedArea(particle);
       EXPECT_NEAR(area, oracleArea, 1e-9 * oracleArea) << "seed " << seed << " particle " << i;
-      const std::vector<Vec2> vertices(particle.data(), particle.data() + particle.count);
+      // Copied vertex by vertex: the range constructor trips GCC 12's -Wfree-nonheap-object
+      // (a false positive) once inlined here.
+      std::vector<Vec2> vertices;
+      vertices.reserve(static_cast<std::size_t>(particle.count));
+      for (int v = 0; v < particle.count; ++v) vertices.push_back(particle[v]);
       for (const Vec2& v : oracle) EXPECT_LT(nearestDistance(v, vertices), 1e-9 * a);
       for (const Vec2& v : vertices) EXPECT_LT(nearestDistance(v, oracle), 1e-9 * a);
       ++compared;

@@ -25,4 +25,11 @@ inline constexpr const char* kStrainLongPlaten = "strain_long_platen";
 inline constexpr const char* kStrainRatioRve = "strain_ratio_rve";
 inline constexpr const char* kLoadUpper = "load_upper_N";
 
+// Brazilian splitting (experiments/brazilian.hpp): the mean RVE stress sigma_xx across the central
+// half of the loaded diameter (tension positive; 2 P / (pi D d) in the elastic disc).
+inline constexpr const char* kSigmaXxCentre = "sigma_xx_centre_Pa";
+
+// Direct tension (experiments/tension.hpp): the grips' travel over the free length between them.
+inline constexpr const char* kStrainNominal = "strain_nominal";
+
 }  // namespace polycrack::channel

@@ -2,8 +2,11 @@
 
 #include <algorithm>
 
+#include "polycrack/experiments/brazilian.hpp"
 #include "polycrack/experiments/channels.hpp"
+#include "polycrack/experiments/tension.hpp"
 #include "polycrack/sim/body_control.hpp"
+#include "polycrack/specimen/outline.hpp"
 
 namespace polycrack {
 
@@ -46,31 +49,20 @@ ConvexPolygon platenPolygon(double xCentre, double width, double face, double th
 }  // namespace
 
 void CompressionExperiment::assemble(System& system, const Specimen& specimen) {
-  Vec2 lo = specimen.outline[0], hi = specimen.outline[0];
-  for (const Vec2& v : specimen.outline) {
-    lo.x = std::min(lo.x, v.x); lo.y = std::min(lo.y, v.y);
-    hi.x = std::max(hi.x, v.x); hi.y = std::max(hi.y, v.y);
-  }
+  Vec2 lo, hi;
+  outlineBounds(specimen.outline, &lo, &hi);
   width_ = hi.x - lo.x;
   initialHeight_ = hi.y - lo.y;
   const double xCentre = 0.5 * (lo.x + hi.x);
   const double platenThickness = 0.5 * initialHeight_;
   // The rig: a fixed lower platen and an upper platen at the prescribed speed (model/body.hpp).
-  Body lower, upper;
-  lower.name = kLowerPlaten;
-  lower.polygon = platenPolygon(xCentre, width_, lo.y, platenThickness, true);
-  lower.axis = {0.0, 1.0};
-  lower.control.kind = BodyControlKind::Fixed;
-  upper.name = kUpperPlaten;
-  upper.polygon = platenPolygon(xCentre, width_, hi.y, platenThickness, false);
-  upper.axis = {0.0, -1.0};
-  upper.control.kind = BodyControlKind::Velocity;
-  upper.control.velocity = {0.0, -parameters_.loading.velocity};
-  for (Body* platen : {&lower, &upper}) {
-    platen->friction = parameters_.loading.platenFriction;
-    platen->shearStiffness = parameters_.loading.platenShearStiffness;
+  system.bodies = loadingPair(kLowerPlaten, platenPolygon(xCentre, width_, lo.y, platenThickness, true), kUpperPlaten,
+                             platenPolygon(xCentre, width_, hi.y, platenThickness, false),
+                             {0.0, -parameters_.loading.velocity});
+  for (Body& platen : system.bodies) {
+    platen.friction = parameters_.loading.platenFriction;
+    platen.shearStiffness = parameters_.loading.platenShearStiffness;
   }
-  system.bodies = {lower, upper};
   updateBodyControls(system);
   // Gauge bands two particle sizes deep (at least 5 % of the specimen size).
   const double band = std::max(2.0 * parameters_.specimen.particleSize, 0.05 * std::min(width_, initialHeight_));
@@ -111,7 +103,27 @@ void CompressionExperiment::measure(const System& s, const MeasurementContext& c
   std::copy(std::begin(values), std::end(values), row.begin());
 }
 
+std::vector<Body> loadingPair(const char* lowerName, const ConvexPolygon& lowerPolygon, const char* upperName,
+                              const ConvexPolygon& upperPolygon, Vec2 upperVelocity) {
+  Body lower, upper;
+  lower.name = lowerName;
+  lower.polygon = lowerPolygon;
+  lower.axis = {0.0, 1.0};
+  lower.control.kind = BodyControlKind::Fixed;
+  upper.name = upperName;
+  upper.polygon = upperPolygon;
+  upper.axis = {0.0, -1.0};
+  upper.control.kind = BodyControlKind::Velocity;
+  upper.control.velocity = upperVelocity;
+  return {lower, upper};
+}
+
 std::unique_ptr<Experiment> makeExperiment(const SimulationParameters& parameters) {
+  switch (parameters.test.kind) {
+    case TestKind::Compression: return std::make_unique<CompressionExperiment>(parameters);
+    case TestKind::Brazilian: return std::make_unique<BrazilianExperiment>(parameters);
+    case TestKind::Tension: return std::make_unique<TensionExperiment>(parameters);
+  }
   return std::make_unique<CompressionExperiment>(parameters);
 }
 

@@ -50,9 +50,35 @@ class Experiment {
   // The row of the current state, in the order of channels(), from the interval means.
   virtual void measure(const System& system, const MeasurementContext& context, std::span<const double> intervalMeans,
                        std::span<double> row) const = 0;
+
+  // Whether the specimen has come apart (the tension test: no intact bond joins the grips); the
+  // run then ends (EndReason::Separated). Checked once per series row.
+  virtual bool separated(const System&) const { return false; }
 };
 
-// The experiment of parameters' test (today the compression test).
+// The loading pair of the compression, Brazilian and tension tests: body 0 fixed below the
+// specimen (axis up), body 1 above it moving at `upperVelocity` (axis down), no friction (the
+// experiment sets it).
+std::vector<Body> loadingPair(const char* lowerName, const ConvexPolygon& lowerPolygon, const char* upperName,
+                              const ConvexPolygon& upperPolygon, Vec2 upperVelocity);
+
+// The two bodies of a test that loads the specimen between a fixed body below and a moving body
+// above along y (platens, strips, grips): the mean of their axial forces, `sign` = +1 for
+// compression positive (pressing bodies), -1 for tension positive (grips), and their interval
+// quantities in the order (upper, lower).
+struct AxialPair {
+  std::size_t lower = 0, upper = 1;  // body indices
+  double sign = 1.0;
+  void sample(const System& s, std::span<double> values) const {
+    values[0] = sign * s.bodies[upper].axialForce();
+    values[1] = sign * s.bodies[lower].axialForce();
+  }
+  double load(const System& s) const {
+    return 0.5 * (sign * s.bodies[upper].axialForce() + sign * s.bodies[lower].axialForce());
+  }
+};
+
+// The experiment of parameters.test.kind (compression, brazilian, tension).
 std::unique_ptr<Experiment> makeExperiment(const SimulationParameters& parameters);
 
 }  // namespace polycrack

@@ -10,6 +10,7 @@
 #include "polycrack/sim/step.hpp"
 #include "polycrack/sim/system_builder.hpp"
 #include "polycrack/sim/time_step.hpp"
+#include "polycrack/specimen/outline.hpp"
 
 namespace polycrack {
 
@@ -20,6 +21,7 @@ const char* endReasonName(EndReason reason) {
     case EndReason::MaxDisplacement: return "max_displacement";
     case EndReason::MaxSteps: return "max_steps";
     case EndReason::Unstable: return "unstable";
+    case EndReason::Separated: return "separated";
   }
   return "unknown";
 }
@@ -39,11 +41,8 @@ LabTest::LabTest(const SimulationParameters& parameters, const Specimen& specime
   intervalSample_.resize(experiment_->intervalQuantities());
   intervalSum_.resize(experiment_->intervalQuantities());
   row_.resize(series_.channelCount());
-  Vec2 lo = specimen.outline[0], hi = specimen.outline[0];
-  for (const Vec2& v : specimen.outline) {
-    lo.x = std::min(lo.x, v.x); lo.y = std::min(lo.y, v.y);
-    hi.x = std::max(hi.x, v.x); hi.y = std::max(hi.y, v.y);
-  }
+  Vec2 lo, hi;
+  outlineBounds(specimen.outline, &lo, &hi);
   rve_ = RveAnalysis(system_, specimen.outline, rveRadius(parameters));
   rveGauge_ = centralParticles(system_, lo, hi, 0.5);
   system_.timeStep = stableTimeStep(system_, parameters.run.timeStepSafety);
@@ -199,6 +198,8 @@ bool LabTest::advance() {
   const bool damaged = system_.bonds.size() == 0 || !system_.breaks.empty();
   if (pastPeak && damaged && load < run.endLoadFraction * peakLoad) {
     endReason_ = EndReason::Collapse;
+  } else if (experiment_->separated(system_)) {
+    endReason_ = EndReason::Separated;
   } else if (series_.at(rowIndex, channel::kDisplacement) >= run.maxDisplacement) {
     endReason_ = EndReason::MaxDisplacement;
   } else if (system_.stepCount >= run.maxSteps) {

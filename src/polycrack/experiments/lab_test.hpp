@@ -24,7 +24,7 @@ namespace polycrack {
 class BinaryWriter;
 class BinaryReader;
 
-enum class EndReason { Running, Collapse, MaxDisplacement, MaxSteps, Unstable };
+enum class EndReason { Running, Collapse, MaxDisplacement, MaxSteps, Unstable, Separated };
 const char* endReasonName(EndReason reason);
 
 // Positions and damage at one moment, enough to draw the crack pattern.

@@ -108,7 +108,7 @@ void LabTest::loadState(BinaryReader& outer) {
   peakRow_ = static_cast<std::size_t>(in.u64());
   if (!(peakRow_ == 0 || peakRow_ < series_.rowCount())) in.fail("peak row out of range");
   const std::uint32_t reason = in.u32();
-  if (reason > static_cast<std::uint32_t>(EndReason::Unstable)) in.fail("unknown end reason");
+  if (reason > static_cast<std::uint32_t>(EndReason::Separated)) in.fail("unknown end reason");
   endReason_ = static_cast<EndReason>(reason);
   instability_.step = in.i64();
   instability_.particle = in.u32();

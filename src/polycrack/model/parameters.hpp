@@ -10,6 +10,13 @@
 
 namespace polycrack {
 
+// [test]: which laboratory test runs on the rig (experiments/, docs/tests.md).
+enum class TestKind { Compression, Brazilian, Tension };
+
+struct TestParameters {
+  TestKind kind = TestKind::Compression;
+};
+
 // [specimen]
 struct SpecimenParameters {
   double width = 0.1;              // [m] (0, inf), used when `outline` is empty
@@ -19,6 +26,10 @@ struct SpecimenParameters {
   double particleSize = 1.4e-3;    // a [m] (0, min(width, height)]: VRL cell size
   double disorder = 1.0;           // xi [-] (0, 1]: side of the point sub-square / a
   std::uint64_t seed = 1;          // random stream of the VRL points
+  double diameter = 0.1;           // D [m] (0, inf): the Brazilian test's disc
+  // Not a config key: the outline is the disc of `diameter` (discOutline), set by the config
+  // reader for test.kind = "brazilian"; width and height are then D.
+  bool disc = false;
 };
 
 // [material]: contact law, docs/model.md section 4.
@@ -56,6 +67,10 @@ struct LoadingParameters {
   double platenFriction = 0.1;        // [-] [0, inf): platen-particle Coulomb coefficient
   double platenShearStiffness = 0.0;  // k_s [Pa] [0, inf): tangential spring F_t = -k_s d xi at the
                                       // platens (static friction); 0 = the paper's viscous law
+  double stripWidth = 0.0;            // b [m] [0, inf): Brazilian loading strips; 0 = D / 15
+                                      // (EN 12390-6: 10 mm strips on a 150 mm cylinder)
+  double gripLength = 0.0;            // [m] [0, inf): tension grips hold the end zones this deep;
+                                      // 0 = 2 particle sizes
 };
 
 // [world]
@@ -88,6 +103,7 @@ struct AnalysisParameters {
 };
 
 struct SimulationParameters {
+  TestParameters test;
   SpecimenParameters specimen;
   MaterialParameters material;
   BondParameters bonds;

@@ -39,10 +39,7 @@ std::uint32_t addParticle(System& system, const ConvexPolygon& worldPolygon, dou
 
 double kineticEnergy(const System& s) {
   double e = 0.0;
-  for (std::uint32_t i = 0; i < s.particleCount(); ++i) {
-    e += 0.5 * s.mass[i] * lengthSquared(s.velocity[i]) +
-         0.5 * s.angularVelocity[i] * s.angularVelocity[i] / s.inverseInertia[i];
-  }
+  for (std::uint32_t i = 0; i < s.particleCount(); ++i) e += particleKineticEnergy(s, i);
   return e;
 }
 

@@ -81,6 +81,14 @@ struct System {
 // the System's thickness must be set before. Returns its index.
 std::uint32_t addParticle(System& system, const ConvexPolygon& worldPolygon, double density);
 
+// Kinetic energy of particle i, translational plus rotational [J]; a gripped particle (zero
+// inverse inertia, model/body.hpp) does not rotate and has only the first.
+inline double particleKineticEnergy(const System& s, std::uint32_t i) {
+  const double translation = 0.5 * s.mass[i] * lengthSquared(s.velocity[i]);
+  if (s.inverseInertia[i] == 0.0) return translation;
+  return translation + 0.5 * s.angularVelocity[i] * s.angularVelocity[i] / s.inverseInertia[i];
+}
+
 // Total kinetic energy, translational plus rotational [J].
 double kineticEnergy(const System& system);
 

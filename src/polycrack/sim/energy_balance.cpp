@@ -26,8 +26,7 @@ std::uint32_t mostEnergeticParticle(const System& s, double* speed) {
   std::uint32_t best = 0;
   double bestEnergy = -1.0;
   for (std::uint32_t i = 0; i < s.particleCount(); ++i) {
-    const double e = 0.5 * s.mass[i] * lengthSquared(s.velocity[i]) +
-                     0.5 * s.angularVelocity[i] * s.angularVelocity[i] / s.inverseInertia[i];
+    const double e = particleKineticEnergy(s, i);
     if (e > bestEnergy) {
       bestEnergy = e;
       best = i;

@@ -29,6 +29,15 @@ std::string number(double value) {
 }
 
 std::vector<Vec2> validatedOutline(const SpecimenParameters& parameters) {
+  if (parameters.disc) {
+    if (!(std::isfinite(parameters.diameter) && parameters.diameter > 0.0)) {
+      fail("diameter", number(parameters.diameter) + " m must be a positive length");
+    }
+    if (!(std::isfinite(parameters.particleSize) && parameters.particleSize > 0.0)) {
+      fail("particle_size", number(parameters.particleSize) + " m must be a positive length");
+    }
+    return discOutline(parameters.diameter, parameters.particleSize);
+  }
   if (!parameters.outline.empty()) {
     const std::string problem = outlineProblem(parameters.outline);
     if (!problem.empty()) fail("outline", problem);

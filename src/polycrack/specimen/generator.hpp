@@ -18,7 +18,8 @@ class SpecimenError : public std::invalid_argument {
 // Generates the specimen of `parameters`: deterministic, bit for bit, for a given parameter set
 // on every platform (fixed random stream and draw order, no FMA contraction, no parallelism).
 // Steps (generator.cpp):
-//  1. validate; the outline is parameters.outline, else rectangleOutline(width, height), made CCW;
+//  1. validate; the outline is discOutline(diameter) for the disc, else parameters.outline, else
+//     rectangleOutline(width, height), made CCW;
 //  2. VRL points on the lattice over the outline's bounding box (random_lattice.hpp); a point
 //     outside the outline is switched off;
 //  3. Voronoi cell of every active point, cut to the outline into convex particles (trim.hpp);

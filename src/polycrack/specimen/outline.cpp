@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 #include "polycrack/geometry/convex_polygon.hpp"
 
@@ -114,6 +115,20 @@ void outlineBounds(const std::vector<Vec2>& outline, Vec2* boxMin, Vec2* boxMax)
 
 std::vector<Vec2> rectangleOutline(double width, double height) {
   return {{0.0, 0.0}, {width, 0.0}, {width, height}, {0.0, height}};
+}
+
+std::vector<Vec2> discOutline(double diameter, double particleSize) {
+  const double r = 0.5 * diameter;
+  const double spacing = 0.25 * particleSize;
+  const int sides = static_cast<int>(std::clamp(std::ceil(std::numbers::pi * diameter / spacing / 4.0) * 4.0, 32.0, 4096.0));
+  std::vector<Vec2> outline(static_cast<std::size_t>(sides));
+  for (int k = 0; k < sides; ++k) {
+    // From the bottom (angle -pi/2) counter-clockwise; sides is a multiple of 4, so the top
+    // vertex is one of them.
+    const double angle = -0.5 * std::numbers::pi + 2.0 * std::numbers::pi * k / sides;
+    outline[static_cast<std::size_t>(k)] = {r + r * std::cos(angle), r + r * std::sin(angle)};
+  }
+  return outline;
 }
 
 }  // namespace polycrack

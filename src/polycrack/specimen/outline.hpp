@@ -27,4 +27,10 @@ void outlineBounds(const std::vector<Vec2>& outline, Vec2* boxMin, Vec2* boxMax)
 // The axis-aligned rectangle [0, width] x [0, height], CCW.
 std::vector<Vec2> rectangleOutline(double width, double height);
 
+// The disc of the Brazilian test: a regular polygon inscribed in the circle of diameter D about
+// (D/2, D/2), CCW, its vertices at most a / 4 apart (at least 32, at most 4096), so that the cut
+// of the lattice follows the circle to a sagitta below a / 100; a vertex at the top and the
+// bottom of the circle (on the loaded diameter).
+std::vector<Vec2> discOutline(double diameter, double particleSize);
+
 }  // namespace polycrack

@@ -28,18 +28,29 @@ constexpr double kMaxGravity = 1.0e4;       // [m/s^2] per component
 constexpr double kMaxDensity = 1.0e5;       // [kg/m^3]
 constexpr double kMaxVelocity = 1.0e3;      // [m/s]
 
+// The kinds a key applies to.
+constexpr TestKindSet kCompression = kindBit(TestKind::Compression), kBrazilian = kindBit(TestKind::Brazilian),
+                      kTension = kindBit(TestKind::Tension);
+
 const ConfigKey kKeys[] = {
+    // [test]
+    {"test.kind", "-", {}, "",
+     "the laboratory test on the rig: uniaxial compression, Brazilian splitting of a disc, direct tension (docs/tests.md)",
+     [](P& p) -> ConfigField { return &p.test.kind; }},
     // [specimen]
     {"specimen.width", "m", positive(kMaxLength), "", "width (x) of the rectangular specimen [0, width] x [0, height]",
-     [](P& p) -> ConfigField { return &p.specimen.width; }},
+     [](P& p) -> ConfigField { return &p.specimen.width; }, kCompression | kTension},
     {"specimen.height", "m", positive(kMaxLength), "", "height (y, the loading direction) of the rectangular specimen",
-     [](P& p) -> ConfigField { return &p.specimen.height; }},
+     [](P& p) -> ConfigField { return &p.specimen.height; }, kCompression | kTension},
+    {"specimen.diameter", "m", positive(kMaxLength), "",
+     "diameter D of the Brazilian test's disc (the lattice cut to a polygon of the circle, vertices a / 4 apart)",
+     [](P& p) -> ConfigField { return &p.specimen.diameter; }, kBrazilian},
     {"specimen.thickness", "m", positive(kMaxLength), "", "thickness d of the 2D body (out of plane)",
      [](P& p) -> ConfigField { return &p.specimen.thickness; }},
     {"specimen.outline", "m", between(-kMaxLength, kMaxLength),
      "a simple polygon of 3 to 10000 vertices; width and height, if given, must equal its bounding box",
      "outline [[x, y], ...] of any simple polygon (convex or concave); replaces width x height",
-     [](P& p) -> ConfigField { return &p.specimen.outline; }},
+     [](P& p) -> ConfigField { return &p.specimen.outline; }, kCompression | kTension},
     {"specimen.particle_size", "m", positive(kMaxLength),
      "<= the smaller side of the specimen; at most 1e7 lattice cells",
      "nominal particle size a: cell size of the random lattice",
@@ -86,14 +97,22 @@ const ConfigKey kKeys[] = {
      "Phi = 12 E_b I_b / (kappa G_b A_b L0^2)",
      [](P& p) -> ConfigField { return &p.bonds.shearFactor; }},
     // [loading]
-    {"loading.velocity", "m/s", positive(kMaxVelocity), "", "speed of the upper platen, downwards",
+    {"loading.velocity", "m/s", positive(kMaxVelocity), "",
+     "speed of the moving body: the upper platen or strip (down), the upper grip (up)",
      [](P& p) -> ConfigField { return &p.loading.velocity; }},
-    {"loading.platen_friction", "-", nonNegative(kMaxFriction), "", "platen-particle Coulomb friction coefficient",
-     [](P& p) -> ConfigField { return &p.loading.platenFriction; }},
+    {"loading.platen_friction", "-", nonNegative(kMaxFriction), "",
+     "platen-particle (and strip-particle) Coulomb friction coefficient",
+     [](P& p) -> ConfigField { return &p.loading.platenFriction; }, kCompression | kBrazilian},
     {"loading.platen_shear_stiffness", "Pa", nonNegative(kMaxModulus), "",
      "tangential spring k_s of a particle-platen contact, F_t = -k_s d xi capped by mu F_n (static friction); "
      "0 = the paper's viscous, Coulomb-capped law",
-     [](P& p) -> ConfigField { return &p.loading.platenShearStiffness; }},
+     [](P& p) -> ConfigField { return &p.loading.platenShearStiffness; }, kCompression | kBrazilian},
+    {"loading.strip_width", "m", nonNegative(kMaxLength), "< the disc's diameter",
+     "width b of the Brazilian test's flat loading strips; 0 = D / 15 (EN 12390-6: 10 mm on a 150 mm cylinder)",
+     [](P& p) -> ConfigField { return &p.loading.stripWidth; }, kBrazilian},
+    {"loading.grip_length", "m", nonNegative(kMaxLength), "< half the specimen height",
+     "depth of the end zones that the tension test's grips hold (glued); 0 = 2 x particle_size",
+     [](P& p) -> ConfigField { return &p.loading.gripLength; }, kTension},
     // [world]
     {"world.gravity", "m/s^2", between(-kMaxGravity, kMaxGravity), "", "gravitational acceleration [gx, gy]",
      [](P& p) -> ConfigField { return &p.world.gravity; }},
@@ -108,7 +127,7 @@ const ConfigKey kKeys[] = {
     {"run.end_load_fraction", "-", {0.0, false, 1.0, false}, "",
      "after the peak, stop when the load falls below this fraction of the peak load",
      [](P& p) -> ConfigField { return &p.run.endLoadFraction; }},
-    {"run.max_displacement", "m", positive(kMaxLength), "", "stop when the upper platen has moved this far",
+    {"run.max_displacement", "m", positive(kMaxLength), "", "stop when the moving body has travelled this far",
      [](P& p) -> ConfigField { return &p.run.maxDisplacement; }},
     {"run.max_steps", "-", atLeast(1.0), "", "stop after this many time steps",
      [](P& p) -> ConfigField { return &p.run.maxSteps; }},

@@ -17,10 +17,16 @@ namespace polycrack {
 
 // The field of SimulationParameters a key reads and writes; its type fixes the TOML type:
 // double* a number (integer or float), the integer types an integer, an enum (BondModel*,
-// BeamTheory*) one of its names (kBondModelNames, ...), Vec2* an array [x, y],
+// BeamTheory*, TestKind*) one of its names (kBondModelNames, ...), Vec2* an array [x, y],
 // std::vector<Vec2>* an array of [x, y] arrays.
-using ConfigField = std::variant<double*, std::int64_t*, std::uint64_t*, int*, BondModel*, BeamTheory*, Vec2*,
-                                 std::vector<Vec2>*>;
+using ConfigField = std::variant<double*, std::int64_t*, std::uint64_t*, int*, BondModel*, BeamTheory*, TestKind*,
+                                 Vec2*, std::vector<Vec2>*>;
+
+// The test kinds a key applies to, as a bit set of TestKind (kindBit); a key given for another
+// kind is an error that names the key and the kind.
+using TestKindSet = std::uint8_t;
+constexpr TestKindSet kindBit(TestKind kind) { return static_cast<TestKindSet>(1u << static_cast<unsigned>(kind)); }
+inline constexpr TestKindSet kEveryKind = 0xff;
 
 // Allowed interval of a number, of an integer, or of each component of a vector or point.
 struct ConfigRange {
@@ -37,7 +43,9 @@ struct ConfigKey {
   std::string_view rule;     // an extra rule that involves other keys ("" when none)
   std::string_view meaning;  // one line
   ConfigField (*field)(SimulationParameters&);
+  TestKindSet kinds = kEveryKind;  // the tests the key applies to
 
+  bool appliesTo(TestKind kind) const { return (kinds & kindBit(kind)) != 0; }
   std::string_view section() const { return name.substr(0, name.find('.')); }
   std::string_view leaf() const { return name.substr(name.find('.') + 1); }
 };
@@ -74,7 +82,10 @@ inline constexpr NamedValue<BondModel> kBondModelNames[] = {
     {BondModel::Bar, "bar"}, {BondModel::Beam, "beam"}, {BondModel::None, "none"}};
 inline constexpr NamedValue<BeamTheory> kBeamTheoryNames[] = {
     {BeamTheory::Timoshenko, "timoshenko"}, {BeamTheory::EulerBernoulli, "euler_bernoulli"}};
+inline constexpr NamedValue<TestKind> kTestKindNames[] = {
+    {TestKind::Compression, "compression"}, {TestKind::Brazilian, "brazilian"}, {TestKind::Tension, "tension"}};
 inline std::span<const NamedValue<BondModel>> namedValues(const BondModel*) { return kBondModelNames; }
+inline std::span<const NamedValue<TestKind>> namedValues(const TestKind*) { return kTestKindNames; }
 inline std::span<const NamedValue<BeamTheory>> namedValues(const BeamTheory*) { return kBeamTheoryNames; }
 
 // The TOML name of an enum value ("beam", "timoshenko").
@@ -86,6 +97,7 @@ std::string_view valueName(Enum value) {
   return {};
 }
 inline std::string_view bondModelName(BondModel model) { return valueName(model); }
+inline std::string_view testKindName(TestKind kind) { return valueName(kind); }
 
 // A bound of a range as text: integers below 1e7 in full ("100000"), otherwise round-trip exact.
 std::string formatBound(double bound);

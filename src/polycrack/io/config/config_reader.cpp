@@ -418,6 +418,18 @@ void checkRules(SimulationParameters& p, const Provenance& from) {
     failValue(from.origin(&key), key, shorten(formatKeyValue(key, p)), allowed, from.defaultNote(&key));
   };
 
+  // Keys of another test: an error that names the key and the kind (in the order of the table).
+  const std::string kind(testKindName(p.test.kind));
+  for (const ConfigKey& key : configKeys()) {
+    if (from.given(&key) && !key.appliesTo(p.test.kind)) {
+      fail(from.origin(&key) + ": " + std::string(key.name) + " does not apply to test.kind = \"" + kind +
+           "\" (docs/config.md lists the keys of each test)");
+    }
+  }
+  // The Brazilian test's disc: its bounding box is D x D.
+  p.specimen.disc = p.test.kind == TestKind::Brazilian;
+  if (p.specimen.disc) p.specimen.width = p.specimen.height = p.specimen.diameter;
+
   // Outline: a simple polygon; it sets width and height to its bounding box.
   if (!p.specimen.outline.empty()) {
     const std::string problem = outlineProblem(p.specimen.outline);
@@ -460,6 +472,15 @@ void checkRules(SimulationParameters& p, const Provenance& from) {
                   "gives %.3g lattice cells (particles), at most %.3g allowed: use >= %.3g m", cells,
                   kMaxLatticeCells, smallest * 1.001);
     failKey(sizeKey, text);
+  }
+
+  // The tests' own lengths.
+  if (p.test.kind == TestKind::Brazilian && !(p.loading.stripWidth < p.specimen.diameter)) {
+    failKey(keyNamed("loading.strip_width"), "must be < " + formatRoundTrip(p.specimen.diameter) + " m, the disc's diameter");
+  }
+  if (p.test.kind == TestKind::Tension && !(p.loading.gripLength < 0.5 * p.specimen.height)) {
+    failKey(keyNamed("loading.grip_length"),
+            "must be < " + formatRoundTrip(0.5 * p.specimen.height) + " m, half the specimen height");
   }
 
   // A representative volume element must fit inside the specimen.

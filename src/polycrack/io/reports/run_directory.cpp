@@ -64,8 +64,10 @@ nlohmann::json makeSummary(const LabTest& test, const RunFigures& figures, const
   const auto atPeak = [&](const char* key, const char* channelName) {
     if (series.hasChannel(channelName)) j[key] = hasPeak ? test.atPeak(channelName) : 0.0;
   };
+  j["test"] = test.experiment().kind();
   atPeak("peak_load_N", channel::kLoad);
   atPeak("peak_stress_Pa", channel::kStress);
+  atPeak("strength_Pa", channel::kStress);  // the test's nominal strength (docs/tests.md)
   atPeak("strain_at_peak", channel::kStrainLong);
   atPeak("displacement_at_peak_m", channel::kDisplacement);
   if (series.hasChannel(channel::kBrokenBars)) {
