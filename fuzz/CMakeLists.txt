@@ -15,11 +15,11 @@ set(POLYCRACK_SRC ${PROJECT_SOURCE_DIR}/src/polycrack)
 add_library(polycrack_fuzz_sources STATIC
   ${POLYCRACK_SRC}/geometry/convex_polygon.cpp
   ${POLYCRACK_SRC}/geometry/convex_intersection.cpp
-  ${POLYCRACK_SRC}/io/config_reader.cpp
-  ${POLYCRACK_SRC}/io/config_keys.cpp
-  ${POLYCRACK_SRC}/io/config_text.cpp
-  ${POLYCRACK_SRC}/io/nearest_name.cpp
-  ${POLYCRACK_SRC}/io/number_format.cpp
+  ${POLYCRACK_SRC}/io/config/config_reader.cpp
+  ${POLYCRACK_SRC}/io/config/config_keys.cpp
+  ${POLYCRACK_SRC}/io/config/config_text.cpp
+  ${POLYCRACK_SRC}/io/config/nearest_name.cpp
+  ${POLYCRACK_SRC}/io/formats/number_format.cpp
   ${POLYCRACK_SRC}/specimen/outline.cpp)
 target_include_directories(polycrack_fuzz_sources PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(polycrack_fuzz_sources
