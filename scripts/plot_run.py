@@ -9,6 +9,8 @@ strain_long, strain_lat, strain_ratio, optional strain_ratio_rve) and RUN_DIR/br
   stress_strain.png      compression: stress [MPa] against longitudinal strain [per mille], peak marked
   strain_ratio.png       compression: lateral / longitudinal strain ratio against load / peak load
                          (paper Fig. 4), laboratory band 0.15-0.22 shaded, pre- and post-peak branches
+  biaxial.png            biaxial: axial and lateral stress [MPa] against the axial and the lateral
+                         strain [per mille]
   load_displacement.png  every other test: load [kN] against the moving body's travel [mm], with
                          the test's nominal stress on the right axis, peak marked
   damage.png             broken bars against load / peak load and against time (paper Fig. 5)
@@ -27,7 +29,8 @@ except ImportError:  # reported by main()
 
 SERIES_COLUMNS = ["time_s", "displacement_m", "load_N", "stress_Pa", "broken_bars", "kinetic_energy_J", "contacts"]
 COMPRESSION_COLUMNS = ["strain_long", "strain_lat", "strain_ratio"]
-TEST_TITLES = {"compression": "compression", "brazilian": "Brazilian splitting", "tension": "direct tension"}
+TEST_TITLES = {"compression": "compression", "brazilian": "Brazilian splitting", "tension": "direct tension",
+               "biaxial": "biaxial compression"}
 BREAKS_COLUMNS = ["time_s", "x_m", "y_m", "angle_rad", "load_N"]
 LAB_RATIO_BAND = (0.15, 0.22)  # lateral/longitudinal strain ratio of normal concrete (docs/model.md 8)
 
@@ -116,6 +119,29 @@ def plot_load_displacement(plt, series, peak, test, path):
     stress_axes.set_ylabel("nominal stress [MPa]")
     axes.grid(True, alpha=0.3)
     axes.legend(loc="best")
+    figure.tight_layout()
+    save(figure, path)
+    plt.close(figure)
+
+
+def plot_biaxial(plt, series, peak, path):
+    axial = series["stress_Pa"] / 1e6           # [MPa], compression positive
+    lateral = series["stress_lat_Pa"] / 1e6
+    strain_long = series["strain_long"] * 1e3   # [per mille], tension positive
+    strain_lat = series["strain_lat"] * 1e3
+    figure, axes = plt.subplots(figsize=(6, 4.5))
+    axes.plot(strain_long, axial, color="tab:blue", lw=1.5, label="axial stress vs axial strain")
+    axes.plot(strain_lat, axial, color="tab:orange", lw=1.5, label="axial stress vs lateral strain")
+    axes.plot(strain_long, lateral, color="tab:blue", lw=1.0, ls="--", label="lateral stress vs axial strain")
+    axes.plot([strain_long[peak]], [axial[peak]], "o", color="tab:red",
+              label=f"peak {axial[peak]:.3g} MPa, lateral {lateral[peak]:.3g} MPa")
+    axes.axvline(0.0, color="0.5", lw=0.8)
+    axes.set_xlabel("strain [\u2030] (tension positive)")
+    axes.set_ylabel("compressive stress [MPa]")
+    axes.set_title("Biaxial compression")
+    axes.set_ylim(bottom=min(0.0, float(np.nanmin(axial))))
+    axes.grid(True, alpha=0.3)
+    axes.legend(loc="best", fontsize=8)
     figure.tight_layout()
     save(figure, path)
     plt.close(figure)
@@ -238,6 +264,8 @@ def main(argv):
     if all(name in series for name in COMPRESSION_COLUMNS):
         plot_stress_strain(plt, series, peak, os.path.join(pictures, "stress_strain.png"))
         plot_strain_ratio(plt, series, peak, load_fraction, os.path.join(pictures, "strain_ratio.png"))
+    elif all(name in series for name in ("stress_lat_Pa", "strain_long", "strain_lat")):
+        plot_biaxial(plt, series, peak, os.path.join(pictures, "biaxial.png"))
     else:
         plot_load_displacement(plt, series, peak, test_kind(run_dir), os.path.join(pictures, "load_displacement.png"))
     plot_damage(plt, series, breaks, peak, peak_load, os.path.join(pictures, "damage.png"))

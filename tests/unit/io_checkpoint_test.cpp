@@ -142,6 +142,20 @@ TEST(CheckpointsOfTheRig, RestoredTensionTestContinuesBitForBit) {
   expectRestoredTestsContinueBitForBit(p, generateSpecimen(p.specimen));
 }
 
+// The biaxial test with a constant confinement: its lateral servos' filtered forces and the axial
+// platen's prescribed velocity (zero until the confinement is reached) are state.
+TEST(CheckpointsOfTheRig, RestoredBiaxialTestContinuesBitForBit) {
+  SimulationParameters p;
+  p.test.kind = TestKind::Biaxial;
+  p.specimen.width = p.specimen.height = 0.04;
+  p.specimen.particleSize = 0.005;
+  p.loading.velocity = 1.0;
+  p.loading.lateralPressure = 1e6;
+  p.run.maxDisplacement = 0.004;
+  p.output.every = 50;
+  expectRestoredTestsContinueBitForBit(p, generateSpecimen(p.specimen));
+}
+
 TEST_F(Checkpoints, RestoredTestWithPlatenSpringsContinuesBitForBit) {
   // The platens' tangential springs are history: xi of every platen contact is in the checkpoint.
   SimulationParameters p = parameters();

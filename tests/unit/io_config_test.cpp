@@ -229,6 +229,22 @@ std::vector<BadInput> badInputs() {
        "[test]\nkind = \"brazilian\"\n[specimen]\ndiameter = 0.01\nparticle_size = 0.02\n",
        {},
        "specimen.particle_size = 0.02 m: must be <= 0.01 m, the smaller side of the specimen"},
+      {"OutlineInBiaxial",
+       "[test]\nkind = \"biaxial\"\n[specimen]\noutline = [[0, 0], [0.1, 0], [0, 0.1]]\n",
+       {},
+       "specimen.outline does not apply to test.kind = \"biaxial\""},
+      {"RatioAndPressureTogether",
+       "[test]\nkind = \"biaxial\"\n[loading]\nstress_ratio = 0.5\nlateral_pressure = 1e6\n",
+       {},
+       "cube.toml:5: loading.lateral_pressure = 1e+06 Pa: loading.stress_ratio and loading.lateral_pressure are exclusive"},
+      {"StressRatioAboveOne",
+       "[test]\nkind = \"biaxial\"\n[loading]\nstress_ratio = 1.5\n",
+       {},
+       "loading.stress_ratio = 1.5: must be <= 1"},
+      {"StressRatioInCompression",
+       "[loading]\nstress_ratio = 0.5\n",
+       {},
+       "loading.stress_ratio does not apply to test.kind = \"compression\""},
       {"PoissonRatioAboveHalf",
        "[bonds]\npoisson_ratio = 0.6\n",
        {},
@@ -503,6 +519,18 @@ particle_size = 0.003
 [loading]
 strip_width = 0.005
 )";
+const char* kBiaxialKeys = R"(
+[test]
+kind = "biaxial"
+[loading]
+stress_ratio = 0.5
+)";
+const char* kConfinedKeys = R"(
+[test]
+kind = "biaxial"
+[loading]
+lateral_pressure = 2e6
+)";
 const char* kTensionKeys = R"(
 [test]
 kind = "tension"
@@ -562,12 +590,17 @@ TEST(ioConfig, ReadsEveryKey) {
   EXPECT_EQ(tension.test.kind, TestKind::Tension);
   EXPECT_EQ(tension.loading.gripLength, 0.01);
   EXPECT_FALSE(tension.specimen.disc);
-  // The three configs cover the whole table: every key differs from its default in the config of
-  // a test it applies to.
+  const SimulationParameters biaxial = parseConfig(kBiaxialKeys, "biaxial.toml", {});
+  EXPECT_EQ(biaxial.test.kind, TestKind::Biaxial);
+  EXPECT_EQ(biaxial.loading.stressRatio, 0.5);
+  const SimulationParameters confined = parseConfig(kConfinedKeys, "confined.toml", {});
+  EXPECT_EQ(confined.loading.lateralPressure, 2e6);
+  // The configs cover the whole table: every key differs from its default in the config of a
+  // test it applies to.
   const SimulationParameters defaults;
   for (const ConfigKey& key : configKeys()) {
     bool covered = false;
-    for (const SimulationParameters* q : {&p, &brazilian, &tension}) {
+    for (const SimulationParameters* q : {&p, &brazilian, &tension, &biaxial, &confined}) {
       covered = covered || (key.appliesTo(q->test.kind) && formatKeyValue(key, *q) != formatKeyValue(key, defaults));
     }
     EXPECT_TRUE(covered) << key.name << " is not covered by the test configs";
@@ -660,7 +693,7 @@ std::string jsonToToml(const nlohmann::json& json) {
 
 TEST(ioConfig, JsonRoundTripsThroughTheReader) {
   for (const char* config : {kEveryKey, "[specimen]\n", "[specimen]\nwidth = 0.1000000000000001\nseed = 18446744073\n",
-                             kBrazilianKeys, kTensionKeys}) {
+                             kBrazilianKeys, kTensionKeys, kBiaxialKeys, kConfinedKeys}) {
     const SimulationParameters p = parseConfig(config, "a.toml", {});
     const nlohmann::json json = parametersToJson(p);
     EXPECT_EQ(json.size(), 9u);  // the sections, [test] first

@@ -38,13 +38,8 @@ void BrazilianExperiment::assemble(System& system, const Specimen& specimen) {
   const double b = stripWidth(parameters_), depth = 0.25 * diameter;
   // The strips: b wide and D / 4 deep, their faces on the disc's lowest and highest points.
   const auto strip = [&](double face, bool below) {
-    ConvexPolygon p;
     const double y0 = below ? face - depth : face, y1 = below ? face : face + depth;
-    p.push({xCentre - 0.5 * b, y0});
-    p.push({xCentre + 0.5 * b, y0});
-    p.push({xCentre + 0.5 * b, y1});
-    p.push({xCentre - 0.5 * b, y1});
-    return p;
+    return axisAlignedBox({xCentre - 0.5 * b, y0}, {xCentre + 0.5 * b, y1});
   };
   system.bodies = loadingPair(kLowerStrip, strip(lo.y, true), kUpperStrip, strip(hi.y, false),
                              {0.0, -parameters_.loading.velocity});

@@ -32,4 +32,10 @@ inline constexpr const char* kSigmaXxCentre = "sigma_xx_centre_Pa";
 // Direct tension (experiments/tension.hpp): the grips' travel over the free length between them.
 inline constexpr const char* kStrainNominal = "strain_nominal";
 
+// Biaxial compression (experiments/biaxial.hpp): the lateral platens' mean compressive stress and
+// their loads.
+inline constexpr const char* kStressLat = "stress_lat_Pa";
+inline constexpr const char* kLoadLeft = "load_left_N";
+inline constexpr const char* kLoadRight = "load_right_N";
+
 }  // namespace polycrack::channel

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "polycrack/experiments/biaxial.hpp"
 #include "polycrack/experiments/brazilian.hpp"
 #include "polycrack/experiments/channels.hpp"
 #include "polycrack/experiments/tension.hpp"
@@ -38,12 +39,7 @@ namespace {
 ConvexPolygon platenPolygon(double xCentre, double width, double face, double thickness, bool below) {
   const double x0 = xCentre - 1.5 * width, x1 = xCentre + 1.5 * width;
   const double y0 = below ? face - thickness : face, y1 = below ? face : face + thickness;
-  ConvexPolygon p;
-  p.push({x0, y0});
-  p.push({x1, y0});
-  p.push({x1, y1});
-  p.push({x0, y1});
-  return p;
+  return axisAlignedBox({x0, y0}, {x1, y1});
 }
 
 }  // namespace
@@ -123,6 +119,7 @@ std::unique_ptr<Experiment> makeExperiment(const SimulationParameters& parameter
     case TestKind::Compression: return std::make_unique<CompressionExperiment>(parameters);
     case TestKind::Brazilian: return std::make_unique<BrazilianExperiment>(parameters);
     case TestKind::Tension: return std::make_unique<TensionExperiment>(parameters);
+    case TestKind::Biaxial: return std::make_unique<BiaxialExperiment>(parameters);
   }
   return std::make_unique<CompressionExperiment>(parameters);
 }

@@ -51,6 +51,12 @@ class Experiment {
   virtual void measure(const System& system, const MeasurementContext& context, std::span<const double> intervalMeans,
                        std::span<double> row) const = 0;
 
+  // Called after each series row, before the end criteria: an experiment may change its bodies'
+  // controls between rows (the biaxial test starts its axial platen once the confinement is
+  // reached). What it changes must be state of the System (sim/system_state saves a body's
+  // prescribed velocity and servo state).
+  virtual void afterRow(System&, const Series&) {}
+
   // Whether the specimen has come apart (the tension test: no intact bond joins the grips); the
   // run then ends (EndReason::Separated). Checked once per series row.
   virtual bool separated(const System&) const { return false; }
@@ -78,7 +84,7 @@ struct AxialPair {
   }
 };
 
-// The experiment of parameters.test.kind (compression, brazilian, tension).
+// The experiment of parameters.test.kind (compression, brazilian, tension, biaxial).
 std::unique_ptr<Experiment> makeExperiment(const SimulationParameters& parameters);
 
 }  // namespace polycrack

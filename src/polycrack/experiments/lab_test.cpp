@@ -188,6 +188,7 @@ bool LabTest::advance() {
     peakSnapshot_ = snapshot("peak");
     postPeakSnapshot_ = {};
   }
+  experiment_->afterRow(system_, series_);
   const double peakLoad = series_.at(peakRow_, loadChannel);
   const bool pastPeak = rowIndex > peakRow_ && peakLoad > 0.0;
   if (pastPeak && !postPeakSnapshot_.valid() && load < kPostPeakFraction * peakLoad) {

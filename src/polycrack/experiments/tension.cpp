@@ -59,13 +59,8 @@ void TensionExperiment::assemble(System& system, const Specimen& specimen) {
   // The grips' jaws: drawn outside the specimen, a grip length deep and as wide as the specimen;
   // they touch only the particles they hold (whose contacts with them are internal to the grip).
   const auto jaw = [&](double face, bool below) {
-    ConvexPolygon p;
     const double y0 = below ? face - grip : face, y1 = below ? face : face + grip;
-    p.push({lo.x, y0});
-    p.push({hi.x, y0});
-    p.push({hi.x, y1});
-    p.push({lo.x, y1});
-    return p;
+    return axisAlignedBox({lo.x, y0}, {hi.x, y1});
   };
   system.bodies = loadingPair(kLowerGrip, jaw(lo.y, true), kUpperGrip, jaw(hi.y, false), {0.0, parameters_.loading.velocity});
   std::vector<std::uint32_t> bottom, top;

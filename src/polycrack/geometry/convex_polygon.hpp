@@ -49,6 +49,17 @@ struct PolygonView {
 
 // Signed area by the shoelace formula, A = 1/2 sum cross(v_i, v_i+1); positive when CCW.
 double signedArea(const Vec2* v, int n);
+
+// The axis-aligned rectangle [lo.x, hi.x] x [lo.y, hi.y], CCW from lo (the rig's platens, strips,
+// jaws).
+inline ConvexPolygon axisAlignedBox(Vec2 lo, Vec2 hi) {
+  ConvexPolygon p;
+  p.push(lo);
+  p.push({hi.x, lo.y});
+  p.push(hi);
+  p.push({lo.x, hi.y});
+  return p;
+}
 // Centroid c = 1/(6A) sum cross(v_i, v_i+1) (v_i + v_i+1), evaluated about v_0 for accuracy.
 Vec2 centroid(const Vec2* v, int n);
 // Polar second moment of area about the centroid, J = integral of |x - c|^2 dA [m^4].

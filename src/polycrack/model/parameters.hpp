@@ -11,7 +11,7 @@
 namespace polycrack {
 
 // [test]: which laboratory test runs on the rig (experiments/, docs/tests.md).
-enum class TestKind { Compression, Brazilian, Tension };
+enum class TestKind { Compression, Brazilian, Tension, Biaxial };
 
 struct TestParameters {
   TestKind kind = TestKind::Compression;
@@ -71,6 +71,9 @@ struct LoadingParameters {
                                       // (EN 12390-6: 10 mm strips on a 150 mm cylinder)
   double gripLength = 0.0;            // [m] [0, inf): tension grips hold the end zones this deep;
                                       // 0 = 2 particle sizes
+  double stressRatio = 0.0;           // alpha [-] [0, 1]: biaxial, lateral / axial compressive stress
+  double lateralPressure = 0.0;       // p [Pa] [0, inf): biaxial, a constant lateral stress reached
+                                      // before the axial loading (exclusive with stressRatio)
 };
 
 // [world]

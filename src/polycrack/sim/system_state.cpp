@@ -84,9 +84,11 @@ void saveSystemState(BinaryWriter& out, const System& s) {
     out.f64(w.shearStiffness);
     out.vec2(w.displacement);
     out.vec2(w.reaction);
-    // The rig's control: the kind and the grip are fixed by the test (checked on loading), the
-    // servo's filtered force is state.
+    // The rig's control: the kind and the grip are fixed by the test (checked on loading); the
+    // prescribed velocity (an experiment may change it between rows, e.g. the biaxial test starts
+    // its axial platen once the confinement is reached) and the servo's filtered force are state.
     out.u32(static_cast<std::uint32_t>(w.control.kind));
+    out.vec2(w.control.velocity);
     out.f64(w.control.servo.filteredForce);
     out.size(w.gripped.size());
     out.size(w.shearHistory.size());
@@ -174,6 +176,7 @@ void loadSystemState(BinaryReader& outer, System& s) {
     if (in.u32() != static_cast<std::uint32_t>(w.control.kind)) {
       in.fail("body '" + w.name + "' has another control than the test's " + bodyControlName(w.control.kind));
     }
+    w.control.velocity = in.vec2();
     w.control.servo.filteredForce = in.f64();
     if (in.u64() != w.gripped.size()) {
       in.fail("body '" + w.name + "' grips another number of particles than the test's " + std::to_string(w.gripped.size()));

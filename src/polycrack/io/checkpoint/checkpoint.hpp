@@ -37,9 +37,9 @@ namespace polycrack {
 inline constexpr char kCheckpointMagic[9] = "PCRKCKPT";
 // Format versions: 1 (per-particle separation-cache records), 2 (pair memory per candidate of
 // the neighbour list), 3 (the platens' tangential springs), 4 (series rows with the upper platen's
-// interval-mean load), 5 (the rig's bodies: control kind, servo state, gripped particles). Only the
-// current version is read.
-inline constexpr std::uint32_t kCheckpointFormatVersion = 5;
+// interval-mean load), 5 (the rig's bodies: control kind, servo state, gripped particles), 6 (a
+// body's prescribed velocity as state). Only the current version is read.
+inline constexpr std::uint32_t kCheckpointFormatVersion = 6;
 inline constexpr std::size_t kCheckpointHeaderBytes = 32;
 inline constexpr const char* kCheckpointFileName = "checkpoint.bin";
 

@@ -30,18 +30,19 @@ constexpr double kMaxVelocity = 1.0e3;      // [m/s]
 
 // The kinds a key applies to.
 constexpr TestKindSet kCompression = kindBit(TestKind::Compression), kBrazilian = kindBit(TestKind::Brazilian),
-                      kTension = kindBit(TestKind::Tension);
+                      kTension = kindBit(TestKind::Tension), kBiaxial = kindBit(TestKind::Biaxial);
 
 const ConfigKey kKeys[] = {
     // [test]
     {"test.kind", "-", {}, "",
-     "the laboratory test on the rig: uniaxial compression, Brazilian splitting of a disc, direct tension (docs/tests.md)",
+     "the laboratory test on the rig: uniaxial compression, Brazilian splitting of a disc, direct tension, "
+     "biaxial compression (docs/tests.md)",
      [](P& p) -> ConfigField { return &p.test.kind; }},
     // [specimen]
     {"specimen.width", "m", positive(kMaxLength), "", "width (x) of the rectangular specimen [0, width] x [0, height]",
-     [](P& p) -> ConfigField { return &p.specimen.width; }, kCompression | kTension},
+     [](P& p) -> ConfigField { return &p.specimen.width; }, kCompression | kTension | kBiaxial},
     {"specimen.height", "m", positive(kMaxLength), "", "height (y, the loading direction) of the rectangular specimen",
-     [](P& p) -> ConfigField { return &p.specimen.height; }, kCompression | kTension},
+     [](P& p) -> ConfigField { return &p.specimen.height; }, kCompression | kTension | kBiaxial},
     {"specimen.diameter", "m", positive(kMaxLength), "",
      "diameter D of the Brazilian test's disc (the lattice cut to a polygon of the circle, vertices a / 4 apart)",
      [](P& p) -> ConfigField { return &p.specimen.diameter; }, kBrazilian},
@@ -102,17 +103,24 @@ const ConfigKey kKeys[] = {
      [](P& p) -> ConfigField { return &p.loading.velocity; }},
     {"loading.platen_friction", "-", nonNegative(kMaxFriction), "",
      "platen-particle (and strip-particle) Coulomb friction coefficient",
-     [](P& p) -> ConfigField { return &p.loading.platenFriction; }, kCompression | kBrazilian},
+     [](P& p) -> ConfigField { return &p.loading.platenFriction; }, kCompression | kBrazilian | kBiaxial},
     {"loading.platen_shear_stiffness", "Pa", nonNegative(kMaxModulus), "",
      "tangential spring k_s of a particle-platen contact, F_t = -k_s d xi capped by mu F_n (static friction); "
      "0 = the paper's viscous, Coulomb-capped law",
-     [](P& p) -> ConfigField { return &p.loading.platenShearStiffness; }, kCompression | kBrazilian},
+     [](P& p) -> ConfigField { return &p.loading.platenShearStiffness; }, kCompression | kBrazilian | kBiaxial},
     {"loading.strip_width", "m", nonNegative(kMaxLength), "< the disc's diameter",
      "width b of the Brazilian test's flat loading strips; 0 = D / 15 (EN 12390-6: 10 mm on a 150 mm cylinder)",
      [](P& p) -> ConfigField { return &p.loading.stripWidth; }, kBrazilian},
     {"loading.grip_length", "m", nonNegative(kMaxLength), "< half the specimen height",
      "depth of the end zones that the tension test's grips hold (glued); 0 = 2 x particle_size",
      [](P& p) -> ConfigField { return &p.loading.gripLength; }, kTension},
+    {"loading.stress_ratio", "-", between(0.0, 1.0), "not together with loading.lateral_pressure",
+     "biaxial: the lateral platens hold the lateral compressive stress at this fraction of the axial one "
+     "(proportional loading, Kupfer et al. 1969); 0 = uniaxial",
+     [](P& p) -> ConfigField { return &p.loading.stressRatio; }, kBiaxial},
+    {"loading.lateral_pressure", "Pa", nonNegative(kMaxModulus), "not together with loading.stress_ratio",
+     "biaxial: a constant lateral compressive stress, reached before the axial loading starts",
+     [](P& p) -> ConfigField { return &p.loading.lateralPressure; }, kBiaxial},
     // [world]
     {"world.gravity", "m/s^2", between(-kMaxGravity, kMaxGravity), "", "gravitational acceleration [gx, gy]",
      [](P& p) -> ConfigField { return &p.world.gravity; }},

@@ -83,7 +83,10 @@ inline constexpr NamedValue<BondModel> kBondModelNames[] = {
 inline constexpr NamedValue<BeamTheory> kBeamTheoryNames[] = {
     {BeamTheory::Timoshenko, "timoshenko"}, {BeamTheory::EulerBernoulli, "euler_bernoulli"}};
 inline constexpr NamedValue<TestKind> kTestKindNames[] = {
-    {TestKind::Compression, "compression"}, {TestKind::Brazilian, "brazilian"}, {TestKind::Tension, "tension"}};
+    {TestKind::Compression, "compression"},
+    {TestKind::Brazilian, "brazilian"},
+    {TestKind::Tension, "tension"},
+    {TestKind::Biaxial, "biaxial"}};
 inline std::span<const NamedValue<BondModel>> namedValues(const BondModel*) { return kBondModelNames; }
 inline std::span<const NamedValue<TestKind>> namedValues(const TestKind*) { return kTestKindNames; }
 inline std::span<const NamedValue<BeamTheory>> namedValues(const BeamTheory*) { return kBeamTheoryNames; }

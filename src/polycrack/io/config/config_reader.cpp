@@ -483,6 +483,11 @@ void checkRules(SimulationParameters& p, const Provenance& from) {
             "must be < " + formatRoundTrip(0.5 * p.specimen.height) + " m, half the specimen height");
   }
 
+  if (p.loading.stressRatio > 0.0 && p.loading.lateralPressure > 0.0) {
+    failKey(keyNamed(from.given(&keyNamed("loading.lateral_pressure")) ? "loading.lateral_pressure" : "loading.stress_ratio"),
+            "loading.stress_ratio and loading.lateral_pressure are exclusive: give one of them");
+  }
+
   // A representative volume element must fit inside the specimen.
   if (p.analysis.rveRadius > 0.0 && !(p.analysis.rveRadius < 0.5 * smallerSide)) {
     failKey(rveKey,

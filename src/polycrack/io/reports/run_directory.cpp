@@ -68,6 +68,7 @@ nlohmann::json makeSummary(const LabTest& test, const RunFigures& figures, const
   atPeak("peak_load_N", channel::kLoad);
   atPeak("peak_stress_Pa", channel::kStress);
   atPeak("strength_Pa", channel::kStress);  // the test's nominal strength (docs/tests.md)
+  atPeak("lateral_stress_at_peak_Pa", channel::kStressLat);
   atPeak("strain_at_peak", channel::kStrainLong);
   atPeak("displacement_at_peak_m", channel::kDisplacement);
   if (series.hasChannel(channel::kBrokenBars)) {

@@ -1,0 +1,50 @@
+#pragma once
+// Biaxial compression (Kupfer, Hilsdorf & Ruesch 1969; docs/tests.md): a rectangle between four
+// platens. The lower one is fixed, the upper one moves down at loading.velocity; the two lateral
+// ones are servos on their axial force (model/body.hpp) that hold the lateral compressive stress
+// at loading.stress_ratio times the axial one (proportional loading; 0 = uniaxial, the lateral
+// platens then follow the specimen without pushing) or at a constant loading.lateral_pressure,
+// reached before the axial loading starts. The strength is the peak axial stress.
+#include <vector>
+
+#include "polycrack/analysis/gauges.hpp"
+#include "polycrack/experiments/experiment.hpp"
+
+namespace polycrack {
+
+// time_s, displacement_m (the upper platen's travel), load_N (the axial platens' mean,
+// compression positive), stress_Pa (load / (w d)), stress_lat_Pa (the lateral platens' mean load
+// / (h d)), strain_long, strain_lat (band gauges, tension positive), broken_bars,
+// kinetic_energy_J, contacts, step, load_upper_N, load_lower_N, load_left_N, load_right_N.
+std::vector<Channel> biaxialChannels();
+
+class BiaxialExperiment : public Experiment {
+ public:
+  static constexpr const char* kLowerPlaten = "lower_platen";
+  static constexpr const char* kUpperPlaten = "upper_platen";
+  static constexpr const char* kLeftPlaten = "left_platen";
+  static constexpr const char* kRightPlaten = "right_platen";
+  // The confinement counts as reached when the lateral stress of a row is within this fraction
+  // of loading.lateral_pressure.
+  static constexpr double kConfinementTolerance = 0.005;
+
+  explicit BiaxialExperiment(const SimulationParameters& parameters) : parameters_(parameters) {}
+
+  const char* kind() const override { return "biaxial"; }
+  void assemble(System& system, const Specimen& specimen) override;
+  std::vector<Channel> channels() const override { return biaxialChannels(); }
+  std::size_t intervalQuantities() const override { return 4; }
+  void sampleInterval(const System& system, std::span<double> values) const override;
+  double instantaneousLoad(const System& system) const override;
+  void measure(const System& system, const MeasurementContext& context, std::span<const double> intervalMeans,
+               std::span<double> row) const override;
+  void afterRow(System& system, const Series& series) override;
+
+ private:
+  static constexpr std::size_t kLower = 0, kUpper = 1, kLeft = 2, kRight = 3;  // body indices
+  SimulationParameters parameters_;
+  GaugeBands gauges_;
+  double width_ = 0.0, height_ = 0.0;  // of the specimen [m]
+};
+
+}  // namespace polycrack
