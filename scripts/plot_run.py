@@ -13,6 +13,8 @@ strain_long, strain_lat, strain_ratio, optional strain_ratio_rve) and RUN_DIR/br
                          strain [per mille]
   load_displacement.png  every other test: load [kN] against the moving body's travel [mm], with
                          the test's nominal stress on the right axis, peak marked
+  load_cmod.png          bending: load [kN] against the crack mouth opening [mm] (and the
+                         fracture energy of summary.json in the legend)
   damage.png             broken bars against load / peak load and against time (paper Fig. 5)
 
 Runs with Debian's /usr/bin/python3 (matplotlib, numpy). Each PNG is written to a temporary name
@@ -29,8 +31,8 @@ except ImportError:  # reported by main()
 
 SERIES_COLUMNS = ["time_s", "displacement_m", "load_N", "stress_Pa", "broken_bars", "kinetic_energy_J", "contacts"]
 COMPRESSION_COLUMNS = ["strain_long", "strain_lat", "strain_ratio"]
-TEST_TITLES = {"compression": "compression", "brazilian": "Brazilian splitting", "tension": "direct tension",
-               "biaxial": "biaxial compression"}
+TEST_TITLES = {"compression": "compression", "brazilian": "Brazilian splitting", "bending": "three-point bending",
+               "tension": "direct tension", "biaxial": "biaxial compression"}
 BREAKS_COLUMNS = ["time_s", "x_m", "y_m", "angle_rad", "load_N"]
 LAB_RATIO_BAND = (0.15, 0.22)  # lateral/longitudinal strain ratio of normal concrete (docs/model.md 8)
 
@@ -145,6 +147,38 @@ def plot_biaxial(plt, series, peak, path):
     figure.tight_layout()
     save(figure, path)
     plt.close(figure)
+
+
+def plot_load_cmod(plt, series, peak, summary, path):
+    cmod = series["cmod_m"] * 1e3      # [mm]
+    load = series["load_N"] / 1e3      # [kN]
+    figure, axes = plt.subplots(figsize=(6, 4.5))
+    energy = summary.get("fracture_energy_J_m2")
+    label = "simulation" if energy is None else f"simulation: G_F = {energy:.3g} N/m"
+    axes.plot(cmod, load, color="tab:blue", lw=1.5, label=label)
+    axes.plot([cmod[peak]], [load[peak]], "o", color="tab:red",
+              label=f"peak {load[peak]:.3g} kN at CMOD {cmod[peak] * 1e3:.3g} \u00b5m")
+    axes.set_xlabel("crack mouth opening CMOD [mm]")
+    axes.set_ylabel("load [kN]")
+    axes.set_title("Load-CMOD curve (three-point bending)")
+    axes.set_xlim(left=min(0.0, float(np.nanmin(cmod))))
+    axes.set_ylim(bottom=min(0.0, float(np.nanmin(load))))
+    axes.grid(True, alpha=0.3)
+    axes.legend(loc="best")
+    figure.tight_layout()
+    save(figure, path)
+    plt.close(figure)
+
+
+def read_summary(run_dir):
+    """summary.json of the run as a dict ({} when missing or unreadable)."""
+    import json
+    try:
+        with open(os.path.join(run_dir, "summary.json"), encoding="utf-8") as f:
+            value = json.load(f)
+            return value if isinstance(value, dict) else {}
+    except (OSError, ValueError):
+        return {}
 
 
 def test_kind(run_dir):
@@ -268,6 +302,8 @@ def main(argv):
         plot_biaxial(plt, series, peak, os.path.join(pictures, "biaxial.png"))
     else:
         plot_load_displacement(plt, series, peak, test_kind(run_dir), os.path.join(pictures, "load_displacement.png"))
+        if "cmod_m" in series:
+            plot_load_cmod(plt, series, peak, read_summary(run_dir), os.path.join(pictures, "load_cmod.png"))
     plot_damage(plt, series, breaks, peak, peak_load, os.path.join(pictures, "damage.png"))
     return 0
 

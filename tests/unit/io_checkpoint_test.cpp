@@ -142,6 +142,20 @@ TEST(CheckpointsOfTheRig, RestoredTensionTestContinuesBitForBit) {
   expectRestoredTestsContinueBitForBit(p, generateSpecimen(p.specimen));
 }
 
+// Three-point bending: the nose, the supports and the crack mouth's material points.
+TEST(CheckpointsOfTheRig, RestoredBendingTestContinuesBitForBit) {
+  SimulationParameters p;
+  p.test.kind = TestKind::Bending;
+  p.specimen.width = 0.06;
+  p.specimen.height = 0.02;
+  p.specimen.particleSize = 0.0025;
+  p.specimen.notchDepth = 0.005;
+  p.loading.velocity = 1.0;
+  p.run.maxDisplacement = 0.002;
+  p.output.every = 50;
+  expectRestoredTestsContinueBitForBit(p, generateSpecimen(p.specimen));
+}
+
 // The biaxial test with a constant confinement: its lateral servos' filtered forces and the axial
 // platen's prescribed velocity (zero until the confinement is reached) are state.
 TEST(CheckpointsOfTheRig, RestoredBiaxialTestContinuesBitForBit) {

@@ -195,7 +195,7 @@ std::vector<BadInput> badInputs() {
       {"UnknownTestKind",
        "[test]\nkind = \"shear\"\n",
        {},
-       "test.kind = \"shear\": must be one of \"compression\" | \"brazilian\" | \"tension\""},
+       "test.kind = \"shear\": must be one of \"compression\" | \"brazilian\" | \"bending\" | \"tension\""},
       {"DiameterInCompression",
        "[specimen]\ndiameter = 0.1\n",
        {},
@@ -241,6 +241,35 @@ std::vector<BadInput> badInputs() {
        "[test]\nkind = \"biaxial\"\n[loading]\nstress_ratio = 1.5\n",
        {},
        "loading.stress_ratio = 1.5: must be <= 1"},
+      {"NotchInCompression",
+       "[specimen]\nnotch_depth = 0.01\n",
+       {},
+       "specimen.notch_depth does not apply to test.kind = \"compression\""},
+      {"SpanInTension",
+       "[test]\nkind = \"tension\"\n",
+       {"loading.span=0.1"},
+       "--set loading.span=0.1: loading.span does not apply to test.kind = \"tension\""},
+      {"OutlineInBending",
+       "[test]\nkind = \"bending\"\n[specimen]\noutline = [[0, 0], [0.1, 0], [0, 0.1]]\n",
+       {},
+       "specimen.outline does not apply to test.kind = \"bending\""},
+      {"NotchThroughTheBeam",
+       "[test]\nkind = \"bending\"\n[specimen]\nwidth = 0.2\nheight = 0.05\nparticle_size = 0.005\nnotch_depth = 0.045\n",
+       {},
+       "specimen.notch_depth = 0.045 m: must be <= 0.04 m, the beam's depth less two particle sizes"},
+      {"NotchWiderThanTheSpan",
+       "[test]\nkind = \"bending\"\n[specimen]\nwidth = 0.2\nheight = 0.05\nnotch_depth = 0.01\nnotch_width = 0.1\n"
+       "[loading]\nspan = 0.1\n",
+       {},
+       "specimen.notch_width = 0.1 m: must be < 0.1 m, the span between the supports"},
+      {"SpanLongerThanTheBeam",
+       "[test]\nkind = \"bending\"\n[specimen]\nwidth = 0.2\nheight = 0.05\n[loading]\nspan = 0.25\n",
+       {},
+       "loading.span = 0.25 m: must be <= 0.2 m, the beam's length (specimen.width)"},
+      {"NegativeRollerRadius",
+       "[test]\nkind = \"bending\"\n[loading]\nroller_radius = -0.01\n",
+       {},
+       "loading.roller_radius = -0.01 m: must be >= 0"},
       {"StressRatioInCompression",
        "[loading]\nstress_ratio = 0.5\n",
        {},
@@ -525,6 +554,19 @@ kind = "biaxial"
 [loading]
 stress_ratio = 0.5
 )";
+const char* kBendingKeys = R"(
+[test]
+kind = "bending"
+[specimen]
+width = 0.2
+height = 0.05
+particle_size = 0.004
+notch_depth = 0.01
+notch_width = 0.003
+[loading]
+span = 0.15
+roller_radius = 0.006
+)";
 const char* kConfinedKeys = R"(
 [test]
 kind = "biaxial"
@@ -593,6 +635,12 @@ TEST(ioConfig, ReadsEveryKey) {
   const SimulationParameters biaxial = parseConfig(kBiaxialKeys, "biaxial.toml", {});
   EXPECT_EQ(biaxial.test.kind, TestKind::Biaxial);
   EXPECT_EQ(biaxial.loading.stressRatio, 0.5);
+  const SimulationParameters bending = parseConfig(kBendingKeys, "bending.toml", {});
+  EXPECT_EQ(bending.test.kind, TestKind::Bending);
+  EXPECT_EQ(bending.specimen.notchDepth, 0.01);
+  EXPECT_EQ(bending.specimen.notchWidth, 0.003);
+  EXPECT_EQ(bending.loading.span, 0.15);
+  EXPECT_EQ(bending.loading.rollerRadius, 0.006);
   const SimulationParameters confined = parseConfig(kConfinedKeys, "confined.toml", {});
   EXPECT_EQ(confined.loading.lateralPressure, 2e6);
   // The configs cover the whole table: every key differs from its default in the config of a
@@ -600,7 +648,7 @@ TEST(ioConfig, ReadsEveryKey) {
   const SimulationParameters defaults;
   for (const ConfigKey& key : configKeys()) {
     bool covered = false;
-    for (const SimulationParameters* q : {&p, &brazilian, &tension, &biaxial, &confined}) {
+    for (const SimulationParameters* q : {&p, &brazilian, &tension, &biaxial, &confined, &bending}) {
       covered = covered || (key.appliesTo(q->test.kind) && formatKeyValue(key, *q) != formatKeyValue(key, defaults));
     }
     EXPECT_TRUE(covered) << key.name << " is not covered by the test configs";

@@ -29,6 +29,13 @@ inline constexpr const char* kLoadUpper = "load_upper_N";
 // half of the loaded diameter (tension positive; 2 P / (pi D d) in the elastic disc).
 inline constexpr const char* kSigmaXxCentre = "sigma_xx_centre_Pa";
 
+// Three-point bending (experiments/bending.hpp): the nose's travel (the load-point deflection),
+// the crack mouth opening (positive when the notch opens), the loads of nose and supports.
+inline constexpr const char* kDeflection = "deflection_m";
+inline constexpr const char* kCmod = "cmod_m";
+inline constexpr const char* kLoadNose = "load_nose_N";
+inline constexpr const char* kLoadSupports = "load_supports_N";
+
 // Direct tension (experiments/tension.hpp): the grips' travel over the free length between them.
 inline constexpr const char* kStrainNominal = "strain_nominal";
 

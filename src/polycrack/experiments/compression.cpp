@@ -2,10 +2,7 @@
 
 #include <algorithm>
 
-#include "polycrack/experiments/biaxial.hpp"
-#include "polycrack/experiments/brazilian.hpp"
 #include "polycrack/experiments/channels.hpp"
-#include "polycrack/experiments/tension.hpp"
 #include "polycrack/sim/body_control.hpp"
 #include "polycrack/specimen/outline.hpp"
 
@@ -97,31 +94,6 @@ void CompressionExperiment::measure(const System& s, const MeasurementContext& c
                            rveStrainRatio(context.fields, context.centralParticles),
                            loadUpper};
   std::copy(std::begin(values), std::end(values), row.begin());
-}
-
-std::vector<Body> loadingPair(const char* lowerName, const ConvexPolygon& lowerPolygon, const char* upperName,
-                              const ConvexPolygon& upperPolygon, Vec2 upperVelocity) {
-  Body lower, upper;
-  lower.name = lowerName;
-  lower.polygon = lowerPolygon;
-  lower.axis = {0.0, 1.0};
-  lower.control.kind = BodyControlKind::Fixed;
-  upper.name = upperName;
-  upper.polygon = upperPolygon;
-  upper.axis = {0.0, -1.0};
-  upper.control.kind = BodyControlKind::Velocity;
-  upper.control.velocity = upperVelocity;
-  return {lower, upper};
-}
-
-std::unique_ptr<Experiment> makeExperiment(const SimulationParameters& parameters) {
-  switch (parameters.test.kind) {
-    case TestKind::Compression: return std::make_unique<CompressionExperiment>(parameters);
-    case TestKind::Brazilian: return std::make_unique<BrazilianExperiment>(parameters);
-    case TestKind::Tension: return std::make_unique<TensionExperiment>(parameters);
-    case TestKind::Biaxial: return std::make_unique<BiaxialExperiment>(parameters);
-  }
-  return std::make_unique<CompressionExperiment>(parameters);
 }
 
 }  // namespace polycrack

@@ -24,6 +24,13 @@ struct MeasurementContext {
   const std::vector<std::uint32_t>& centralParticles;
 };
 
+// A figure of the whole run that a test adds to summary.json (the bending test's fracture
+// energy), with its unit in the name.
+struct SummaryFigure {
+  std::string name;
+  double value = 0.0;
+};
+
 class Experiment {
  public:
   virtual ~Experiment() = default;
@@ -60,6 +67,10 @@ class Experiment {
   // Whether the specimen has come apart (the tension test: no intact bond joins the grips); the
   // run then ends (EndReason::Separated). Checked once per series row.
   virtual bool separated(const System&) const { return false; }
+
+  // Figures of the whole run for summary.json, computed from the series at the end (the
+  // keys that read one channel at the peak are the summary's own: io/reports/run_directory).
+  virtual std::vector<SummaryFigure> summaryFigures(const Series&) const { return {}; }
 };
 
 // The loading pair of the compression, Brazilian and tension tests: body 0 fixed below the
@@ -84,7 +95,7 @@ struct AxialPair {
   }
 };
 
-// The experiment of parameters.test.kind (compression, brazilian, tension, biaxial).
+// The experiment of parameters.test.kind (compression, brazilian, bending, tension, biaxial).
 std::unique_ptr<Experiment> makeExperiment(const SimulationParameters& parameters);
 
 }  // namespace polycrack

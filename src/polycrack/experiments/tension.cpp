@@ -94,27 +94,8 @@ void TensionExperiment::measure(const System& s, const MeasurementContext&, std:
 }
 
 bool TensionExperiment::separated(const System& s) const {
-  if (s.breaks.empty()) return false;
-  // Union-find over the intact bonds (path halving), then: does any lower-grip particle share a
-  // component with an upper-grip particle?
-  component_.resize(s.particleCount());
-  for (std::uint32_t i = 0; i < s.particleCount(); ++i) component_[i] = i;
-  const auto root = [&](std::uint32_t i) {
-    while (component_[i] != i) i = component_[i] = component_[component_[i]];
-    return i;
-  };
-  for (std::size_t k = 0; k < s.bonds.size(); ++k) {
-    if (s.bonds.broken[k]) continue;
-    const std::uint32_t a = root(s.bonds.first[k]), b = root(s.bonds.second[k]);
-    if (a != b) component_[std::max(a, b)] = std::min(a, b);
-  }
-  std::vector<std::uint8_t>& reached = reached_;
-  reached.assign(s.particleCount(), 0);
-  for (std::uint32_t i : s.bodies[pair_.lower].gripped) reached[root(i)] = 1;
-  for (std::uint32_t i : s.bodies[pair_.upper].gripped) {
-    if (reached[root(i)]) return false;
-  }
-  return true;
+  return !s.breaks.empty() &&
+         !connectivity_.joined(s, s.bodies[pair_.lower].gripped, s.bodies[pair_.upper].gripped);
 }
 
 }  // namespace polycrack

@@ -7,6 +7,7 @@
 // specimen has separated: no chain of intact bonds joins the two grips.
 #include <vector>
 
+#include "polycrack/analysis/bond_connectivity.hpp"
 #include "polycrack/experiments/experiment.hpp"
 
 namespace polycrack {
@@ -49,8 +50,7 @@ class TensionExperiment : public Experiment {
   AxialPair pair_{0, 1, -1.0};
   double crossSection_ = 0.0;
   double freeLength_ = 0.0;
-  mutable std::vector<std::uint32_t> component_;  // scratch of separated(): union-find parents
-  mutable std::vector<std::uint8_t> reached_;     // and the components of the lower grip
+  mutable BondConnectivity connectivity_;  // scratch of separated()
 };
 
 }  // namespace polycrack

@@ -11,7 +11,7 @@
 namespace polycrack {
 
 // [test]: which laboratory test runs on the rig (experiments/, docs/tests.md).
-enum class TestKind { Compression, Brazilian, Tension, Biaxial };
+enum class TestKind { Compression, Brazilian, Tension, Biaxial, Bending };
 
 struct TestParameters {
   TestKind kind = TestKind::Compression;
@@ -27,6 +27,9 @@ struct SpecimenParameters {
   double disorder = 1.0;           // xi [-] (0, 1]: side of the point sub-square / a
   std::uint64_t seed = 1;          // random stream of the VRL points
   double diameter = 0.1;           // D [m] (0, inf): the Brazilian test's disc
+  double notchDepth = 0.0;         // a0 [m] [0, height - 2 a]: the bending beam's notch at mid-span
+                                   // from the bottom face; 0 = unnotched
+  double notchWidth = 0.0;         // [m] [0, inf): the notch's width; 0 = one particle size a
   // Not a config key: the outline is the disc of `diameter` (discOutline), set by the config
   // reader for test.kind = "brazilian"; width and height are then D.
   bool disc = false;
@@ -74,6 +77,9 @@ struct LoadingParameters {
   double stressRatio = 0.0;           // alpha [-] [0, 1]: biaxial, lateral / axial compressive stress
   double lateralPressure = 0.0;       // p [Pa] [0, inf): biaxial, a constant lateral stress reached
                                       // before the axial loading (exclusive with stressRatio)
+  double span = 0.0;                  // S [m] [0, width]: bending, the supports' distance; 0 = 0.8 width
+  double rollerRadius = 0.0;          // [m] [0, inf): bending, the supports' and the nose's radius;
+                                      // 0 = 2 particle sizes
 };
 
 // [world]

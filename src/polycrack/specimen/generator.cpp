@@ -49,6 +49,16 @@ std::vector<Vec2> validatedOutline(const SpecimenParameters& parameters) {
   if (!(std::isfinite(parameters.height) && parameters.height > 0.0)) {
     fail("height", number(parameters.height) + " m must be a positive length (used when specimen.outline is empty)");
   }
+  // The bending beam's notch (specimen.notch_depth is a key of the bending test only).
+  if (parameters.notchDepth > 0.0) {
+    if (!(parameters.notchDepth < parameters.height)) {
+      fail("notch_depth", number(parameters.notchDepth) + " m must be less than the height " + number(parameters.height) + " m");
+    }
+    if (!(notchWidth(parameters) < parameters.width)) {
+      fail("notch_width", number(notchWidth(parameters)) + " m must be less than the width " + number(parameters.width) + " m");
+    }
+    return notchedBeamOutline(parameters.width, parameters.height, parameters.notchDepth, notchWidth(parameters));
+  }
   return rectangleOutline(parameters.width, parameters.height);
 }
 

@@ -131,4 +131,12 @@ std::vector<Vec2> discOutline(double diameter, double particleSize) {
   return outline;
 }
 
+std::vector<Vec2> notchedBeamOutline(double width, double height, double notchDepth, double notchWidth) {
+  if (!(notchDepth > 0.0)) return rectangleOutline(width, height);
+  const double x0 = 0.5 * (width - notchWidth), x1 = 0.5 * (width + notchWidth);
+  return {{0.0, 0.0}, {x0, 0.0}, {x0, notchDepth}, {x1, notchDepth}, {x1, 0.0}, {width, 0.0}, {width, height}, {0.0, height}};
+}
+
+double notchWidth(const SpecimenParameters& p) { return p.notchWidth > 0.0 ? p.notchWidth : p.particleSize; }
+
 }  // namespace polycrack

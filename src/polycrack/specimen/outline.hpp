@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "polycrack/core/vec2.hpp"
+#include "polycrack/model/parameters.hpp"
 
 namespace polycrack {
 
@@ -32,5 +33,13 @@ std::vector<Vec2> rectangleOutline(double width, double height);
 // of the lattice follows the circle to a sagitta below a / 100; a vertex at the top and the
 // bottom of the circle (on the loaded diameter).
 std::vector<Vec2> discOutline(double diameter, double particleSize);
+
+// The three-point bending beam [0, width] x [0, height] with a rectangular notch at mid-span
+// cut from the bottom face, `notchWidth` wide and `notchDepth` deep, CCW (eight vertices; the
+// rectangle when notchDepth is 0).
+std::vector<Vec2> notchedBeamOutline(double width, double height, double notchDepth, double notchWidth);
+
+// The notch width of the parameters [m]: specimen.notch_width, or the particle size when it is 0.
+double notchWidth(const SpecimenParameters& parameters);
 
 }  // namespace polycrack

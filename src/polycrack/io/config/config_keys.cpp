@@ -30,22 +30,32 @@ constexpr double kMaxVelocity = 1.0e3;      // [m/s]
 
 // The kinds a key applies to.
 constexpr TestKindSet kCompression = kindBit(TestKind::Compression), kBrazilian = kindBit(TestKind::Brazilian),
-                      kTension = kindBit(TestKind::Tension), kBiaxial = kindBit(TestKind::Biaxial);
+                      kTension = kindBit(TestKind::Tension), kBiaxial = kindBit(TestKind::Biaxial),
+                      kBending = kindBit(TestKind::Bending);
 
 const ConfigKey kKeys[] = {
     // [test]
     {"test.kind", "-", {}, "",
-     "the laboratory test on the rig: uniaxial compression, Brazilian splitting of a disc, direct tension, "
-     "biaxial compression (docs/tests.md)",
+     "the laboratory test on the rig: uniaxial compression, Brazilian splitting of a disc, three-point bending "
+     "of a notched beam, direct tension, biaxial compression (docs/tests.md)",
      [](P& p) -> ConfigField { return &p.test.kind; }},
     // [specimen]
-    {"specimen.width", "m", positive(kMaxLength), "", "width (x) of the rectangular specimen [0, width] x [0, height]",
-     [](P& p) -> ConfigField { return &p.specimen.width; }, kCompression | kTension | kBiaxial},
-    {"specimen.height", "m", positive(kMaxLength), "", "height (y, the loading direction) of the rectangular specimen",
-     [](P& p) -> ConfigField { return &p.specimen.height; }, kCompression | kTension | kBiaxial},
+    {"specimen.width", "m", positive(kMaxLength), "",
+     "width (x) of the rectangular specimen [0, width] x [0, height]; bending: the beam's length",
+     [](P& p) -> ConfigField { return &p.specimen.width; }, kCompression | kBending | kTension | kBiaxial},
+    {"specimen.height", "m", positive(kMaxLength), "",
+     "height (y, the loading direction) of the rectangular specimen; bending: the beam's depth h",
+     [](P& p) -> ConfigField { return &p.specimen.height; }, kCompression | kBending | kTension | kBiaxial},
     {"specimen.diameter", "m", positive(kMaxLength), "",
      "diameter D of the Brazilian test's disc (the lattice cut to a polygon of the circle, vertices a / 4 apart)",
      [](P& p) -> ConfigField { return &p.specimen.diameter; }, kBrazilian},
+    {"specimen.notch_depth", "m", nonNegative(kMaxLength), "<= height - 2 x particle_size",
+     "depth a0 of the bending beam's notch, cut at mid-span from the bottom face (the lattice trimmed to the "
+     "notched outline); 0 = unnotched",
+     [](P& p) -> ConfigField { return &p.specimen.notchDepth; }, kBending},
+    {"specimen.notch_width", "m", nonNegative(kMaxLength), "< loading.span",
+     "width of the bending beam's notch; 0 = one particle size",
+     [](P& p) -> ConfigField { return &p.specimen.notchWidth; }, kBending},
     {"specimen.thickness", "m", positive(kMaxLength), "", "thickness d of the 2D body (out of plane)",
      [](P& p) -> ConfigField { return &p.specimen.thickness; }},
     {"specimen.outline", "m", between(-kMaxLength, kMaxLength),
@@ -99,15 +109,16 @@ const ConfigKey kKeys[] = {
      [](P& p) -> ConfigField { return &p.bonds.shearFactor; }},
     // [loading]
     {"loading.velocity", "m/s", positive(kMaxVelocity), "",
-     "speed of the moving body: the upper platen or strip (down), the upper grip (up)",
+     "speed of the moving body: the upper platen or strip (down), the loading nose (down), the upper grip (up)",
      [](P& p) -> ConfigField { return &p.loading.velocity; }},
     {"loading.platen_friction", "-", nonNegative(kMaxFriction), "",
-     "platen-particle (and strip-particle) Coulomb friction coefficient",
-     [](P& p) -> ConfigField { return &p.loading.platenFriction; }, kCompression | kBrazilian | kBiaxial},
+     "platen-particle Coulomb friction coefficient (and of the strips, the supports and the nose)",
+     [](P& p) -> ConfigField { return &p.loading.platenFriction; }, kCompression | kBrazilian | kBending | kBiaxial},
     {"loading.platen_shear_stiffness", "Pa", nonNegative(kMaxModulus), "",
      "tangential spring k_s of a particle-platen contact, F_t = -k_s d xi capped by mu F_n (static friction); "
      "0 = the paper's viscous, Coulomb-capped law",
-     [](P& p) -> ConfigField { return &p.loading.platenShearStiffness; }, kCompression | kBrazilian | kBiaxial},
+     [](P& p) -> ConfigField { return &p.loading.platenShearStiffness; },
+     kCompression | kBrazilian | kBending | kBiaxial},
     {"loading.strip_width", "m", nonNegative(kMaxLength), "< the disc's diameter",
      "width b of the Brazilian test's flat loading strips; 0 = D / 15 (EN 12390-6: 10 mm on a 150 mm cylinder)",
      [](P& p) -> ConfigField { return &p.loading.stripWidth; }, kBrazilian},
@@ -121,6 +132,12 @@ const ConfigKey kKeys[] = {
     {"loading.lateral_pressure", "Pa", nonNegative(kMaxModulus), "not together with loading.stress_ratio",
      "biaxial: a constant lateral compressive stress, reached before the axial loading starts",
      [](P& p) -> ConfigField { return &p.loading.lateralPressure; }, kBiaxial},
+    {"loading.span", "m", nonNegative(kMaxLength), "<= specimen.width",
+     "bending: the distance S of the two supports, centred on the notch; 0 = 0.8 x specimen.width",
+     [](P& p) -> ConfigField { return &p.loading.span; }, kBending},
+    {"loading.roller_radius", "m", nonNegative(kMaxLength), "",
+     "bending: the radius of the supports and of the loading nose (rigid half-cylinders); 0 = 2 x particle_size",
+     [](P& p) -> ConfigField { return &p.loading.rollerRadius; }, kBending},
     // [world]
     {"world.gravity", "m/s^2", between(-kMaxGravity, kMaxGravity), "", "gravitational acceleration [gx, gy]",
      [](P& p) -> ConfigField { return &p.world.gravity; }},

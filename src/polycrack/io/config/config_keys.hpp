@@ -85,6 +85,7 @@ inline constexpr NamedValue<BeamTheory> kBeamTheoryNames[] = {
 inline constexpr NamedValue<TestKind> kTestKindNames[] = {
     {TestKind::Compression, "compression"},
     {TestKind::Brazilian, "brazilian"},
+    {TestKind::Bending, "bending"},
     {TestKind::Tension, "tension"},
     {TestKind::Biaxial, "biaxial"}};
 inline std::span<const NamedValue<BondModel>> namedValues(const BondModel*) { return kBondModelNames; }

@@ -483,6 +483,23 @@ void checkRules(SimulationParameters& p, const Provenance& from) {
             "must be < " + formatRoundTrip(0.5 * p.specimen.height) + " m, half the specimen height");
   }
 
+  if (p.test.kind == TestKind::Bending) {
+    // The beam: supports inside it, the notch between them and at least two particles of
+    // ligament above the notch.
+    const double span = p.loading.span > 0.0 ? p.loading.span : 0.8 * p.specimen.width;
+    if (!(p.loading.span <= p.specimen.width)) {
+      failKey(keyNamed("loading.span"), "must be <= " + formatRoundTrip(p.specimen.width) + " m, the beam's length (specimen.width)");
+    }
+    if (!(p.specimen.notchDepth <= p.specimen.height - 2.0 * a)) {
+      failKey(keyNamed("specimen.notch_depth"),
+              "must be <= " + formatRoundTrip(p.specimen.height - 2.0 * a) +
+                  " m, the beam's depth less two particle sizes (a ligament the lattice resolves)");
+    }
+    if (!(p.specimen.notchWidth < span)) {
+      failKey(keyNamed("specimen.notch_width"), "must be < " + formatRoundTrip(span) + " m, the span between the supports");
+    }
+  }
+
   if (p.loading.stressRatio > 0.0 && p.loading.lateralPressure > 0.0) {
     failKey(keyNamed(from.given(&keyNamed("loading.lateral_pressure")) ? "loading.lateral_pressure" : "loading.stress_ratio"),
             "loading.stress_ratio and loading.lateral_pressure are exclusive: give one of them");

@@ -1,5 +1,6 @@
 #include "polycrack/io/reports/run_directory.hpp"
 
+#include <cmath>
 #include <system_error>
 
 #include "polycrack/io/formats/atomic_file.hpp"
@@ -69,12 +70,17 @@ nlohmann::json makeSummary(const LabTest& test, const RunFigures& figures, const
   atPeak("peak_stress_Pa", channel::kStress);
   atPeak("strength_Pa", channel::kStress);  // the test's nominal strength (docs/tests.md)
   atPeak("lateral_stress_at_peak_Pa", channel::kStressLat);
+  atPeak("cmod_at_peak_m", channel::kCmod);
   atPeak("strain_at_peak", channel::kStrainLong);
   atPeak("displacement_at_peak_m", channel::kDisplacement);
   if (series.hasChannel(channel::kBrokenBars)) {
     j["broken_bars_at_peak"] = hasPeak ? static_cast<std::size_t>(test.atPeak(channel::kBrokenBars)) : 0;
   }
   j["broken_bars_final"] = s.breaks.size();
+  // The test's own figures of the whole run (the bending test's fracture energy).
+  for (const SummaryFigure& figure : test.experiment().summaryFigures(series)) {
+    j[figure.name] = std::isfinite(figure.value) ? nlohmann::json(figure.value) : nlohmann::json(nullptr);
+  }
   j["end_reason"] = figures.endReason;
   if (!figures.message.empty()) j["message"] = figures.message;
   j["config"] = config;
