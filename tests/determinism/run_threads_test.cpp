@@ -1,7 +1,8 @@
 // Determinism end to end (issue 7): `polycrack run` of the same config with --threads 1 and
-// --threads 2 writes byte-identical series.csv, breaks.csv and final VTK frames, and the same
-// summary numbers (wall time and the thread count aside). 2,500 particles, so that every
-// parallel loop forks; 300 steps with a fast platen and brittle bars, so that bars break.
+// --threads 2 writes byte-identical series.csv, breaks.csv and final VTK frames (particles, bars,
+// the rig's bodies), and the same summary numbers (wall time and the thread count aside). 2,500
+// particles, so that every parallel loop forks; 300 steps with a fast platen and brittle bars,
+// so that bars break.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -51,7 +52,8 @@ TEST(Determinism, RunOutputsAreByteIdenticalForOneAndTwoThreads) {
   EXPECT_GE(summary["particles"].get<int>(), 2500);
   EXPECT_EQ(summary["steps"], 300);
   EXPECT_GT(summary["broken_bars_final"].get<int>(), 0) << "the run must break bars";
-  for (const char* file : {"series.csv", "breaks.csv", "vtk/particles_final.vtp", "vtk/bars_final.vtp"}) {
+  for (const char* file : {"series.csv", "breaks.csv", "vtk/particles_final.vtp", "vtk/bars_final.vtp",
+                           "vtk/bodies_final.vtp"}) {
     const std::string a = readTextFile(one / file), b = readTextFile(two / file);
     EXPECT_FALSE(a.empty()) << file;
     EXPECT_TRUE(a == b) << file << " differs between 1 and 2 threads";

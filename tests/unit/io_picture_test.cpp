@@ -75,7 +75,8 @@ TEST(ioPicture, FieldColoursAndPngHeader) {
   const std::vector<Vec2> centroids{{0.05, 0.05}, {0.15, 0.05}, {0.25, 0.05}};
   const std::vector<std::uint32_t> first{0, 1}, second{1, 2};
   const std::vector<std::uint8_t> broken{0, 1};
-  const std::vector<WorldBox> platens{{{-0.01, 0.1}, {0.31, 0.11}}, {{-0.01, -0.01}, {0.31, 0.0}}};
+  const std::vector<ConvexPolygon> platens{axisAlignedBox({-0.01, 0.1}, {0.31, 0.11}),
+                                           axisAlignedBox({-0.01, -0.01}, {0.31, 0.0})};
   PictureScene scene;
   scene.width_px = 640;
   scene.height_px = 360;
@@ -88,7 +89,7 @@ TEST(ioPicture, FieldColoursAndPngHeader) {
   scene.barFirst = first;
   scene.barSecond = second;
   scene.barBroken = broken;
-  scene.platens = platens;
+  scene.bodies = platens;
   const fs::path file = dir / "damage.png";
   writePicture(file, scene);
 
@@ -140,6 +141,59 @@ TEST(ioPicture, SingleColourAndDivergingMap) {
   const PictureLayout layout = layoutPicture(scene);
   expectColour(pixelOf(dir / "stress.png", layout.toPixel({0.5, 0.5})), colormapColour(Colormap::Diverging, 0.0), "-2e7");
   expectColour(pixelOf(dir / "stress.png", layout.toPixel({1.5, 0.5})), colormapColour(Colormap::Diverging, 0.75), "1e7");
+}
+
+// The rig's bodies as drawn: a long lower platen and a lateral platen clipped to the window (bars
+// beside the specimen), a small octagonal nose on top whole, a body outside the window left out.
+// The layout's world box holds every drawn polygon and no more than the window; the drawn parts
+// are dark, the platen's part outside the window is not drawn.
+TEST(ioPicture, BodiesDrawnClippedToTheWindow) {
+  const TempDir scratch("bodies");
+  const std::vector<ConvexPolygon> specimen{square(0.0, 0.0, 0.1)};
+  ConvexPolygon nose;  // circumradius 5 mm on the top face
+  for (int v = 0; v < 8; ++v) {
+    const double a = M_PI / 8.0 + M_PI / 4.0 * v;
+    nose.push({0.05 + 0.005 * std::cos(a), 0.105 + 0.005 * std::sin(a)});
+  }
+  const std::vector<ConvexPolygon> bodies{axisAlignedBox({-1.0, -0.5}, {1.0, 0.0}),   // lower platen, 2 m long
+                                          axisAlignedBox({-0.05, 0.0}, {0.0, 0.1}),   // left platen
+                                          nose, axisAlignedBox({5.0, 5.0}, {6.0, 6.0}), ConvexPolygon{}};
+  PictureScene scene;
+  scene.width_px = 400;
+  scene.height_px = 400;
+  scene.polygons = specimen;
+  scene.bodies = bodies;
+  scene.bodyWindow = WorldBox{{-0.02, -0.02}, {0.12, 0.12}};
+  const std::vector<BoxClippedPolygon> drawn = drawnBodies(scene);
+  ASSERT_EQ(drawn.size(), 3u) << "the body outside the window and the one without a polygon are left out";
+  EXPECT_NEAR(signedArea(drawn[0]), 0.14 * 0.02, 1e-12 * 0.14 * 0.02) << "the platen, cut to a bar";
+  EXPECT_NEAR(signedArea(drawn[1]), 0.02 * 0.1, 1e-12 * 0.02 * 0.1) << "the lateral platen, cut to a bar";
+  ASSERT_EQ(drawn[2].count, nose.count) << "the nose whole";
+  for (int v = 0; v < nose.count; ++v) EXPECT_EQ(drawn[2][v], nose[v]);
+
+  const PictureLayout layout = layoutPicture(scene);
+  for (const BoxClippedPolygon& body : drawn) {
+    for (int v = 0; v < body.count; ++v) {
+      EXPECT_TRUE(body[v].x >= layout.world.min.x && body[v].x <= layout.world.max.x &&
+                  body[v].y >= layout.world.min.y && body[v].y <= layout.world.max.y)
+          << "a drawn body's vertex outside the layout's world box";
+    }
+  }
+  EXPECT_EQ(layout.world.min, (Vec2{-0.02, -0.02})) << "the platens reach the window's corner";
+  EXPECT_EQ(layout.world.max.x, 0.12) << "the lower platen's bar reaches the window's side";
+  EXPECT_NEAR(layout.world.max.y, 0.105 + 0.005 * std::sin(3.0 * M_PI / 8.0), 1e-15) << "the nose's top";
+
+  const fs::path file = scratch.path() / "bodies.png";
+  writePicture(file, scene);
+  for (Vec2 at : {Vec2{0.05, -0.01}, Vec2{-0.01, 0.05}, Vec2{0.05, 0.105}}) {
+    const Pixel p = pixelOf(file, layout.toPixel(at));
+    EXPECT_LT(p.r + p.g + p.b, 3 * 80) << "a drawn body is dark at (" << at.x << ", " << at.y << ")";
+  }
+  // Below the window (within the image: the window is wider than high): the platen's part
+  // outside the window is not drawn.
+  const Vec2 below = layout.toPixel({0.05, -0.025});
+  ASSERT_LT(below.y, scene.height_px);
+  expectColour(pixelOf(file, below), {1.0, 1.0, 1.0}, "platen beyond the window");
 }
 
 TEST(ioPicture, LabelsUseSiPrefixes) {

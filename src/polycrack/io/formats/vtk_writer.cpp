@@ -1,11 +1,13 @@
 // VTK XML PolyData writer (vtk_writer.hpp). File layout (VTK "XML file formats"):
 //   <VTKFile type="PolyData" version="1.0" byte_order=".." header_type="UInt64">
-//    <PolyData> [<FieldData> TimeValue </FieldData>]
+//    <PolyData> [<FieldData> TimeValue, String arrays </FieldData>]
 //     <Piece NumberOfPoints NumberOfVerts=0 NumberOfLines NumberOfStrips=0 NumberOfPolys>
 //      <Points> Float64 x 3 </Points>
 //      <Lines> or <Polys>: Int64 connectivity (point indices), Int64 offsets (end of each cell)
 //      <CellData> one DataArray per field </CellData>
-// Inline binary = base64 of (UInt64 byte count, raw values), encoded as one stream.
+// Inline binary = base64 of (UInt64 byte count, raw values), encoded as one stream. A String array
+// (field data only) is written as ascii: every string as its bytes in decimal, each followed by
+// 0, as VTK's own XML writer does (vtkXMLWriter, vtkStringArray).
 #include "polycrack/io/formats/vtk_writer.hpp"
 
 #include <bit>
@@ -36,6 +38,11 @@ std::string xmlEscaped(std::string_view text) {
   return out;
 }
 
+struct StringField {
+  std::string_view name;
+  std::span<const std::string> values;
+};
+
 template <class T>
 const char* vtkTypeName() {
   if constexpr (std::is_same_v<T, double>) return "Float64";
@@ -48,14 +55,18 @@ class VtpStream {
  public:
   VtpStream(const std::filesystem::path& file, const VtkOptions& options) : out_(file), options_(options) {}
 
-  void begin(std::size_t points, std::size_t lines, std::size_t polys) {
+  // `strings`: named String arrays of the field data, after TimeValue.
+  void begin(std::size_t points, std::size_t lines, std::size_t polys, std::span<const StringField> strings = {}) {
     text_ += "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"";
     text_ += std::endian::native == std::endian::little ? "LittleEndian" : "BigEndian";
     text_ += "\" header_type=\"UInt64\">\n<PolyData>\n";
-    if (options_.time_s) {
+    if (options_.time_s || !strings.empty()) {
       text_ += "<FieldData>\n";
-      const double time[1] = {*options_.time_s};
-      dataArray<double>("TimeValue", 1, time, " NumberOfTuples=\"1\"");
+      if (options_.time_s) {
+        const double time[1] = {*options_.time_s};
+        dataArray<double>("TimeValue", 1, time, " NumberOfTuples=\"1\"");
+      }
+      for (const StringField& f : strings) stringArray(f);
       text_ += "</FieldData>\n";
     }
     text_ += "<Piece NumberOfPoints=\"" + std::to_string(points) + "\" NumberOfVerts=\"0\" NumberOfLines=\"" +
@@ -121,6 +132,16 @@ class VtpStream {
     if (text_.size() > (1u << 20)) flush();
   }
 
+  void stringArray(const StringField& f) {
+    text_ += "<Array type=\"String\" Name=\"" + xmlEscaped(f.name) + "\" NumberOfTuples=\"" +
+             std::to_string(f.values.size()) + "\" format=\"ascii\">\n";
+    for (const std::string& value : f.values) {
+      for (char c : value) text_ += std::to_string(static_cast<unsigned char>(c)) + ' ';
+      text_ += "0\n";
+    }
+    text_ += "</Array>\n";
+  }
+
   void finish() {
     text_ += "</Piece>\n</PolyData>\n</VTKFile>\n";
     flush();
@@ -138,21 +159,27 @@ class VtpStream {
   std::string text_;
 };
 
+// Points (every polygon's vertices, z = 0) and the polygon cells over them.
+void polygonCells(PolygonList polygons, std::vector<double>* xyz, std::vector<std::int64_t>* connectivity,
+                  std::vector<std::int64_t>* offsets) {
+  offsets->reserve(polygons.size());
+  for (std::size_t i = 0; i < polygons.size(); ++i) {
+    const PolygonView polygon = polygons[i];
+    for (int v = 0; v < polygon.count; ++v) {
+      connectivity->push_back(static_cast<std::int64_t>(xyz->size() / 3));
+      xyz->insert(xyz->end(), {polygon[v].x, polygon[v].y, 0.0});
+    }
+    offsets->push_back(static_cast<std::int64_t>(connectivity->size()));
+  }
+}
+
 }  // namespace
 
 void writeParticlesVtp(const std::filesystem::path& file, PolygonList polygons,
                        std::span<const CellField> fields, const VtkOptions& options) {
   std::vector<double> xyz;
   std::vector<std::int64_t> connectivity, offsets;
-  offsets.reserve(polygons.size());
-  for (std::size_t i = 0; i < polygons.size(); ++i) {
-    const PolygonView polygon = polygons[i];
-    for (int v = 0; v < polygon.count; ++v) {
-      connectivity.push_back(static_cast<std::int64_t>(xyz.size() / 3));
-      xyz.insert(xyz.end(), {polygon[v].x, polygon[v].y, 0.0});
-    }
-    offsets.push_back(static_cast<std::int64_t>(connectivity.size()));
-  }
+  polygonCells(polygons, &xyz, &connectivity, &offsets);
   VtpStream out(file, options);
   out.begin(xyz.size() / 3, 0, polygons.size());
   out.points(xyz);
@@ -196,6 +223,26 @@ void writeBarsVtp(const std::filesystem::path& file, std::span<const Vec2> centr
   out.finish();
 }
 
+void writeBodiesVtp(const std::filesystem::path& file, PolygonList polygons, std::span<const std::int64_t> bodyIndex,
+                    std::span<const std::string> names, std::span<const CellField> fields, const VtkOptions& options) {
+  if (bodyIndex.size() != polygons.size() || names.size() != polygons.size()) {
+    throw std::invalid_argument("VTK bodies: one index and one name per polygon are needed");
+  }
+  std::vector<double> xyz;
+  std::vector<std::int64_t> connectivity, offsets;
+  polygonCells(polygons, &xyz, &connectivity, &offsets);
+  const StringField strings[] = {{"body_name", names}};
+  VtpStream out(file, options);
+  out.begin(xyz.size() / 3, 0, polygons.size(), strings);
+  out.points(xyz);
+  out.cells("Polys", connectivity, offsets);
+  out.beginCellData();
+  out.dataArray<std::int64_t>("body", 1, bodyIndex);
+  for (const CellField& field : fields) out.field(field, polygons.size());
+  out.endCellData();
+  out.finish();
+}
+
 void writeSpecimenVtp(const std::filesystem::path& file, PolygonList polygons,
                       std::span<const Vec2> centroids, std::span<const std::uint32_t> firstParticle,
                       std::span<const std::uint32_t> secondParticle, const VtkOptions& options) {
@@ -206,14 +253,7 @@ void writeSpecimenVtp(const std::filesystem::path& file, PolygonList polygons,
   // Points: every polygon's vertices, then the centroids (the bar ends).
   std::vector<double> xyz;
   std::vector<std::int64_t> polyConnectivity, polyOffsets, lineConnectivity, lineOffsets;
-  for (std::size_t i = 0; i < polygons.size(); ++i) {
-    const PolygonView polygon = polygons[i];
-    for (int v = 0; v < polygon.count; ++v) {
-      polyConnectivity.push_back(static_cast<std::int64_t>(xyz.size() / 3));
-      xyz.insert(xyz.end(), {polygon[v].x, polygon[v].y, 0.0});
-    }
-    polyOffsets.push_back(static_cast<std::int64_t>(polyConnectivity.size()));
-  }
+  polygonCells(polygons, &xyz, &polyConnectivity, &polyOffsets);
   const auto firstCentroid = static_cast<std::int64_t>(xyz.size() / 3);
   for (Vec2 c : centroids) xyz.insert(xyz.end(), {c.x, c.y, 0.0});
   // Cell order of VTK PolyData: lines (the bars) before polys (the particles).

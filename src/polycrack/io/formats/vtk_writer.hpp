@@ -1,12 +1,14 @@
 #pragma once
 // VTK XML PolyData (.vtp) frames for ParaView, from plain arrays (no dependency on the engine):
 //  - particles as polygons (one cell per particle) with named cell fields;
-//  - bars as lines between particle centroids (one cell per bar) with `broken` and named fields.
+//  - bars as lines between particle centroids (one cell per bar) with `broken` and named fields;
+//  - the rig's bodies as polygons (one cell per body) with their indices, names and named fields.
 // Files are written through AtomicFileWriter (never half-written in place).
 #include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <span>
+#include <string>
 #include <string_view>
 
 #include "polycrack/core/vec2.hpp"
@@ -43,6 +45,14 @@ void writeBarsVtp(const std::filesystem::path& file, std::span<const Vec2> centr
                   std::span<const std::uint32_t> firstParticle, std::span<const std::uint32_t> secondParticle,
                   std::span<const std::uint8_t> broken, std::span<const CellField> fields,
                   const VtkOptions& options = {});
+
+// The rig's bodies (model/body.hpp), one polygon cell each, vertices in world coordinates [m].
+// Cell data: `body` (Int64, bodyIndex[c]: the body's index in the rig, so that a body keeps its
+// number when one without a polygon is left out) and the fields; field data: `body_name` (a
+// String array, names[c] in cell order).
+void writeBodiesVtp(const std::filesystem::path& file, PolygonList polygons, std::span<const std::int64_t> bodyIndex,
+                    std::span<const std::string> names, std::span<const CellField> fields,
+                    const VtkOptions& options = {});
 
 // The specimen in one file: the particles as polygons and the bars as lines between the
 // particle centroids (points after the polygons' vertices). Cell data, over all cells (VTK

@@ -1,9 +1,9 @@
 // Particle pictures with cairo (picture.hpp).
 //
 // Layout (pixels): a margin all round, the title band on top, the colour bar band on the right
-// when particles carry values; the world bounding box of particles and platens is scaled
-// uniformly into the rest and centred, y up. Drawing order: particles (fill, thin edges), intact
-// bars, broken bars, platens, title, colour bar.
+// when particles carry values; the world bounding box of the particles and the drawn bodies is
+// scaled uniformly into the rest and centred, y up. Drawing order: particles (fill, thin edges),
+// intact bars, broken bars, bodies, title, colour bar.
 #include "polycrack/io/reports/picture.hpp"
 
 #include <cairo.h>
@@ -178,6 +178,22 @@ std::string formatWithPrefix(double value, std::string_view unit) {
   return formatScaled(value, unit, prefixExponent(std::abs(value)));
 }
 
+std::vector<BoxClippedPolygon> drawnBodies(const PictureScene& scene) {
+  std::vector<BoxClippedPolygon> drawn;
+  for (std::size_t b = 0; b < scene.bodies.size(); ++b) {
+    const PolygonView body = scene.bodies[b];
+    if (body.count < 3) continue;
+    BoxClippedPolygon polygon;
+    if (scene.bodyWindow) {
+      polygon = clipToBox(body, scene.bodyWindow->min, scene.bodyWindow->max);
+    } else {
+      for (int v = 0; v < body.count; ++v) polygon.push(body[v]);
+    }
+    if (polygon.count >= 3) drawn.push_back(polygon);
+  }
+  return drawn;
+}
+
 PictureLayout layoutPicture(const PictureScene& scene) {
   Vec2 lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
   Vec2 hi = -lo;
@@ -190,9 +206,8 @@ PictureLayout layoutPicture(const PictureScene& scene) {
     const PolygonView polygon = scene.polygons[p];
     for (int v = 0; v < polygon.count; ++v) include(polygon[v]);
   }
-  for (const WorldBox& box : scene.platens) {
-    include(box.min);
-    include(box.max);
+  for (const BoxClippedPolygon& body : drawnBodies(scene)) {
+    for (int v = 0; v < body.count; ++v) include(body[v]);
   }
   if (!(lo.x <= hi.x)) lo = {0.0, 0.0}, hi = {1.0, 1.0};  // nothing to draw
   const double size = std::max(hi.x - lo.x, hi.y - lo.y);
@@ -206,6 +221,7 @@ PictureLayout layoutPicture(const PictureScene& scene) {
                           (bands.bottom - bands.top) / std::max(hi.y - lo.y, 1e-300));
   layout.worldOrigin = 0.5 * (lo + hi);
   layout.pixelOrigin = {0.5 * (bands.left + bands.right), 0.5 * (bands.top + bands.bottom)};
+  layout.world = {lo, hi};
   return layout;
 }
 
@@ -282,10 +298,7 @@ std::string renderPng(const PictureScene& scene) {
   cairo_stroke(cr);
 
   cairo_set_source_rgb(cr, 0.18, 0.18, 0.22);
-  for (const WorldBox& box : scene.platens) {
-    const Vec2 a = layout.toPixel(box.min), c = layout.toPixel(box.max);
-    cairo_rectangle(cr, std::min(a.x, c.x), std::min(a.y, c.y), std::abs(c.x - a.x), std::abs(c.y - a.y));
-  }
+  for (const BoxClippedPolygon& body : drawnBodies(scene)) polygonPath(cr, layout, body);
   cairo_fill(cr);
 
   if (!scene.title.empty()) {

@@ -2,15 +2,18 @@
 // PNG pictures of a particle scene with cairo (crack patterns, fields): particles as filled
 // polygons in world coordinates (fitted into the image with a margin, y up), coloured by one
 // colour or by a per-particle field through a colour map with a colour bar in physical units;
-// bars as thin grey lines, broken bars marked in red; platens as dark rectangles; a title.
+// bars as thin grey lines, broken bars marked in red; the rig's bodies as dark polygons, clipped
+// to a view window around the specimen; a title.
 // Plain arrays in, no dependency on the engine. Written atomically (write, then rename).
 #include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "polycrack/core/vec2.hpp"
+#include "polycrack/geometry/box_clip.hpp"
 #include "polycrack/geometry/convex_polygon.hpp"
 #include "polycrack/geometry/polygon_list.hpp"
 #include "polycrack/io/reports/colormap.hpp"
@@ -49,14 +52,23 @@ struct PictureScene {
   bool drawIntactBars = true;
   BrokenBarMark brokenMark = BrokenBarMark::Across;
 
-  std::span<const WorldBox> platens;
+  // The rig's bodies (platens, strips, supports, a nose, grips: world polygons [m], convex, CCW),
+  // filled dark; with a window, only their parts inside it (geometry/box_clip), so that a long
+  // platen shows as a bar beside the specimen and a small support whole.
+  PolygonList bodies;
+  std::optional<WorldBox> bodyWindow;
 };
+
+// The bodies as drawn: each clipped to the window (when there is one), those with nothing left
+// inside it (or without a polygon) left out.
+std::vector<BoxClippedPolygon> drawnBodies(const PictureScene& scene);
 
 // World -> pixel mapping of a scene (pixel (0, 0) top left, y down).
 struct PictureLayout {
   double scale = 1.0;   // [px/m]
   Vec2 worldOrigin{};   // world point drawn at `pixelOrigin`
   Vec2 pixelOrigin{};
+  WorldBox world{};     // the world box fitted into the drawing area: particles and drawn bodies [m]
   Vec2 toPixel(Vec2 world) const {
     return {pixelOrigin.x + scale * (world.x - worldOrigin.x), pixelOrigin.y - scale * (world.y - worldOrigin.y)};
   }

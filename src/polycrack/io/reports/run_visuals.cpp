@@ -22,37 +22,33 @@ std::vector<ConvexPolygon> placedPolygons(const System& s, const std::vector<Vec
   return polygons;
 }
 
-std::vector<WorldBox> platenBoxes(const std::vector<ConvexPolygon>& platens) {
-  std::vector<WorldBox> boxes;
-  for (const ConvexPolygon& p : platens) {
-    WorldBox b{p[0], p[0]};
-    for (int v = 1; v < p.count; ++v) {
-      b.min.x = std::min(b.min.x, p[v].x); b.min.y = std::min(b.min.y, p[v].y);
-      b.max.x = std::max(b.max.x, p[v].x); b.max.y = std::max(b.max.y, p[v].y);
-    }
-    boxes.push_back(b);
-  }
-  return boxes;
+// The bodies' polygons, as the snapshots carry them.
+std::vector<ConvexPolygon> bodyPolygons(const std::vector<Body>& bodies) {
+  std::vector<ConvexPolygon> polygons;
+  for (const Body& body : bodies) polygons.push_back(body.polygon);
+  return polygons;
 }
 
-// Platen boxes cut to a band just outside the specimen, so that the picture shows the
-// specimen large and the platens as bars above and below it.
-std::vector<WorldBox> visiblePlatens(const std::vector<ConvexPolygon>& platens, const System& s) {
-  std::vector<WorldBox> boxes = platenBoxes(platens);
-  double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
-  for (const Vec2& x : s.initialPosition) {
-    x0 = std::min(x0, x.x); x1 = std::max(x1, x.x);
-    y0 = std::min(y0, x.y); y1 = std::max(y1, x.y);
+// The bodies with a polygon, one cell each, and their state (run_visuals.hpp).
+void writeBodiesFrame(const fs::path& file, const std::vector<Body>& bodies, const VtkOptions& options) {
+  std::vector<ConvexPolygon> polygons;
+  std::vector<std::int64_t> index;
+  std::vector<std::string> names;
+  std::vector<double> axialForce, reaction, displacement, velocity;
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    const Body& body = bodies[b];
+    if (body.polygon.count < 3) continue;
+    polygons.push_back(body.polygon);
+    index.push_back(static_cast<std::int64_t>(b));
+    names.push_back(body.name);
+    axialForce.push_back(body.axialForce());
+    reaction.insert(reaction.end(), {body.reaction.x, body.reaction.y});
+    displacement.insert(displacement.end(), {body.displacement.x, body.displacement.y});
+    velocity.insert(velocity.end(), {body.velocity.x, body.velocity.y});
   }
-  const double margin = 0.15 * (x1 - x0);
-  for (WorldBox& b : boxes) {
-    const bool below = b.min.y + b.max.y < y0 + y1;  // the platen's centre is below the specimen's
-    b.min.x = std::max(b.min.x, x0 - margin);
-    b.max.x = std::min(b.max.x, x1 + margin);
-    const double band = 0.04 * (x1 - x0);
-    if (below) b.min.y = b.max.y - band; else b.max.y = b.min.y + band;
-  }
-  return boxes;
+  const CellField fields[] = {{"axial_force", 1, axialForce}, {"reaction", 2, reaction},
+                              {"displacement", 2, displacement}, {"velocity", 2, velocity}};
+  writeBodiesVtp(file, polygons, index, names, fields, options);
 }
 
 // The 98th percentile of |value| over the finite values (0 when there is none): the half range
@@ -71,6 +67,19 @@ double robustMagnitude(const std::vector<double>& values) {
 
 }  // namespace
 
+std::optional<WorldBox> bodyWindowAround(const std::vector<Vec2>& outline) {
+  if (outline.empty()) return std::nullopt;
+  WorldBox box{{INFINITY, INFINITY}, {-INFINITY, -INFINITY}};
+  for (const Vec2& v : outline) {
+    box.min = {std::min(box.min.x, v.x), std::min(box.min.y, v.y)};
+    box.max = {std::max(box.max.x, v.x), std::max(box.max.y, v.y)};
+  }
+  const double margin = kBodyWindowMargin * std::max(box.max.x - box.min.x, box.max.y - box.min.y);
+  box.min -= Vec2{margin, margin};
+  box.max += Vec2{margin, margin};
+  return box;
+}
+
 std::vector<double> particleDamage(const System& s, const std::vector<std::uint8_t>& broken) {
   std::vector<double> total(s.particleCount(), 0.0), damaged(s.particleCount(), 0.0);
   for (std::size_t k = 0; k < s.bonds.size(); ++k) {
@@ -87,10 +96,13 @@ RunVisuals::RunVisuals(fs::path dir, const Specimen& specimen, const SimulationP
     : dir_(std::move(dir)),
       collection_(dir_ / "vtk" / "run.pvd"),
       outline_(specimen.outline),
+      bodyWindow_(bodyWindowAround(specimen.outline)),
       rveRadius_(rveRadius(parameters)) {}
 
 void RunVisuals::writeSpecimen(const System& s) {
   writeSpecimenVtp(dir_ / "vtk" / "specimen.vtp", s.worldPolygon, s.position, s.bonds.first, s.bonds.second);
+  if (!s.bodies.empty()) writeBodiesFrame(dir_ / "vtk" / "bodies_initial.vtp", s.bodies, {});
+  const std::vector<ConvexPolygon> bodies = bodyPolygons(s.bodies);
   PictureScene scene;
   scene.title = "specimen: " + std::to_string(s.particleCount()) + " particles, " + std::to_string(s.bonds.size()) +
                 " bars";
@@ -99,6 +111,8 @@ void RunVisuals::writeSpecimen(const System& s) {
   scene.barFirst = s.bonds.first;
   scene.barSecond = s.bonds.second;
   scene.barBroken = s.bonds.broken;
+  scene.bodies = bodies;
+  scene.bodyWindow = bodyWindow_;
   writePicture(dir_ / "pictures" / "specimen.png", scene);
 }
 
@@ -108,6 +122,7 @@ void RunVisuals::writeFrame(const System& s, double time_s, const std::string& t
   else std::snprintf(name, sizeof name, "%s", tag.c_str());
   const std::string particles = std::string("particles_") + name + ".vtp";
   const std::string bars = std::string("bars_") + name + ".vtp";
+  const std::string bodies = std::string("bodies_") + name + ".vtp";
   const std::uint32_t n = s.particleCount();
   std::vector<double> velocity(2 * n), displacement(2 * n), rotation(n);
   for (std::uint32_t i = 0; i < n; ++i) {
@@ -131,15 +146,16 @@ void RunVisuals::writeFrame(const System& s, double time_s, const std::string& t
   writeParticlesVtp(dir_ / "vtk" / particles, s.worldPolygon, fields, options);
   const CellField barFields[] = {{"strain", 1, s.bonds.strain}};
   writeBarsVtp(dir_ / "vtk" / bars, s.position, s.bonds.first, s.bonds.second, s.bonds.broken, barFields, options);
+  writeBodiesFrame(dir_ / "vtk" / bodies, s.bodies, options);
   collection_.add(time_s, particles, 0);
   collection_.add(time_s, bars, 1);
+  collection_.add(time_s, bodies, 2);
 }
 
 void RunVisuals::writeCrackPicture(const System& s, const StateSnapshot& snap, const std::string& file,
                                    const std::string& title) {
   const std::vector<ConvexPolygon> polygons = placedPolygons(s, snap.position, snap.angle);
   const std::vector<double> damage = particleDamage(s, snap.broken);
-  const std::vector<WorldBox> platens = visiblePlatens(snap.platens, s);
   PictureScene scene;
   scene.title = title;
   scene.polygons = polygons;
@@ -153,7 +169,8 @@ void RunVisuals::writeCrackPicture(const System& s, const StateSnapshot& snap, c
   scene.barSecond = s.bonds.second;
   scene.barBroken = snap.broken;
   scene.drawIntactBars = false;
-  scene.platens = platens;
+  scene.bodies = snap.platens;
+  scene.bodyWindow = bodyWindow_;
   writePicture(dir_ / "pictures" / file, scene);
 }
 
@@ -180,7 +197,6 @@ void RunVisuals::writeFieldPicture(const System& s, const StateSnapshot& snap, c
                                    const std::string& when) {
   if (snap.fields.size() != s.particleCount()) return;  // a snapshot without RVE fields
   const std::vector<ConvexPolygon> polygons = placedPolygons(s, snap.position, snap.angle);
-  const std::vector<WorldBox> platens = visiblePlatens(snap.platens, s);
   std::vector<double> strainPerMille(snap.fields.strainXx.size());
   for (std::size_t i = 0; i < strainPerMille.size(); ++i) strainPerMille[i] = 1e3 * snap.fields.strainXx[i];
   struct Map {
@@ -207,7 +223,8 @@ void RunVisuals::writeFieldPicture(const System& s, const StateSnapshot& snap, c
     }
     scene.valueName = map.name;
     scene.valueUnit = map.unit;
-    scene.platens = platens;
+    scene.bodies = snap.platens;
+  scene.bodyWindow = bodyWindow_;
     writePicture(dir_ / "pictures" / (std::string(map.field) + "_" + suffix + ".png"), scene);
   }
 }
