@@ -10,10 +10,15 @@ every completed realisation (status 0) under runs/, and writes to ENSEMBLE_DIR/p
   peak_stress_vs_particles.png  (only for a sweep of specimen.particle_size) peak stress against
                              particle count, each realisation a point, mean +- one standard
                              deviation per particle size as the scatter band (mesh objectivity)
+  biaxial_envelope.png       (only for a sweep of loading.stress_ratio, biaxial runs) each
+                             realisation's lateral and axial stress at the peak over the uniaxial
+                             strength f_c0 (the mean strength of the realisations at ratio 0), the
+                             mean per ratio, and Kupfer et al. (1969)'s envelope
 Each picture is written to a temporary name and renamed. Usage: plot_ensemble.py ENSEMBLE_DIR
 (run with /usr/bin/python3: matplotlib from Debian). Exit status 0, 2 for missing or bad input.
 """
 import csv
+import json
 import math
 import os
 import sys
@@ -176,6 +181,97 @@ def plot_peak_vs_particles(plt, np, directory, pictures, key, rows):
     plt.close(figure)
 
 
+def read_summary(path):
+    """A run's summary.json as a dict; InputError names the file and the problem."""
+    if not os.path.isfile(path):
+        raise InputError(f"{path}: missing")
+    try:
+        with open(path) as stream:
+            return json.load(stream)
+    except (OSError, UnicodeDecodeError, ValueError) as error:
+        raise InputError(f"{path}: cannot read: {error}")
+
+
+def kupfer_gerstle_envelope(np):
+    """Kupfer, Hilsdorf & Ruesch (1969), "Behavior of concrete under biaxial stresses", ACI J. 66(8)
+    656-666, measured envelope in biaxial compression, as fitted by Kupfer & Gerstle (1973),
+    "Behavior of concrete under biaxial stresses", J. Eng. Mech. Div. ASCE 99(4) 853-866:
+        (s1 + s2)^2 - s2 - 3.65 s1 = 0,   s_i = sigma_i / f_c (compression positive, s1 <= s2);
+    with proportional loading s1 = alpha s2:  s2 = (1 + 3.65 alpha) / (1 + alpha)^2.
+    Returns (lateral, axial) / f_c along the envelope, alpha from 0 to 1 (axial the larger) and
+    back on the mirrored branch (lateral the larger)."""
+    alpha = np.linspace(0.0, 1.0, 101)
+    larger = (1.0 + 3.65 * alpha) / (1.0 + alpha) ** 2
+    lateral = np.concatenate([alpha * larger, larger[::-1]])
+    axial = np.concatenate([larger, alpha[::-1] * larger[::-1]])
+    return lateral, axial
+
+
+def biaxial_envelope_points(directory, key, rows):
+    """The envelope of a loading.stress_ratio sweep from the completed realisations' summary.json:
+    (reference ratio, f_c0 [Pa], [(alpha, sigma_lat / f_c0, sigma_axial / f_c0)]), stresses at the
+    peak, compression positive (strength_Pa, lateral_stress_at_peak_Pa). f_c0 is the mean strength
+    of the realisations at ratio 0, or, without any, at the smallest ratio (the reference)."""
+    realisations = os.path.join(directory, "realisations.csv")
+    members = []
+    for row in rows:
+        path = os.path.join(directory, "runs", row["run"], "summary.json")
+        summary = read_summary(path)
+        if summary.get("test") != "biaxial":
+            raise InputError(f"{path}: test {summary.get('test')!r}: a sweep of {key} needs biaxial runs")
+        values = []
+        for name in ("strength_Pa", "lateral_stress_at_peak_Pa"):
+            value = summary.get(name)
+            if not isinstance(value, (int, float)) or isinstance(value, bool) or not math.isfinite(value):
+                raise InputError(f"{path}: {name}: not a number ({value!r})")
+            values.append(float(value))
+        members.append((number(row, key, realisations), values[1], values[0]))
+    ratios = sorted({alpha for alpha, _, _ in members})
+    reference = 0.0 if 0.0 in ratios else ratios[0]
+    strengths = [axial for alpha, _, axial in members if alpha == reference]
+    f_c0 = sum(strengths) / len(strengths)
+    if not f_c0 > 0.0:
+        raise InputError(f"{realisations}: the mean strength at {key} = {reference:g} is {f_c0:g} Pa, "
+                         "not a positive compressive strength")
+    return reference, f_c0, [(alpha, lateral / f_c0, axial / f_c0) for alpha, lateral, axial in members]
+
+
+def plot_biaxial_envelope(plt, np, directory, pictures, key, rows):
+    reference, f_c0, points = biaxial_envelope_points(directory, key, rows)
+    figure, axes = plt.subplots(figsize=(6.0, 5.6))
+    lateral, axial = kupfer_gerstle_envelope(np)
+    axes.plot(lateral, axial, "-", color="0.35", lw=1.2,
+              label="Kupfer et al. (1969), fit of Kupfer & Gerstle (1973)")
+    axes.plot([p[1] for p in points], [p[2] for p in points], "o", color="tab:blue", alpha=0.5, ms=4,
+              label="realisations")
+    ratios = sorted({p[0] for p in points})
+    means = [(np.mean([p[1] for p in points if p[0] == a]), np.mean([p[2] for p in points if p[0] == a]))
+             for a in ratios]
+    axes.plot([m[0] for m in means], [m[1] for m in means], "s", color="tab:orange", ms=7,
+              label="mean per stress ratio")
+    for alpha, (x, y) in zip(ratios, means):
+        axes.annotate(f"{alpha:g}", (x, y), textcoords="offset points", xytext=(6, 4), fontsize=8)
+    if reference == 0.0:
+        norm = "f_c0"
+        axes.set_title(f"Biaxial envelope: f_c0 = {f_c0 / 1e6:.3g} MPa (mean strength at {key} = 0)", fontsize=10)
+    else:
+        norm = f"f_c(alpha = {reference:g})"
+        axes.set_title(f"Biaxial envelope: no realisation at {key} = 0;\n"
+                       f"normalised by the mean strength at the smallest ratio, {reference:g}: "
+                       f"{f_c0 / 1e6:.3g} MPa", fontsize=10)
+    axes.set_xlabel(f"lateral compressive stress at the peak / {norm}")
+    axes.set_ylabel(f"axial compressive stress at the peak / {norm}")
+    top = max([1.4] + [1.05 * p[2] for p in points] + [1.05 * p[1] for p in points])
+    axes.set_xlim(0.0, top)
+    axes.set_ylim(0.0, top)
+    axes.set_aspect("equal")
+    axes.grid(True, alpha=0.3)
+    axes.legend(loc="lower left", fontsize=8)
+    figure.tight_layout()
+    save(figure, os.path.join(pictures, "biaxial_envelope.png"))
+    plt.close(figure)
+
+
 def main(argv):
     if len(argv) != 2:
         print("usage: plot_ensemble.py ENSEMBLE_DIR", file=sys.stderr)
@@ -204,6 +300,8 @@ def main(argv):
             plot_overlay(plt, directory, pictures, key, completed)
             if key == "specimen.particle_size":
                 plot_peak_vs_particles(plt, np, directory, pictures, key, completed)
+            if key == "loading.stress_ratio":
+                plot_biaxial_envelope(plt, np, directory, pictures, key, completed)
     except InputError as error:
         print(f"plot_ensemble.py: {error}", file=sys.stderr)
         return 2
