@@ -200,7 +200,11 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(RigCase{"quick", {"specimen.width=0.04", "specimen.height=0.04"}, 2},
                       RigCase{"brazilian", {"specimen.diameter=0.04", "specimen.particle_size=0.004"}, 2},
                       RigCase{"tension", {"specimen.width=0.02", "specimen.height=0.04", "specimen.particle_size=0.0025"}, 2},
-                      RigCase{"biaxial", {"specimen.width=0.04", "specimen.height=0.04"}, 4}),
+                      RigCase{"biaxial", {"specimen.width=0.04", "specimen.height=0.04"}, 4},
+                      RigCase{"bending",
+                              {"specimen.width=0.06", "specimen.height=0.02", "specimen.particle_size=0.0025",
+                               "specimen.notch_depth=0.005", "loading.span=0.05"},
+                              3}),
     [](const ::testing::TestParamInfo<RigCase>& info) { return std::string(info.param.example); });
 
 }  // namespace
