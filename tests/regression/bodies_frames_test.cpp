@@ -149,7 +149,7 @@ TEST_P(BodiesInOutputs, FramesAndPicturesHoldEveryBody) {
   PictureScene scene;
   const StateSnapshot snap = test.snapshot("now");
   scene.polygons = s.worldPolygon;
-  scene.bodies = snap.platens;
+  scene.bodies = snap.bodies;
   scene.bodyWindow = bodyWindowAround(specimen.outline);
   const std::vector<BoxClippedPolygon> drawn = drawnBodies(scene);
   ASSERT_EQ(drawn.size(), rig.bodies) << "every body shows beside the specimen";

@@ -38,7 +38,7 @@ struct StateSnapshot {
   std::vector<Vec2> velocity;
   std::vector<double> angularVelocity;
   std::vector<std::uint8_t> broken;
-  std::vector<ConvexPolygon> platens;
+  std::vector<ConvexPolygon> bodies;  // the rig's bodies (model/body.hpp), world polygons [m]
   RveFields fields;  // RVE stress and strain of this state (analysis/rve_fields)
   bool valid() const { return !position.empty(); }
 };

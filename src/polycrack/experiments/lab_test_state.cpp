@@ -51,8 +51,8 @@ void saveSnapshot(BinaryWriter& out, const StateSnapshot& s) {
   out.array(s.velocity);
   out.array(s.angularVelocity);
   out.array(s.broken);
-  out.size(s.platens.size());
-  for (const ConvexPolygon& p : s.platens) {
+  out.size(s.bodies.size());
+  for (const ConvexPolygon& p : s.bodies) {
     out.u32(static_cast<std::uint32_t>(p.count));
     for (int v = 0; v < p.count; ++v) out.vec2(p[v]);
   }
@@ -72,11 +72,11 @@ void loadSnapshot(BinaryReader& in, StateSnapshot* s, std::size_t particles, std
   in.arrayOfSize(&s->velocity, n, "snapshot velocity");
   in.arrayOfSize(&s->angularVelocity, n, "snapshot angular velocity");
   in.arrayOfSize(&s->broken, n == 0 ? 0 : bonds, "snapshot broken flags");
-  const std::size_t platens = in.count(4);
-  s->platens.assign(platens, ConvexPolygon{});
-  for (ConvexPolygon& p : s->platens) {
+  const std::size_t bodies = in.count(4);
+  s->bodies.assign(bodies, ConvexPolygon{});
+  for (ConvexPolygon& p : s->bodies) {
     const std::uint32_t count = in.u32();
-    if (count > static_cast<std::uint32_t>(kMaxPolygonVertices)) in.fail("snapshot platen: too many vertices");
+    if (count > static_cast<std::uint32_t>(kMaxPolygonVertices)) in.fail("snapshot body: too many vertices");
     for (std::uint32_t v = 0; v < count; ++v) p.push(in.vec2());
   }
   loadFields(in, &s->fields, particles);

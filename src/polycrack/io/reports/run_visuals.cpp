@@ -169,7 +169,7 @@ void RunVisuals::writeCrackPicture(const System& s, const StateSnapshot& snap, c
   scene.barSecond = s.bonds.second;
   scene.barBroken = snap.broken;
   scene.drawIntactBars = false;
-  scene.bodies = snap.platens;
+  scene.bodies = snap.bodies;
   scene.bodyWindow = bodyWindow_;
   writePicture(dir_ / "pictures" / file, scene);
 }
@@ -223,7 +223,7 @@ void RunVisuals::writeFieldPicture(const System& s, const StateSnapshot& snap, c
     }
     scene.valueName = map.name;
     scene.valueUnit = map.unit;
-    scene.bodies = snap.platens;
+    scene.bodies = snap.bodies;
   scene.bodyWindow = bodyWindow_;
     writePicture(dir_ / "pictures" / (std::string(map.field) + "_" + suffix + ".png"), scene);
   }
