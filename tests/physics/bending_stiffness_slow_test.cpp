@@ -25,7 +25,7 @@ namespace {
 // The default material with bonds that do not break: the elastic lattice.
 SimulationParameters elasticMaterial() {
   SimulationParameters p;
-  p.specimen.particleSize = 0.0025;
+  p.specimen.particleSize = 0.003;
   p.specimen.thickness = 0.05;
   p.bonds.maxStrain = 1.0;
   p.bonds.maxRotation = 1.0;
@@ -85,7 +85,7 @@ TEST(BendingStiffness, UnnotchedBeamFollowsBeamTheoryWithShear) {
   p.specimen.width = 0.2;
   p.specimen.height = 0.05;
   p.loading.span = 0.16;
-  p.loading.velocity = 0.05;
+  p.loading.velocity = 0.1;
   LabTest test(p, generateSpecimen(p.specimen));
   const System& s = test.system();
   const double a = p.specimen.particleSize, h = p.specimen.height, d = p.specimen.thickness, span = p.loading.span;
