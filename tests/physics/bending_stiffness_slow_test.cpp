@@ -8,7 +8,8 @@
 // ratio). The shear term is a quarter of the bending term at S / h = 3.2, so a beam without it
 // (Euler-Bernoulli) would miss by about 20 %. The deflection is taken between particles, not from
 // the nose's travel, which adds the indentation of the nose and the supports (as a laboratory
-// measures it with a yoke on the beam's neutral axis, JCI-S-001). Slow (about 1 minute).
+// measures it with a yoke on the beam's neutral axis, JCI-S-001). Measured: 0.96 on 3 mm particles.
+// Slow (about 35 s).
 #include <gtest/gtest.h>
 
 #include <cmath>
