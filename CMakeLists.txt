@@ -8,6 +8,9 @@ option(POLYCRACK_WERROR "Treat compiler warnings as errors (CI)" OFF)
 option(POLYCRACK_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(POLYCRACK_OPENMP "Parallelise the time step with OpenMP" ON)
 option(POLYCRACK_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
+# The Python module (python/, docs/python.md); not in the sanitizer and fuzzing builds (an
+# instrumented module cannot be loaded into an uninstrumented python).
+option(POLYCRACK_PYTHON "Build the Python module polycrack (pybind11)" ON)
 # Instruction set: the portable default runs on any x86-64 (SSE2); "native" compiles for the
 # build machine (-march=native: AVX2/AVX-512 where present), for speed on that machine only.
 set(POLYCRACK_ISA "portable" CACHE STRING "Instruction set: portable or native")
@@ -79,8 +82,15 @@ foreach(script ${POLYCRACK_PLOT_SCRIPTS})
   configure_file(${script} ${PROJECT_BINARY_DIR}/${POLYCRACK_DATADIR}/${script_name} COPYONLY)
 endforeach()
 
+set(POLYCRACK_WITH_PYTHON OFF)
+if(POLYCRACK_PYTHON AND NOT POLYCRACK_SANITIZE AND NOT POLYCRACK_FUZZ)
+  set(POLYCRACK_WITH_PYTHON ON)
+endif()
 add_subdirectory(src/polycrack)
 add_subdirectory(apps/polycrack)
+if(POLYCRACK_WITH_PYTHON)
+  add_subdirectory(python)
+endif()
 
 install(PROGRAMS ${POLYCRACK_PLOT_SCRIPTS} DESTINATION ${POLYCRACK_DATADIR})
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})

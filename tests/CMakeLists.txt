@@ -28,7 +28,8 @@ foreach(test_source ${POLYCRACK_TEST_SOURCES})
       POLYCRACK_INSTALL_LIBDIR="${CMAKE_INSTALL_LIBDIR}"
       POLYCRACK_INSTALL_INCLUDEDIR="${CMAKE_INSTALL_INCLUDEDIR}"
       POLYCRACK_INSTALL_DATADIR="${POLYCRACK_DATADIR}"
-      POLYCRACK_INSTALL_DOCDIR="${CMAKE_INSTALL_DOCDIR}")
+      POLYCRACK_INSTALL_DOCDIR="${CMAKE_INSTALL_DOCDIR}"
+      POLYCRACK_WITH_PYTHON=$<BOOL:${POLYCRACK_WITH_PYTHON}>)
   endif()
   if(test_group STREQUAL "validation" OR test_name MATCHES "_slow_test$")
     # Whole compression tests (seconds to tens of seconds each; elsewhere a file named
@@ -43,3 +44,10 @@ foreach(test_source ${POLYCRACK_TEST_SOURCES})
       PROPERTIES LABELS ${test_group})
   endif()
 endforeach()
+
+# The Python module's tests (tests/python/, pytest through Debian's /usr/bin/python3; docs/python.md).
+if(POLYCRACK_WITH_PYTHON)
+  add_test(NAME python.module COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python.module PROPERTIES LABELS python
+    ENVIRONMENT "PYTHONPATH=${POLYCRACK_PYTHON_BUILD_DIR};POLYCRACK_BIN=$<TARGET_FILE:polycrack_app>;POLYCRACK_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endif()

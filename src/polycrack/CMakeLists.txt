@@ -29,6 +29,14 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/io/reports/plot_process.
 if(POLYCRACK_OPENMP)
   target_link_libraries(polycrack PUBLIC OpenMP::OpenMP_CXX)
 endif()
+if(POLYCRACK_WITH_PYTHON)
+  # The Python module links the library into a shared object: position-independent code, without
+  # the interposition that -fPIC would otherwise assume of every function (so the hot path inlines
+  # as in the program).
+  set_target_properties(polycrack polycrack_cgal PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_compile_options(polycrack PRIVATE $<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>)
+  target_compile_options(polycrack_cgal PRIVATE $<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>)
+endif()
 
 install(TARGETS polycrack EXPORT polycrackTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/polycrack

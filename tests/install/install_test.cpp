@@ -101,6 +101,33 @@ TEST(Install, InstalledProgramDrawsEveryPictureFromAnywhere) {
   EXPECT_TRUE(fs::exists(elsewhere / "overridden" / "pictures" / "stress_strain.png"));
 }
 
+// The installed Python module (docs/python.md), moved with its prefix: /usr/bin/python3 imports it
+// from PREFIX/lib/python3/dist-packages and its run finds the installed plotting scripts.
+TEST(Install, InstalledPythonModuleRunsAConfigWithItsPlots) {
+  if (!POLYCRACK_WITH_PYTHON) GTEST_SKIP() << "built without the Python module (sanitizers)";
+  const testing::TempDir scratch("install", "python");
+  const fs::path& root = scratch.path();
+  ASSERT_NO_FATAL_FAILURE(install(root / "installed", root));
+  const fs::path prefix = root / "moved";
+  fs::rename(root / "installed", prefix);
+  ::unsetenv("POLYCRACK_SCRIPTS_DIR");
+  std::string script = "import sys; sys.path.insert(0, '" + (prefix / "lib" / "python3" / "dist-packages").string() +
+                       "'); import polycrack; s = polycrack.run('" +
+                       (prefix / POLYCRACK_INSTALL_DOCDIR / "examples" / "quick.toml").string() +
+                       "', out='out', threads=1, set=[";
+  for (const std::string& o : testing::smallQuickRunOverrides()) {
+    if (o != "--set") script += "'" + o + "', ";
+  }
+  script += "]); print(s['particles'])";
+  const ProcessResult r = runExecutable({"/usr/bin/python3", "-c", script}, root);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_GT(std::stoi(r.out), 0) << r.out;
+  EXPECT_TRUE(fs::exists(root / "out" / "summary.json"));
+  if (pythonHasMatplotlib(root)) {
+    EXPECT_TRUE(fs::exists(root / "out" / "pictures" / "stress_strain.png")) << r.err;
+  }
+}
+
 TEST(Install, CMakeProjectFindsAndLinksTheLibrary) {
   const testing::TempDir scratch("install", "consumer");
   const fs::path& root = scratch.path();

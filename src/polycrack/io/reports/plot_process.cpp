@@ -109,6 +109,15 @@ ProgramOutcome runProgram(const std::vector<std::string>& argv) {
   return outcome;
 }
 
+namespace {
+fs::path& frontEndScriptsDirectory() {
+  static fs::path directory;
+  return directory;
+}
+}  // namespace
+
+void setScriptsDirectory(const fs::path& directory) { frontEndScriptsDirectory() = directory; }
+
 ScriptLookup findScript(const std::string& name) {
   ScriptLookup lookup;
   std::error_code ec;
@@ -116,9 +125,12 @@ ScriptLookup findScript(const std::string& name) {
   std::vector<fs::path> places;
   if (override != nullptr && *override != '\0') {
     places.push_back(override);
-  } else if (const fs::path exe = programDirectory(); !exe.empty()) {
-    places.push_back(exe / POLYCRACK_SCRIPTS_RELATIVE_DIR);
-    places.push_back(exe.parent_path() / POLYCRACK_SCRIPTS_RELATIVE_DIR);
+  } else {
+    if (!frontEndScriptsDirectory().empty()) places.push_back(frontEndScriptsDirectory());
+    if (const fs::path exe = programDirectory(); !exe.empty()) {
+      places.push_back(exe / POLYCRACK_SCRIPTS_RELATIVE_DIR);
+      places.push_back(exe.parent_path() / POLYCRACK_SCRIPTS_RELATIVE_DIR);
+    }
   }
   for (const fs::path& place : places) {
     if (fs::is_regular_file(place / name, ec)) {

@@ -9,6 +9,8 @@
 // with links resolved, SHARE the install's data directory relative to its bin directory,
 // "../share/polycrack" by default; no path of the source tree is compiled in):
 //   1. $POLYCRACK_SCRIPTS_DIR when it is set and not empty (then only there);
+//   1b. the folder a front end that is not a program of its own named (setScriptsDirectory: the
+//       Python module, from the place of its shared object);
 //   2. EXE/SHARE     an install: PREFIX/bin/polycrack -> PREFIX/share/polycrack/; also the
 //                    build tree's test executables (build/tests/ -> build/share/polycrack/)
 //   3. EXE/../SHARE  the build tree's program: build/apps/polycrack/ -> build/share/polycrack/
@@ -45,6 +47,11 @@ struct ScriptLookup {
   std::string error;
 };
 ScriptLookup findScript(const std::string& name);
+
+// The folder of the scripts for a front end whose /proc/self/exe is another program's (the Python
+// module inside /usr/bin/python3): searched after $POLYCRACK_SCRIPTS_DIR and before EXE. Set
+// once, at start-up, before any run (not synchronised).
+void setScriptsDirectory(const std::filesystem::path& directory);
 
 // Runs `/usr/bin/python3 SCRIPT ABSOLUTE_DIR` (Debian's python with matplotlib). Returns nothing
 // when it succeeded, else one line that says why not: the script was not found, python could
