@@ -12,6 +12,12 @@ foreach(test_source ${POLYCRACK_TEST_SOURCES})
   set(target ${test_group}_${test_name})
   add_executable(${target} ${test_source})
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  # The tests' own code is compiled -O1 -g1 in every build type (the library keeps the build type's
+  # flags): GoogleTest's assertion templates at -O3 -g cost about twice the compile time, and the
+  # tests spend their time in the library. -g1 keeps the line tables for backtraces and the
+  # sanitizers' reports. With -ffp-contract=off and no -ffast-math the optimisation level does
+  # not change a floating-point result, so the bit-for-bit tests compare the same numbers.
+  target_compile_options(${target} PRIVATE -O1 -g1)
   target_link_libraries(${target} PRIVATE polycrack GTest::gtest GTest::gtest_main Boost::headers
     CGAL::CGAL nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
   target_compile_definitions(${target} PRIVATE
