@@ -68,7 +68,7 @@ StateSnapshot LabTest::snapshot(const std::string& label) const {
   s.velocity = system_.velocity;
   s.angularVelocity = system_.angularVelocity;
   s.broken = system_.bonds.broken;
-  for (const Body& w : system_.bodies) s.bodies.push_back(w.polygon);
+  s.bodies = bodyPolygons(system_.bodies);
   s.fields = fields_;
   return s;
 }

@@ -78,4 +78,12 @@ struct Body {
   double axialForce() const { return -dot(reaction, axis); }
 };
 
+// The bodies' current polygons, in body order (the snapshots and pictures carry them).
+inline std::vector<ConvexPolygon> bodyPolygons(const std::vector<Body>& bodies) {
+  std::vector<ConvexPolygon> polygons;
+  polygons.reserve(bodies.size());
+  for (const Body& body : bodies) polygons.push_back(body.polygon);
+  return polygons;
+}
+
 }  // namespace polycrack

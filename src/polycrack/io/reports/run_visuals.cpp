@@ -22,13 +22,6 @@ std::vector<ConvexPolygon> placedPolygons(const System& s, const std::vector<Vec
   return polygons;
 }
 
-// The bodies' polygons, as the snapshots carry them.
-std::vector<ConvexPolygon> bodyPolygons(const std::vector<Body>& bodies) {
-  std::vector<ConvexPolygon> polygons;
-  for (const Body& body : bodies) polygons.push_back(body.polygon);
-  return polygons;
-}
-
 // The bodies with a polygon, one cell each, and their state (run_visuals.hpp).
 void writeBodiesFrame(const fs::path& file, const std::vector<Body>& bodies, const VtkOptions& options) {
   std::vector<ConvexPolygon> polygons;
