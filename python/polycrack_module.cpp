@@ -10,7 +10,10 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <algorithm>
+#include <cctype>
 #include <csignal>
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -18,7 +21,9 @@
 #include <string>
 #include <vector>
 
+#include "polycrack/analysis/rve_fields.hpp"
 #include "polycrack/experiments/lab_test.hpp"
+#include "polycrack/io/checkpoint/checkpoint.hpp"
 #include "polycrack/io/config/config.hpp"
 #include "polycrack/io/reports/plot_process.hpp"
 #include "polycrack/io/reports/run_directory.hpp"
@@ -41,9 +46,102 @@ volatile std::sig_atomic_t gStop = 0;
 
 py::object fromJson(const nlohmann::json& value) { return py::module_::import("json").attr("loads")(value.dump()); }
 
+// --- a config as a Python dict -------------------------------------------------------------------
+// The dict becomes TOML text that parseConfig reads with the same validation and messages as a
+// file: {"specimen": {"width": 0.1}, "run": {"threads": 2}} -> "[specimen]\nwidth = 0.1\n...".
+// Sections are dicts (nested dicts are sub-tables), values are bool, int, float (repr: the
+// shortest text that reads back to the same double), str, or lists of these.
+
+bool isBareKey(const std::string& key) {
+  if (key.empty()) return false;
+  for (const char c : key) {
+    if (!(std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_' || c == '-')) return false;
+  }
+  return true;
+}
+
+// A TOML basic string: quotes, backslashes and control characters escaped; UTF-8 kept.
+std::string tomlString(const std::string& text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (u < 0x20 || u == 0x7f) {
+      char escaped[8];
+      std::snprintf(escaped, sizeof escaped, "\\u%04x", u);
+      out += escaped;
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+std::string tomlKey(const std::string& key) { return isBareKey(key) ? key : tomlString(key); }
+
+std::string tomlValue(const py::handle& value, const std::string& where) {
+  if (py::isinstance<py::bool_>(value)) return value.cast<bool>() ? "true" : "false";
+  if (py::isinstance<py::int_>(value)) return py::str(value).cast<std::string>();
+  if (py::isinstance<py::float_>(value)) return py::repr(value).cast<std::string>();
+  if (py::isinstance<py::str>(value)) return tomlString(value.cast<std::string>());
+  if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value)) {
+    std::string out = "[";
+    std::size_t i = 0;
+    for (const py::handle item : value) out += (i++ > 0 ? ", " : "") + tomlValue(item, where);
+    return out + "]";
+  }
+  // numpy scalars and other numbers: through float / int when they say they are numbers.
+  if (py::hasattr(value, "__index__")) return py::str(py::int_(py::reinterpret_borrow<py::object>(value))).cast<std::string>();
+  if (py::hasattr(value, "__float__")) return py::repr(py::float_(py::reinterpret_borrow<py::object>(value))).cast<std::string>();
+  throw InputError("<dict>: " + where + ": a " + py::str(value.get_type().attr("__name__")).cast<std::string>() +
+                   " has no TOML form (use a bool, int, float, str or a list of them)");
+}
+
+void appendTable(const py::dict& table, const std::string& prefix, std::string* out) {
+  for (const auto& [k, v] : table) {  // the plain values first, then the sub-tables
+    const std::string key = py::str(k).cast<std::string>();
+    if (!py::isinstance<py::dict>(v)) *out += tomlKey(key) + " = " + tomlValue(v, prefix + key) + "\n";
+  }
+  for (const auto& [k, v] : table) {
+    const std::string key = py::str(k).cast<std::string>();
+    if (py::isinstance<py::dict>(v)) {
+      const std::string header = prefix.empty() ? tomlKey(key) : prefix + tomlKey(key);
+      *out += "\n[" + header + "]\n";
+      appendTable(v.cast<py::dict>(), header + ".", out);
+    }
+  }
+}
+
+std::string tomlFromDict(const py::dict& config) {
+  std::string text;
+  appendTable(config, "", &text);
+  return text;
+}
+
+// A config given as a path (str or os.PathLike) or a dict.
+struct ConfigSource {
+  fs::path file;     // the file, or "<dict>"
+  std::string text;  // the dict's TOML (empty for a file)
+};
+
+ConfigSource configSource(const py::object& config) {
+  if (py::isinstance<py::dict>(config)) return {"<dict>", tomlFromDict(config.cast<py::dict>())};
+  return {config.cast<fs::path>(), {}};
+}
+
+py::dict readSummary(const fs::path& dir) {
+  py::object file = py::module_::import("builtins").attr("open")((dir / "summary.json").string());
+  py::dict summary = py::module_::import("json").attr("load")(file);
+  file.attr("close")();
+  return summary;
+}
+
 // polycrack.run: runConfig with Python's signals as the stop flag; the summary as a dict.
-py::dict runConfigFile(const fs::path& config, const fs::path& out, const std::vector<std::string>& overrides,
+py::dict runConfigFile(const py::object& config, const fs::path& out, const std::vector<std::string>& overrides,
                        int threads, bool plots, bool force) {
+  const ConfigSource source = configSource(config);
   gStop = 0;
   bool interrupted = false;
   RunHooks hooks;
@@ -56,47 +154,103 @@ py::dict runConfigFile(const fs::path& config, const fs::path& out, const std::v
       gStop = 1;
     }
   };
+  RunRequest request{source.file, out, overrides, threads, force, source.text};
   RunReport report;
   {
     py::gil_scoped_release release;
-    report = runConfig({config, out, overrides, threads, force}, hooks);
+    report = runConfig(request, hooks);
   }
   if (interrupted) throw py::error_already_set();
   if (report.status == kRunBadInput) throw InputError(report.error);
   if (report.status == kRunOutputError) throw std::runtime_error(report.error);
-  py::object file = py::module_::import("builtins").attr("open")((out / "summary.json").string());
-  py::dict summary = py::module_::import("json").attr("load")(file);
-  file.attr("close")();
-  return summary;
+  return readSummary(out);
 }
 
-// A test of the rig with the parameters and the specimen it refers to.
+// The RVE fields as {name: numpy array (N,)}: stresses [Pa], strains [-], the set area [m^2], the status.
+py::dict fieldsDict(const RveFields& f) {
+  const auto column = [](const std::vector<double>& v) {
+    py::array_t<double> a(static_cast<py::ssize_t>(v.size()));
+    std::copy(v.begin(), v.end(), a.mutable_data());
+    return a;
+  };
+  py::dict d;
+  d["stress_xx_Pa"] = column(f.stressXx);
+  d["stress_yy_Pa"] = column(f.stressYy);
+  d["stress_xy_Pa"] = column(f.stressXy);
+  d["strain_xx"] = column(f.strainXx);
+  d["strain_yy"] = column(f.strainYy);
+  d["strain_xy"] = column(f.strainXy);
+  d["set_area_m2"] = column(f.setArea);
+  py::array_t<std::uint8_t> status(static_cast<py::ssize_t>(f.status.size()));
+  std::copy(f.status.begin(), f.status.end(), status.mutable_data());
+  d["status"] = status;
+  return d;
+}
+
+// A test of the rig with the parameters and the specimen it refers to; with a run directory, it
+// steps under the run policy (run/run_session: VTK frames, series and checkpoints at their
+// cadence) and writes the outputs of `polycrack run` there.
 class Test {
  public:
-  Test(SimulationParameters parameters, int threads) : parameters_(std::move(parameters)) {
+  Test(SimulationParameters parameters, Specimen specimen, int threads)
+      : parameters_(std::move(parameters)), specimen_(std::move(specimen)) {
     threads_ = applyThreads(parameters_, threads);
-    try {
-      specimen_ = generateSpecimen(parameters_.specimen);
-    } catch (const SpecimenError& e) {
-      throw InputError(e.what());
-    }
     test_ = std::make_unique<LabTest>(parameters_, specimen_);
   }
 
-  static std::unique_ptr<Test> fromFile(const fs::path& file, const std::vector<std::string>& overrides, int threads) {
-    try {
-      return std::make_unique<Test>(loadConfig(file, overrides), threads);
-    } catch (const ConfigError& e) {
-      throw InputError(e.what());
-    }
+  static std::unique_ptr<Test> fromSource(const ConfigSource& source, const std::vector<std::string>& overrides,
+                                          int threads, const std::optional<fs::path>& out, bool force, bool plots) {
+    RunRequest request;
+    request.config = source.file;
+    request.configText = source.text;
+    request.overrides = overrides;
+    SimulationParameters parameters;
+    Specimen specimen;
+    std::string error;
+    if (!loadRunInput(request, &parameters, &specimen, &error)) throw InputError(error);
+    auto test = std::make_unique<Test>(std::move(parameters), std::move(specimen), threads);
+    if (out) test->attach(*out, force, plots);
+    return test;
+  }
+  static std::unique_ptr<Test> fromFile(const fs::path& file, const std::vector<std::string>& overrides, int threads,
+                                        const std::optional<fs::path>& out, bool force, bool plots) {
+    return fromSource({file, {}}, overrides, threads, out, force, plots);
   }
   static std::unique_ptr<Test> fromToml(const std::string& text, const std::vector<std::string>& overrides,
-                                        int threads) {
+                                        int threads, const std::optional<fs::path>& out, bool force, bool plots) {
+    if (text.empty()) throw InputError("<toml>: the config text is empty");
+    return fromSource({"<toml>", text}, overrides, threads, out, force, plots);
+  }
+  static std::unique_ptr<Test> fromDict(const py::dict& config, const std::vector<std::string>& overrides,
+                                        int threads, const std::optional<fs::path>& out, bool force, bool plots) {
+    return fromSource({"<dict>", tomlFromDict(config)}, overrides, threads, out, force, plots);
+  }
+
+  // A test from a checkpoint: `path` is a run directory (its checkpoint.bin; the test goes on
+  // writing that directory's outputs, like `polycrack resume DIR`) or a checkpoint file.
+  static std::unique_ptr<Test> resume(const fs::path& path, int threads, bool plots) {
+    std::error_code ec;
+    const bool directory = fs::is_directory(path, ec);
+    const fs::path file = directory ? path / kCheckpointFileName : path;
+    Checkpoint checkpoint;
+    SimulationParameters parameters;
+    Specimen specimen;
+    std::string error;
+    if (!loadCheckpointInput(file, &checkpoint, &parameters, &specimen, &error)) throw InputError(error);
+    auto test = std::make_unique<Test>(std::move(parameters), std::move(specimen), threads);
+    CheckpointRunInfo info;
     try {
-      return std::make_unique<Test>(parseConfig(text, "<toml>", overrides), threads);
-    } catch (const ConfigError& e) {
+      info = restoreCheckpoint(checkpoint, *test->test_);
+    } catch (const CheckpointError& e) {
       throw InputError(e.what());
     }
+    if (directory) {
+      for (const fs::path& d : {path / "vtk", path / "pictures"}) fs::create_directories(d);
+      test->visuals_ = std::make_unique<RunVisuals>(path, test->specimen_, test->parameters_);
+      test->visuals_->restoreFrames(std::move(info.frames));
+      test->startSession(path, info.wallSeconds, plots);
+    }
+    return test;
   }
 
   // Up to `rows` output rows (fewer when the run ends); calls onRow after each. Returns whether
@@ -123,9 +277,51 @@ class Test {
     return running;
   }
 
+  // To the end; with a run directory, then every output is written there. Returns the summary.
+  py::object runToEnd(const std::optional<py::function>& onRow) {
+    advanceTo({}, {}, onRow);
+    return session_ ? writeOutputs() : summary();
+  }
+
+  // Every output of `polycrack run` for the state as it stands, into the run directory.
+  py::object writeOutputs() {
+    if (!session_) throw std::runtime_error("this test has no run directory: make it with out=DIR to write outputs");
+    RunOutcome outcome;
+    {
+      py::gil_scoped_release release;
+      outcome = session_->finish();
+    }
+    return readSummary(session_->directory());
+  }
+
+  void saveCheckpoint(const fs::path& file) const {
+    std::string payload;
+    if (session_) {
+      payload = session_->checkpointPayload();
+    } else {
+      encodeCheckpointPayload(*test_, parameters_, {}, &payload);
+    }
+    writeCheckpointFile(file, sealCheckpoint(payload));
+  }
+
+  py::dict rveFields(std::optional<double> radius) {
+    if (!radius) return fieldsDict(test_->fields());
+    if (!(*radius > 0.0)) throw InputError("rve_fields: radius = " + std::to_string(*radius) + " m: must be > 0");
+    RveFields fields;
+    {
+      py::gil_scoped_release release;
+      RveAnalysis analysis(test_->system(), specimen_.outline, *radius);
+      analysis.evaluate(test_->system(), &fields);
+    }
+    return fieldsDict(fields);
+  }
+
   const LabTest& lab() const { return *test_; }
   const Specimen& specimen() const { return specimen_; }
   const SimulationParameters& parameters() const { return parameters_; }
+  std::optional<fs::path> directory() const {
+    return session_ ? std::optional<fs::path>(session_->directory()) : std::nullopt;
+  }
 
   py::dict series() const {
     const Series& s = test_->series();
@@ -147,11 +343,27 @@ class Test {
   }
 
  private:
+  void attach(const fs::path& dir, bool force, bool plots) {
+    std::string error;
+    if (!prepareRunDirectory(dir, force, parameters_, &error)) throw InputError(error);
+    visuals_ = std::make_unique<RunVisuals>(dir, specimen_, parameters_);
+    visuals_->writeSpecimen(test_->system());
+    startSession(dir, 0.0, plots);
+  }
+
+  void startSession(const fs::path& dir, double wallSecondsBefore, bool plots) {
+    RunControl control;
+    control.plots = plots;
+    control.threads = threads_;
+    control.wallSecondsBefore = wallSecondsBefore;
+    session_ = std::make_unique<RunSession>(dir, parameters_, specimen_, *test_, *visuals_, control);
+  }
+
   bool step(const std::optional<py::function>& onRow) {
     bool running = false;
     {
       py::gil_scoped_release release;
-      running = test_->advance();
+      running = session_ ? session_->advanceRow() : test_->advance();
     }
     if (onRow) (*onRow)();
     if (PyErr_CheckSignals() != 0) throw py::error_already_set();
@@ -161,6 +373,8 @@ class Test {
   SimulationParameters parameters_;
   Specimen specimen_;
   std::unique_ptr<LabTest> test_;
+  std::unique_ptr<RunVisuals> visuals_;   // with a run directory
+  std::unique_ptr<RunSession> session_;   // with a run directory
   int threads_ = 1;
 };
 
@@ -198,17 +412,30 @@ PYBIND11_MODULE(polycrack, m) {
   m.def("run", &runConfigFile, py::arg("config"), py::kw_only(), py::arg("out"),
         py::arg("set") = std::vector<std::string>{}, py::arg("threads") = 0, py::arg("plots") = true,
         py::arg("force") = false,
-        "Runs the TOML config file to its end like `polycrack run CONFIG --out OUT --set ...`: the same outputs\n"
-        "in OUT (summary.json, series.csv, breaks.csv, vtk/, pictures/) and the summary as a dict. `set` holds\n"
-        "overrides as --set takes them ('section.key=value'); threads 0 = run.threads of the config. Bad input\n"
-        "raises ConfigError with the program's message; Ctrl-C stops after the current row with a checkpoint\n"
-        "(continue with `polycrack resume OUT`) and raises KeyboardInterrupt.");
+        "Runs a config (a TOML file's path, or a dict of sections) to its end like `polycrack run CONFIG --out OUT\n"
+        "--set ...`: the same outputs in OUT (summary.json, series.csv, breaks.csv, vtk/, pictures/) and the summary\n"
+        "as a dict. `set` holds overrides as --set takes them ('section.key=value'); threads 0 = run.threads of the\n"
+        "config. Bad input raises ConfigError with the program's message; Ctrl-C stops after the current row with\n"
+        "a checkpoint (continue with `polycrack resume OUT` or Test.resume(OUT)) and raises KeyboardInterrupt.");
 
+  const auto none = py::none();
   py::class_<Test>(m, "Test", "A laboratory test on the rig (docs/tests.md), stepped from Python.")
       .def_static("from_file", &Test::fromFile, py::arg("config"), py::arg("set") = std::vector<std::string>{},
-                  py::arg("threads") = 0, "The test of a TOML config file, with --set overrides.")
+                  py::arg("threads") = 0, py::kw_only(), py::arg("out") = none, py::arg("force") = false, py::arg("plots") = true,
+                  "The test of a TOML config file, with --set overrides. With out=DIR it steps under the run "
+                  "policy of `polycrack run` (VTK frames, series and checkpoints at their cadence in DIR) and "
+                  "write_outputs() / run_to_end() write the program's outputs there (the matplotlib plots with plots).")
       .def_static("from_toml", &Test::fromToml, py::arg("text"), py::arg("set") = std::vector<std::string>{},
-                  py::arg("threads") = 0, "The test of a TOML text, with --set overrides.")
+                  py::arg("threads") = 0, py::kw_only(), py::arg("out") = none, py::arg("force") = false, py::arg("plots") = true,
+                  "The test of a TOML text, with --set overrides (out= as from_file).")
+      .def_static("from_dict", &Test::fromDict, py::arg("config"), py::arg("set") = std::vector<std::string>{},
+                  py::arg("threads") = 0, py::kw_only(), py::arg("out") = none, py::arg("force") = false, py::arg("plots") = true,
+                  "The test of a config given as {section: {key: value}} (the keys of docs/config.md), with --set "
+                  "overrides (out= as from_file).")
+      .def_static("resume", &Test::resume, py::arg("path"), py::arg("threads") = 0, py::kw_only(),
+                  py::arg("plots") = true,
+                  "The test of a checkpoint, bit for bit: `path` is a run directory (its checkpoint.bin; the test "
+                  "goes on writing that directory like `polycrack resume DIR`) or a checkpoint file.")
       .def("advance", &Test::advance, py::arg("rows") = 1, py::arg("on_row") = py::none(),
            "Runs `rows` output rows (output.every steps each; fewer at the end), calling on_row() after each. "
            "Returns whether the test still runs.")
@@ -216,8 +443,22 @@ PYBIND11_MODULE(polycrack, m) {
            py::arg("load_fraction") = py::none(), py::arg("on_row") = py::none(),
            "Runs rows until the end, or until the time [s] is reached, or until the load has fallen below "
            "load_fraction of the peak after the peak. Returns whether the test still runs.")
-      .def("run_to_end", [](Test& t, const std::optional<py::function>& onRow) { return t.advanceTo({}, {}, onRow); },
-           py::arg("on_row") = py::none(), "Runs to the end of the test (its end criteria).")
+      .def("run_to_end", &Test::runToEnd, py::arg("on_row") = py::none(),
+           "Runs to the end of the test (its end criteria); with a run directory, writes every output there. "
+           "Returns the summary as a dict.")
+      .def("write_outputs", &Test::writeOutputs,
+           "Writes every output of `polycrack run` for the state as it stands into the run directory (a test "
+           "that still runs reads as interrupted, with its checkpoint); returns the summary as a dict.")
+      .def("save_checkpoint", &Test::saveCheckpoint, py::arg("file"),
+           "Writes the test's state to a checkpoint file (the format of checkpoint.bin); Test.resume(file) "
+           "continues from it bit for bit.")
+      .def("rve_fields", &Test::rveFields, py::kw_only(), py::arg("radius") = py::none(),
+           "The RVE (Hill-averaged) stress [Pa] and strain [-] per particle as {name: numpy array (N,)}, NaN "
+           "where a particle has no value (status != 0). Without radius: the fields of the last series row "
+           "(analysis.rve_radius); with radius [m]: evaluated now for that radius.")
+      .def_property_readonly("directory", &Test::directory, "the run directory, or None")
+      .def_property_readonly("rve_radius", [](const Test& t) { return t.lab().rveAnalysis().radius(); },
+                             "the RVE radius of the run's fields (analysis.rve_radius) [m]")
       .def_property_readonly("kind", [](const Test& t) { return std::string(t.lab().experiment().kind()); })
       .def_property_readonly("end_reason", [](const Test& t) { return std::string(endReasonName(t.lab().endReason())); })
       .def_property_readonly("step", [](const Test& t) { return t.lab().system().stepCount; })

@@ -190,7 +190,7 @@ int runLabTest(const RunOptions& o) {
     std::printf("time step dt = %.4g s (safety factor %.3g), %d thread%s, output in %s/\n", test.system().timeStep,
                 test.parameters().run.timeStepSafety, threads, threads == 1 ? "" : "s", dir.c_str());
   };
-  return reportOf(runConfig({o.config, dir, o.overrides, o.threads, o.force}, hooks));
+  return reportOf(runConfig({o.config, dir, o.overrides, o.threads, o.force, {}}, hooks));
 }
 
 int resumeLabTest(const RunOptions& o) {

@@ -1,7 +1,9 @@
 """The Python module against the program (docs/python.md): polycrack.run writes the same series.csv,
-breaks.csv and summary.json as `polycrack run` of the same config; a stepped Test gives the same
-series; the numpy views alias the state; bad input raises ConfigError with the program's message;
-Ctrl-C (SIGINT) leaves a usable test. Run by ctest (tests/CMakeLists.txt) with PYTHONPATH on the
+breaks.csv and summary.json as `polycrack run` of the same config, from a file or a dict; a stepped
+Test gives the same series, and with a run directory the same files; a resume from the module's
+checkpoint continues bit for bit; the numpy views alias the state; the RVE fields on demand equal
+the run's; bad input raises ConfigError with the program's message; Ctrl-C (SIGINT) leaves a
+usable test. Run by ctest (tests/CMakeLists.txt) with PYTHONPATH on the
 build tree's module and POLYCRACK_BIN on the program."""
 import csv
 import json
@@ -9,6 +11,7 @@ import os
 import signal
 import subprocess
 import threading
+import tomllib
 
 import numpy as np
 import pytest
@@ -39,6 +42,27 @@ def read(path):
 
 def without_timing(summary):
     return {k: v for k, v in summary.items() if k not in TIMING_KEYS}
+
+
+def files_under(root):
+    """{relative path: bytes} of every file under root."""
+    found = {}
+    for folder, _, names in os.walk(root):
+        for name in names:
+            path = os.path.join(folder, name)
+            found[os.path.relpath(path, root)] = read(path)
+    return found
+
+
+def quick_as_dict(sets):
+    """quick.toml as a dict of sections with the --set overrides applied (values parsed as TOML)."""
+    with open(QUICK, "rb") as f:
+        config = tomllib.load(f)
+    for s in sets:
+        key, value = s.split("=", 1)
+        section, name = key.split(".")
+        config.setdefault(section, {})[name] = tomllib.loads("v = " + value)["v"]
+    return config
 
 
 def test_run_writes_what_the_program_writes(tmp_path):
@@ -80,8 +104,8 @@ def test_stepped_test_gives_the_series_of_the_run(tmp_path):
         rows = list(csv.DictReader(f))
     test = polycrack.Test.from_file(QUICK, set=SMALL, threads=1)
     rows_seen = []
-    assert test.run_to_end(on_row=lambda: rows_seen.append(test.step)) is False
-    assert test.end_reason == "max_displacement"
+    summary = test.run_to_end(on_row=lambda: rows_seen.append(test.step))
+    assert test.end_reason == "max_displacement" and summary["end_reason"] == "max_displacement"
     series = test.series
     assert rows_seen == [int(float(r["step"])) for r in rows]  # on_row after every row
     for name, values in series.items():
@@ -124,3 +148,103 @@ def test_example_scripts_run(tmp_path, script):
                           capture_output=True, text=True, env=dict(os.environ))
     assert done.returncode == 0, done.stderr
     assert os.path.isfile(out if script == "strain_ratio.py" else os.path.join(out, "strength_vs_friction.png"))
+
+
+def test_config_from_a_dict_runs_like_the_file(tmp_path):
+    cli = program_run(tmp_path / "cli", SMALL)
+    assert cli.returncode == 0, cli.stderr
+    polycrack.run(quick_as_dict(SMALL), out=str(tmp_path / "py"), threads=1, plots=False)
+    for name in ("series.csv", "breaks.csv", "config.toml"):
+        assert read(tmp_path / "py" / name) == read(tmp_path / "cli" / name), name
+    test = polycrack.Test.from_dict(quick_as_dict([]), set=SMALL, threads=1)
+    test.run_to_end()
+    with open(tmp_path / "cli" / "series.csv", newline="") as f:
+        loads = [float(r["load_N"]) for r in csv.DictReader(f)]
+    assert np.array_equal(test.series["load_N"], np.array(loads))
+    bad = quick_as_dict(SMALL)
+    bad["specimen"]["width"] = -0.1
+    with pytest.raises(polycrack.ConfigError, match=r"specimen\.width.*must be > 0"):
+        polycrack.Test.from_dict(bad)
+    with pytest.raises(polycrack.ConfigError, match=r"unknown key 'specimen\.widht'"):
+        polycrack.Test.from_dict({"specimen": {"widht": 0.1}})
+    with pytest.raises(polycrack.ConfigError, match=r"specimen\.width: a object has no TOML form"):
+        polycrack.Test.from_dict({"specimen": {"width": object()}})
+    # Strings with quotes and backslashes reach the parser as they are (and are refused by name).
+    with pytest.raises(polycrack.ConfigError, match=r"test\.kind"):
+        polycrack.Test.from_dict({"test": {"kind": 'comp"ression\\'}})
+
+
+def test_stepped_test_with_a_run_directory_writes_what_the_program_writes(tmp_path):
+    sets = SMALL + ["output.vtk_every=4"]
+    cli = program_run(tmp_path / "cli", sets)
+    assert cli.returncode == 0, cli.stderr
+    test = polycrack.Test.from_file(QUICK, set=sets, threads=1, out=str(tmp_path / "py"), plots=False)
+    assert test.directory is not None
+    while test.advance(3):
+        pass
+    summary = test.run_to_end()
+    program, stepped = files_under(tmp_path / "cli"), files_under(tmp_path / "py")
+    assert sorted(stepped) == sorted(program)
+    for name in program:
+        if name not in ("summary.json", "checkpoint.bin"):  # they hold the wall clock: summary below
+            assert stepped[name] == program[name], name
+    with open(tmp_path / "cli" / "summary.json") as f:
+        assert without_timing(summary) == without_timing(json.load(f))
+    with pytest.raises(polycrack.ConfigError, match="holds another run"):
+        polycrack.Test.from_file(QUICK, set=sets, out=str(tmp_path / "py"))
+    with pytest.raises(RuntimeError, match="no run directory"):
+        polycrack.Test.from_file(QUICK, set=SMALL).write_outputs()
+
+
+def test_resume_from_the_modules_checkpoint_continues_bit_for_bit(tmp_path):
+    whole = polycrack.Test.from_file(QUICK, set=SMALL, threads=1)
+    whole.advance(6)
+    whole.save_checkpoint(str(tmp_path / "state.bin"))
+    whole.advance(6)
+    resumed = polycrack.Test.resume(str(tmp_path / "state.bin"), threads=2)
+    assert resumed.step < whole.step
+    resumed.advance(6)
+    assert resumed.step == whole.step
+    assert np.array_equal(resumed.positions, whole.positions)
+    assert np.array_equal(resumed.angles, whole.angles)
+    assert np.array_equal(resumed.broken, whole.broken)
+    for name, values in whole.series.items():
+        assert np.array_equal(resumed.series[name], values, equal_nan=True), name
+    # A run directory left mid-run (write_outputs of a running test: interrupted, with its
+    # checkpoint) continues to the outputs of the uninterrupted program run.
+    sets = SMALL + ["output.vtk_every=4"]
+    cli = program_run(tmp_path / "cli", sets)
+    assert cli.returncode == 0, cli.stderr
+    first = polycrack.Test.from_file(QUICK, set=sets, threads=1, out=str(tmp_path / "py"), plots=False)
+    first.advance(5)
+    assert first.write_outputs()["end_reason"] == "interrupted"
+    second = polycrack.Test.resume(str(tmp_path / "py"), plots=False)
+    assert second.run_to_end()["end_reason"] == "max_displacement"
+    program, resumed = files_under(tmp_path / "cli"), files_under(tmp_path / "py")
+    assert sorted(resumed) == sorted(program)
+    for name in program:  # the frames before the interruption and after it, run.pvd, the pictures
+        if name not in ("summary.json", "checkpoint.bin"):
+            assert resumed[name] == program[name], name
+    with pytest.raises(polycrack.ConfigError, match="checkpoint"):
+        polycrack.Test.resume(str(tmp_path / "no-such-file.bin"))
+
+
+def test_rve_fields_on_demand_equal_the_runs():
+    test = polycrack.Test.from_file(QUICK, set=["output.vtk_every=0"], threads=1)  # 10 cm: RVEs of 2 cm fit
+    test.advance(8)
+    stored = test.rve_fields()
+    now = test.rve_fields(radius=test.rve_radius)
+    assert set(stored) == {"stress_xx_Pa", "stress_yy_Pa", "stress_xy_Pa", "strain_xx", "strain_yy", "strain_xy",
+                           "set_area_m2", "status"}
+    for name in stored:
+        assert stored[name].shape == (test.particle_count,)
+        assert np.array_equal(stored[name], now[name], equal_nan=True), name
+    valid = stored["status"] == 0
+    assert valid.any() and np.isnan(stored["stress_yy_Pa"][~valid]).all()
+    # Under compression the interior is compressed: the mean sigma_yy of the valid RVEs is
+    # negative, and a larger circle fits inside the outline around fewer particles.
+    assert np.mean(stored["stress_yy_Pa"][valid]) < 0
+    wider = test.rve_fields(radius=2 * test.rve_radius)
+    assert 0 < np.count_nonzero(wider["status"] == 0) < np.count_nonzero(valid)
+    with pytest.raises(ValueError, match="radius"):
+        test.rve_fields(radius=-1.0)

@@ -137,7 +137,7 @@ TEST(RunSession, RunConfigWritesWhatTheProgramWrites) {
     EXPECT_EQ(outcome.status, kRunDone);
     EXPECT_EQ(test.endReason(), EndReason::Collapse);
   };
-  const RunReport report = runConfig({config, work.path() / "library", overrides, 1, false}, hooks);
+  const RunReport report = runConfig({config, work.path() / "library", overrides, 1, false, {}}, hooks);
   EXPECT_EQ(report.status, kRunDone);
   EXPECT_TRUE(report.error.empty()) << report.error;
   EXPECT_EQ(report.figures.endReason, "collapse");
@@ -149,7 +149,7 @@ TEST(RunSession, RunConfigWritesWhatTheProgramWrites) {
     EXPECT_TRUE(a == b) << file;
   }
 
-  const RunReport bad = runConfig({config, work.path() / "bad", {"material.friction=-1"}, 1, false}, hooks);
+  const RunReport bad = runConfig({config, work.path() / "bad", {"material.friction=-1"}, 1, false, {}}, hooks);
   EXPECT_EQ(bad.status, kRunBadInput);
   const testing::ProcessResult program =
       testing::runPolycrack({"run", config, "--out", "bad", "--set", "material.friction=-1"}, work.path());

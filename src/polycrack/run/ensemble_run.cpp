@@ -52,7 +52,7 @@ RealisationReport runOrResume(const EnsembleRequest& request, const EnsemblePlan
     run = resumeRun(dir, request.threads, runHooks);
   } else {
     // force: a directory of this ensemble left by a killed run is started afresh.
-    run = runConfig({request.config, dir, realisationOverrides(plan, r, request.overrides), request.threads, true},
+    run = runConfig({request.config, dir, realisationOverrides(plan, r, request.overrides), request.threads, true, {}},
                     runHooks);
   }
   RealisationReport report;

@@ -14,14 +14,53 @@ namespace fs = std::filesystem;
 
 bool loadRunInput(const fs::path& config, const std::vector<std::string>& overrides, SimulationParameters* parameters,
                   Specimen* specimen, std::string* error) {
+  RunRequest request;
+  request.config = config;
+  request.overrides = overrides;
+  return loadRunInput(request, parameters, specimen, error);
+}
+
+bool loadRunInput(const RunRequest& request, SimulationParameters* parameters, Specimen* specimen, std::string* error) {
+  const fs::path& config = request.config;
   try {
-    *parameters = loadConfig(config, overrides);
+    *parameters = request.configText.empty() ? loadConfig(config, request.overrides)
+                                             : parseConfig(request.configText, config.string(), request.overrides);
     if (specimen != nullptr) *specimen = generateSpecimen(parameters->specimen);
     return true;
   } catch (const ConfigError& e) {
     *error = e.what();
   } catch (const SpecimenError& e) {
     *error = config.string() + ": " + e.what();
+  }
+  return false;
+}
+
+bool prepareRunDirectory(const fs::path& dir, bool force, const SimulationParameters& parameters, std::string* error) {
+  try {
+    prepareOutputDirectory(dir, force);
+  } catch (const OutputDirectoryError& e) {
+    std::error_code ec;
+    const bool resumable = fs::exists(dir / kCheckpointFileName, ec) && !fs::exists(dir / "summary.json", ec);
+    *error = std::string(e.what()) + (resumable ? "; to continue its interrupted run: polycrack resume " + dir.string() : "");
+    return false;
+  }
+  writeFileAtomically(dir / "config.toml", parametersToToml(parameters));
+  return true;
+}
+
+bool loadCheckpointInput(const fs::path& file, Checkpoint* checkpoint, SimulationParameters* parameters,
+                         Specimen* specimen, std::string* error) {
+  try {
+    *checkpoint = readCheckpointFile(file);
+    *parameters = parseConfig(checkpoint->configToml, file.string() + " (its config)", {});
+    *specimen = generateSpecimen(parameters->specimen);
+    return true;
+  } catch (const CheckpointError& e) {
+    *error = e.what();
+  } catch (const ConfigError& e) {
+    *error = e.what();
+  } catch (const SpecimenError& e) {
+    *error = file.string() + ": " + e.what();
   }
   return false;
 }
@@ -57,17 +96,10 @@ RunReport runConfig(const RunRequest& request, const RunHooks& hooks) {
   SimulationParameters parameters;
   Specimen specimen;
   std::string error;
-  if (!loadRunInput(request.config, request.overrides, &parameters, &specimen, &error)) return badInput(error);
+  if (!loadRunInput(request, &parameters, &specimen, &error)) return badInput(error);
   const int threads = applyThreads(parameters, request.threads);
   const fs::path& dir = request.out;
-  try {
-    prepareOutputDirectory(dir, request.force);
-  } catch (const OutputDirectoryError& e) {
-    std::error_code ec;
-    const bool resumable = fs::exists(dir / kCheckpointFileName, ec) && !fs::exists(dir / "summary.json", ec);
-    return badInput(std::string(e.what()) + (resumable ? "; to continue its interrupted run: polycrack resume " + dir.string() : ""));
-  }
-  writeFileAtomically(dir / "config.toml", parametersToToml(parameters));
+  if (!prepareRunDirectory(dir, request.force, parameters, &error)) return badInput(error);
   LabTest test(parameters, specimen);
   if (hooks.onStart) hooks.onStart(test, specimen, threads);
   RunVisuals visuals(dir, specimen, parameters);
@@ -89,17 +121,8 @@ RunReport resumeRun(const fs::path& dir, int threadsOption, const RunHooks& hook
   Checkpoint checkpoint;
   SimulationParameters parameters;
   Specimen specimen;
-  try {
-    checkpoint = readCheckpointFile(file);
-    parameters = parseConfig(checkpoint.configToml, file.string() + " (its config)", {});
-    specimen = generateSpecimen(parameters.specimen);
-  } catch (const CheckpointError& e) {
-    return badInput(e.what());
-  } catch (const ConfigError& e) {
-    return badInput(e.what());
-  } catch (const SpecimenError& e) {
-    return badInput(file.string() + ": " + e.what());
-  }
+  std::string error;
+  if (!loadCheckpointInput(file, &checkpoint, &parameters, &specimen, &error)) return badInput(error);
   const int threads = applyThreads(parameters, threadsOption);
   LabTest test(parameters, specimen);
   CheckpointRunInfo info;

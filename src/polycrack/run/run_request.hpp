@@ -8,16 +8,19 @@
 #include <string>
 #include <vector>
 
+#include "polycrack/io/checkpoint/checkpoint.hpp"
 #include "polycrack/run/run_session.hpp"
 
 namespace polycrack {
 
 struct RunRequest {
-  std::filesystem::path config;        // the TOML config (docs/config.md)
+  std::filesystem::path config;        // the TOML config file (docs/config.md)
   std::filesystem::path out;           // the run directory
   std::vector<std::string> overrides;  // "section.key=value", as --set
   int threads = 0;                     // OpenMP threads; 0: run.threads of the config, else OpenMP's default
   bool force = false;                  // overwrite a directory that holds another run
+  std::string configText;              // when not empty: the config's TOML itself (a Python dict);
+                                       // `config` then only names it in messages
 };
 
 struct RunHooks {
@@ -43,10 +46,24 @@ RunReport runConfig(const RunRequest& request, const RunHooks& hooks);
 // Continues the interrupted run in `dir` from its checkpoint, bit for bit.
 RunReport resumeRun(const std::filesystem::path& dir, int threads, const RunHooks& hooks);
 
-// The parameters and the specimen of a config with overrides. Returns false with *error set (the
+// The parameters and the specimen of a config (a file, or request.configText) with overrides.
+bool loadRunInput(const RunRequest& request, SimulationParameters* parameters, Specimen* specimen, std::string* error);
+
+// The parameters and the specimen of a config file with overrides. Returns false with *error set (the
 // config's own message, or "CONFIG: <what the generator refused>").
 bool loadRunInput(const std::filesystem::path& config, const std::vector<std::string>& overrides,
                   SimulationParameters* parameters, Specimen* specimen, std::string* error);
+
+// Makes `dir` the run directory of a new run (prepareOutputDirectory: refuses a directory that
+// holds another run unless `force`) and writes config.toml of `parameters`. Returns false with
+// *error set (the one line, with a hint to `polycrack resume` when the directory holds an
+// interrupted run).
+bool prepareRunDirectory(const std::filesystem::path& dir, bool force, const SimulationParameters& parameters,
+                         std::string* error);
+
+// Reads a checkpoint file, its config and the specimen it regenerates. Returns false with *error set.
+bool loadCheckpointInput(const std::filesystem::path& file, Checkpoint* checkpoint, SimulationParameters* parameters,
+                         Specimen* specimen, std::string* error);
 
 // Applies a thread count (over run.threads when positive) to OpenMP; returns the count in force.
 int applyThreads(SimulationParameters& parameters, int threads);

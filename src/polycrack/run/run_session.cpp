@@ -33,53 +33,71 @@ double peakResidentMemoryMib() {
   return static_cast<double>(usage.ru_maxrss) / 1024.0;
 }
 
-RunOutcome runToEnd(const fs::path& dir, const SimulationParameters& parameters, const Specimen& specimen,
-                    LabTest& test, RunVisuals& visuals, const RunControl& control) {
-  const fs::path checkpointFile = dir / kCheckpointFileName;
-  const std::int64_t vtkEvery = parameters.output.vtkEvery;
-  const std::int64_t checkpointEvery = parameters.output.checkpointEvery;
-  const auto start = std::chrono::steady_clock::now();
-  const auto wallSeconds = [&] {
-    return control.wallSecondsBefore + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  };
-  // The state after the last good output row, encoded (a few ms for thousands of particles).
-  std::string lastGood;
-  const auto keepLastGood = [&] { encodeCheckpointPayload(test, parameters, {wallSeconds(), visuals.frames()}, &lastGood); };
+RunSession::RunSession(fs::path dir, const SimulationParameters& parameters, const Specimen& specimen, LabTest& test,
+                       RunVisuals& visuals, RunControl control)
+    : dir_(std::move(dir)),
+      parameters_(parameters),
+      specimen_(specimen),
+      test_(test),
+      visuals_(visuals),
+      control_(std::move(control)),
+      start_(std::chrono::steady_clock::now()) {
   keepLastGood();
+}
 
-  while (!stopRequested(control) && test.advance()) {
-    const std::size_t rows = test.series().rowCount();
-    if (control.onRow) control.onRow(test);
-    if (vtkEvery > 0 && rows % static_cast<std::size_t>(vtkEvery) == 0) {
-      visuals.writeFrame(test.system(), test.series().last(channel::kTime), "");
-      writeSeries(dir / "series.csv", test.series());
-    }
-    keepLastGood();
-    if (checkpointEvery > 0 && rows % static_cast<std::size_t>(checkpointEvery) == 0) {
-      writeCheckpointFile(checkpointFile, sealCheckpoint(lastGood));
-      writeSeries(dir / "series.csv", test.series());
-      writeBreaks(dir / "breaks.csv", test.system().breaks);
-    }
+double RunSession::wallSeconds() const {
+  return control_.wallSecondsBefore + std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+}
+
+void RunSession::keepLastGood() {
+  encodeCheckpointPayload(test_, parameters_, {wallSeconds(), visuals_.frames()}, &lastGood_);
+}
+
+std::string RunSession::checkpointPayload() const {
+  std::string payload;
+  encodeCheckpointPayload(test_, parameters_, {wallSeconds(), visuals_.frames()}, &payload);
+  return payload;
+}
+
+bool RunSession::advanceRow() {
+  if (!test_.advance()) return false;
+  const std::size_t rows = test_.series().rowCount();
+  const std::int64_t vtkEvery = parameters_.output.vtkEvery;
+  const std::int64_t checkpointEvery = parameters_.output.checkpointEvery;
+  if (control_.onRow) control_.onRow(test_);
+  if (vtkEvery > 0 && rows % static_cast<std::size_t>(vtkEvery) == 0) {
+    visuals_.writeFrame(test_.system(), test_.series().last(channel::kTime), "");
+    writeSeries(dir_ / "series.csv", test_.series());
   }
+  keepLastGood();
+  if (checkpointEvery > 0 && rows % static_cast<std::size_t>(checkpointEvery) == 0) {
+    writeCheckpointFile(dir_ / kCheckpointFileName, sealCheckpoint(lastGood_));
+    writeSeries(dir_ / "series.csv", test_.series());
+    writeBreaks(dir_ / "breaks.csv", test_.system().breaks);
+  }
+  return true;
+}
 
+RunOutcome RunSession::finish() {
+  const fs::path checkpointFile = dir_ / kCheckpointFileName;
   RunOutcome outcome;
   RunFigures& figures = outcome.figures;
-  figures.threads = control.threads;
-  const EndReason reason = test.endReason();
+  figures.threads = control_.threads;
+  const EndReason reason = test_.endReason();
   if (reason == EndReason::Unstable) {
     figures.endReason = endReasonName(reason);
-    figures.message = test.instability().message;
+    figures.message = test_.instability().message;
     // Back to the last good state, exactly: its outputs are written and its checkpoint kept.
-    restoreCheckpointPayload(lastGood, "the last good state", test);
-    writeCheckpointFile(checkpointFile, sealCheckpoint(lastGood));
+    restoreCheckpointPayload(lastGood_, "the last good state", test_);
+    writeCheckpointFile(checkpointFile, sealCheckpoint(lastGood_));
     outcome.status = kRunUnstable;
   } else if (reason != EndReason::Running) {
     figures.endReason = endReasonName(reason);
     // The run is complete: its final state replaces the last checkpoint (resume then has nothing
     // to do); with checkpoints off, an older checkpoint (of an interruption) is removed.
-    if (checkpointEvery > 0) {
+    if (parameters_.output.checkpointEvery > 0) {
       keepLastGood();
-      writeCheckpointFile(checkpointFile, sealCheckpoint(lastGood));
+      writeCheckpointFile(checkpointFile, sealCheckpoint(lastGood_));
     } else {
       std::error_code ignored;
       fs::remove(checkpointFile, ignored);
@@ -87,14 +105,22 @@ RunOutcome runToEnd(const fs::path& dir, const SimulationParameters& parameters,
   } else {
     figures.endReason = "interrupted";
     figures.message = "interrupted by a signal; outputs hold the state at the interruption; continue with "
-                      "`polycrack resume " + dir.string() + "`";
-    writeCheckpointFile(checkpointFile, sealCheckpoint(lastGood));
+                      "`polycrack resume " + dir_.string() + "`";
+    writeCheckpointFile(checkpointFile, sealCheckpoint(lastGood_));
     outcome.status = kRunInterrupted;
   }
   figures.wallSeconds = wallSeconds();
   figures.peakMemoryMib = peakResidentMemoryMib();
-  writeRunOutputs(dir, test, parameters, specimen, figures, visuals, control.plots);
+  writeRunOutputs(dir_, test_, parameters_, specimen_, figures, visuals_, control_.plots);
   return outcome;
+}
+
+RunOutcome runToEnd(const fs::path& dir, const SimulationParameters& parameters, const Specimen& specimen,
+                    LabTest& test, RunVisuals& visuals, const RunControl& control) {
+  RunSession session(dir, parameters, specimen, test, visuals, control);
+  while (!stopRequested(control) && session.advanceRow()) {
+  }
+  return session.finish();
 }
 
 }  // namespace polycrack

@@ -5,9 +5,11 @@
 // their cadence (output.vtk_every, output.checkpoint_every rows), stopping cleanly when the
 // front end raises its stop flag, and writing every output at the end (io/reports/run_directory,
 // io/reports/run_visuals). The front end parses, starts, shows progress (RunControl::onRow) and prints.
+#include <chrono>
 #include <csignal>
 #include <filesystem>
 #include <functional>
+#include <string>
 
 #include "polycrack/io/reports/run_directory.hpp"
 #include "polycrack/io/reports/run_visuals.hpp"
@@ -32,6 +34,44 @@ struct RunControl {
 struct RunOutcome {
   int status = kRunDone;  // kRunDone, kRunUnstable or kRunInterrupted
   RunFigures figures;     // as written to summary.json
+};
+
+// The run policy one output row at a time, for a front end that steps the test itself (the
+// Python module's Test with a run directory); runToEnd is its loop. `dir` was made by
+// prepareOutputDirectory (or holds the interrupted run being resumed); every reference must
+// outlive the session.
+class RunSession {
+ public:
+  RunSession(std::filesystem::path dir, const SimulationParameters& parameters, const Specimen& specimen,
+             LabTest& test, RunVisuals& visuals, RunControl control);
+
+  // One output row of the test, then the VTK frame, the series and the checkpoint at their
+  // cadence, and the state kept as the last good one. Returns whether the test still runs (false
+  // after its end or an instability). RunControl::stop and onRow are the caller's business here.
+  bool advanceRow();
+
+  // Ends the session: on an instability the test goes back to the last good state; the
+  // checkpoint is written (removed after a completed run with checkpoints off), and every output
+  // of the run as it stands (a test still running reads as interrupted). Call it once.
+  RunOutcome finish();
+
+  // The test's state as a checkpoint file's payload (with the session's frames and wall time).
+  std::string checkpointPayload() const;
+
+  const std::filesystem::path& directory() const { return dir_; }
+
+ private:
+  double wallSeconds() const;
+  void keepLastGood();
+
+  std::filesystem::path dir_;
+  const SimulationParameters& parameters_;
+  const Specimen& specimen_;
+  LabTest& test_;
+  RunVisuals& visuals_;
+  RunControl control_;
+  std::chrono::steady_clock::time_point start_;
+  std::string lastGood_;  // the state after the last good output row, encoded (a few ms)
 };
 
 // Runs `test` (fresh, or restored from DIR/checkpoint.bin) to its end, an instability or the stop
