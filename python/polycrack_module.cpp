@@ -255,17 +255,21 @@ class Test {
 
   // Up to `rows` output rows (fewer when the run ends); calls onRow after each. Returns whether
   // the test is still running. A pending signal raises (KeyboardInterrupt) between rows.
-  bool advance(int rows, const std::optional<py::function>& onRow) {
+  // With `steps`: the rows that cover that many time steps (a row is output.every steps).
+  bool advance(int rows, std::optional<std::int64_t> steps, const std::optional<py::function>& onRow) {
+    if (steps) return advanceTo(test_->system().stepCount + *steps, {}, {}, onRow);
     bool running = test_->endReason() == EndReason::Running;
     for (int r = 0; r < rows && running; ++r) running = step(onRow);
     return running;
   }
 
-  // Rows until the run ends, or until the simulated time reaches `time` [s], or until the load has
-  // fallen below `fraction` of the peak after the peak.
-  bool advanceTo(std::optional<double> time, std::optional<double> fraction, const std::optional<py::function>& onRow) {
+  // Rows until the run ends, or until the step count reaches `stepCount`, or the simulated time
+  // reaches `time` [s], or the load has fallen below `fraction` of the peak after the peak.
+  bool advanceTo(std::optional<std::int64_t> stepCount, std::optional<double> time, std::optional<double> fraction,
+                 const std::optional<py::function>& onRow) {
     bool running = test_->endReason() == EndReason::Running;
     const auto reached = [&] {
+      if (stepCount && test_->system().stepCount >= *stepCount) return true;
       if (time && test_->system().time >= *time) return true;
       if (fraction && test_->hasPeak() && test_->series().rowCount() - 1 > test_->peakRow() &&
           test_->series().last(channel::kLoad) < *fraction * test_->atPeak(channel::kLoad)) {
@@ -279,7 +283,7 @@ class Test {
 
   // To the end; with a run directory, then every output is written there. Returns the summary.
   py::object runToEnd(const std::optional<py::function>& onRow) {
-    advanceTo({}, {}, onRow);
+    advanceTo({}, {}, {}, onRow);
     return session_ ? writeOutputs() : summary();
   }
 
@@ -436,13 +440,14 @@ PYBIND11_MODULE(polycrack, m) {
                   py::arg("plots") = true,
                   "The test of a checkpoint, bit for bit: `path` is a run directory (its checkpoint.bin; the test "
                   "goes on writing that directory like `polycrack resume DIR`) or a checkpoint file.")
-      .def("advance", &Test::advance, py::arg("rows") = 1, py::arg("on_row") = py::none(),
-           "Runs `rows` output rows (output.every steps each; fewer at the end), calling on_row() after each. "
-           "Returns whether the test still runs.")
-      .def("advance_to", &Test::advanceTo, py::kw_only(), py::arg("time") = py::none(),
+      .def("advance", &Test::advance, py::arg("rows") = 1, py::kw_only(), py::arg("steps") = py::none(),
+           py::arg("on_row") = py::none(),
+           "Runs `rows` output rows (output.every steps each; fewer at the end), or with steps= the rows that "
+           "cover that many time steps, calling on_row() after each row. Returns whether the test still runs.")
+      .def("advance_to", &Test::advanceTo, py::kw_only(), py::arg("step") = py::none(), py::arg("time") = py::none(),
            py::arg("load_fraction") = py::none(), py::arg("on_row") = py::none(),
-           "Runs rows until the end, or until the time [s] is reached, or until the load has fallen below "
-           "load_fraction of the peak after the peak. Returns whether the test still runs.")
+           "Runs rows until the end, or until the step count reaches `step`, or the time [s] is reached, or the "
+           "load has fallen below load_fraction of the peak after the peak. Returns whether the test still runs.")
       .def("run_to_end", &Test::runToEnd, py::arg("on_row") = py::none(),
            "Runs to the end of the test (its end criteria); with a run directory, writes every output there. "
            "Returns the summary as a dict.")

@@ -248,3 +248,13 @@ def test_rve_fields_on_demand_equal_the_runs():
     assert 0 < np.count_nonzero(wider["status"] == 0) < np.count_nonzero(valid)
     with pytest.raises(ValueError, match="radius"):
         test.rve_fields(radius=-1.0)
+
+
+def test_advance_by_steps_and_to_a_step():
+    test = polycrack.Test.from_file(QUICK, set=SMALL, threads=1)
+    every = test.summary()["config"]["output"]["every"]
+    rows = []
+    assert test.advance(steps=2 * every + 1, on_row=lambda: rows.append(test.step)) is True
+    assert rows == [every, 2 * every, 3 * every]  # the rows that cover the steps, whole
+    assert test.advance_to(step=5 * every) is True and test.step == 5 * every
+    assert test.advance_to(time=test.time) is True and test.step == 5 * every  # reached already: no row
