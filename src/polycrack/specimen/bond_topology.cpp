@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "polycrack/geometry/common_edge.hpp"
 #include "polycrack/specimen/tolerances.hpp"
 
 namespace polycrack {
@@ -40,26 +41,10 @@ int gridIndex(double value, double origin, double cellSize, int count) {
 double sharedEdgeLength(const ConvexPolygon& p, const ConvexPolygon& q, double lineTolerance, Vec2* midpoint) {
   double total = 0.0;
   Vec2 weighted{};
-  for (int a = 0; a < p.count; ++a) {
-    const Vec2 e0 = p[a];
-    const Vec2 e = p[a + 1 == p.count ? 0 : a + 1] - e0;
-    const double eLength = length(e);
-    if (eLength == 0.0) continue;
-    const Vec2 u = (1.0 / eLength) * e;
-    for (int b = 0; b < q.count; ++b) {
-      const Vec2 f0 = q[b];
-      const Vec2 f1 = q[b + 1 == q.count ? 0 : b + 1];
-      if (dot(f1 - f0, u) >= 0.0) continue;  // not antiparallel
-      if (std::abs(cross(u, f0 - e0)) > lineTolerance || std::abs(cross(u, f1 - e0)) > lineTolerance) continue;
-      const double t0 = dot(f0 - e0, u);
-      const double t1 = dot(f1 - e0, u);
-      const double lo = std::max(0.0, std::min(t0, t1));
-      const double hi = std::min(eLength, std::max(t0, t1));
-      if (hi <= lo) continue;
-      total += hi - lo;
-      weighted += (hi - lo) * (e0 + (0.5 * (lo + hi)) * u);
-    }
-  }
+  forEachCommonEdgePiece(p, q, lineTolerance, [&](Vec2 e0, Vec2 u, double lo, double hi) {
+    total += hi - lo;
+    weighted += (hi - lo) * (e0 + (0.5 * (lo + hi)) * u);
+  });
   if (midpoint != nullptr && total > 0.0) *midpoint = (1.0 / total) * weighted;
   return total;
 }
