@@ -17,9 +17,12 @@ void writeRunOutputs(const fs::path& dir, const LabTest& test, const SimulationP
                      const Specimen& specimen, const RunFigures& figures, RunVisuals& visuals, bool plots) {
   writeSeries(dir / "series.csv", test.series());
   writeBreaks(dir / "breaks.csv", test.system().breaks);
+  const CrackAnalysis cracks = analyseCracks(test);
+  writeCracks(dir / "cracks.csv", cracks);
   visuals.writeFrame(test.system(), test.system().time, "final");
   visuals.writeCrackPictures(test);
-  writeJson(dir / "summary.json", makeSummary(test, figures, parametersToJson(parameters), specimen.subParticleCount));
+  writeJson(dir / "summary.json",
+            makeSummary(test, figures, parametersToJson(parameters), specimen.subParticleCount, cracks));
   if (plots) visuals.writePlots();
 }
 

@@ -18,7 +18,7 @@ void prepareOutputDirectory(const fs::path& dir, bool force) {
                                "' holds another run: choose another --out or add --force to overwrite it");
   }
   if (holdsRun) {
-    for (const char* name : {"summary.json", "series.csv", "breaks.csv", "config.toml", "checkpoint.bin"}) fs::remove(dir / name, ec);
+    for (const char* name : {"summary.json", "series.csv", "breaks.csv", "cracks.csv", "config.toml", "checkpoint.bin"}) fs::remove(dir / name, ec);
     for (const char* name : {"vtk", "pictures"}) fs::remove_all(dir / name, ec);
   }
   for (const fs::path& d : {dir, dir / "vtk", dir / "pictures"}) {
@@ -46,6 +46,11 @@ void writeBreaks(const fs::path& file, const std::vector<BondBreak>& breaks) {
 
 nlohmann::json makeSummary(const LabTest& test, const RunFigures& figures, const nlohmann::json& config,
                            std::size_t subParticles) {
+  return makeSummary(test, figures, config, subParticles, analyseCracks(test));
+}
+
+nlohmann::json makeSummary(const LabTest& test, const RunFigures& figures, const nlohmann::json& config,
+                           std::size_t subParticles, const CrackAnalysis& cracks) {
   const System& s = test.system();
   nlohmann::json j;
   j["particles"] = s.particleCount();
@@ -77,6 +82,7 @@ nlohmann::json makeSummary(const LabTest& test, const RunFigures& figures, const
     j["broken_bars_at_peak"] = hasPeak ? static_cast<std::size_t>(test.atPeak(channel::kBrokenBars)) : 0;
   }
   j["broken_bars_final"] = s.breaks.size();
+  addCrackSummary(cracks, &j);
   // The test's own figures of the whole run (the bending test's fracture energy).
   for (const SummaryFigure& figure : test.experiment().summaryFigures(series)) {
     j[figure.name] = std::isfinite(figure.value) ? nlohmann::json(figure.value) : nlohmann::json(nullptr);

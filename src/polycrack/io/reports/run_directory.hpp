@@ -1,6 +1,7 @@
 #pragma once
 // The output directory of a run and its tables (names are a contract, issue 4):
-//   DIR/summary.json  DIR/series.csv  DIR/breaks.csv  DIR/config.toml  DIR/vtk/  DIR/pictures/
+//   DIR/summary.json  DIR/series.csv  DIR/breaks.csv  DIR/cracks.csv  DIR/config.toml  DIR/vtk/
+//   DIR/pictures/
 // Every file is written whole to a temporary name and renamed (io/formats/atomic_file).
 #include <filesystem>
 #include <stdexcept>
@@ -9,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "polycrack/experiments/lab_test.hpp"
+#include "polycrack/io/reports/crack_report.hpp"
 
 namespace polycrack {
 
@@ -31,7 +33,8 @@ void writeSeries(const std::filesystem::path& file, const Series& series);
 // breaks.csv: every broken bar: time_s, x_m, y_m, angle_rad, load_N, then step, bond, strain.
 void writeBreaks(const std::filesystem::path& file, const std::vector<BondBreak>& breaks);
 
-// summary.json of a finished (or stopped) run.
+// summary.json of a finished (or stopped) run, with the crack keys of `cracks` (addCrackSummary;
+// the overload without it analyses the test's cracks itself).
 struct RunFigures {
   double wallSeconds = 0.0;
   int threads = 1;
@@ -39,6 +42,8 @@ struct RunFigures {
   std::string endReason;
   std::string message;  // instability or interruption message, empty otherwise
 };
+nlohmann::json makeSummary(const LabTest& test, const RunFigures& figures, const nlohmann::json& config,
+                           std::size_t subParticles, const CrackAnalysis& cracks);
 nlohmann::json makeSummary(const LabTest& test, const RunFigures& figures, const nlohmann::json& config,
                            std::size_t subParticles);
 void writeJson(const std::filesystem::path& file, const nlohmann::json& json);

@@ -1,0 +1,77 @@
+#include "polycrack/io/reports/crack_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "polycrack/experiments/channels.hpp"
+#include "polycrack/io/formats/csv_writer.hpp"
+
+namespace polycrack {
+
+CrackAnalysis analyseCracks(const LabTest& test) {
+  const System& s = test.system();
+  const SimulationParameters& parameters = test.parameters();
+  CrackAnalysis analysis;
+  analysis.faces = crackFaces(s);
+  CrackOptions options;
+  options.particleSize = parameters.specimen.particleSize;
+  options.loadingAxis = {0.0, 1.0};
+  options.peakLoad = test.hasPeak() && test.series().hasChannel(channel::kLoad) ? test.atPeak(channel::kLoad) : 0.0;
+  analysis.pattern = findCracks(analysis.faces, options);
+
+  FailureGeometry geometry;
+  geometry.kind = parameters.test.kind;
+  geometry.particleSize = parameters.specimen.particleSize;
+  geometry.notchDepth = parameters.specimen.notchDepth;
+  geometry.boxMin = {INFINITY, INFINITY};
+  geometry.boxMax = {-INFINITY, -INFINITY};
+  for (std::uint32_t i = 0; i < s.particleCount(); ++i) {
+    for (int k = 0; k < s.shape[i].local.count; ++k) {
+      const Vec2 p = s.initialPosition[i] + s.shape[i].local[k];
+      geometry.boxMin = {std::min(geometry.boxMin.x, p.x), std::min(geometry.boxMin.y, p.y)};
+      geometry.boxMax = {std::max(geometry.boxMax.x, p.x), std::max(geometry.boxMax.y, p.y)};
+    }
+  }
+  analysis.failureMode = classifyFailure(analysis.faces, analysis.pattern, geometry);
+  return analysis;
+}
+
+void writeCracks(const std::filesystem::path& file, const CrackAnalysis& analysis) {
+  CsvTable table({"id", "faces", "length_m", "extent_m", "tortuosity", "orientation_deg", "inclination_deg",
+                  "orientation_coherence", "trend_deg", "elongation", "span_along_load_m", "span_across_load_m",
+                  "x_min_m", "y_min_m", "x_max_m", "y_max_m", "mean_opening_m", "max_opening_m", "mean_sliding_m",
+                  "birth_time_s", "birth_load_fraction", "largest_first_time_s", "largest_first_load_fraction",
+                  "largest_since_time_s"});
+  for (const Crack& c : analysis.pattern.cracks) {
+    table.addRow({static_cast<double>(c.id), static_cast<double>(c.faces.size()), c.length, c.extent, c.tortuosity,
+                  c.orientationDeg, c.inclinationDeg, c.orientationCoherence, c.trendDeg, c.elongation, c.spanAlongLoad,
+                  c.spanAcrossLoad, c.boxMin.x, c.boxMin.y, c.boxMax.x, c.boxMax.y, c.meanOpening, c.maxOpening,
+                  c.meanSliding, c.birthTime, c.birthLoadFraction, c.largestFirstTime, c.largestFirstLoadFraction,
+                  c.largestSinceTime});
+  }
+  table.writeAtomically(file);
+}
+
+void addCrackSummary(const CrackAnalysis& analysis, nlohmann::json* summary) {
+  const CrackPattern& pattern = analysis.pattern;
+  double total = 0.0, maxOpening = -INFINITY;
+  for (const CrackFace& f : analysis.faces) {
+    total += f.length();
+    maxOpening = std::max(maxOpening, f.opening);
+  }
+  nlohmann::json& j = *summary;
+  j["cracks"] = pattern.cracks.size();
+  j["crack_length_m"] = total;
+  j["largest_crack_length_m"] = pattern.cracks.empty() ? 0.0 : pattern.cracks[pattern.largest].length;
+  if (analysis.faces.empty()) {
+    j["crack_orientation_deg"] = nullptr;
+    j["max_opening_m"] = nullptr;
+  } else {
+    j["crack_orientation_deg"] = meanFaceOrientationDeg(analysis.faces, {0.0, 1.0});
+    j["max_opening_m"] = maxOpening;
+  }
+  j["failure_mode"] = std::string(failureModeName(analysis.failureMode));
+}
+
+}  // namespace polycrack

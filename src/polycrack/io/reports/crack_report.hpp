@@ -1,0 +1,40 @@
+#pragma once
+// The crack analysis of a run (docs/cracks.md) as outputs: cracks.csv, one row per crack at the
+// end, and the crack keys of summary.json. Names are a contract (issue 19).
+#include <filesystem>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "polycrack/analysis/crack_faces.hpp"
+#include "polycrack/analysis/cracks.hpp"
+#include "polycrack/analysis/failure_mode.hpp"
+#include "polycrack/experiments/lab_test.hpp"
+
+namespace polycrack {
+
+struct CrackAnalysis {
+  std::vector<CrackFace> faces;
+  CrackPattern pattern;
+  FailureMode failureMode = FailureMode::None;
+};
+
+// The faces of the test's broken bonds as they stand, their cracks (join tolerance from
+// specimen.particle_size, load fractions of the peak load_N, the loading axis y) and the failure
+// mode (test.kind, the bounding box of the particles' reference polygons, specimen.notch_depth).
+CrackAnalysis analyseCracks(const LabTest& test);
+
+// cracks.csv: one row per crack, by id: id, faces, length_m, extent_m, tortuosity,
+// orientation_deg, inclination_deg, orientation_coherence, trend_deg, elongation,
+// span_along_load_m, span_across_load_m, x_min_m, y_min_m, x_max_m, y_max_m, mean_opening_m,
+// max_opening_m, mean_sliding_m, birth_time_s, birth_load_fraction, largest_first_time_s,
+// largest_first_load_fraction, largest_since_time_s (docs/cracks.md defines each; nan where a
+// value does not exist). Only the header when there are no cracks.
+void writeCracks(const std::filesystem::path& file, const CrackAnalysis& analysis);
+
+// The summary keys: cracks (count), crack_length_m (all faces), largest_crack_length_m,
+// crack_orientation_deg (the length-weighted axial mean over all faces, [0, 90]; null without
+// faces), max_opening_m (the largest face opening; null without faces), failure_mode.
+void addCrackSummary(const CrackAnalysis& analysis, nlohmann::json* summary);
+
+}  // namespace polycrack
