@@ -59,7 +59,7 @@ TEST(cracks, StraightLineIsOneCrack) {
   // Clockwise from the load: the same orientation, the opposite inclination.
   std::vector<CrackFace> mirrored;
   addPolyline(&mirrored, straightPoints(a, a + 0.012 * direction(-30.0), 12), 0, 1);
-  const Crack& m = findCracks(mirrored, options()).cracks[0];
+  const Crack m = findCracks(mirrored, options()).cracks[0];
   EXPECT_NEAR(m.orientationDeg, 30.0, 1e-9);
   EXPECT_NEAR(m.inclinationDeg, -30.0, 1e-9);
   EXPECT_NEAR(m.trendDeg, -30.0, 1e-9);
@@ -95,7 +95,7 @@ TEST(cracks, ZigZagIsAxialByTheDoubledAngleMean) {
   for (int k = 0; k < 20; ++k) points.push_back(points.back() + kSize * direction(k % 2 == 0 ? 30.0 : -30.0));
   std::vector<CrackFace> faces;
   addPolyline(&faces, points, 0, 1);
-  const Crack& c = findCracks(faces, options()).cracks[0];
+  const Crack c = findCracks(faces, options()).cracks[0];
   EXPECT_NEAR(c.orientationDeg, 0.0, 1e-9);
   EXPECT_NEAR(c.orientationCoherence, 0.5, 1e-12);
   EXPECT_NEAR(c.length, 20 * kSize, 1e-12 * kSize);
@@ -109,7 +109,7 @@ TEST(cracks, OneAndHundredSeventyNineDegreesAverageToZero) {
   const std::vector<CrackFace> faces{test::syntheticFace({0.0, 0.0}, kSize * direction(1.0), 0, 1),
                                      test::syntheticFace({0.0, 0.0}, kSize * direction(179.0), 1, 2)};
   EXPECT_NEAR(meanFaceOrientationDeg(faces, {0.0, 1.0}), 0.0, 1e-9);
-  const Crack& c = findCracks(faces, options()).cracks[0];  // they share the origin
+  const Crack c = findCracks(faces, options()).cracks[0];  // they share the origin
   EXPECT_NEAR(c.orientationDeg, 0.0, 1e-9);
 }
 
