@@ -126,7 +126,7 @@ RunHooks terminalHooks(Terminal& t, const fs::path& dir, bool plots) {
                     static_cast<std::size_t>(test.atPeak(channel::kBrokenBars)), test.system().breaks.size());
       }
     }
-    std::printf("outputs: %s/{summary.json,series.csv,breaks.csv,cracks.csv,vtk/,pictures/}\n", dir.c_str());
+    std::printf("outputs: %s/{summary.json,series.csv,breaks.csv,cracks.csv,crack_faces.csv,vtk/,pictures/}\n", dir.c_str());
   };
   return hooks;
 }

@@ -7,13 +7,16 @@
 //  - the cracks partition the faces; their lengths sum to crack_length_m (1e-12 relative); each
 //    crack's extent and spans are at most its length, its angles in range, its birth before the
 //    time it first led; the largest crack at the end leads since a recorded time;
-//  - cracks.csv has the contract's columns and one row per crack; summary.json has the six keys.
+//  - cracks.csv has the contract's columns and one row per crack; crack_faces.csv one row per
+//    face, whose end points read back make the same pattern (meanFaceDistance 0: numbers are
+//    written round-trip exact); summary.json has the six keys.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <set>
 #include <string>
 
+#include "polycrack/analysis/crack_pattern_distance.hpp"
 #include "polycrack/experiments/lab_test.hpp"
 #include "polycrack/io/formats/csv_writer.hpp"
 #include "polycrack/io/reports/crack_report.hpp"
@@ -110,6 +113,19 @@ TEST_F(SmallRunCracks, CracksCsvAndSummaryKeys) {
     EXPECT_EQ(table.value(r, 0), static_cast<double>(r));
     EXPECT_EQ(table.value(r, 2), analysis.pattern.cracks[r].length);  // round-trip exact
   }
+  writeCrackFaces(dir.path() / "crack_faces.csv", analysis);
+  const CsvTable faceTable = readCsvTable(dir.path() / "crack_faces.csv");
+  ASSERT_EQ(faceTable.rowCount(), analysis.faces.size());
+  std::vector<CrackFace> readBack(faceTable.rowCount());
+  for (std::size_t r = 0; r < faceTable.rowCount(); ++r) {
+    const auto at = [&](const char* column) { return faceTable.value(r, faceTable.columnIndex(column)); };
+    readBack[r].start = {at("x0_m"), at("y0_m")};
+    readBack[r].end = {at("x1_m"), at("y1_m")};
+    EXPECT_EQ(at("bond"), static_cast<double>(analysis.faces[r].bond));
+    EXPECT_EQ(at("crack"), static_cast<double>(analysis.pattern.crackOfFace[r]));
+    EXPECT_EQ(at("opening_m"), analysis.faces[r].opening);
+  }
+  EXPECT_EQ(meanFaceDistance(readBack, analysis.faces), 0.0);
   const nlohmann::json summary = makeSummary(*test_, RunFigures{}, nlohmann::json::object(), 0);
   EXPECT_EQ(summary["cracks"], analysis.pattern.cracks.size());
   EXPECT_EQ(summary["largest_crack_length_m"], analysis.pattern.cracks[analysis.pattern.largest].length);

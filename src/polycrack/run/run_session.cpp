@@ -19,6 +19,7 @@ void writeRunOutputs(const fs::path& dir, const LabTest& test, const SimulationP
   writeBreaks(dir / "breaks.csv", test.system().breaks);
   const CrackAnalysis cracks = analyseCracks(test);
   writeCracks(dir / "cracks.csv", cracks);
+  writeCrackFaces(dir / "crack_faces.csv", cracks);
   visuals.writeFrame(test.system(), test.system().time, "final");
   visuals.writeCrackPictures(test);
   writeJson(dir / "summary.json",

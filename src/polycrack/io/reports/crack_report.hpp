@@ -32,6 +32,13 @@ CrackAnalysis analyseCracks(const LabTest& test);
 // value does not exist). Only the header when there are no cracks.
 void writeCracks(const std::filesystem::path& file, const CrackAnalysis& analysis);
 
+// crack_faces.csv: one row per face (broken bond), in bond order: bond, crack (its id), first,
+// second (the particles), x0_m, y0_m, x1_m, y1_m (the current end points, particle `first` on
+// the left of 0 -> 1), length_m, opening_m, sliding_m, birth_time_s, birth_load_N. What the
+// crack map, a rose diagram or the distance between two runs' patterns (meanFaceDistance)
+// needs from a run directory.
+void writeCrackFaces(const std::filesystem::path& file, const CrackAnalysis& analysis);
+
 // The summary keys: cracks (count), crack_length_m (all faces), largest_crack_length_m,
 // crack_orientation_deg (the length-weighted axial mean over all faces, [0, 90]; null without
 // faces), max_opening_m (the largest face opening; null without faces), failure_mode.

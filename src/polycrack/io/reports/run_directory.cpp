@@ -18,7 +18,10 @@ void prepareOutputDirectory(const fs::path& dir, bool force) {
                                "' holds another run: choose another --out or add --force to overwrite it");
   }
   if (holdsRun) {
-    for (const char* name : {"summary.json", "series.csv", "breaks.csv", "cracks.csv", "config.toml", "checkpoint.bin"}) fs::remove(dir / name, ec);
+    for (const char* name :
+         {"summary.json", "series.csv", "breaks.csv", "cracks.csv", "crack_faces.csv", "config.toml", "checkpoint.bin"}) {
+      fs::remove(dir / name, ec);
+    }
     for (const char* name : {"vtk", "pictures"}) fs::remove_all(dir / name, ec);
   }
   for (const fs::path& d : {dir, dir / "vtk", dir / "pictures"}) {

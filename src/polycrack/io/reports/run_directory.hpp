@@ -1,7 +1,7 @@
 #pragma once
 // The output directory of a run and its tables (names are a contract, issue 4):
-//   DIR/summary.json  DIR/series.csv  DIR/breaks.csv  DIR/cracks.csv  DIR/config.toml  DIR/vtk/
-//   DIR/pictures/
+//   DIR/summary.json  DIR/series.csv  DIR/breaks.csv  DIR/cracks.csv  DIR/crack_faces.csv
+//   DIR/config.toml  DIR/vtk/  DIR/pictures/
 // Every file is written whole to a temporary name and renamed (io/formats/atomic_file).
 #include <filesystem>
 #include <stdexcept>
