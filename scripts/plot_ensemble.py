@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """The pictures of an ensemble directory written by `polycrack ensemble` (docs/ensembles.md).
 
-Reads ENSEMBLE_DIR/realisations.csv, statistics.csv, crack_probability.csv and the series.csv of
-every completed realisation (status 0) under runs/, and writes to ENSEMBLE_DIR/pictures/:
+Reads ENSEMBLE_DIR/realisations.csv, statistics.csv, crack_probability.csv, crack_distances.csv and
+the series.csv and crack_faces.csv of every completed realisation (status 0) under runs/, and writes to ENSEMBLE_DIR/pictures/:
   crack_probability.png      fraction of the realisations with a broken bar in each cell of the
                              specimen at the end of the run, one panel per swept value
   stress_strain_overlay.png  the stress-strain curves of all completed realisations, one colour
@@ -14,6 +14,9 @@ every completed realisation (status 0) under runs/, and writes to ENSEMBLE_DIR/p
                              realisation's lateral and axial stress at the peak over the uniaxial
                              strength f_c0 (the mean strength of the realisations at ratio 0), the
                              mean per ratio, and Kupfer et al. (1969)'s envelope
+  crack_scatter.png          (with crack_distances.csv) the crack faces of the first swept value's
+                             realisations overlaid, and per swept value the pattern distance and
+                             the cracked-cell overlap of every pair of realisations
 Each picture is written to a temporary name and renamed. Usage: plot_ensemble.py ENSEMBLE_DIR
 (run with /usr/bin/python3: matplotlib from Debian). Exit status 0, 2 for missing or bad input.
 """
@@ -272,6 +275,76 @@ def plot_biaxial_envelope(plt, np, directory, pictures, key, rows):
     plt.close(figure)
 
 
+def read_faces(path):
+    """The crack faces of a run's crack_faces.csv as [(x0, y0, x1, y1)] [m] (None when missing)."""
+    if not os.path.isfile(path):
+        return None
+    _, rows = read_rows(path)
+    return [tuple(number(r, c, path) for c in ("x0_m", "y0_m", "x1_m", "y1_m")) for r in rows]
+
+
+def plot_crack_scatter(plt, np, directory, pictures, key, completed):
+    """How the crack patterns scatter between specimens (crack_distances.csv, issue 19): the
+    realisations' crack faces overlaid (of the first swept value), and per swept value the
+    pattern distance and the cracked-cell overlap of every pair."""
+    path = os.path.join(directory, "crack_distances.csv")
+    if not os.path.isfile(path):
+        return
+    header, pairs = read_rows(path)
+    values = []
+    for row in completed:
+        value = row[key] if key else ""
+        if value not in values:
+            values.append(value)
+    figure, (patterns, distances, overlaps) = plt.subplots(1, 3, figsize=(13.5, 4.6),
+                                                          gridspec_kw={"width_ratios": [1.15, 1, 1]})
+    first = [r for r in completed if (r[key] if key else "") == values[0]] if values else []
+    colours = plt.get_cmap("tab10")
+    drawn = 0
+    for index, row in enumerate(first):
+        faces = read_faces(os.path.join(directory, "runs", row["run"], "crack_faces.csv"))
+        if not faces:
+            continue
+        segments = np.array(faces) * 1e3
+        patterns.plot(segments[:, [0, 2]].T, segments[:, [1, 3]].T, color=colours(index % 10), lw=1.0, alpha=0.7)
+        patterns.plot([], [], color=colours(index % 10), label=f"seed {row['seed']}")
+        drawn += 1
+    patterns.set_aspect("equal")
+    patterns.set_xlabel("x [mm]")
+    patterns.set_ylabel("y [mm]")
+    title = f"crack faces of {drawn} realisations" + (f"\n{key} = {values[0]}" if key and values else "")
+    patterns.set_title(title, fontsize=10)
+    if 0 < drawn <= 10:
+        patterns.legend(loc="upper right", fontsize=7, framealpha=0.8)
+    for axes, column, scale, label in ((distances, "crack_distance_m", 1e3, "pattern distance [mm]"),
+                                       (overlaps, "crack_overlap", 1.0, "overlap of cracked cells [-]")):
+        data = []
+        for value in values:
+            chosen = [r for r in pairs if (r[key] if key else "") == value]
+            numbers = [scale * number(r, column, path) for r in chosen]
+            data.append([v for v in numbers if np.isfinite(v)])
+        positions = np.arange(len(values))
+        shown = [d if d else [np.nan] for d in data]
+        axes.boxplot(shown, positions=positions, widths=0.5, showfliers=False)
+        for position, d in zip(positions, data):
+            if d:
+                jitter = np.linspace(-0.15, 0.15, len(d)) if len(d) > 1 else [0.0]
+                axes.scatter(position + np.asarray(jitter), d, s=10, alpha=0.6, color="tab:red", zorder=3)
+        axes.set_xticks(positions)
+        axes.set_xticklabels(values if key else ["all pairs"], rotation=30 if key else 0, fontsize=8)
+        if key:
+            axes.set_xlabel(key)
+        axes.set_ylabel(label)
+        axes.grid(True, axis="y", alpha=0.3)
+    distances.set_title("symmetric mean face distance, per pair", fontsize=10)
+    overlaps.set_title("Jaccard overlap of cracked cells, per pair", fontsize=10)
+    overlaps.set_ylim(-0.02, 1.02)
+    figure.suptitle(f"Crack scatter between specimens: {len(pairs)} pairs", fontsize=11)
+    figure.tight_layout()
+    save(figure, os.path.join(pictures, "crack_scatter.png"))
+    plt.close(figure)
+
+
 def main(argv):
     if len(argv) != 2:
         print("usage: plot_ensemble.py ENSEMBLE_DIR", file=sys.stderr)
@@ -302,6 +375,7 @@ def main(argv):
                 plot_peak_vs_particles(plt, np, directory, pictures, key, completed)
             if key == "loading.stress_ratio":
                 plot_biaxial_envelope(plt, np, directory, pictures, key, completed)
+            plot_crack_scatter(plt, np, directory, pictures, key, completed)
     except InputError as error:
         print(f"plot_ensemble.py: {error}", file=sys.stderr)
         return 2

@@ -46,11 +46,20 @@ void printEnded(const RealisationRecord& r, std::size_t ended, std::size_t count
 
 void printForesight(const EnsembleOptions& o, const EnsemblePlan& plan, const EnsembleAggregates& aggregates) {
   for (std::size_t v = 0; v < aggregates.foresight.size(); ++v) {
-    const SampleStatistics& s = aggregates.foresight[v];
-    std::printf("foresight%s%s: AUC of eps_xx at %.2f x peak predicting a broken bar at the end, over %zu "
-                "realisations: mean %.3f, std %.3f, min %.3f, max %.3f (0.5 = no foresight, 1 = perfect)\n",
-                plan.sweepKey.empty() ? "" : " ", plan.sweepValues[v].c_str(), o.foresightLoad, s.count, s.mean,
-                s.standardDeviation, s.min, s.max);
+    const ForesightStatistics& f = aggregates.foresight[v];
+    const struct {
+      const SampleStatistics& s;
+      const char* what;
+    } lines[] = {{f.lateralAny, "eps_xx predicting a broken bar"},
+                 {f.principalAny, "eps_1 predicting a broken bar"},
+                 {f.lateralMacro, "eps_xx predicting the macro-crack"},
+                 {f.principalMacro, "eps_1 predicting the macro-crack"}};
+    for (const auto& line : lines) {
+      std::printf("foresight%s%s: AUC of %s at the end from %.2f x peak, over %zu realisations: mean %.3f, std "
+                  "%.3f, min %.3f, max %.3f (0.5 = no foresight, 1 = perfect)\n",
+                  plan.sweepKey.empty() ? "" : " ", plan.sweepValues[v].c_str(), line.what, o.foresightLoad,
+                  line.s.count, line.s.mean, line.s.standardDeviation, line.s.min, line.s.max);
+    }
   }
 }
 
@@ -144,7 +153,7 @@ int runEnsemble(const EnsembleOptions& o) {
   if (!o.noPlots) drawEnsemblePlots(dir);
   if (!o.quiet) {
     std::printf("ensemble: %zu realisations, %zu failed (status in realisations.csv); outputs: %s/{realisations.csv,"
-                "statistics.csv,crack_probability.csv,pictures/,runs/}\n", count, failed, dir.c_str());
+                "statistics.csv,crack_probability.csv,crack_distances.csv,pictures/,runs/}\n", count, failed, dir.c_str());
   }
   return kExitDone;
 }

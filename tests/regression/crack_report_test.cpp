@@ -129,6 +129,9 @@ TEST_F(SmallRunCracks, CracksCsvAndSummaryKeys) {
   const nlohmann::json summary = makeSummary(*test_, RunFigures{}, nlohmann::json::object(), 0);
   EXPECT_EQ(summary["cracks"], analysis.pattern.cracks.size());
   EXPECT_EQ(summary["largest_crack_length_m"], analysis.pattern.cracks[analysis.pattern.largest].length);
+  EXPECT_EQ(summary["largest_crack"], analysis.pattern.largest);
+  // The largest crack is the longest: no crack of cracks.csv is longer.
+  for (std::size_t r = 0; r < table.rowCount(); ++r) EXPECT_LE(table.value(r, 2), summary["largest_crack_length_m"].get<double>());
   for (const char* key : {"crack_length_m", "crack_orientation_deg", "max_opening_m"}) {
     EXPECT_TRUE(summary[key].is_number()) << key;
   }

@@ -22,6 +22,8 @@
 #include <nlohmann/json.hpp>
 
 #include "polycrack/io/formats/csv_writer.hpp"
+#include "polycrack/analysis/crack_pattern_distance.hpp"
+#include "polycrack/io/reports/crack_report.hpp"
 #include "support/process.hpp"
 
 namespace polycrack {
@@ -132,7 +134,9 @@ TEST_F(EnsembleTest, RestartSkipsDoneRealisationsAndEndsWithTheSameAggregates) {
   // The state of an ensemble stopped after two realisations: seed3 not run, no aggregates yet.
   fs::copy(work_ / "full", work_ / "stopped", fs::copy_options::recursive);
   fs::remove_all(work_ / "stopped" / "runs" / "seed3");
-  for (const char* file : {"realisations.csv", "statistics.csv", "crack_probability.csv"}) fs::remove(work_ / "stopped" / file);
+  for (const char* file : {"realisations.csv", "statistics.csv", "crack_probability.csv", "crack_distances.csv"}) {
+    fs::remove(work_ / "stopped" / file);
+  }
   const fs::file_time_type before1 = fs::last_write_time(work_ / "stopped" / "runs" / "seed1" / "summary.json");
   const fs::file_time_type before2 = fs::last_write_time(work_ / "stopped" / "runs" / "seed2" / "summary.json");
 
@@ -143,8 +147,26 @@ TEST_F(EnsembleTest, RestartSkipsDoneRealisationsAndEndsWithTheSameAggregates) {
   EXPECT_EQ(fs::last_write_time(work_ / "stopped" / "runs" / "seed1" / "summary.json"), before1) << "seed1 was run again";
   EXPECT_EQ(fs::last_write_time(work_ / "stopped" / "runs" / "seed2" / "summary.json"), before2) << "seed2 was run again";
   expectSameRun(work_ / "full" / "runs" / "seed3", work_ / "stopped" / "runs" / "seed3");
-  for (const char* file : {"realisations.csv", "statistics.csv", "crack_probability.csv"}) {
+  for (const char* file : {"realisations.csv", "statistics.csv", "crack_probability.csv", "crack_distances.csv"}) {
     EXPECT_EQ(readTextFile(work_ / "stopped" / file), readTextFile(work_ / "full" / file)) << file;
+  }
+  // Three realisations, three pairs; each pair's distance from the two runs' crack_faces.csv.
+  const auto pairs = readCells(work_ / "full" / "crack_distances.csv");
+  ASSERT_EQ(pairs.size(), 4u);
+  EXPECT_EQ(pairs[0], (std::vector<std::string>{"run_a", "run_b", "crack_distance_m", "crack_overlap"}));
+  const std::vector<std::string> names{"seed1", "seed2", "seed3"};
+  std::size_t row = 1;
+  for (std::size_t a = 0; a < names.size(); ++a) {
+    for (std::size_t b = a + 1; b < names.size(); ++b, ++row) {
+      const auto faces = [&](const std::string& run) {
+        return readCrackFaces(work_ / "full" / "runs" / run / "crack_faces.csv").faces;
+      };
+      EXPECT_EQ(pairs[row][0], names[a]);
+      EXPECT_EQ(pairs[row][1], names[b]);
+      EXPECT_EQ(std::stod(pairs[row][2]), meanFaceDistance(faces(names[a]), faces(names[b])));
+      const double overlap = std::stod(pairs[row][3]);
+      EXPECT_TRUE(overlap >= 0.0 && overlap <= 1.0) << overlap;
+    }
   }
 
   // statistics.csv against mean and standard deviation computed here from realisations.csv.
@@ -222,14 +244,20 @@ TEST_F(EnsembleTest, FailingRealisationIsRecordedAndCrackMapOfOneIsItsBreakMap) 
   const auto foresight = readCells(work_ / "ens" / "foresight.csv");
   ASSERT_EQ(foresight.size(), 2u);
   EXPECT_EQ(foresight[0], (std::vector<std::string>{"seed", "run.max_displacement", "load_fraction", "step", "load_N",
-                                                    "particles", "positives", "auc_eps_xx", "run"}));
+                                                    "particles", "positives", "positives_macro", "auc_eps_xx",
+                                                    "auc_eps_1", "auc_eps_xx_macro", "auc_eps_1_macro", "run"}));
   EXPECT_EQ(foresight[1][2], "0.7");
   const nlohmann::json summary = nlohmann::json::parse(readTextFile(run / "summary.json"));
   EXPECT_GE(std::abs(std::stod(foresight[1][4])), 0.7 * std::abs(summary["peak_load_N"].get<double>()));
   EXPECT_LE(std::stoll(foresight[1][3]), summary["steps"].get<long long>());
-  const double auc = std::stod(foresight[1][7]);
-  EXPECT_TRUE(auc >= 0.0 && auc <= 1.0) << auc;
+  for (std::size_t column = 8; column <= 11; ++column) {
+    const double auc = std::stod(foresight[1][column]);
+    EXPECT_TRUE(auc >= 0.0 && auc <= 1.0) << foresight[0][column] << " = " << auc;
+  }
   EXPECT_GT(std::stoi(foresight[1][5]), 0) << "particles with an RVE strain";
+  // The macro-crack's particles are among those next to any broken bar.
+  EXPECT_GT(std::stoi(foresight[1][7]), 0);
+  EXPECT_LE(std::stoi(foresight[1][7]), std::stoi(foresight[1][6]));
 
   // The pictures (when /usr/bin/python3 has matplotlib).
   if (testing::pythonHas("matplotlib, numpy")) {

@@ -106,16 +106,24 @@ void recordRealisation(const fs::path& ensembleDir, EnsemblePlan& plan, std::siz
 
 namespace {
 
-// The crack-probability map of the completed realisations of one swept value, on a grid over the
-// bounding box of that value's specimen outline (the width x height rectangle without one).
-CrackProbabilityMap sweepValueCrackMap(const EnsembleRequest& request, const EnsemblePlan& plan,
-                                       std::span<const RealisationRecord> finished, const std::string& value,
-                                       double cellSize) {
-  std::vector<fs::path> runs;
-  for (const RealisationRecord& r : finished) {
-    if (r.sweepValue == value && r.status == kRunDone) runs.push_back(realisationDirectory(request.out, r));
-  }
+// The crack-probability map and the crack scatter of the completed realisations of one swept
+// value, on a grid over the bounding box of that value's specimen outline (the width x height
+// rectangle without one).
+struct SweepValueCracks {
   CrackProbabilityMap map;
+  CrackScatter scatter;
+};
+
+SweepValueCracks sweepValueCracks(const EnsembleRequest& request, const EnsemblePlan& plan,
+                                  std::span<const RealisationRecord> finished, const std::string& value, double cellSize) {
+  std::vector<fs::path> runs;
+  std::vector<std::string> names;
+  for (const RealisationRecord& r : finished) {
+    if (r.sweepValue != value || r.status != kRunDone) continue;
+    runs.push_back(realisationDirectory(request.out, r));
+    names.push_back(r.runName);
+  }
+  SweepValueCracks cracks;
   try {
     const SimulationParameters p = loadConfig(request.config, sweepValueOverrides(plan, value, request.overrides));
     double x0 = 0.0, y0 = 0.0, x1 = p.specimen.width, y1 = p.specimen.height;
@@ -126,11 +134,14 @@ CrackProbabilityMap sweepValueCrackMap(const EnsembleRequest& request, const Ens
         x0 = std::min(x0, v.x), x1 = std::max(x1, v.x), y0 = std::min(y0, v.y), y1 = std::max(y1, v.y);
       }
     }
-    if (!runs.empty()) map = crackProbability(runs, x0, y0, x1 - x0, y1 - y0, cellSize);
+    if (!runs.empty()) {
+      cracks.map = crackProbability(runs, x0, y0, x1 - x0, y1 - y0, cellSize);
+      cracks.scatter = crackScatter(runs, names, x0, y0, cellSize);
+    }
   } catch (const ConfigError&) {
     // An invalid swept value: its realisations failed with status 2; its map stays empty.
   }
-  return map;
+  return cracks;
 }
 
 }  // namespace
@@ -141,12 +152,16 @@ EnsembleAggregates aggregateEnsemble(const EnsembleRequest& request, const Ensem
       request.cellSize > 0.0 ? request.cellSize : loadConfig(request.config, request.overrides).specimen.particleSize;
   const std::vector<RealisationRecord> finished = finishedRealisations(plan);
   writeFileAtomically(dir / "realisations.csv", realisationsCsv(finished, plan.sweepKey));
-  writeFileAtomically(dir / "statistics.csv", statisticsCsv(finished, plan.sweepKey, plan.sweepValues));
   std::vector<CrackProbabilityMap> maps;
+  std::vector<CrackScatter> scatter;
   for (const std::string& value : plan.sweepValues) {
-    maps.push_back(sweepValueCrackMap(request, plan, finished, value, cellSize));
+    SweepValueCracks cracks = sweepValueCracks(request, plan, finished, value, cellSize);
+    maps.push_back(std::move(cracks.map));
+    scatter.push_back(std::move(cracks.scatter));
   }
+  writeFileAtomically(dir / "statistics.csv", statisticsCsv(finished, plan.sweepKey, plan.sweepValues, scatter));
   writeFileAtomically(dir / "crack_probability.csv", crackProbabilityCsv(maps, plan.sweepKey, plan.sweepValues));
+  writeFileAtomically(dir / "crack_distances.csv", crackDistancesCsv(scatter, plan.sweepKey, plan.sweepValues));
   EnsembleAggregates aggregates;
   if (request.foresightLoad > 0.0) aggregates.foresight = writeForesightTables(dir, plan, finished);
   return aggregates;

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "polycrack/io/reports/ensemble_results.hpp"
+#include "polycrack/run/ensemble_foresight.hpp"
 #include "polycrack/run/ensemble_plan.hpp"
 #include "polycrack/run/run_request.hpp"
 
@@ -76,12 +77,14 @@ std::vector<RealisationRecord> finishedRealisations(const EnsemblePlan& plan);
 
 struct EnsembleAggregates {
   // With a foresight load: per swept value (in plan order), the AUCs of its completed realisations.
-  std::vector<SampleStatistics> foresight;
+  std::vector<ForesightStatistics> foresight;
 };
 
 // Writes the aggregates of the realisations that have a status into DIR: realisations.csv,
-// statistics.csv, crack_probability.csv (a grid over the specimen's bounding box of each swept
-// value; empty for a value the config refuses), and with a foresight load foresight.csv and
+// statistics.csv (with the crack scatter of each swept value), crack_probability.csv (a grid over
+// the specimen's bounding box of each swept value; empty for a value the config refuses),
+// crack_distances.csv (the pattern distance of every pair of completed realisations of the same
+// swept value, on the same grid), and with a foresight load foresight.csv and
 // foresight_statistics.csv. Throws ConfigError when the config with the request's overrides is
 // invalid (prepareEnsemble refuses it first), and what the writers throw.
 EnsembleAggregates aggregateEnsemble(const EnsembleRequest& request, const EnsemblePlan& plan);

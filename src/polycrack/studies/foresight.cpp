@@ -8,8 +8,30 @@
 
 namespace polycrack {
 
+double largestPrincipalStrain(double strainXx, double strainYy, double strainXy) {
+  const double mean = 0.5 * (strainXx + strainYy);
+  const double halfDifference = 0.5 * (strainXx - strainYy);
+  return mean + std::hypot(halfDifference, strainXy);
+}
+
+namespace {
+
+// 1 for both particles of each listed bond (indices beyond the bonds are ignored).
+std::vector<std::uint8_t> particlesOfBonds(const System& system, std::span<const std::uint32_t> bonds) {
+  std::vector<std::uint8_t> marked(system.particleCount(), 0);
+  for (const std::uint32_t b : bonds) {
+    if (b >= system.bonds.size()) continue;
+    marked[system.bonds.first[b]] = 1;
+    marked[system.bonds.second[b]] = 1;
+  }
+  return marked;
+}
+
+}  // namespace
+
 ForesightResult foresightStudy(const SimulationParameters& parameters, const Specimen& specimen, double peakLoad,
-                               double loadFraction, std::span<const std::uint32_t> brokenBonds) {
+                               double loadFraction, std::span<const std::uint32_t> brokenBonds,
+                               std::span<const std::uint32_t> macroCrackBonds) {
   ForesightResult result;
   result.loadFraction = loadFraction;
   LabTest test(parameters, specimen);
@@ -24,12 +46,8 @@ ForesightResult foresightStudy(const SimulationParameters& parameters, const Spe
   result.load = test.series().last(channel::kLoad);
 
   const System& system = test.system();
-  std::vector<std::uint8_t> nextToCrack(system.particleCount(), 0);
-  for (const std::uint32_t b : brokenBonds) {
-    if (b >= system.bonds.size()) continue;
-    nextToCrack[system.bonds.first[b]] = 1;
-    nextToCrack[system.bonds.second[b]] = 1;
-  }
+  const std::vector<std::uint8_t> nextToCrack = particlesOfBonds(system, brokenBonds);
+  const std::vector<std::uint8_t> onMacroCrack = particlesOfBonds(system, macroCrackBonds);
   // Particles with a bar broken already at this row are cracked, not foreseen: left out.
   std::vector<std::uint8_t> crackedAlready(system.particleCount(), 0);
   for (std::size_t b = 0; b < system.bonds.size(); ++b) {
@@ -38,16 +56,24 @@ ForesightResult foresightStudy(const SimulationParameters& parameters, const Spe
     crackedAlready[system.bonds.second[b]] = 1;
   }
   const RveFields& fields = test.fields();
-  std::vector<double> scores;
-  std::vector<std::uint8_t> labels;
+  std::vector<double> lateral, principal;
+  std::vector<std::uint8_t> labels, macroLabels;
   for (std::uint32_t p = 0; p < fields.size(); ++p) {
     if (!fields.hasValue(p) || !std::isfinite(fields.strainXx[p]) || crackedAlready[p] != 0) continue;
-    scores.push_back(fields.strainXx[p]);
+    lateral.push_back(fields.strainXx[p]);
+    principal.push_back(largestPrincipalStrain(fields.strainXx[p], fields.strainYy[p], fields.strainXy[p]));
     labels.push_back(nextToCrack[p]);
+    macroLabels.push_back(onMacroCrack[p]);
     result.positives += nextToCrack[p];
+    result.positivesMacro += onMacroCrack[p];
   }
-  result.particles = scores.size();
-  result.auc = rocAuc(scores, labels);
+  result.particles = lateral.size();
+  result.auc = rocAuc(lateral, labels);
+  result.aucPrincipal = rocAuc(principal, labels);
+  if (!macroCrackBonds.empty()) {
+    result.aucMacro = rocAuc(lateral, macroLabels);
+    result.aucPrincipalMacro = rocAuc(principal, macroLabels);
+  }
   return result;
 }
 

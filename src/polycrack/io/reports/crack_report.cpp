@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include "polycrack/experiments/channels.hpp"
@@ -65,6 +66,36 @@ void writeCrackFaces(const std::filesystem::path& file, const CrackAnalysis& ana
   table.writeAtomically(file);
 }
 
+CrackFaceTable readCrackFaces(const std::filesystem::path& file) {
+  const CsvTable table = readCsvTable(file);
+  const auto column = [&](const char* name) {
+    const std::size_t c = table.columnIndex(name);
+    if (c == table.columnCount()) throw std::runtime_error(file.string() + " has no column " + name);
+    return c;
+  };
+  const std::size_t bond = column("bond"), crack = column("crack"), first = column("first"), second = column("second"),
+                    x0 = column("x0_m"), y0 = column("y0_m"), x1 = column("x1_m"), y1 = column("y1_m"),
+                    opening = column("opening_m"), sliding = column("sliding_m"), time = column("birth_time_s"),
+                    load = column("birth_load_N");
+  CrackFaceTable out;
+  out.faces.resize(table.rowCount());
+  out.crack.resize(table.rowCount());
+  for (std::size_t r = 0; r < table.rowCount(); ++r) {
+    CrackFace& f = out.faces[r];
+    f.bond = static_cast<std::uint32_t>(table.value(r, bond));
+    f.first = static_cast<std::uint32_t>(table.value(r, first));
+    f.second = static_cast<std::uint32_t>(table.value(r, second));
+    f.start = {table.value(r, x0), table.value(r, y0)};
+    f.end = {table.value(r, x1), table.value(r, y1)};
+    f.opening = table.value(r, opening);
+    f.sliding = table.value(r, sliding);
+    f.birthTime = table.value(r, time);
+    f.birthLoad = table.value(r, load);
+    out.crack[r] = static_cast<std::uint32_t>(table.value(r, crack));
+  }
+  return out;
+}
+
 void addCrackSummary(const CrackAnalysis& analysis, nlohmann::json* summary) {
   const CrackPattern& pattern = analysis.pattern;
   double total = 0.0, maxOpening = -INFINITY;
@@ -74,6 +105,7 @@ void addCrackSummary(const CrackAnalysis& analysis, nlohmann::json* summary) {
   }
   nlohmann::json& j = *summary;
   j["cracks"] = pattern.cracks.size();
+  j["largest_crack"] = pattern.cracks.empty() ? nlohmann::json(nullptr) : nlohmann::json(pattern.largest);
   j["crack_length_m"] = total;
   j["largest_crack_length_m"] = pattern.cracks.empty() ? 0.0 : pattern.cracks[pattern.largest].length;
   if (analysis.faces.empty()) {

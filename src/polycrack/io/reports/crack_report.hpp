@@ -1,6 +1,7 @@
 #pragma once
 // The crack analysis of a run (docs/cracks.md) as outputs: cracks.csv, one row per crack at the
 // end, and the crack keys of summary.json. Names are a contract (issue 19).
+#include <cstdint>
 #include <filesystem>
 #include <vector>
 
@@ -39,7 +40,17 @@ void writeCracks(const std::filesystem::path& file, const CrackAnalysis& analysi
 // needs from a run directory.
 void writeCrackFaces(const std::filesystem::path& file, const CrackAnalysis& analysis);
 
-// The summary keys: cracks (count), crack_length_m (all faces), largest_crack_length_m,
+// crack_faces.csv read back (an ensemble's pattern distances, the foresight's macro-crack label):
+// the faces with bond, first, second, start, end, opening, sliding, birth time and load (the
+// reference geometry is not in the file: referenceStart/End stay 0), and per face its crack id.
+// Throws std::runtime_error when the file is missing or lacks a column.
+struct CrackFaceTable {
+  std::vector<CrackFace> faces;
+  std::vector<std::uint32_t> crack;  // per face
+};
+CrackFaceTable readCrackFaces(const std::filesystem::path& file);
+
+// The summary keys: cracks (count), largest_crack (its id; null without cracks), crack_length_m (all faces), largest_crack_length_m,
 // crack_orientation_deg (the length-weighted axial mean over all faces, [0, 90]; null without
 // faces), max_opening_m (the largest face opening; null without faces), failure_mode.
 void addCrackSummary(const CrackAnalysis& analysis, nlohmann::json* summary);

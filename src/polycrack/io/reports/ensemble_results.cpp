@@ -4,13 +4,16 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <fstream>
 #include <set>
 
 #include <nlohmann/json.hpp>
 
+#include "polycrack/analysis/crack_pattern_distance.hpp"
 #include "polycrack/io/formats/csv_writer.hpp"
 #include "polycrack/io/formats/number_format.hpp"
+#include "polycrack/io/reports/crack_report.hpp"
 #include "polycrack/io/reports/plot_process.hpp"
 
 namespace polycrack {
@@ -77,8 +80,54 @@ SampleStatistics sampleStatistics(std::span<const double> values) {
   return s;
 }
 
+CrackScatter crackScatter(std::span<const fs::path> runDirs, std::span<const std::string> runNames, double originX,
+                          double originY, double cellSize) {
+  std::vector<std::vector<CrackFace>> patterns;
+  std::vector<std::string> names;
+  for (std::size_t r = 0; r < runDirs.size(); ++r) {
+    try {
+      patterns.push_back(readCrackFaces(runDirs[r] / "crack_faces.csv").faces);
+      names.push_back(runNames[r]);
+    } catch (const std::exception&) {
+      // No crack analysis in this run directory: left out.
+    }
+  }
+  CrackScatter scatter;
+  std::vector<double> distances, overlaps;
+  for (std::size_t a = 0; a < patterns.size(); ++a) {
+    for (std::size_t b = a + 1; b < patterns.size(); ++b) {
+      CrackPairDistance pair{names[a], names[b], meanFaceDistance(patterns[a], patterns[b]),
+                             crackedCellOverlap(patterns[a], patterns[b], {originX, originY}, cellSize)};
+      if (std::isfinite(pair.distance)) distances.push_back(pair.distance);
+      overlaps.push_back(pair.overlap);
+      scatter.pairs.push_back(std::move(pair));
+    }
+  }
+  scatter.distance = sampleStatistics(distances);
+  scatter.overlap = sampleStatistics(overlaps);
+  return scatter;
+}
+
+std::string crackDistancesCsv(std::span<const CrackScatter> scatter, std::string_view sweepKey,
+                              std::span<const std::string> sweepValues) {
+  std::string text;
+  if (!sweepKey.empty()) text.append(sweepKey).append(",");
+  text += "run_a,run_b,crack_distance_m,crack_overlap\n";
+  for (std::size_t v = 0; v < scatter.size(); ++v) {
+    for (const CrackPairDistance& pair : scatter[v].pairs) {
+      if (!sweepKey.empty()) text += sweepValues[v] + ",";
+      text += pair.runA + "," + pair.runB + ",";
+      appendRoundTrip(text, pair.distance);
+      text += ',';
+      appendRoundTrip(text, pair.overlap);
+      text += '\n';
+    }
+  }
+  return text;
+}
+
 std::string statisticsCsv(std::span<const RealisationRecord> records, std::string_view sweepKey,
-                          std::span<const std::string> sweepValues) {
+                          std::span<const std::string> sweepValues, std::span<const CrackScatter> scatter) {
   static const char* const kQuantities[] = {"peak_stress_Pa", "strain_at_peak", "broken_bars_final"};
   std::string text;
   if (!sweepKey.empty()) text.append(sweepKey).append(",");
@@ -86,7 +135,12 @@ std::string statisticsCsv(std::span<const RealisationRecord> records, std::strin
   for (const char* q : kQuantities) {
     for (const char* s : {"_mean", "_std", "_cv", "_min", "_max"}) text.append(",").append(q).append(s);
   }
+  text += ",crack_pairs";
+  for (const char* q : {"crack_distance_m", "crack_overlap"}) {
+    for (const char* s : {"_mean", "_std", "_min", "_max"}) text.append(",").append(q).append(s);
+  }
   text += '\n';
+  std::size_t row = 0;
   const std::vector<std::string> noSweep{std::string()};
   for (const std::string& value : sweepKey.empty() ? std::span<const std::string>(noSweep) : sweepValues) {
     std::vector<double> particles, stress, strain, broken;
@@ -112,7 +166,17 @@ std::string statisticsCsv(std::span<const RealisationRecord> records, std::strin
         appendRoundTrip(text, v);
       }
     }
+    const CrackScatter none;
+    const CrackScatter& crack = row < scatter.size() ? scatter[row] : none;
+    text += "," + std::to_string(crack.pairs.size());
+    for (const SampleStatistics* s : {&crack.distance, &crack.overlap}) {
+      for (const double v : {s->mean, s->standardDeviation, s->min, s->max}) {
+        text += ',';
+        appendRoundTrip(text, v);
+      }
+    }
     text += '\n';
+    ++row;
   }
   return text;
 }

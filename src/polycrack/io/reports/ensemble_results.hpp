@@ -57,11 +57,38 @@ struct SampleStatistics {
 };
 SampleStatistics sampleStatistics(std::span<const double> values);
 
+// How the crack patterns of the completed realisations of one swept value scatter (issue 19, the
+// paper's first question; docs/ensembles.md "Crack scatter"): for every pair of them, the
+// symmetric mean face distance [m] (analysis/crack_pattern_distance meanFaceDistance: from each
+// face midpoint to the nearest of the other pattern, length-weighted, both ways averaged; NaN when
+// a pattern has no face) and the overlap of their cracked cells (crackedCellOverlap: Jaccard index
+// on the grid of the crack-probability map), from each run's crack_faces.csv at the end.
+struct CrackPairDistance {
+  std::string runA, runB;  // run names (directories under runs/), A before B in plan order
+  double distance = kNotAvailable;  // [m]
+  double overlap = kNotAvailable;   // [-], [0, 1]
+};
+struct CrackScatter {
+  std::vector<CrackPairDistance> pairs;
+  SampleStatistics distance;  // over the pairs with a finite distance
+  SampleStatistics overlap;   // over every pair
+};
+// `runDirs` and `runNames` in plan order; a run without a readable crack_faces.csv (a run
+// directory of a version before the crack analysis) is left out of every pair. The grid: square
+// cells of `cellSize` [m] anchored at `origin` [m].
+CrackScatter crackScatter(std::span<const std::filesystem::path> runDirs, std::span<const std::string> runNames,
+                          double originX, double originY, double cellSize);
+// crack_distances.csv: one row per pair: [<sweep key>,]run_a,run_b,crack_distance_m,crack_overlap.
+std::string crackDistancesCsv(std::span<const CrackScatter> scatter, std::string_view sweepKey,
+                              std::span<const std::string> sweepValues);
+
 // statistics.csv, one row per swept value (in the order given; one row "" without a sweep), over
 // the realisations with status 0: [<sweep key>,]realisations,failed,particles_mean, then for
-// peak_stress_Pa, strain_at_peak, broken_bars_final each _mean,_std,_cv,_min,_max.
+// peak_stress_Pa, strain_at_peak, broken_bars_final each _mean,_std,_cv,_min,_max, then
+// crack_pairs and crack_distance_m_mean,_std,_min,_max, crack_overlap_mean,_std,_min,_max from
+// `scatter` (one per swept value, in the same order; NaN and 0 pairs where it is shorter).
 std::string statisticsCsv(std::span<const RealisationRecord> records, std::string_view sweepKey,
-                          std::span<const std::string> sweepValues);
+                          std::span<const std::string> sweepValues, std::span<const CrackScatter> scatter = {});
 
 // The crack-probability map of a set of runs on a grid of square cells of `cellSize` [m] over the
 // box [x0, x0 + width] x [y0, y0 + height]: fraction[iy * nx + ix] = (number of runs whose
