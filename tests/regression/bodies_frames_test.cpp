@@ -25,70 +25,27 @@
 #include "polycrack/specimen/generator.hpp"
 #include "support/process.hpp"
 #include "support/temp_dir.hpp"
+#include "support/vtp_read.hpp"
 
 namespace polycrack {
 namespace {
 namespace fs = std::filesystem;
 
-// RFC 4648 base64 without line breaks, as the VTK writer encodes inline binary data.
-std::vector<unsigned char> decodeBase64(const std::string& text) {
-  std::vector<unsigned char> bytes;
-  std::uint32_t buffer = 0;
-  int bits = 0;
-  for (char c : text) {
-    int v = -1;
-    if (c >= 'A' && c <= 'Z') v = c - 'A';
-    else if (c >= 'a' && c <= 'z') v = c - 'a' + 26;
-    else if (c >= '0' && c <= '9') v = c - '0' + 52;
-    else if (c == '+') v = 62;
-    else if (c == '/') v = 63;
-    if (v < 0) continue;  // padding, white space
-    buffer = (buffer << 6) | static_cast<std::uint32_t>(v);
-    bits += 6;
-    if (bits >= 8) {
-      bits -= 8;
-      bytes.push_back(static_cast<unsigned char>((buffer >> bits) & 0xff));
-    }
-  }
-  return bytes;
-}
-
-// The values of the binary DataArray named `name` in a .vtp (UInt64 byte count, then the values).
-template <class T>
-std::vector<T> dataArray(const std::string& vtp, const std::string& name) {
-  const std::size_t tag = vtp.find("Name=\"" + name + "\"");
-  if (tag == std::string::npos) {
-    ADD_FAILURE() << "no array " << name;
-    return {};
-  }
-  const std::size_t begin = vtp.find('>', tag) + 1, end = vtp.find("</DataArray>", begin);
-  const std::vector<unsigned char> bytes = decodeBase64(vtp.substr(begin, end - begin));
-  std::uint64_t byteCount = 0;
-  std::memcpy(&byteCount, bytes.data(), sizeof byteCount);
-  EXPECT_EQ(byteCount + sizeof byteCount, bytes.size()) << name;
-  std::vector<T> values(byteCount / sizeof(T));
-  std::memcpy(values.data(), bytes.data() + sizeof byteCount, byteCount);
-  return values;
-}
-
-std::size_t attribute(const std::string& vtp, const std::string& name) {
-  const std::size_t at = vtp.find(name + "=\"");
-  EXPECT_NE(at, std::string::npos) << name;
-  return std::stoul(vtp.substr(at + name.size() + 2));
-}
+using testing::vtpAttribute;
+using testing::vtpDataArray;
 
 // The bodies' file against the rig's bodies: polygons, vertices, cell data.
 void expectBodiesFile(const fs::path& file, const std::vector<Body>& bodies) {
   const std::string vtp = testing::readTextFile(file);
   ASSERT_FALSE(vtp.empty()) << file;
-  ASSERT_EQ(attribute(vtp, "NumberOfPolys"), bodies.size()) << "one polygon per body";
-  const std::vector<double> points = dataArray<double>(vtp, "Points");
-  const std::vector<std::int64_t> connectivity = dataArray<std::int64_t>(vtp, "connectivity");
-  const std::vector<std::int64_t> offsets = dataArray<std::int64_t>(vtp, "offsets");
-  const std::vector<std::int64_t> index = dataArray<std::int64_t>(vtp, "body");
-  const std::vector<double> axial = dataArray<double>(vtp, "axial_force");
-  const std::vector<double> reaction = dataArray<double>(vtp, "reaction");
-  const std::vector<double> displacement = dataArray<double>(vtp, "displacement");
+  ASSERT_EQ(vtpAttribute(vtp, "NumberOfPolys"), bodies.size()) << "one polygon per body";
+  const std::vector<double> points = vtpDataArray<double>(vtp, "Points");
+  const std::vector<std::int64_t> connectivity = vtpDataArray<std::int64_t>(vtp, "connectivity");
+  const std::vector<std::int64_t> offsets = vtpDataArray<std::int64_t>(vtp, "offsets");
+  const std::vector<std::int64_t> index = vtpDataArray<std::int64_t>(vtp, "body");
+  const std::vector<double> axial = vtpDataArray<double>(vtp, "axial_force");
+  const std::vector<double> reaction = vtpDataArray<double>(vtp, "reaction");
+  const std::vector<double> displacement = vtpDataArray<double>(vtp, "displacement");
   ASSERT_EQ(offsets.size(), bodies.size());
   ASSERT_EQ(index.size(), bodies.size());
   std::size_t first = 0;
@@ -143,7 +100,7 @@ TEST_P(BodiesInOutputs, FramesAndPicturesHoldEveryBody) {
   expectBodiesFile(dir / "vtk" / name, s.bodies);
   const std::string pvd = testing::readTextFile(dir / "vtk" / "run.pvd");
   EXPECT_NE(pvd.find(std::string("part=\"2\" file=\"") + name + "\""), std::string::npos) << pvd;
-  ASSERT_EQ(visuals.frames().size(), 3u) << "particles, bars and bodies";
+  ASSERT_EQ(visuals.frames().size(), 4u) << "particles, bars, bodies and cracks";
 
   // The pictures: every body drawn, clipped to the window, inside the layout's world box.
   PictureScene scene;

@@ -243,6 +243,36 @@ void writeBodiesVtp(const std::filesystem::path& file, PolygonList polygons, std
   out.finish();
 }
 
+void writeCrackFacesVtp(const std::filesystem::path& file, std::span<const Vec2> start, std::span<const Vec2> end,
+                        std::span<const std::int64_t> bond, std::span<const std::int64_t> crackId,
+                        std::span<const CellField> fields, const VtkOptions& options) {
+  const std::size_t faceCount = start.size();
+  if (end.size() != faceCount || bond.size() != faceCount || crackId.size() != faceCount) {
+    throw std::invalid_argument("VTK crack faces: start, end, bond and crack id must have one entry per face");
+  }
+  std::vector<double> xyz;
+  xyz.reserve(6 * faceCount);
+  std::vector<std::int64_t> connectivity, offsets;
+  connectivity.reserve(2 * faceCount);
+  offsets.reserve(faceCount);
+  for (std::size_t f = 0; f < faceCount; ++f) {
+    xyz.insert(xyz.end(), {start[f].x, start[f].y, 0.0, end[f].x, end[f].y, 0.0});
+    connectivity.push_back(static_cast<std::int64_t>(2 * f));
+    connectivity.push_back(static_cast<std::int64_t>(2 * f + 1));
+    offsets.push_back(static_cast<std::int64_t>(connectivity.size()));
+  }
+  VtpStream out(file, options);
+  out.begin(2 * faceCount, faceCount, 0);
+  out.points(xyz);
+  out.cells("Lines", connectivity, offsets);
+  out.beginCellData();
+  out.dataArray<std::int64_t>("bond", 1, bond);
+  out.dataArray<std::int64_t>("crack_id", 1, crackId);
+  for (const CellField& field : fields) out.field(field, faceCount);
+  out.endCellData();
+  out.finish();
+}
+
 void writeSpecimenVtp(const std::filesystem::path& file, PolygonList polygons,
                       std::span<const Vec2> centroids, std::span<const std::uint32_t> firstParticle,
                       std::span<const std::uint32_t> secondParticle, const VtkOptions& options) {

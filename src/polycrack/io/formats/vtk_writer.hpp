@@ -2,7 +2,8 @@
 // VTK XML PolyData (.vtp) frames for ParaView, from plain arrays (no dependency on the engine):
 //  - particles as polygons (one cell per particle) with named cell fields;
 //  - bars as lines between particle centroids (one cell per bar) with `broken` and named fields;
-//  - the rig's bodies as polygons (one cell per body) with their indices, names and named fields.
+//  - the rig's bodies as polygons (one cell per body) with their indices, names and named fields;
+//  - crack faces as line segments (one cell per face) with their bond, crack id and named fields.
 // Files are written through AtomicFileWriter (never half-written in place).
 #include <cstdint>
 #include <filesystem>
@@ -53,6 +54,14 @@ void writeBarsVtp(const std::filesystem::path& file, std::span<const Vec2> centr
 void writeBodiesVtp(const std::filesystem::path& file, PolygonList polygons, std::span<const std::int64_t> bodyIndex,
                     std::span<const std::string> names, std::span<const CellField> fields,
                     const VtkOptions& options = {});
+
+// Crack faces (analysis/crack_faces.hpp), one line cell per face from start[f] to end[f] (its own
+// two points, 2f and 2f + 1, z = 0) [m]. Cell data: `bond` (Int64, the broken bond's index),
+// `crack_id` (Int64) and the fields. No faces: an empty but valid file (0 points, 0 lines, every
+// array present and empty), so that a time series has the part at every frame.
+void writeCrackFacesVtp(const std::filesystem::path& file, std::span<const Vec2> start, std::span<const Vec2> end,
+                        std::span<const std::int64_t> bond, std::span<const std::int64_t> crackId,
+                        std::span<const CellField> fields, const VtkOptions& options = {});
 
 // The specimen in one file: the particles as polygons and the bars as lines between the
 // particle centroids (points after the polygons' vertices). Cell data, over all cells (VTK

@@ -55,12 +55,13 @@ void writeCracks(const std::filesystem::path& file, const CrackAnalysis& analysi
 
 void writeCrackFaces(const std::filesystem::path& file, const CrackAnalysis& analysis) {
   CsvTable table({"bond", "crack", "first", "second", "x0_m", "y0_m", "x1_m", "y1_m", "length_m", "opening_m",
-                  "sliding_m", "birth_time_s", "birth_load_N"});
+                  "sliding_m", "birth_time_s", "birth_load_N", "reference_length_m"});
   for (std::size_t f = 0; f < analysis.faces.size(); ++f) {
     const CrackFace& face = analysis.faces[f];
     table.addRow({static_cast<double>(face.bond), static_cast<double>(analysis.pattern.crackOfFace[f]),
                   static_cast<double>(face.first), static_cast<double>(face.second), face.start.x, face.start.y,
-                  face.end.x, face.end.y, face.length(), face.opening, face.sliding, face.birthTime, face.birthLoad});
+                  face.end.x, face.end.y, face.length(), face.opening, face.sliding, face.birthTime, face.birthLoad,
+                  face.referenceLength});
   }
   table.writeAtomically(file);
 }

@@ -34,9 +34,10 @@ void writeCracks(const std::filesystem::path& file, const CrackAnalysis& analysi
 
 // crack_faces.csv: one row per face (broken bond), in bond order: bond, crack (its id), first,
 // second (the particles), x0_m, y0_m, x1_m, y1_m (the current end points, particle `first` on
-// the left of 0 -> 1), length_m, opening_m, sliding_m, birth_time_s, birth_load_N. What the
-// crack map, a rose diagram or the distance between two runs' patterns (meanFaceDistance)
-// needs from a run directory.
+// the left of 0 -> 1), length_m, opening_m, sliding_m, birth_time_s, birth_load_N,
+// reference_length_m (the face's length at the start, the bond's h: the crack length a break
+// adds, for the total crack length against the load). What the crack map, a rose diagram or the
+// distance between two runs' patterns (meanFaceDistance) needs from a run directory.
 void writeCrackFaces(const std::filesystem::path& file, const CrackAnalysis& analysis);
 
 // The summary keys: cracks (count), crack_length_m (all faces), largest_crack_length_m,

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "polycrack/analysis/crack_faces.hpp"
+#include "polycrack/analysis/cracks.hpp"
 #include "polycrack/io/reports/picture.hpp"
 #include "polycrack/io/reports/plot_process.hpp"
 #include "polycrack/io/formats/vtk_writer.hpp"
@@ -42,6 +44,34 @@ void writeBodiesFrame(const fs::path& file, const std::vector<Body>& bodies, con
   const CellField fields[] = {{"axial_force", 1, axialForce}, {"reaction", 2, reaction},
                               {"displacement", 2, displacement}, {"velocity", 2, velocity}};
   writeBodiesVtp(file, polygons, index, names, fields, options);
+}
+
+// The crack faces of the current state, one line each, with their crack ids (run_visuals.hpp).
+void writeCracksFrame(const fs::path& file, const System& s, double particleSize, const VtkOptions& options) {
+  const std::vector<CrackFace> faces = crackFaces(s);
+  CrackOptions crackOptions;
+  crackOptions.particleSize = particleSize;
+  const CrackPattern pattern = findCracks(faces, crackOptions);
+  const std::size_t n = faces.size();
+  std::vector<Vec2> start(n), end(n);
+  std::vector<std::int64_t> bond(n), crack(n);
+  std::vector<double> opening(n), sliding(n), birthTime(n), length(n), referenceLength(n);
+  for (std::size_t f = 0; f < n; ++f) {
+    const CrackFace& face = faces[f];
+    start[f] = face.start;
+    end[f] = face.end;
+    bond[f] = face.bond;
+    crack[f] = pattern.crackOfFace[f];
+    opening[f] = face.opening;
+    sliding[f] = face.sliding;
+    birthTime[f] = face.birthTime;
+    length[f] = face.length();
+    referenceLength[f] = face.referenceLength;
+  }
+  const CellField fields[] = {{"opening_m", 1, opening},          {"sliding_m", 1, sliding},
+                              {"birth_time_s", 1, birthTime},     {"length_m", 1, length},
+                              {"reference_length_m", 1, referenceLength}};
+  writeCrackFacesVtp(file, start, end, bond, crack, fields, options);
 }
 
 // The 98th percentile of |value| over the finite values (0 when there is none): the half range
@@ -90,7 +120,8 @@ RunVisuals::RunVisuals(fs::path dir, const Specimen& specimen, const SimulationP
       collection_(dir_ / "vtk" / "run.pvd"),
       outline_(specimen.outline),
       bodyWindow_(bodyWindowAround(specimen.outline)),
-      rveRadius_(rveRadius(parameters)) {}
+      rveRadius_(rveRadius(parameters)),
+      particleSize_(parameters.specimen.particleSize) {}
 
 void RunVisuals::writeSpecimen(const System& s) {
   writeSpecimenVtp(dir_ / "vtk" / "specimen.vtp", s.worldPolygon, s.position, s.bonds.first, s.bonds.second);
@@ -116,6 +147,7 @@ void RunVisuals::writeFrame(const System& s, double time_s, const std::string& t
   const std::string particles = std::string("particles_") + name + ".vtp";
   const std::string bars = std::string("bars_") + name + ".vtp";
   const std::string bodies = std::string("bodies_") + name + ".vtp";
+  const std::string cracks = std::string("cracks_") + name + ".vtp";
   const std::uint32_t n = s.particleCount();
   std::vector<double> velocity(2 * n), displacement(2 * n), rotation(n);
   for (std::uint32_t i = 0; i < n; ++i) {
@@ -140,9 +172,11 @@ void RunVisuals::writeFrame(const System& s, double time_s, const std::string& t
   const CellField barFields[] = {{"strain", 1, s.bonds.strain}};
   writeBarsVtp(dir_ / "vtk" / bars, s.position, s.bonds.first, s.bonds.second, s.bonds.broken, barFields, options);
   writeBodiesFrame(dir_ / "vtk" / bodies, s.bodies, options);
+  writeCracksFrame(dir_ / "vtk" / cracks, s, particleSize_, options);
   collection_.add(time_s, particles, 0);
   collection_.add(time_s, bars, 1);
   collection_.add(time_s, bodies, 2);
+  collection_.add(time_s, cracks, 3);
 }
 
 void RunVisuals::writeCrackPicture(const System& s, const StateSnapshot& snap, const std::string& file,

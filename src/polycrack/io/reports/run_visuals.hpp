@@ -2,10 +2,10 @@
 // The ParaView files and pictures of a run directory (names are a contract, issues 3 and 4):
 //   vtk/specimen.vtp                               the specimen as generated (particles + bars)
 //   vtk/bodies_initial.vtp                         the rig's bodies as assembled (when it has any)
-//   vtk/particles_NNNNNNNNN.vtp, vtk/bars_NNNNNNNNN.vtp, vtk/bodies_NNNNNNNNN.vtp
-//                                                  frames (NNNNNNNNN the step, or `final`),
+//   vtk/particles_NNNNNNNNN.vtp, vtk/bars_NNNNNNNNN.vtp, vtk/bodies_NNNNNNNNN.vtp,
+//   vtk/cracks_NNNNNNNNN.vtp                       frames (NNNNNNNNN the step, or `final`),
 //                                                  collected over time in vtk/run.pvd as parts
-//                                                  0, 1 and 2
+//                                                  0, 1, 2 and 3
 //   pictures/specimen.png                          particles and bars as generated
 //   pictures/crack_peak.png, crack_post_peak.png, crack_collapse.png   crack patterns
 //   pictures/sigma_yy_peak.png, sigma_yy_post_peak.png, sigma_yy_collapse.png   RVE stress maps
@@ -19,6 +19,11 @@
 // rig; field data `body_name` holds the names), axial_force [N] (compressive positive),
 // reaction [N] (the particles' force on the body), displacement [m] (travel since the start),
 // velocity [m/s].
+// Crack cell fields (one line per crack face, analysis/crack_faces.hpp, as the face stands at the
+// frame; docs/cracks.md): `bond`, `crack_id` (the crack of the frame's own pattern, findCracks:
+// ids in birth order, so at the final frame those of cracks.csv; a crack may take another id
+// at a later frame when cracks join), opening_m, sliding_m [m], birth_time_s [s], length_m and
+// reference_length_m [m]. A frame without broken bonds writes an empty but valid file.
 // The pictures draw the bodies clipped to the specimen's bounding box enlarged by
 // kBodyWindowMargin of its larger side on every side: long platens as bars beside the specimen,
 // lateral platens at its sides, a support or a loading nose of up to that size whole.
@@ -77,6 +82,7 @@ class RunVisuals {
   std::vector<Vec2> outline_;   // the specimen's initial outline, for the RVE analysis
   std::optional<WorldBox> bodyWindow_;  // the pictures' window on the bodies [m]
   double rveRadius_ = 0.0;      // [m]
+  double particleSize_ = 0.0;   // the generator's a [m], for the cracks' join tolerance
   RveAnalysis rve_;             // built at the first frame (it needs the System)
   RveFields frameFields_;
 };
