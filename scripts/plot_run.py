@@ -16,6 +16,17 @@ strain_long, strain_lat, strain_ratio, optional strain_ratio_rve) and RUN_DIR/br
   load_cmod.png          bending: load [kN] against the crack mouth opening [mm] (and the
                          fracture energy of summary.json in the legend)
   damage.png             broken bars against load / peak load and against time (paper Fig. 5)
+  crack_opening.png      the crack faces at the end (crack_faces.csv) as segments coloured by their
+                         opening [um or mm], over the particles at the end (vtk/particles_final.vtp,
+                         else vtk/specimen.vtp) in faint grey
+  crack_rose.png         rose diagrams of the faces' angles to the loading axis (y), length-weighted,
+                         axial (0-180 deg and its mirror), of the faces broken by the peak row and of
+                         all faces at the end, with their axial mean (docs/cracks.md)
+  crack_length_load.png  the total reference length of the faces broken up to each series row against
+                         the row's load [kN] and against load / peak load
+
+The crack pictures need RUN_DIR/crack_faces.csv; a run without crack faces (or a run directory
+from before issue 19) skips them with a note on stderr and still ends with status 0.
 
 Runs with Debian's /usr/bin/python3 (matplotlib, numpy). Each PNG is written to a temporary name
 and renamed into place. Exit status 0 on success, 2 with a one-line message for bad input.
@@ -34,6 +45,8 @@ COMPRESSION_COLUMNS = ["strain_long", "strain_lat", "strain_ratio"]
 TEST_TITLES = {"compression": "compression", "brazilian": "Brazilian splitting", "bending": "three-point bending",
                "tension": "direct tension", "biaxial": "biaxial compression"}
 BREAKS_COLUMNS = ["time_s", "x_m", "y_m", "angle_rad", "load_N"]
+FACE_COLUMNS = ["crack", "x0_m", "y0_m", "x1_m", "y1_m", "length_m", "opening_m", "birth_time_s"]
+ROSE_BIN_DEG = 7.5  # width of a rose diagram's sectors [deg]
 LAB_RATIO_BAND = (0.15, 0.22)  # lateral/longitudinal strain ratio of normal concrete (docs/model.md 8)
 
 
@@ -260,6 +273,209 @@ def plot_damage(plt, series, breaks, peak, peak_load, path):
     plt.close(figure)
 
 
+def read_vtp_polygons(path):
+    """The polygon cells (Polys) of a polycrack .vtp file (io/formats/vtk_writer: inline binary,
+    base64 of a UInt64 byte count and the values, or ascii) as a list of (k, 2) arrays [m]; None
+    when the file is missing or unreadable (the crack map is then drawn without the specimen)."""
+    import base64
+    import xml.etree.ElementTree as ElementTree
+    try:
+        root = ElementTree.parse(path).getroot()
+        order = "<" if root.get("byte_order", "LittleEndian") == "LittleEndian" else ">"
+
+        def values(element):
+            kind = {"Float64": "f8", "Int64": "i8"}[element.get("type")]
+            if element.get("format") == "ascii":
+                return np.array(element.text.split(), dtype=kind)
+            raw = base64.b64decode("".join(element.text.split()))
+            count = int(np.frombuffer(raw[:8], dtype=order + "u8")[0])
+            return np.frombuffer(raw[8:8 + count], dtype=order + kind)
+
+        piece = root.find("PolyData/Piece")
+        points = values(piece.find("Points/DataArray")).reshape(-1, 3)[:, :2]
+        cells = {a.get("Name"): values(a) for a in piece.find("Polys").findall("DataArray")}
+        connectivity, offsets = cells["connectivity"], cells["offsets"]
+        starts = np.concatenate([[0], offsets[:-1]])
+        return [points[connectivity[a:b]] for a, b in zip(starts, offsets)]
+    except (OSError, ElementTree.ParseError, AttributeError, KeyError, TypeError, ValueError):
+        return None
+
+
+def read_faces(run_dir):
+    """crack_faces.csv as columns, or None (with a note on stderr) when the run has no crack faces."""
+    path = os.path.join(run_dir, "crack_faces.csv")
+    if not os.path.isfile(path):
+        print(f"plot_run.py: note: {path} missing (a run from before the crack analysis): "
+              "crack_opening.png, crack_rose.png and crack_length_load.png not drawn", file=sys.stderr)
+        return None
+    faces = read_table(path, FACE_COLUMNS)
+    if faces["length_m"].size == 0:
+        print("plot_run.py: note: no crack faces (no bond broke): crack_opening.png, crack_rose.png and "
+              "crack_length_load.png not drawn", file=sys.stderr)
+        return None
+    return faces
+
+
+def face_angles_deg(faces):
+    """Each face's signed angle to the loading axis y [deg], counter-clockwise positive, in
+    (-90, 90]: the direction (dx, dy) is the axis turned by phi = atan2(-dx, dy), taken modulo 180
+    (a face's direction sign does not matter)."""
+    phi = np.degrees(np.arctan2(-(faces["x1_m"] - faces["x0_m"]), faces["y1_m"] - faces["y0_m"]))
+    phi = np.mod(phi, 180.0)
+    return np.where(phi > 90.0, phi - 180.0, phi)
+
+
+def axial_mean_deg(phi_deg, weights):
+    """Length-weighted axial mean (Mardia & Jupp 2000, 9.3.3; docs/cracks.md): the signed mean in
+    (-90, 90] and the coherence sqrt(C^2 + S^2) / sum w in [0, 1]."""
+    doubled = np.radians(2.0 * phi_deg)
+    c, s = float(np.sum(weights * np.cos(doubled))), float(np.sum(weights * np.sin(doubled)))
+    total = float(np.sum(weights))
+    return np.degrees(np.arctan2(s, c)) / 2.0, (np.hypot(c, s) / total if total > 0.0 else 0.0)
+
+
+def reference_lengths(faces):
+    """The faces' reference lengths [m] (length_m for a crack_faces.csv without that column)."""
+    return faces["reference_length_m"] if "reference_length_m" in faces else faces["length_m"]
+
+
+def plot_crack_opening(plt, faces, run_dir, path):
+    from matplotlib.collections import LineCollection, PolyCollection
+    opening = faces["opening_m"]
+    scale, unit = (1e6, "\u00b5m") if np.nanmax(np.abs(opening)) < 1e-3 else (1e3, "mm")
+    value = opening * scale
+    segments = np.stack([np.column_stack([faces["x0_m"], faces["y0_m"]]),
+                         np.column_stack([faces["x1_m"], faces["y1_m"]])], axis=1) * 1e3  # [mm]
+    figure, axes = plt.subplots(figsize=(6.5, 5.5))
+    polygons = None
+    for name in ("particles_final.vtp", "specimen.vtp"):
+        polygons = read_vtp_polygons(os.path.join(run_dir, "vtk", name))
+        if polygons:
+            axes.add_collection(PolyCollection([p * 1e3 for p in polygons], facecolor="0.95", edgecolor="0.82",
+                                               linewidth=0.3, zorder=1))
+            break
+    finite = value[np.isfinite(value)]
+    high = float(np.percentile(finite, 98)) if finite.size else 1.0
+    low = min(0.0, float(np.min(finite))) if finite.size else 0.0
+    if not high > low:
+        high = low + 1.0
+    order = np.argsort(np.where(np.isfinite(value), value, -np.inf), kind="stable")  # widest on top
+    lines = LineCollection(segments[order], cmap="inferno_r", linewidth=1.6, zorder=2)
+    lines.set_array(value[order])
+    lines.set_clim(low, high)
+    axes.add_collection(lines)
+    from mpl_toolkits.axes_grid1 import make_axes_locatable
+    bar_axes = make_axes_locatable(axes).append_axes("right", size="4%", pad=0.12)
+    bar = figure.colorbar(lines, cax=bar_axes,
+                          extend="max" if float(np.max(finite, initial=low)) > high else "neither")
+    bar.set_label(f"opening [{unit}] (normal jump across the face)")
+    everything = segments.reshape(-1, 2)
+    if polygons:
+        everything = np.concatenate([everything, np.concatenate(polygons) * 1e3])
+    margin = 0.03 * float(np.max(np.ptp(everything, axis=0)))
+    axes.set_xlim(everything[:, 0].min() - margin, everything[:, 0].max() + margin)
+    axes.set_ylim(everything[:, 1].min() - margin, everything[:, 1].max() + margin)
+    axes.set_aspect("equal")
+    axes.set_xlabel("x [mm]")
+    axes.set_ylabel("y [mm] (loading axis)")
+    cracks = int(np.unique(faces["crack"]).size)
+    axes.set_title(f"Crack faces at the end by opening: {opening.size} faces, {cracks} cracks,\n"
+                   f"{np.sum(faces['length_m']) * 1e3:.4g} mm long, largest opening "
+                   f"{np.nanmax(value):.3g} {unit}", fontsize=10)
+    figure.tight_layout()
+    save(figure, path)
+    plt.close(figure)
+
+
+def axial_label(angle):
+    """The tick label of a rose diagram's direction `angle` [deg, 0-360): its axial angle in
+    (-90, 90] (a direction and its opposite are one), 90 written as +-90."""
+    axial = angle if angle < 90 else angle - 180 if angle < 270 else angle - 360
+    return "\u00b190\u00b0" if abs(axial) == 90 else f"{axial}\u00b0"
+
+
+def plot_crack_rose(plt, faces, series, peak, path):
+    phi = face_angles_deg(faces)
+    weight = faces["length_m"]
+    peak_time = series["time_s"][peak]
+    at_peak = faces["birth_time_s"] <= peak_time  # NaN birth times: not at the peak
+    edges = np.arange(0.0, 180.0 + 0.5 * ROSE_BIN_DEG, ROSE_BIN_DEG)
+    panels = [(at_peak, f"at the peak (t = {peak_time * 1e3:.3g} ms, "
+                        f"load {abs(series['load_N'][peak]) / 1e3:.3g} kN)"),
+              (np.ones_like(at_peak), f"at the end (t = {series['time_s'][-1] * 1e3:.3g} ms)")]
+    histograms = []
+    for chosen, _ in panels:
+        folded = np.mod(phi[chosen], 180.0)
+        counts, _ = np.histogram(folded, bins=edges, weights=weight[chosen])
+        total = float(np.sum(weight[chosen]))
+        histograms.append(100.0 * counts / total if total > 0.0 else counts)
+    top = max(float(np.max(h)) for h in histograms) * 1.1 or 1.0
+    figure, axes = plt.subplots(1, 2, figsize=(11, 6.2), subplot_kw={"projection": "polar"})
+    from matplotlib.ticker import MaxNLocator
+    for ax, (chosen, title), histogram in zip(axes, panels, histograms):
+        ax.set_theta_zero_location("N")  # 0 = the loading axis, up as in the specimen
+        ax.set_theta_direction(1)        # counter-clockwise positive, as inclination_deg
+        centres = np.radians(0.5 * (edges[:-1] + edges[1:]))
+        for shift in (0.0, np.pi):       # axial data: each face also at phi + 180 deg
+            ax.bar(centres + shift, histogram, width=np.radians(ROSE_BIN_DEG), bottom=0.0, color="tab:blue",
+                   edgecolor="white", linewidth=0.5, alpha=0.85)
+        ax.set_ylim(0.0, top)
+        ax.yaxis.set_major_locator(MaxNLocator(4))
+        ax.set_thetagrids(range(0, 360, 30), [axial_label(a) for a in range(0, 360, 30)])
+        ax.set_rlabel_position(112.5)
+        ax.tick_params(axis="y", labelsize=7, labelcolor="0.35")
+        count = int(np.count_nonzero(chosen))
+        if count:
+            mean, coherence = axial_mean_deg(phi[chosen], weight[chosen])
+            for direction in (mean, mean + 180.0):
+                ax.plot(np.radians([direction, direction]), [0.0, top], color="tab:red", lw=1.2)
+            ax.set_title(f"{title}\n{count} faces, {np.sum(weight[chosen]) * 1e3:.4g} mm; axial mean "
+                         f"{mean:.3g}\u00b0 (red), coherence {coherence:.2f}", fontsize=9.5, pad=14)
+        else:
+            ax.set_title(f"{title}\nno face broken yet", fontsize=9.5, pad=14)
+    figure.suptitle("Orientation of the crack faces: length-weighted rose diagrams")
+    figure.text(0.5, 0.02, "angle of a face to the loading axis y [deg], counter-clockwise positive "
+                "(0\u00b0 up = parallel to the load); radius: share of the face length [%] per "
+                f"{ROSE_BIN_DEG:g}\u00b0 sector", ha="center", fontsize=9)
+    figure.tight_layout(rect=(0.0, 0.05, 1.0, 0.94))
+    save(figure, path)
+    plt.close(figure)
+
+
+def crack_length_by_row(faces, time):
+    """The total reference length [m] of the faces broken at or before each of the times `time`
+    [s] (a face without a birth time, NaN, is never counted)."""
+    birth = faces["birth_time_s"]
+    known = np.isfinite(birth)
+    order = np.argsort(birth[known], kind="stable")
+    cumulative = np.concatenate([[0.0], np.cumsum(reference_lengths(faces)[known][order])])
+    return cumulative[np.searchsorted(birth[known][order], time, side="right")]
+
+
+def plot_crack_length_load(plt, faces, series, peak, peak_load, path):
+    length = crack_length_by_row(faces, series["time_s"]) * 1e3  # [mm]
+    load = np.abs(series["load_N"])
+    figure, (by_load, by_fraction) = plt.subplots(1, 2, figsize=(11, 4.5))
+    pre, post = slice(0, peak + 1), slice(peak, None)
+    for ax, x, label in ((by_load, load / 1e3, "load [kN]"), (by_fraction, load / peak_load, "load / peak load [-]")):
+        ax.plot(x[pre], length[pre], color="tab:blue", lw=1.5, label="pre-peak")
+        ax.plot(x[post], length[post], color="tab:orange", lw=1.5, ls="--", label="post-peak")
+        ax.plot([x[peak]], [length[peak]], "o", color="tab:red", label=f"peak: {length[peak]:.3g} mm of cracks")
+        ax.set_xlabel(label)
+        ax.set_ylabel("total crack length [mm]")
+        ax.set_xlim(left=0.0)
+        ax.set_ylim(bottom=0.0)
+        ax.grid(True, alpha=0.3)
+        ax.legend(loc="best")
+    by_fraction.set_xlim(0.0, 1.02)
+    by_load.set_title("against load")
+    by_fraction.set_title("against load fraction")
+    figure.suptitle("Total crack length: reference length of the faces broken up to each row")
+    figure.tight_layout()
+    save(figure, path)
+    plt.close(figure)
+
+
 def main(argv):
     if len(argv) != 2 or argv[1] in ("-h", "--help"):
         print("usage: plot_run.py RUN_DIR", file=sys.stderr)
@@ -305,6 +521,15 @@ def main(argv):
         if "cmod_m" in series:
             plot_load_cmod(plt, series, peak, read_summary(run_dir), os.path.join(pictures, "load_cmod.png"))
     plot_damage(plt, series, breaks, peak, peak_load, os.path.join(pictures, "damage.png"))
+    try:
+        faces = read_faces(run_dir)
+    except InputError as error:
+        print(f"plot_run.py: {error}", file=sys.stderr)
+        return 2
+    if faces is not None:
+        plot_crack_opening(plt, faces, run_dir, os.path.join(pictures, "crack_opening.png"))
+        plot_crack_rose(plt, faces, series, peak, os.path.join(pictures, "crack_rose.png"))
+        plot_crack_length_load(plt, faces, series, peak, peak_load, os.path.join(pictures, "crack_length_load.png"))
     return 0
 
 

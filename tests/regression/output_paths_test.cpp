@@ -3,8 +3,9 @@
 // backquotes, `$HOME`, backslashes, spaces, a leading '-' and non-ASCII letters end with status 0,
 // write every output and picture into that directory, and run nothing: a sentinel file that the
 // injected commands would create (absolute and relative to the working directory) never appears,
-// and the working directory holds nothing but the output directory. And a plot
-// that cannot be drawn gives the plotting script's own reason in the warning.
+// and the working directory holds nothing but the output directory (with plots: the crack pictures
+// of plot_run.py too, the small run cracks). And a plot that cannot be drawn gives the plotting
+// script's own reason in the warning.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -57,13 +58,16 @@ void expectNothingElseCreated(const fs::path& work, const std::set<std::string>&
 }
 
 void expectRunOutputs(const fs::path& dir, bool plots) {
-  std::vector<std::string> required{"summary.json", "series.csv", "breaks.csv", "vtk/run.pvd", "vtk/specimen.vtp",
+  std::vector<std::string> required{"summary.json", "series.csv", "breaks.csv", "cracks.csv", "crack_faces.csv",
+                                    "vtk/run.pvd", "vtk/specimen.vtp", "vtk/cracks_final.vtp",
                                     "pictures/specimen.png"};
   for (const char* when : {"peak", "post_peak", "collapse"}) {
     for (const char* what : {"crack_", "sigma_yy_", "eps_xx_"}) required.push_back(std::string("pictures/") + what + when + ".png");
   }
   if (plots) {
-    for (const char* plot : {"stress_strain", "strain_ratio", "damage"}) required.push_back(std::string("pictures/") + plot + ".png");
+    for (const char* plot : {"stress_strain", "strain_ratio", "damage", "crack_opening", "crack_rose", "crack_length_load"}) {
+      required.push_back(std::string("pictures/") + plot + ".png");
+    }
   }
   const std::set<std::string> files = filesUnder(dir);
   for (const std::string& file : required) EXPECT_EQ(files.count(file), 1u) << dir / file;

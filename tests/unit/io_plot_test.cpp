@@ -1,5 +1,12 @@
 // scripts/plot_run.py: the three plots from a synthetic series.csv / breaks.csv, and a one-line
-// error for missing input (skipped when /usr/bin/python3 lacks matplotlib).
+// error for missing input (skipped when /usr/bin/python3 lacks matplotlib). The crack pictures
+// (issue 19) from a synthetic crack_faces.csv: crack_opening.png, crack_rose.png and
+// crack_length_load.png drawn; a run without faces (header only) or without crack_faces.csv skips
+// them with a note and status 0. The rose's angles and the length curve against closed forms
+// (the script's functions imported): a face along y is at 0 degrees, one turned 30 degrees
+// counter-clockwise at +30 (either direction), one along x at 90; faces at 1 and 179 degrees
+// have the axial mean 0 with coherence cos 1 deg; the length broken by each row is the sum of
+// the reference lengths born at or before it (a face without a birth time never counts).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -87,6 +94,94 @@ TEST(ioPlot, WritesTheThreePlots) {
     for (const auto& entry : fs::directory_iterator(dir / "pictures")) {
       EXPECT_EQ(entry.path().filename().string().find(".tmp."), std::string::npos) << entry.path();
     }
+  }
+}
+
+// crack_faces.csv of a synthetic run: `count` faces of 4 mm on a band at 30 degrees to the load,
+// born evenly over [1, 3] ms, openings 0-40 um.
+void writeSyntheticFaces(const fs::path& dir, int count) {
+  CsvTable faces({"bond", "crack", "first", "second", "x0_m", "y0_m", "x1_m", "y1_m", "length_m", "opening_m",
+                  "sliding_m", "birth_time_s", "birth_load_N", "reference_length_m"});
+  const double angle = 30.0 * M_PI / 180.0, length = 0.004;
+  for (int k = 0; k < count; ++k) {
+    const double x0 = 0.02 + 0.06 * k / count, y0 = 0.01 + 0.08 * k / count;
+    faces.addRow({double(k), double(k % 2), double(k), double(k + 1), x0, y0, x0 - length * std::sin(angle),
+                  y0 + length * std::cos(angle), length, 40e-6 * k / count, 1e-6, 1e-3 + 2e-3 * k / count, -1e5,
+                  length});
+  }
+  faces.writeAtomically(dir / "crack_faces.csv");
+}
+
+// With 40 faces the three crack pictures; with none (header only) or without crack_faces.csv a
+// note and none of them, the other plots drawn, status 0.
+TEST(ioPlot, CrackPicturesOrANoteWithoutFaces) {
+  if (!pythonHasMatplotlib()) GTEST_SKIP() << "/usr/bin/python3 cannot import matplotlib";
+  struct Case {
+    const char* name;
+    int faces;  // -1: no crack_faces.csv
+    const char* note;
+  };
+  for (const Case& c : {Case{"cracks", 40, nullptr}, Case{"no_faces", 0, "plot_run.py: note: no crack faces"},
+                        Case{"no_faces_file", -1, "crack_faces.csv missing"}}) {
+    const TempDir scratch(c.name);
+    const fs::path& dir = scratch.path();
+    writeSyntheticRun(dir, false);
+    if (c.faces >= 0) writeSyntheticFaces(dir, c.faces);
+    std::string errors;
+    ASSERT_EQ(plotRun(dir, &errors), 0) << c.name << ": " << errors;
+    expectPng(dir / "pictures" / "damage.png");
+    if (c.note) {
+      EXPECT_NE(errors.find(c.note), std::string::npos) << c.name << ": " << errors;
+    } else {
+      EXPECT_EQ(errors.find("note"), std::string::npos) << errors;
+    }
+    for (const char* name : {"crack_opening.png", "crack_rose.png", "crack_length_load.png"}) {
+      if (c.note) {
+        EXPECT_FALSE(fs::exists(dir / "pictures" / name)) << c.name << ": " << name;
+      } else {
+        expectPng(dir / "pictures" / name);
+      }
+    }
+  }
+}
+
+TEST(ioPlot, RoseAnglesAndCrackLengthAgainstClosedForms) {
+  if (!pythonHasMatplotlib()) GTEST_SKIP() << "/usr/bin/python3 cannot import matplotlib";
+  const TempDir scratch("closed_forms");
+  const fs::path script = fs::path(POLYCRACK_SOURCE_DIR) / "scripts" / "plot_run.py";
+  std::ofstream(scratch.path() / "check.py") <<
+      "import importlib.util, math, sys\n"
+      "import numpy as np\n"
+      "spec = importlib.util.spec_from_file_location('plot_run', sys.argv[1])\n"
+      "plot_run = importlib.util.module_from_spec(spec); spec.loader.exec_module(plot_run)\n"
+      "s, c = math.sin(math.radians(30)), math.cos(math.radians(30))\n"
+      "faces = {'x0_m': np.zeros(5), 'y0_m': np.zeros(5),\n"
+      "         'x1_m': np.array([0.0, -s, s, 1.0, -1.0]), 'y1_m': np.array([1.0, c, -c, 0.0, 0.0])}\n"
+      "print(*(f'{a:.12f}' for a in plot_run.face_angles_deg(faces)))\n"
+      "mean, coherence = plot_run.axial_mean_deg(np.array([1.0, 179.0]), np.array([2.0, 2.0]))\n"
+      "print(f'{mean:.12f} {coherence:.12f}')\n"
+      "born = {'birth_time_s': np.array([2.0, 1.0, np.nan, 3.0]), 'length_m': np.ones(4),\n"
+      "        'reference_length_m': np.array([0.5, 0.25, 8.0, 2.0])}\n"
+      "print(*plot_run.crack_length_by_row(born, np.array([0.0, 1.0, 1.5, 2.0, 2.5, 3.0, 9.0])))\n";
+  const testing::ProcessResult r = testing::runExecutable(
+      {"/usr/bin/python3", (scratch.path() / "check.py").string(), script.string()}, scratch.path());
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::istringstream out(r.out);
+  const double angles[] = {0.0, 30.0, 30.0, 90.0, 90.0};
+  for (double expected : angles) {
+    double angle = NAN;
+    ASSERT_TRUE(out >> angle) << r.out;
+    EXPECT_NEAR(angle, expected, 1e-9) << r.out;
+  }
+  double mean = NAN, coherence = NAN;
+  ASSERT_TRUE(out >> mean >> coherence) << r.out;
+  EXPECT_NEAR(mean, 0.0, 1e-9);
+  EXPECT_NEAR(coherence, std::cos(M_PI / 90.0), 1e-9) << "doubled angles 2 and 358 degrees";
+  const double lengths[] = {0.0, 0.25, 0.25, 0.75, 0.75, 2.75, 2.75};
+  for (double expected : lengths) {
+    double length = NAN;
+    ASSERT_TRUE(out >> length) << r.out;
+    EXPECT_EQ(length, expected) << r.out;
   }
 }
 
