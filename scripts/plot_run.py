@@ -356,7 +356,7 @@ def plot_crack_opening(plt, faces, run_dir, path):
             break
     finite = value[np.isfinite(value)]
     high = float(np.percentile(finite, 98)) if finite.size else 1.0
-    low = min(0.0, float(np.min(finite))) if finite.size else 0.0
+    low = min(0.0, float(np.percentile(finite, 2))) if finite.size else 0.0  # closing faces below 0
     if not high > low:
         high = low + 1.0
     order = np.argsort(np.where(np.isfinite(value), value, -np.inf), kind="stable")  # widest on top
@@ -366,8 +366,10 @@ def plot_crack_opening(plt, faces, run_dir, path):
     axes.add_collection(lines)
     from mpl_toolkits.axes_grid1 import make_axes_locatable
     bar_axes = make_axes_locatable(axes).append_axes("right", size="4%", pad=0.12)
+    below = finite.size and float(np.min(finite)) < low
+    above = finite.size and float(np.max(finite)) > high
     bar = figure.colorbar(lines, cax=bar_axes,
-                          extend="max" if float(np.max(finite, initial=low)) > high else "neither")
+                          extend="both" if below and above else "min" if below else "max" if above else "neither")
     bar.set_label(f"opening [{unit}] (normal jump across the face)")
     everything = segments.reshape(-1, 2)
     if polygons:
