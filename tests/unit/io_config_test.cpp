@@ -535,6 +535,27 @@ checkpoint_every = 7
 
 [analysis]
 rve_radius = 0.01
+[mesostructure]
+area_fraction = 0.35
+min_size = 0.003
+max_size = 0.012
+fuller_exponent = 0.45
+elongation = 2.0
+angularity = 0.8
+min_gap = 0.0004
+seed = 9
+aggregate_stiffness = 2.8
+aggregate_strength = 0.7
+aggregate_shear_flexibility = 0.9
+mortar_stiffness = 1.1
+mortar_strength = 1.2
+mortar_shear_flexibility = 1.3
+interface_stiffness = 0.8
+interface_strength = 0.25
+interface_shear_flexibility = 1.5
+strength_spread = 0.2
+strength_distribution = "gaussian"
+strength_seed = 4
 )";
 
 // The keys of the Brazilian and the tension tests, set to values that are not their defaults
@@ -620,6 +641,27 @@ TEST(ioConfig, ReadsEveryKey) {
   EXPECT_EQ(p.output.vtkEvery, 0);
   EXPECT_EQ(p.output.checkpointEvery, 7);
   EXPECT_EQ(p.analysis.rveRadius, 0.01);
+  const MesostructureParameters& m = p.specimen.mesostructure;
+  EXPECT_EQ(m.areaFraction, 0.35);
+  EXPECT_EQ(m.minSize, 0.003);
+  EXPECT_EQ(m.maxSize, 0.012);
+  EXPECT_EQ(m.fullerExponent, 0.45);
+  EXPECT_EQ(m.elongation, 2.0);
+  EXPECT_EQ(m.angularity, 0.8);
+  EXPECT_EQ(m.minGap, 0.0004);
+  EXPECT_EQ(m.seed, 9u);
+  EXPECT_EQ(m.aggregate.stiffness, 2.8);
+  EXPECT_EQ(m.aggregate.strength, 0.7);
+  EXPECT_EQ(m.aggregate.shearFlexibility, 0.9);
+  EXPECT_EQ(m.mortar.stiffness, 1.1);
+  EXPECT_EQ(m.mortar.strength, 1.2);
+  EXPECT_EQ(m.mortar.shearFlexibility, 1.3);
+  EXPECT_EQ(m.interface.stiffness, 0.8);
+  EXPECT_EQ(m.interface.strength, 0.25);
+  EXPECT_EQ(m.interface.shearFlexibility, 1.5);
+  EXPECT_EQ(m.strengthSpread, 0.2);
+  EXPECT_EQ(m.strengthDistribution, StrengthDistribution::Gaussian);
+  EXPECT_EQ(m.strengthSeed, 4u);
   // The keys of the other tests.
   const SimulationParameters brazilian = parseConfig(kBrazilianKeys, "brazilian.toml", {});
   EXPECT_EQ(brazilian.test.kind, TestKind::Brazilian);
@@ -744,7 +786,7 @@ TEST(ioConfig, JsonRoundTripsThroughTheReader) {
                              kBrazilianKeys, kTensionKeys, kBiaxialKeys, kConfinedKeys}) {
     const SimulationParameters p = parseConfig(config, "a.toml", {});
     const nlohmann::json json = parametersToJson(p);
-    EXPECT_EQ(json.size(), 9u);  // the sections, [test] first
+    EXPECT_EQ(json.size(), 10u);  // the sections, [test] first
     const SimulationParameters back = parseConfig(jsonToToml(json), "from-json.toml", {});
     expectSameParameters(back, p);
     EXPECT_EQ(parametersToJson(back), json);

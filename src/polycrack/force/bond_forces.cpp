@@ -43,6 +43,7 @@ std::uint32_t addBond(System& s, std::uint32_t i, std::uint32_t j, double h, dou
   b.shearParameter.push_back(phi);
   b.restChordAngle.push_back(std::atan2(d.y, d.x));
   b.reducedMass.push_back(s.mass[i] * s.mass[j] / (s.mass[i] + s.mass[j]));
+  b.strengthFactor.push_back(1.0);
   b.broken.push_back(0);
   b.justBroken.push_back(0);
   b.strain.push_back(0.0);
@@ -73,13 +74,15 @@ bool evaluateBond(System& s, std::size_t k) {
   }
 
   // break rule: bars eps > eps_max; beams (max(eps,0)/eps_max)^2 + max|theta|/theta_max >= 1
-  // (Herrmann, Hansen & Roux 1989)
+  // (Herrmann, Hansen & Roux 1989), with the bond's own eps_max = s_k eps_max, th_max = s_k th_max
+  // (s_k = 1 exactly without a mesostructure: the products are then the law's values, bit for bit)
+  const double strength = b.strengthFactor[k];
   bool breaks;
   if (beams) {
-    const double tension = strain > 0.0 ? strain / law.maxStrain : 0.0;
-    breaks = tension * tension + std::max(std::abs(thetaI), std::abs(thetaJ)) / law.maxRotation >= 1.0;
+    const double tension = strain > 0.0 ? strain / (strength * law.maxStrain) : 0.0;
+    breaks = tension * tension + std::max(std::abs(thetaI), std::abs(thetaJ)) / (strength * law.maxRotation) >= 1.0;
   } else {
-    breaks = strain > law.maxStrain;
+    breaks = strain > strength * law.maxStrain;
   }
   if (breaks) {
     b.broken[k] = 1;

@@ -32,6 +32,11 @@ struct BondArrays {
                                            // Euler-Bernoulli beams and for bars
   std::vector<double> restChordAngle;      // angle of x_j - x_i at the start [rad]
   std::vector<double> reducedMass;         // m_i m_j / (m_i + m_j) [kg]
+  std::vector<double> strengthFactor;      // s_k [-] (0, inf): the bond breaks at s_k eps_max and
+                                           // s_k th_max (its phase pair's strength scale times
+                                           // its random multiplier, [mesostructure]); 1 by default
+  std::vector<std::uint8_t> phasePair;     // PhasePair of its particles (specimen.hpp), cold; empty
+                                           // without aggregates
   std::vector<std::uint8_t> broken;        // 1 once broken
   std::vector<std::uint8_t> justBroken;    // scratch: broken in the current evaluation
   std::vector<double> strain;              // (L - L0) / L0 of the last evaluation [-]

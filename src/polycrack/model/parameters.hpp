@@ -17,6 +17,39 @@ struct TestParameters {
   TestKind kind = TestKind::Compression;
 };
 
+// [mesostructure]: concrete's aggregates in a mortar, the interface between them, and a random
+// bond strength (docs/model.md section "Mesostructure"). The defaults (no aggregates, no spread)
+// are the homogeneous lattice, bit for bit. A member of SpecimenParameters because it shapes the
+// specimen (the cells are cut along the aggregates); the phase scales are read by the System
+// builder.
+enum class StrengthDistribution { Weibull, Gaussian };
+
+// Bond parameters of one phase pair, as factors of the [bonds] values.
+struct PhaseBondScales {
+  double stiffness = 1.0;         // [-] (0, inf): E_b of the pair = this * bonds.stiffness
+  double strength = 1.0;          // [-] (0, inf): eps_max and th_max = this * bonds.max_strain, max_rotation
+  double shearFlexibility = 1.0;  // [-] (0, inf): E_b / (kappa G_b) = this * 2 (1 + nu_b) / kappa (Timoshenko)
+};
+
+struct MesostructureParameters {
+  double areaFraction = 0.0;      // [-] [0, 0.6]: aggregate area / specimen area; 0 = no aggregates
+  double minSize = 4.0e-3;        // D_min [m] (0, inf): smallest sieve size, >= specimen.particle_size
+  double maxSize = 16.0e-3;       // D_max [m] (0, inf): largest sieve size, >= min_size
+  double fullerExponent = 0.5;    // n [-] (0, 1]: area passing P(D) = (D / D_max)^n (Fuller & Thompson 1907)
+  double elongation = 1.5;        // [-] [1, 4]: largest length / width; each aggregate's is uniform in [1, this]
+  double angularity = 0.5;        // [-] [0, 1]: 0 rounded (16 vertices, regular), 1 angular (5, irregular)
+  double minGap = 1.0e-3;         // g [m] (0, inf): least distance aggregate-aggregate and
+                                  // aggregate-outline (the packing limit falls with g / D_min)
+  std::uint64_t seed = 1;         // [-] random stream of the aggregates' shapes and places
+  PhaseBondScales aggregate;      // bonds inside one aggregate
+  PhaseBondScales mortar;         // bonds inside the mortar
+  PhaseBondScales interface;      // bonds that cross an aggregate's boundary (the ITZ)
+  double strengthSpread = 0.0;    // [-] [0, 1]: coefficient of variation of the per-bond strength
+                                  // multiplier (mean 1); 0 = none. Applies without aggregates too
+  StrengthDistribution strengthDistribution = StrengthDistribution::Weibull;
+  std::uint64_t strengthSeed = 1; // [-] random stream of the strength multipliers, in bond order
+};
+
 // [specimen]
 struct SpecimenParameters {
   double width = 0.1;              // [m] (0, inf), used when `outline` is empty
@@ -33,6 +66,8 @@ struct SpecimenParameters {
   // Not a config key: the outline is the disc of `diameter` (discOutline), set by the config
   // reader for test.kind = "brazilian"; width and height are then D.
   bool disc = false;
+  // The [mesostructure] section (above).
+  MesostructureParameters mesostructure;
 };
 
 // [material]: contact law, docs/model.md section 4.

@@ -48,6 +48,8 @@ struct System {
   std::vector<ParticleShape> shape;      // reference shape about the centroid (cold)
   PolygonArray localPolygon;             // shape[i].local, flat: what the world-polygon stage reads
   std::vector<Vec2> initialPosition;     // [m] (cold, for displacements)
+  std::vector<std::uint8_t> phase;       // Phase (specimen.hpp: 0 mortar, 1 aggregate), cold; empty
+                                         // without aggregates ([mesostructure] area_fraction = 0)
 
   // --- the rig's rigid bodies (model/body.hpp) ---
   std::vector<Body> bodies;

@@ -16,7 +16,7 @@ namespace {
 void writeRunOutputs(const fs::path& dir, const LabTest& test, const SimulationParameters& parameters,
                      const Specimen& specimen, const RunFigures& figures, RunVisuals& visuals, bool plots) {
   writeSeries(dir / "series.csv", test.series());
-  writeBreaks(dir / "breaks.csv", test.system().breaks);
+  writeBreaks(dir / "breaks.csv", test.system().breaks, test.system().bonds.phasePair);
   visuals.writeFrame(test.system(), test.system().time, "final");
   visuals.writeCrackPictures(test);
   writeJson(dir / "summary.json", makeSummary(test, figures, parametersToJson(parameters), specimen.subParticleCount));
@@ -73,7 +73,7 @@ bool RunSession::advanceRow() {
   if (checkpointEvery > 0 && rows % static_cast<std::size_t>(checkpointEvery) == 0) {
     writeCheckpointFile(dir_ / kCheckpointFileName, sealCheckpoint(lastGood_));
     writeSeries(dir_ / "series.csv", test_.series());
-    writeBreaks(dir_ / "breaks.csv", test_.system().breaks);
+    writeBreaks(dir_ / "breaks.csv", test_.system().breaks, test_.system().bonds.phasePair);
   }
   return true;
 }

@@ -1,6 +1,7 @@
 #include "polycrack/sim/system_builder.hpp"
 
 #include "polycrack/force/bond_forces.hpp"
+#include "polycrack/force/strength_scatter.hpp"
 #include "polycrack/sim/time_step.hpp"
 
 namespace polycrack {
@@ -16,10 +17,27 @@ System buildSystem(const Specimen& specimen, const SimulationParameters& paramet
                parameters.bonds.damping};
   const std::size_t n = specimen.particles.size();
   for (const ConvexPolygon& polygon : specimen.particles) addParticle(s, polygon, material.density);
+  const MesostructureParameters& meso = parameters.specimen.mesostructure;
+  const bool phased = !specimen.phase.empty();
+  if (phased) {
+    s.phase.reserve(n);
+    for (Phase p : specimen.phase) s.phase.push_back(static_cast<std::uint8_t>(p));
+  }
   if (parameters.bonds.model != BondModel::None) {
     const double shearFlexibility = beamShearFlexibility(parameters.bonds);
+    // Per phase pair (PhasePair order): E_b, E_b / (kappa G_b) and the strength as the [bonds]
+    // values times the pair's scales; without aggregates every bond is mortar-mortar of scale 1,
+    // which gives today's lattice bit for bit (1.0 * x == x).
+    // The mortar scales apply to a lattice without aggregates too.
+    const PhaseBondScales* scales[3] = {&meso.mortar, &meso.interface, &meso.aggregate};
+    StrengthScatter scatter(meso);
     for (const BondSite& site : specimen.bonds) {
-      addBond(s, site.i, site.j, site.sharedEdgeLength, parameters.bonds.stiffness, shearFlexibility);
+      const PhasePair pair = phased ? phasePairOf(specimen.phase[site.i], specimen.phase[site.j]) : PhasePair::MortarMortar;
+      const PhaseBondScales& scale = *scales[static_cast<int>(pair)];
+      const std::uint32_t k = addBond(s, site.i, site.j, site.sharedEdgeLength, scale.stiffness * parameters.bonds.stiffness,
+                                      scale.shearFlexibility * shearFlexibility);
+      s.bonds.strengthFactor[k] = scale.strength * scatter.draw();
+      if (phased) s.bonds.phasePair.push_back(static_cast<std::uint8_t>(pair));
     }
   }
   // The few particles that would set the step of the whole specimen (slivers) get more mass.

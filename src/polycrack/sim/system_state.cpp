@@ -1,5 +1,6 @@
 #include "polycrack/sim/system_state.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -305,6 +306,15 @@ std::uint64_t systemFingerprint(const System& s) {
   out.f64(s.bondLaw.maxStrain);
   out.f64(s.bondLaw.maxRotation);
   out.f64(s.bondLaw.damping);
+  // The mesostructure's per-bond strengths and phases, only where they are not today's uniform
+  // lattice, so that the fingerprints of homogeneous checkpoints stay what they were.
+  const bool uniformStrength = std::all_of(s.bonds.strengthFactor.begin(), s.bonds.strengthFactor.end(),
+                                           [](double f) { return f == 1.0; });
+  if (!uniformStrength) out.array(s.bonds.strengthFactor);
+  if (!s.phase.empty()) {
+    out.array(s.phase);
+    out.array(s.bonds.phasePair);
+  }
   return fnv1a64(bytes);
 }
 

@@ -6,9 +6,11 @@
 #include <string>
 
 #include "polycrack/core/assert.hpp"
+#include "polycrack/specimen/aggregates.hpp"
 #include "polycrack/specimen/bond_topology.hpp"
 #include "polycrack/specimen/outline.hpp"
 #include "polycrack/specimen/outline_partition.hpp"
+#include "polycrack/specimen/phase_cut.hpp"
 #include "polycrack/specimen/random_lattice.hpp"
 #include "polycrack/specimen/trim.hpp"
 
@@ -80,6 +82,56 @@ void validateLattice(const SpecimenParameters& parameters, Vec2 boxMin, Vec2 box
   if (!(xi > 0.0 && xi <= 1.0)) fail("disorder", number(xi) + " must lie in (0, 1]");
 }
 
+// The aggregates whose bounding box meets each cell of a uniform grid (cells of side h over the
+// outline's box), for the cut along the aggregates.
+struct AggregateGrid {
+  Vec2 origin{};
+  double cell = 1.0;
+  int columns = 1, rows = 1;
+  std::vector<std::vector<std::uint32_t>> members;
+  std::vector<Vec2> boxMin, boxMax;  // per aggregate
+
+  AggregateGrid(const std::vector<Aggregate>& aggregates, Vec2 lo, Vec2 hi, double h) : origin(lo), cell(h) {
+    columns = std::max(1, static_cast<int>(std::ceil((hi.x - lo.x) / h)));
+    rows = std::max(1, static_cast<int>(std::ceil((hi.y - lo.y) / h)));
+    members.resize(static_cast<std::size_t>(columns) * static_cast<std::size_t>(rows));
+    for (std::size_t k = 0; k < aggregates.size(); ++k) {
+      Vec2 a, b;
+      outlineBounds(aggregates[k].vertices, &a, &b);
+      boxMin.push_back(a);
+      boxMax.push_back(b);
+      forCells(a, b, [&](std::vector<std::uint32_t>& list) { list.push_back(static_cast<std::uint32_t>(k)); });
+    }
+  }
+  template <class F>
+  void forCells(Vec2 a, Vec2 b, F&& f) {
+    const int c0 = std::clamp(static_cast<int>((a.x - origin.x) / cell), 0, columns - 1);
+    const int c1 = std::clamp(static_cast<int>((b.x - origin.x) / cell), 0, columns - 1);
+    const int r0 = std::clamp(static_cast<int>((a.y - origin.y) / cell), 0, rows - 1);
+    const int r1 = std::clamp(static_cast<int>((b.y - origin.y) / cell), 0, rows - 1);
+    for (int r = r0; r <= r1; ++r) {
+      for (int c = c0; c <= c1; ++c) f(members[static_cast<std::size_t>(r) * columns + c]);
+    }
+  }
+  // The aggregates whose box meets the particle's box, ascending.
+  void near(const ConvexPolygon& p, std::vector<std::uint32_t>* out) {
+    Vec2 a = p[0], b = p[0];
+    for (int i = 1; i < p.count; ++i) {
+      a = {std::min(a.x, p[i].x), std::min(a.y, p[i].y)};
+      b = {std::max(b.x, p[i].x), std::max(b.y, p[i].y)};
+    }
+    out->clear();
+    forCells(a, b, [&](std::vector<std::uint32_t>& list) {
+      for (std::uint32_t k : list) {
+        if (boxMax[k].x < a.x || boxMin[k].x > b.x || boxMax[k].y < a.y || boxMin[k].y > b.y) continue;
+        out->push_back(k);
+      }
+    });
+    std::sort(out->begin(), out->end());
+    out->erase(std::unique(out->begin(), out->end()), out->end());
+  }
+};
+
 [[maybe_unused]] double outlineArea(const Specimen& s) { return signedArea(s.outline.data(), static_cast<int>(s.outline.size())); }
 
 [[maybe_unused]] double particleArea(const Specimen& s) {
@@ -117,14 +169,32 @@ Specimen generateSpecimen(const SpecimenParameters& parameters) {
   specimen.latticeColumns = lattice.columns;
   specimen.latticeRows = lattice.rows;
 
-  // 3. Voronoi cells, trimmed to the outline's convex pieces.
+  // 3. Voronoi cells, trimmed to the outline's convex pieces and, with a mesostructure, cut
+  // along the aggregates (placed first, specimen/aggregates.hpp) into pieces of one phase each.
+  const MesostructureParameters& meso = parameters.mesostructure;
+  const bool phased = meso.areaFraction > 0.0;
+  if (phased) specimen.aggregates = placeAggregates(specimen.outline, meso);
+  AggregateGrid aggregateGrid(specimen.aggregates, boxMin, boxMax, std::max(meso.maxSize, a));
   const std::vector<OutlinePiece> pieces = convexPartition(specimen.outline);
   specimen.particles.reserve(static_cast<std::size_t>(activeCount) + activeCount / 8);
   CellPolygon cell;
+  std::vector<ConvexPolygon> trimmed;
+  std::vector<std::uint32_t> near;
   for (int k = 0; k < lattice.cellCount(); ++k) {
     if (lattice.active[static_cast<std::size_t>(k)] == 0) continue;
     voronoiCell(lattice, k, boxMin, boxMax, &cell);
-    const int added = trimCell(cell, pieces, a, &specimen.particles);
+    int added = 0;
+    if (!phased) {
+      added = trimCell(cell, pieces, a, &specimen.particles);
+    } else {
+      trimmed.clear();
+      trimCell(cell, pieces, a, &trimmed);
+      for (const ConvexPolygon& particle : trimmed) {
+        aggregateGrid.near(particle, &near);
+        added += cutAlongAggregates(particle, specimen.aggregates, near, a, &specimen.particles, &specimen.phase,
+                                    &specimen.aggregateIndex);
+      }
+    }
     for (int i = 0; i < added; ++i) {
       specimen.latticeCell.push_back(k);
       specimen.seedPoints.push_back(lattice.points[static_cast<std::size_t>(k)]);

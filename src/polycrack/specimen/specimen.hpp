@@ -10,6 +10,24 @@
 
 namespace polycrack {
 
+// The phase of a particle (docs/model.md, "Mesostructure"): mortar or aggregate.
+enum class Phase : std::uint8_t { Mortar = 0, Aggregate = 1 };
+
+// The phase pair of a bond, the sum of its particles' phases: 0 mortar-mortar, 1 interface
+// (aggregate-mortar, the ITZ), 2 aggregate-aggregate (inside one aggregate: aggregates never
+// touch). The code in breaks.csv's column phase_pair.
+enum class PhasePair : std::uint8_t { MortarMortar = 0, Interface = 1, AggregateAggregate = 2 };
+inline PhasePair phasePairOf(Phase a, Phase b) {
+  return static_cast<PhasePair>(static_cast<std::uint8_t>(a) + static_cast<std::uint8_t>(b));
+}
+
+// An aggregate (specimen/aggregates.hpp): a convex polygon, CCW, world coordinates [m].
+struct Aggregate {
+  std::vector<Vec2> vertices;  // CCW, convex [m]
+  double sieveSize = 0.0;      // D [m]: its least width (the square mesh it just passes)
+  double area = 0.0;           // [m^2]
+};
+
 // A pair of particles that share an edge of the tessellation.
 struct BondSite {
   std::uint32_t i = 0;             // particle index, i < j
@@ -32,6 +50,12 @@ struct Specimen {
   Vec2 latticeOrigin{};                     // the outline's bounding box minimum [m]
   std::int32_t latticeColumns = 0;
   std::int32_t latticeRows = 0;
+  // The mesostructure ([mesostructure], specimen/aggregates.hpp), all empty without aggregates
+  // (mesostructure.area_fraction = 0): the aggregates in placing order (largest first), and per
+  // particle its phase and the aggregate it lies in (-1: mortar).
+  std::vector<Aggregate> aggregates;
+  std::vector<Phase> phase;
+  std::vector<std::int32_t> aggregateIndex;
 };
 
 }  // namespace polycrack

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "polycrack/core/assert.hpp"
+#include "polycrack/geometry/convex_hull.hpp"
 #include "polycrack/specimen/tolerances.hpp"
 
 namespace polycrack {
@@ -15,25 +16,12 @@ struct Part {
   double area = 0.0;
 };
 
-// Convex hull (Andrew's monotone chain), CCW, collinear points dropped. Every hull vertex is one
-// of the input points, bit for bit.
-std::vector<Vec2> convexHull(std::vector<Vec2> points) {
-  std::sort(points.begin(), points.end(), [](Vec2 a, Vec2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
-  points.erase(std::unique(points.begin(), points.end()), points.end());
-  if (points.size() < 3) return points;
-  std::vector<Vec2> hull(2 * points.size());
-  std::size_t k = 0;
-  for (const Vec2& p : points) {  // lower chain
-    while (k >= 2 && cross(hull[k - 1] - hull[k - 2], p - hull[k - 2]) <= 0.0) --k;
-    hull[k++] = p;
+void cellBounds(const CellPolygon& cell, Vec2* lo, Vec2* hi) {
+  *lo = *hi = cell[0];
+  for (int i = 1; i < cell.size(); ++i) {
+    *lo = {std::min(lo->x, cell[i].x), std::min(lo->y, cell[i].y)};
+    *hi = {std::max(hi->x, cell[i].x), std::max(hi->y, cell[i].y)};
   }
-  const std::size_t lower = k + 1;
-  for (std::size_t i = points.size() - 1; i-- > 0;) {  // upper chain
-    while (k >= lower && cross(hull[k - 1] - hull[k - 2], points[i] - hull[k - 2]) <= 0.0) --k;
-    hull[k++] = points[i];
-  }
-  hull.resize(k - 1);  // the last point repeats the first
-  return hull;
 }
 
 void appendVertices(const CellPolygon& p, std::vector<Vec2>* points) {
@@ -80,33 +68,19 @@ void emit(const Vec2* v, int n, std::vector<ConvexPolygon>* out) {
 
 }  // namespace
 
-int trimCell(const CellPolygon& cell, const std::vector<OutlinePiece>& pieces, double cellSize,
-             std::vector<ConvexPolygon>* out) {
-  Vec2 lo = cell[0];
-  Vec2 hi = cell[0];
-  for (int i = 1; i < cell.size(); ++i) {
-    lo = {std::min(lo.x, cell[i].x), std::min(lo.y, cell[i].y)};
-    hi = {std::max(hi.x, cell[i].x), std::max(hi.y, cell[i].y)};
-  }
+double cutVertexTolerance(const CellPolygon& cell, double cellSize) {
+  Vec2 lo, hi;
+  cellBounds(cell, &lo, &hi);
   // kVertex * a, but never below the round-off of the coordinates (a specimen far from the
   // origin): 64 ulps of the largest coordinate.
   const double coordinateScale = std::max({std::abs(lo.x), std::abs(lo.y), std::abs(hi.x), std::abs(hi.y)});
-  const double vertexTolerance = std::max(specimen_tolerance::kVertex * cellSize,
-                                          64.0 * std::numeric_limits<double>::epsilon() * coordinateScale);
-  const double zeroArea = specimen_tolerance::kZeroArea * cellSize * cellSize;
+  return std::max(specimen_tolerance::kVertex * cellSize, 64.0 * std::numeric_limits<double>::epsilon() * coordinateScale);
+}
 
-  // Cut the cell against each convex piece of the outline near it.
+int mergeAndEmit(const std::vector<CellPolygon>& pieces, double vertexTolerance, std::vector<ConvexPolygon>* out) {
   std::vector<Part> parts;
-  for (const OutlinePiece& piece : pieces) {
-    if (piece.boxMax.x < lo.x || piece.boxMin.x > hi.x || piece.boxMax.y < lo.y || piece.boxMin.y > hi.y) continue;
-    Part part;
-    part.polygon = cell;
-    part.polygon.clipToConvex(piece.vertices.data(), static_cast<int>(piece.vertices.size()));
-    part.polygon.removeDegenerateVertices(vertexTolerance);
-    if (part.polygon.size() < 3) continue;
-    part.area = signedArea(part.polygon.data(), part.polygon.size());
-    if (part.area > zeroArea) parts.push_back(part);
-  }
+  parts.reserve(pieces.size());
+  for (const CellPolygon& piece : pieces) parts.push_back({piece, signedArea(piece.data(), piece.size())});
 
   // Merge the parts back wherever their union is convex: all at once, else pair by pair.
   if (parts.size() > 1) {
@@ -126,6 +100,26 @@ int trimCell(const CellPolygon& cell, const std::vector<OutlinePiece>& pieces, d
   const std::size_t before = out->size();
   for (const Part& part : parts) emit(part.polygon.data(), part.polygon.size(), out);
   return static_cast<int>(out->size() - before);
+}
+
+int trimCell(const CellPolygon& cell, const std::vector<OutlinePiece>& pieces, double cellSize,
+             std::vector<ConvexPolygon>* out) {
+  Vec2 lo, hi;
+  cellBounds(cell, &lo, &hi);
+  const double vertexTolerance = cutVertexTolerance(cell, cellSize);
+  const double zeroArea = specimen_tolerance::kZeroArea * cellSize * cellSize;
+
+  // Cut the cell against each convex piece of the outline near it.
+  std::vector<CellPolygon> parts;
+  for (const OutlinePiece& piece : pieces) {
+    if (piece.boxMax.x < lo.x || piece.boxMin.x > hi.x || piece.boxMax.y < lo.y || piece.boxMin.y > hi.y) continue;
+    CellPolygon part = cell;
+    part.clipToConvex(piece.vertices.data(), static_cast<int>(piece.vertices.size()));
+    part.removeDegenerateVertices(vertexTolerance);
+    if (part.size() < 3) continue;
+    if (signedArea(part.data(), part.size()) > zeroArea) parts.push_back(part);
+  }
+  return mergeAndEmit(parts, vertexTolerance, out);
 }
 
 }  // namespace polycrack

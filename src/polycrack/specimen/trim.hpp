@@ -28,4 +28,13 @@ namespace polycrack {
 int trimCell(const CellPolygon& cell, const std::vector<OutlinePiece>& pieces, double cellSize,
              std::vector<ConvexPolygon>* out);
 
+// The pieces of the trim, shared with the cut along the aggregates (phase_cut.hpp).
+// The vertex tolerance [m] of cuts of `cell`: kVertex * a, never below 64 ulps of its largest
+// coordinate.
+double cutVertexTolerance(const CellPolygon& cell, double cellSize);
+// Merges the convex `pieces` (disjoint interiors, each of area > kZeroArea a^2) back wherever
+// their union is convex (the rule above), appends the results to `out` as particles (cut along
+// chords above kMaxPolygonVertices) and returns how many it appended.
+int mergeAndEmit(const std::vector<CellPolygon>& pieces, double vertexTolerance, std::vector<ConvexPolygon>* out);
+
 }  // namespace polycrack

@@ -27,6 +27,8 @@ constexpr double kMaxFriction = 100.0;      // [-]
 constexpr double kMaxGravity = 1.0e4;       // [m/s^2] per component
 constexpr double kMaxDensity = 1.0e5;       // [kg/m^3]
 constexpr double kMaxVelocity = 1.0e3;      // [m/s]
+constexpr double kMaxScale = 1.0e3;         // [-] a phase's factor of a [bonds] value
+constexpr double kMaxAggregateFraction = 0.7;  // [-] above any random packing of convex polygons
 
 // The kinds a key applies to.
 constexpr TestKindSet kCompression = kindBit(TestKind::Compression), kBrazilian = kindBit(TestKind::Brazilian),
@@ -107,6 +109,70 @@ const ConfigKey kKeys[] = {
      "shear correction kappa of Timoshenko beams, shear area kappa A_b (5/6: rectangular section); "
      "Phi = 12 E_b I_b / (kappa G_b A_b L0^2)",
      [](P& p) -> ConfigField { return &p.bonds.shearFactor; }},
+    // [mesostructure] (docs/model.md, "Mesostructure"); area_fraction = 0 is the homogeneous lattice
+    {"mesostructure.area_fraction", "-", between(0.0, kMaxAggregateFraction),
+     "the take-and-place must place it (about 0.6 at min_gap = 0.1 min_size, 0.35 at 0.5; docs/model.md)",
+     "area of the aggregates / area of the specimen (concrete: 0.3-0.45); 0 = no aggregates, a homogeneous lattice",
+     [](P& p) -> ConfigField { return &p.specimen.mesostructure.areaFraction; }},
+    {"mesostructure.min_size", "m", positive(kMaxLength), ">= specimen.particle_size and <= max_size",
+     "smallest sieve size D_min of the aggregates (their least width); the finer fraction is part of the mortar",
+     [](P& p) -> ConfigField { return &p.specimen.mesostructure.minSize; }},
+    {"mesostructure.max_size", "m", positive(kMaxLength), ">= min_size",
+     "largest sieve size D_max of the aggregates",
+     [](P& p) -> ConfigField { return &p.specimen.mesostructure.maxSize; }},
+    {"mesostructure.fuller_exponent", "-", positive(1.0), "",
+     "exponent n of the Fuller curve: the aggregate area with sieve size below D is (D^n - D_min^n) / (D_max^n - "
+     "D_min^n)",
+     [](P& p) -> ConfigField { return &p.specimen.mesostructure.fullerExponent; }},
+    {"mesostructure.elongation", "-", between(1.0, 4.0), "",
+     "largest axis ratio of an aggregate; each draws its ratio uniformly in [1, elongation]",
+     [](P& p) -> ConfigField { return &p.specimen.mesostructure.elongation; }},
+    {"mesostructure.angularity", "-", between(0.0, 1.0), "",
+     "0: rounded aggregates (16 regular vertices), 1: angular ones (5 vertices, random angles and radii)",
+     [](P& p) -> ConfigField { return &p.specimen.mesostructure.angularity; }},
+    {"mesostructure.min_gap", "m", positive(kMaxLength), "",
+     "least distance between two aggregates and between an aggregate and the outline (the packing limit falls with "
+     "min_gap / min_size)",
+     [](P& p) -> ConfigField { return &p.specimen.mesostructure.minGap; }},
+    {"mesostructure.seed", "-", atLeast(0.0), "", "seed of the random stream of the aggregates' shapes and places",
+     [](P& p) -> ConfigField { return &p.specimen.mesostructure.seed; }},
+    {"mesostructure.aggregate_stiffness", "-", positive(kMaxScale), "",
+     "bonds inside an aggregate: E_b = this x bonds.stiffness",
+     [](P& p) -> ConfigField { return &p.specimen.mesostructure.aggregate.stiffness; }},
+    {"mesostructure.aggregate_strength", "-", positive(kMaxScale), "",
+     "bonds inside an aggregate: break strain and rotation = this x bonds.max_strain, bonds.max_rotation",
+     [](P& p) -> ConfigField { return &p.specimen.mesostructure.aggregate.strength; }},
+    {"mesostructure.aggregate_shear_flexibility", "-", positive(kMaxScale), "",
+     "bonds inside an aggregate: E_b / (kappa G_b) = this x 2 (1 + bonds.poisson_ratio) / bonds.shear_factor "
+     "(Timoshenko beams)",
+     [](P& p) -> ConfigField { return &p.specimen.mesostructure.aggregate.shearFlexibility; }},
+    {"mesostructure.mortar_stiffness", "-", positive(kMaxScale), "",
+     "bonds in the mortar: E_b = this x bonds.stiffness (also without aggregates)",
+     [](P& p) -> ConfigField { return &p.specimen.mesostructure.mortar.stiffness; }},
+    {"mesostructure.mortar_strength", "-", positive(kMaxScale), "",
+     "bonds in the mortar: break strain and rotation = this x bonds.max_strain, bonds.max_rotation",
+     [](P& p) -> ConfigField { return &p.specimen.mesostructure.mortar.strength; }},
+    {"mesostructure.mortar_shear_flexibility", "-", positive(kMaxScale), "",
+     "bonds in the mortar: E_b / (kappa G_b) = this x 2 (1 + bonds.poisson_ratio) / bonds.shear_factor",
+     [](P& p) -> ConfigField { return &p.specimen.mesostructure.mortar.shearFlexibility; }},
+    {"mesostructure.interface_stiffness", "-", positive(kMaxScale), "",
+     "bonds across an aggregate's boundary (the interfacial transition zone): E_b = this x bonds.stiffness",
+     [](P& p) -> ConfigField { return &p.specimen.mesostructure.interface.stiffness; }},
+    {"mesostructure.interface_strength", "-", positive(kMaxScale), "",
+     "interface bonds: break strain and rotation = this x bonds.max_strain, bonds.max_rotation",
+     [](P& p) -> ConfigField { return &p.specimen.mesostructure.interface.strength; }},
+    {"mesostructure.interface_shear_flexibility", "-", positive(kMaxScale), "",
+     "interface bonds: E_b / (kappa G_b) = this x 2 (1 + bonds.poisson_ratio) / bonds.shear_factor",
+     [](P& p) -> ConfigField { return &p.specimen.mesostructure.interface.shearFlexibility; }},
+    {"mesostructure.strength_spread", "-", between(0.0, 1.0), "",
+     "coefficient of variation of a random multiplier (mean 1) of every bond's break strain and rotation; 0 = none "
+     "(also without aggregates)",
+     [](P& p) -> ConfigField { return &p.specimen.mesostructure.strengthSpread; }},
+    {"mesostructure.strength_distribution", "-", {}, "",
+     "law of the strength multiplier: Weibull of mean 1, or Gaussian 1 + spread Z truncated to > 0",
+     [](P& p) -> ConfigField { return &p.specimen.mesostructure.strengthDistribution; }},
+    {"mesostructure.strength_seed", "-", atLeast(0.0), "", "seed of the strength multipliers' stream (bond order)",
+     [](P& p) -> ConfigField { return &p.specimen.mesostructure.strengthSeed; }},
     // [loading]
     {"loading.velocity", "m/s", positive(kMaxVelocity), "",
      "speed of the moving body: the upper platen or strip (down), the loading nose (down), the upper grip (up)",

@@ -17,10 +17,10 @@ namespace polycrack {
 
 // The field of SimulationParameters a key reads and writes; its type fixes the TOML type:
 // double* a number (integer or float), the integer types an integer, an enum (BondModel*,
-// BeamTheory*, TestKind*) one of its names (kBondModelNames, ...), Vec2* an array [x, y],
+// BeamTheory*, TestKind*, StrengthDistribution*) one of its names (kBondModelNames, ...), Vec2* an array [x, y],
 // std::vector<Vec2>* an array of [x, y] arrays.
 using ConfigField = std::variant<double*, std::int64_t*, std::uint64_t*, int*, BondModel*, BeamTheory*, TestKind*,
-                                 Vec2*, std::vector<Vec2>*>;
+                                 StrengthDistribution*, Vec2*, std::vector<Vec2>*>;
 
 // The test kinds a key applies to, as a bit set of TestKind (kindBit); a key given for another
 // kind is an error that names the key and the kind.
@@ -91,6 +91,11 @@ inline constexpr NamedValue<TestKind> kTestKindNames[] = {
 inline std::span<const NamedValue<BondModel>> namedValues(const BondModel*) { return kBondModelNames; }
 inline std::span<const NamedValue<TestKind>> namedValues(const TestKind*) { return kTestKindNames; }
 inline std::span<const NamedValue<BeamTheory>> namedValues(const BeamTheory*) { return kBeamTheoryNames; }
+inline constexpr NamedValue<StrengthDistribution> kStrengthDistributionNames[] = {
+    {StrengthDistribution::Weibull, "weibull"}, {StrengthDistribution::Gaussian, "gaussian"}};
+inline std::span<const NamedValue<StrengthDistribution>> namedValues(const StrengthDistribution*) {
+  return kStrengthDistributionNames;
+}
 
 // The TOML name of an enum value ("beam", "timoshenko").
 template <class Enum>

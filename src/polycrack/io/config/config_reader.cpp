@@ -505,6 +505,18 @@ void checkRules(SimulationParameters& p, const Provenance& from) {
             "loading.stress_ratio and loading.lateral_pressure are exclusive: give one of them");
   }
 
+  // The aggregates: D_min resolved by the lattice (a cell or more), D_min <= D_max.
+  const MesostructureParameters& meso = p.specimen.mesostructure;
+  if (meso.areaFraction > 0.0) {
+    if (!(meso.minSize >= a)) {
+      failKey(keyNamed("mesostructure.min_size"),
+              "must be >= " + formatRoundTrip(a) + " m, the particle size (an aggregate must span a lattice cell)");
+    }
+    if (!(meso.maxSize >= meso.minSize)) {
+      failKey(keyNamed("mesostructure.max_size"), "must be >= " + formatRoundTrip(meso.minSize) + " m, mesostructure.min_size");
+    }
+  }
+
   // A representative volume element must fit inside the specimen.
   if (p.analysis.rveRadius > 0.0 && !(p.analysis.rveRadius < 0.5 * smallerSide)) {
     failKey(rveKey,

@@ -35,11 +35,16 @@ void writeSeries(const fs::path& file, const Series& series) {
   table.writeAtomically(file);
 }
 
-void writeBreaks(const fs::path& file, const std::vector<BondBreak>& breaks) {
-  CsvTable table({"time_s", "x_m", "y_m", "angle_rad", "load_N", "step", "bond", "strain"});
+void writeBreaks(const fs::path& file, const std::vector<BondBreak>& breaks, std::span<const std::uint8_t> bondPhasePair) {
+  std::vector<std::string> columns{"time_s", "x_m", "y_m", "angle_rad", "load_N", "step", "bond", "strain"};
+  const bool phased = !bondPhasePair.empty();
+  if (phased) columns.push_back("phase_pair");
+  CsvTable table(std::move(columns));
   for (const BondBreak& b : breaks) {
-    table.addRow({b.time, b.midpoint.x, b.midpoint.y, b.angle, b.load, static_cast<double>(b.step),
-                  static_cast<double>(b.bond), b.strain});
+    std::vector<double> row{b.time, b.midpoint.x, b.midpoint.y, b.angle, b.load, static_cast<double>(b.step),
+                            static_cast<double>(b.bond), b.strain};
+    if (phased) row.push_back(static_cast<double>(bondPhasePair[b.bond]));
+    table.addRow(row);
   }
   table.writeAtomically(file);
 }

@@ -2,7 +2,9 @@
 // The output directory of a run and its tables (names are a contract, issue 4):
 //   DIR/summary.json  DIR/series.csv  DIR/breaks.csv  DIR/config.toml  DIR/vtk/  DIR/pictures/
 // Every file is written whole to a temporary name and renamed (io/formats/atomic_file).
+#include <cstdint>
 #include <filesystem>
+#include <span>
 #include <stdexcept>
 #include <vector>
 
@@ -28,8 +30,11 @@ void prepareOutputDirectory(const std::filesystem::path& dir, bool force);
 // compressionChannels(); docs/config.md lists them).
 void writeSeries(const std::filesystem::path& file, const Series& series);
 
-// breaks.csv: every broken bar: time_s, x_m, y_m, angle_rad, load_N, then step, bond, strain.
-void writeBreaks(const std::filesystem::path& file, const std::vector<BondBreak>& breaks);
+// breaks.csv: every broken bar: time_s, x_m, y_m, angle_rad, load_N, then step, bond, strain,
+// and, with a mesostructure (`bondPhasePair` not empty: BondArrays::phasePair), a last column
+// phase_pair: 0 mortar-mortar, 1 interface, 2 aggregate-aggregate (specimen.hpp PhasePair).
+void writeBreaks(const std::filesystem::path& file, const std::vector<BondBreak>& breaks,
+                 std::span<const std::uint8_t> bondPhasePair = {});
 
 // summary.json of a finished (or stopped) run.
 struct RunFigures {

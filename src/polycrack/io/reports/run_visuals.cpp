@@ -129,11 +129,14 @@ void RunVisuals::writeFrame(const System& s, double time_s, const std::string& t
   if (rve_.particleCount() != n) rve_ = RveAnalysis(s, outline_, rveRadius_);
   rve_.evaluate(s, &frameFields_);
   const RveFields& f = frameFields_;
-  const CellField fields[] = {{"velocity", 2, velocity}, {"displacement", 2, displacement},
-                              {"rotation", 1, rotation}, {"damage", 1, damage},
-                              {"sigma_xx", 1, f.stressXx}, {"sigma_yy", 1, f.stressYy},
-                              {"sigma_xy", 1, f.stressXy}, {"eps_xx", 1, f.strainXx},
-                              {"eps_yy", 1, f.strainYy}, {"eps_xy", 1, f.strainXy}};
+  std::vector<CellField> fields{{"velocity", 2, velocity}, {"displacement", 2, displacement},
+                                {"rotation", 1, rotation}, {"damage", 1, damage},
+                                {"sigma_xx", 1, f.stressXx}, {"sigma_yy", 1, f.stressYy},
+                                {"sigma_xy", 1, f.stressXy}, {"eps_xx", 1, f.strainXx},
+                                {"eps_yy", 1, f.strainYy}, {"eps_xy", 1, f.strainXy}};
+  // With a mesostructure, the particles' phase (0 mortar, 1 aggregate) as the last field.
+  std::vector<double> phase(s.phase.begin(), s.phase.end());
+  if (!phase.empty()) fields.push_back({"phase", 1, phase});
   VtkOptions options;
   options.time_s = time_s;
   writeParticlesVtp(dir_ / "vtk" / particles, s.worldPolygon, fields, options);

@@ -1,0 +1,31 @@
+#pragma once
+// The cut of the particles along the aggregates' boundaries (docs/model.md, "Mesostructure"):
+// a particle that crosses an aggregate's boundary becomes convex sub-particles of one phase each,
+// so that the interface is a line of the tessellation.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "polycrack/geometry/convex_polygon.hpp"
+#include "polycrack/specimen/specimen.hpp"
+
+namespace polycrack {
+
+// Appends to `out` the convex particles of the convex CCW `particle` cut along the aggregates
+// `aggregates[near[...]]` (disjoint convex CCW polygons), with their phase and aggregate index
+// (-1: mortar) in `phase` and `aggregateIndex`; returns how many it appended. `cellSize` a [m]
+// scales the tolerances (tolerances.hpp). The particle itself when no aggregate meets it.
+//
+// Per aggregate A with CCW edges e_0 .. e_m-1 and inner closed half-planes H_0 .. H_m-1, a
+// (mortar) piece P splits into the disjoint convex pieces
+//   P cut A = P n H_0 n ... n H_m-1                       (aggregate)
+//   P \ A   = U_i  P n H_0 n ... n H_i-1 n not H_i          (mortar; the convex difference)
+// by the half-plane clips of the trim (CellPolygon::clip); pieces of area <= kZeroArea a^2 are
+// round-off and dropped. The mortar pieces go on to the next aggregate. At the end the pieces
+// of each phase (and aggregate) are merged back wherever their union is convex and emitted
+// (trim.hpp's mergeAndEmit), so a particle is split only where the boundary crosses it.
+int cutAlongAggregates(const ConvexPolygon& particle, const std::vector<Aggregate>& aggregates,
+                       std::span<const std::uint32_t> near, double cellSize, std::vector<ConvexPolygon>* out,
+                       std::vector<Phase>* phase, std::vector<std::int32_t>* aggregateIndex);
+
+}  // namespace polycrack
