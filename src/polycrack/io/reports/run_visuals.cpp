@@ -106,6 +106,15 @@ void RunVisuals::writeSpecimen(const System& s) {
   scene.barBroken = s.bonds.broken;
   scene.bodies = bodies;
   scene.bodyWindow = bodyWindow_;
+  // With a mesostructure the particles are coloured by phase (0 mortar, 1 aggregate).
+  const std::vector<double> phase(s.phase.begin(), s.phase.end());
+  if (!phase.empty()) {
+    scene.values = phase;
+    scene.valueMin = 0.0;
+    scene.valueMax = 1.0;
+    scene.valueName = "phase: 0 mortar, 1 aggregate";
+    scene.valueUnit = "-";
+  }
   writePicture(dir_ / "pictures" / "specimen.png", scene);
 }
 
