@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <csignal>
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -80,6 +81,16 @@ void printSpecimen(const Specimen& specimen, BondModel model) {
   const char* bonds = model == BondModel::Bar ? "bars" : (model == BondModel::Beam ? "beams" : "bond sites (no bonds)");
   std::printf("specimen: %zu particles (%zu sub-particles of split cells), %zu %s\n", specimen.particles.size(),
               specimen.subParticleCount, specimen.bonds.size(), bonds);
+  if (specimen.aggregates.empty()) return;
+  double aggregateArea = 0.0, smallest = specimen.aggregates.front().sieveSize, largest = smallest;
+  for (const Aggregate& a : specimen.aggregates) {
+    aggregateArea += a.area;
+    smallest = std::min(smallest, a.sieveSize);
+    largest = std::max(largest, a.sieveSize);
+  }
+  const double outlineArea = signedArea(specimen.outline.data(), static_cast<int>(specimen.outline.size()));
+  std::printf("mesostructure: %zu aggregates of %.3g-%.3g mm, area fraction %.4f\n", specimen.aggregates.size(),
+              1e3 * smallest, 1e3 * largest, aggregateArea / outlineArea);
 }
 
 // The hooks of `run` and `resume` around the library's run (run/run_request): this program's
