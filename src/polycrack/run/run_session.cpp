@@ -16,7 +16,7 @@ namespace {
 void writeRunOutputs(const fs::path& dir, const LabTest& test, const SimulationParameters& parameters,
                      const Specimen& specimen, const RunFigures& figures, RunVisuals& visuals, bool plots) {
   writeSeries(dir / "series.csv", test.series());
-  writeBreaks(dir / "breaks.csv", test.system().breaks);
+  writeBreaks(dir / "breaks.csv", test.system().breaks, test.system().bonds.phasePair);
   const CrackAnalysis cracks = analyseCracks(test);
   writeCracks(dir / "cracks.csv", cracks);
   writeCrackFaces(dir / "crack_faces.csv", cracks);
@@ -77,7 +77,7 @@ bool RunSession::advanceRow() {
   if (checkpointEvery > 0 && rows % static_cast<std::size_t>(checkpointEvery) == 0) {
     writeCheckpointFile(dir_ / kCheckpointFileName, sealCheckpoint(lastGood_));
     writeSeries(dir_ / "series.csv", test_.series());
-    writeBreaks(dir_ / "breaks.csv", test_.system().breaks);
+    writeBreaks(dir_ / "breaks.csv", test_.system().breaks, test_.system().bonds.phasePair);
   }
   return true;
 }
