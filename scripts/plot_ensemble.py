@@ -15,7 +15,7 @@ the series.csv and crack_faces.csv of every completed realisation (status 0) und
                              strength f_c0 (the mean strength of the realisations at ratio 0), the
                              mean per ratio, and Kupfer et al. (1969)'s envelope
   crack_scatter.png          (with crack_distances.csv) the crack faces of the first swept value's
-                             realisations overlaid, and per swept value the pattern distance and
+                             first four realisations overlaid, and per swept value the pattern distance and
                              the cracked-cell overlap of every pair of realisations
 Each picture is written to a temporary name and renamed. Usage: plot_ensemble.py ENSEMBLE_DIR
 (run with /usr/bin/python3: matplotlib from Debian). Exit status 0, 2 for missing or bad input.
@@ -299,6 +299,9 @@ def plot_crack_scatter(plt, np, directory, pictures, key, completed):
     figure, (patterns, distances, overlaps) = plt.subplots(1, 3, figsize=(13.5, 4.6),
                                                           gridspec_kw={"width_ratios": [1.15, 1, 1]})
     first = [r for r in completed if (r[key] if key else "") == values[0]] if values else []
+    shown_at_most = 4  # more overlaid patterns hide each other
+    total = len(first)
+    first = first[:shown_at_most]
     colours = plt.get_cmap("tab10")
     drawn = 0
     for index, row in enumerate(first):
@@ -312,7 +315,8 @@ def plot_crack_scatter(plt, np, directory, pictures, key, completed):
     patterns.set_aspect("equal")
     patterns.set_xlabel("x [mm]")
     patterns.set_ylabel("y [mm]")
-    title = f"crack faces of {drawn} realisations" + (f"\n{key} = {values[0]}" if key and values else "")
+    title = (f"crack faces of {drawn} realisations" if drawn == total else f"crack faces of {drawn} of {total} realisations")
+    title += f"\n{key} = {values[0]}" if key and values else ""
     patterns.set_title(title, fontsize=10)
     if 0 < drawn <= 10:
         patterns.legend(loc="upper right", fontsize=7, framealpha=0.8)

@@ -264,7 +264,7 @@ TEST_F(EnsembleTest, FailingRealisationIsRecordedAndCrackMapOfOneIsItsBreakMap) 
     const testing::ProcessResult plot = testing::runExecutable(
         {"/usr/bin/python3", POLYCRACK_SOURCE_DIR "/scripts/plot_ensemble.py", (work_ / "ens").string()}, work_);
     ASSERT_EQ(plot.status, 0) << plot.err;
-    for (const char* picture : {"crack_probability.png", "stress_strain_overlay.png"}) {
+    for (const char* picture : {"crack_probability.png", "stress_strain_overlay.png", "crack_scatter.png"}) {
       EXPECT_GT(fs::file_size(work_ / "ens" / "pictures" / picture), 1000u) << picture;
     }
   }
