@@ -23,7 +23,6 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -47,12 +46,24 @@ struct PvdDataSet {
   std::string file;
 };
 
+// The value of attribute `name` in the element text `element` ("" when absent).
+std::string attributeOf(const std::string& element, const std::string& name) {
+  const std::string key = " " + name + "=\"";
+  const std::size_t start = element.find(key);
+  if (start == std::string::npos) return {};
+  const std::size_t begin = start + key.size();
+  return element.substr(begin, element.find('"', begin) - begin);
+}
+
+// Every <DataSet .../> element of a .pvd collection (a plain scan: <regex> trips GCC 12's
+// -Wmaybe-uninitialized under the sanitizers' -O1).
 std::vector<PvdDataSet> readPvd(const fs::path& file) {
   const std::string text = testing::readTextFile(file);
-  const std::regex dataSet("<DataSet timestep=\"([^\"]*)\" group=\"\" part=\"([0-9]+)\" file=\"([^\"]*)\"/>");
   std::vector<PvdDataSet> sets;
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), dataSet); it != std::sregex_iterator(); ++it) {
-    sets.push_back({(*it)[1].str(), std::stoi((*it)[2].str()), (*it)[3].str()});
+  for (std::size_t at = text.find("<DataSet "); at != std::string::npos; at = text.find("<DataSet ", at + 1)) {
+    const std::string element = text.substr(at, text.find("/>", at) - at);
+    sets.push_back({attributeOf(element, "timestep"), std::stoi(attributeOf(element, "part")),
+                    attributeOf(element, "file")});
   }
   return sets;
 }
