@@ -53,7 +53,10 @@ target_compile_options(polycrack_options INTERFACE
   # GCC 12 reports false -Wrestrict positives inside std::string at -O3 (GCC bug 105329).
   $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>
   # Results must not change with FMA contraction (docs/style.md: deterministic on every build).
-  -ffp-contract=off)
+  -ffp-contract=off
+  # sqrt as the instruction: with errno semantics GCC emits a library call on paths it deems cold
+  # (measured in geometry/crossing_chain.cpp); errno is never read, and no result changes.
+  -fno-math-errno)
 if(POLYCRACK_WERROR)
   target_compile_options(polycrack_options INTERFACE -Werror)
 endif()

@@ -15,23 +15,17 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <vector>
 
 #include "geometry_oracle.hpp"
+#include "support/figures.hpp"
 
 namespace polycrack {
 namespace {
 
 using test::kUnitRoundoff;
 
-// Records a figure in the test's XML output (--gtest_output=xml), for the report.
-void recordFigure(const char* key, double value) {
-  std::ostringstream text;
-  text.precision(3);
-  text << value;
-  ::testing::Test::RecordProperty(key, text.str());
-}
+using test::recordFigure;
 
 constexpr int kRandomPairs = 10000;
 constexpr double kCell = 1.4e-3;  // nominal particle size of the paper [m]
@@ -42,28 +36,10 @@ bool finite(const ContactGeometry& g) {
          finite(g.lineEnd) && std::isfinite(g.lineLength);
 }
 
-// Per-pair scales of the tolerances.
-struct Scales {
-  double x = 0.0;          // X
-  double r = 0.0;          // R (smaller bounding radius)
-  double minArea = 0.0;    // smaller polygon area
-  double areaRound = 0.0;  // absolute roundoff of a clipped area: 64 u X R (vertex error u X
-                           // times an overlap perimeter <= 2 pi R, with a safety factor ~10)
-};
-Scales scalesOf(const ConvexPolygon& p, const ConvexPolygon& q) {
-  Scales s;
-  s.x = std::max(test::maxAbsCoordinate(p), test::maxAbsCoordinate(q));
-  s.r = std::min(test::boundingRadiusOf(p), test::boundingRadiusOf(q));
-  s.minArea = std::min(signedArea(p), signedArea(q));
-  s.areaRound = 64.0 * kUnitRoundoff * s.x * s.r;
-  return s;
-}
+using Scales = test::OverlapScales;
+Scales scalesOf(const ConvexPolygon& p, const ConvexPolygon& q) { return test::overlapScales(p, q); }
 
-double minSine(const std::vector<test::Crossing>& c) {
-  double m = 1.0;
-  for (const auto& x : c) m = std::min(m, x.sine);
-  return m;
-}
+using test::minSine;
 
 // Point strictly inside a convex CCW polygon (own orientation test, not the code under test).
 bool strictlyInside(const ConvexPolygon& poly, Vec2 v) {

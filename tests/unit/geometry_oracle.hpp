@@ -296,6 +296,30 @@ inline std::vector<Crossing> properCrossings(const ConvexPolygon& p, const Conve
   return out;
 }
 
+// Sine of the smallest crossing angle of a list (1 for none): the condition number of its points.
+inline double minSine(const std::vector<Crossing>& crossings) {
+  double s = 1.0;
+  for (const Crossing& c : crossings) s = std::min(s, c.sine);
+  return s;
+}
+
+// Per-pair scales of the overlap tolerances.
+struct OverlapScales {
+  double x = 0.0;          // X: largest |coordinate| of the two polygons
+  double r = 0.0;          // R: smaller bounding radius
+  double minArea = 0.0;    // smaller polygon area
+  double areaRound = 0.0;  // absolute roundoff of a clipped area: 64 u X R (vertex error u X
+                           // times an overlap perimeter <= 2 pi R, with a safety factor ~10)
+};
+inline OverlapScales overlapScales(const ConvexPolygon& p, const ConvexPolygon& q) {
+  OverlapScales s;
+  s.x = std::max(maxAbsCoordinate(p), maxAbsCoordinate(q));
+  s.r = std::min(boundingRadiusOf(p), boundingRadiusOf(q));
+  s.minArea = std::min(signedArea(p), signedArea(q));
+  s.areaRound = 64.0 * kUnitRoundoff * s.x * s.r;
+  return s;
+}
+
 // Independent area gradient: S_q = sum over the edges of q of rightPerp(part of the edge inside
 // p), the outward normals of q's outline inside p times their lengths (Cyrus-Beck clip of each
 // edge of q against p). Moving q by dx changes the overlap area by S_q . dx (to first order),

@@ -17,10 +17,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <vector>
 
 #include "geometry_oracle.hpp"
+#include "support/figures.hpp"
 #include "polycrack/geometry/convex_intersection.hpp"
 
 namespace polycrack {
@@ -28,13 +28,7 @@ namespace {
 
 using test::kUnitRoundoff;
 
-// Records a figure in the test's XML output (--gtest_output=xml), for the report.
-void recordFigure(const char* key, double value) {
-  std::ostringstream text;
-  text.precision(3);
-  text << value;
-  ::testing::Test::RecordProperty(key, text.str());
-}
+using test::recordFigure;
 
 constexpr int kRandomPairs = 10000;
 constexpr double kCell = 1.4e-3;  // nominal particle size of the paper [m]

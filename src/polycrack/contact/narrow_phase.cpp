@@ -17,7 +17,18 @@ PairOutcome detectPair(const PolygonArray& worldPolygon, const std::vector<Vec2>
   }
   const PolygonView p = worldPolygon[i];
   const PolygonView q = worldPolygon[j];
-  if (!m->overlapped()) {
+  if (m->overlapped()) {
+    // Temporal coherence: the edges where the outlines crossed in the previous step.
+    CrossingEdges e;
+    if (m->crossings(&e)) {
+      const ChainOutcome chain = overlapFromCrossings(p, q, e, g);
+      if (chain == ChainOutcome::Overlap) return PairOutcome::ContactByRememberedCrossings;
+      if (chain == ChainOutcome::NoArea) {
+        m->direction = centres;
+        return PairOutcome::ClippedApart;
+      }
+    }
+  } else {
     Vec2 s = m->direction == Vec2{} ? centres : m->direction;
     if (findSeparatingVector(p, q, &s, kSeparatingVectorIterations)) {
       m->direction = s;
@@ -27,6 +38,19 @@ PairOutcome detectPair(const PolygonArray& worldPolygon, const std::vector<Vec2>
     if (separatedByEdgeAxis(p, q, &axis)) {
       m->direction = axis;
       return PairOutcome::SeparatedByAxis;
+    }
+  }
+  // Search the crossing edges; the clip where the outlines do not cross exactly twice.
+  CrossingEdges e;
+  if (findCrossingEdges(p, q, &e)) {
+    const ChainOutcome chain = overlapFromCrossings(p, q, e, g);
+    if (chain == ChainOutcome::Overlap) {
+      m->markOverlapped(e);
+      return PairOutcome::Contact;
+    }
+    if (chain == ChainOutcome::NoArea) {
+      m->direction = centres;
+      return PairOutcome::ClippedApart;
     }
   }
   if (intersectConvex(p, q, g)) {

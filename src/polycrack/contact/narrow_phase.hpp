@@ -2,11 +2,14 @@
 // Narrow phase, docs/model.md section 5 levels 2 to 4. For every candidate pair (i, j) of the
 // neighbour list:
 //   1. bounding circles apart, |x_i - x_j| >= R_i + R_j      -> separated: done (memory cleared);
-//   2. the pair overlapped in the previous step             -> clip directly;
+//   2. the pair overlapped in the previous step             -> its overlap from the edges where
+//      the outlines crossed then (geometry/crossing_chain), when they still do -> contact;
 //   3. else separating vector (Chung & Wang), started from the remembered direction (or the
 //      centre difference), at most kSeparatingVectorIterations  -> separated: done;
 //   4. else the exact separating-axis test                  -> separated: done (its axis is kept);
-//   5. else clip: the overlap area, normal and contact line (geometry/convex_intersection).
+//   5. else the overlap: from the crossing edges, searched (the outlines cross exactly twice, as
+//      for nearly every pair of a packing), or else by the clip (geometry/convex_intersection);
+//      both give the area, normal and contact line.
 // Reads the world polygons and each pair's memory of the previous step; writes slot k and the
 // memory k of every candidate k (each pair only its own: any thread count gives the same).
 //
@@ -29,11 +32,14 @@ struct NarrowPhaseStatistics {
   std::size_t separatedByCircle = 0;
   std::size_t separatedByVector = 0;
   std::size_t separatedByAxis = 0;
-  std::size_t clipped = 0;
+  std::size_t clipped = 0;                // overlaps computed, steps 2 and 5 (contact or not)
+  std::size_t rememberedCrossings = 0;    // of them: from the previous step's crossing edges
 };
 
-// The level that decided a pair (steps 1 to 5 above); the last two were both clipped.
-enum class PairOutcome : std::uint8_t { SeparatedByCircle, SeparatedByVector, SeparatedByAxis, ClippedApart, Contact };
+// The level that decided a pair (steps 1 to 5 above); the last three computed the overlap.
+enum class PairOutcome : std::uint8_t {
+  SeparatedByCircle, SeparatedByVector, SeparatedByAxis, ClippedApart, Contact, ContactByRememberedCrossings
+};
 
 // Steps 1 to 5 for the pair (i, j), i < j. Updates the pair's memory `m`; on Contact, `g` holds the
 // overlap's area, normal and force point.
@@ -42,15 +48,19 @@ PairOutcome detectPair(const PolygonArray& worldPolygon, const std::vector<Vec2>
                        ContactGeometry* g);
 
 // Adds one pair's outcome to the counts.
-inline void countOutcome(PairOutcome outcome, std::size_t* byCircle, std::size_t* byVector, std::size_t* byAxis,
-                  std::size_t* clipped) {
+inline void countOutcome(PairOutcome outcome, NarrowPhaseStatistics* counts) {
   switch (outcome) {
-    case PairOutcome::SeparatedByCircle: ++*byCircle; break;
-    case PairOutcome::SeparatedByVector: ++*byVector; break;
-    case PairOutcome::SeparatedByAxis: ++*byAxis; break;
+    case PairOutcome::SeparatedByCircle: ++counts->separatedByCircle; break;
+    case PairOutcome::SeparatedByVector: ++counts->separatedByVector; break;
+    case PairOutcome::SeparatedByAxis: ++counts->separatedByAxis; break;
+    case PairOutcome::ContactByRememberedCrossings: ++counts->rememberedCrossings; [[fallthrough]];
     case PairOutcome::ClippedApart:
-    case PairOutcome::Contact: ++*clipped; break;
+    case PairOutcome::Contact: ++counts->clipped; break;
   }
+}
+
+inline bool isContact(PairOutcome outcome) {
+  return outcome == PairOutcome::Contact || outcome == PairOutcome::ContactByRememberedCrossings;
 }
 
 

@@ -19,7 +19,7 @@ namespace polycrack {
 namespace {
 
 struct SweepCounts {
-  std::size_t byCircle = 0, byVector = 0, byAxis = 0, clipped = 0;
+  NarrowPhaseStatistics narrowPhase;
   std::size_t activePairs = 0;
   int newBreaks = 0;
 };
@@ -36,8 +36,8 @@ inline void evaluatePair(System& s, std::size_t k, SweepCounts* counts) {
   ContactSlot& c = s.contacts.particlePairs[k];
   ContactGeometry g;
   const PairOutcome outcome = detectPair(s.worldPolygon, s.position, s.boundingRadius, p, q, &s.pairMemory[k], &g);
-  countOutcome(outcome, &counts->byCircle, &counts->byVector, &counts->byAxis, &counts->clipped);
-  c.active = outcome == PairOutcome::Contact;
+  countOutcome(outcome, &counts->narrowPhase);
+  c.active = isContact(outcome);
   if (!c.active) return;
   c.area = g.area;
   c.normal = g.normal;
@@ -165,12 +165,12 @@ void sweepParticles(System& s) {
   const std::size_t n = s.particleCount();
   POLYCRACK_ASSERT(s.pairMemory.size() == s.candidates.size(), "pair memory not aligned with the candidates");
   s.contacts.particlePairs.resize(s.candidates.size());
-  std::size_t byCircle = 0, byVector = 0, byAxis = 0, clipped = 0, activePairs = 0;
+  std::size_t byCircle = 0, byVector = 0, byAxis = 0, clipped = 0, remembered = 0, activePairs = 0;
   int newBreaks = 0;
   int threads = 1;
   const std::int64_t count = static_cast<std::int64_t>(n);
 #pragma omp parallel if (count >= parallelMinimumItems()) \
-    reduction(+ : byCircle, byVector, byAxis, clipped, activePairs, newBreaks)
+    reduction(+ : byCircle, byVector, byAxis, clipped, remembered, activePairs, newBreaks)
   {
     int t = 0, team = 1;
 #ifdef _OPENMP
@@ -195,10 +195,11 @@ void sweepParticles(System& s) {
       }
     }
     s.sweepDeferredEnd[static_cast<std::size_t>(t)] = deferredEnd;
-    byCircle += counts.byCircle;
-    byVector += counts.byVector;
-    byAxis += counts.byAxis;
-    clipped += counts.clipped;
+    byCircle += counts.narrowPhase.separatedByCircle;
+    byVector += counts.narrowPhase.separatedByVector;
+    byAxis += counts.narrowPhase.separatedByAxis;
+    clipped += counts.narrowPhase.clipped;
+    remembered += counts.narrowPhase.rememberedCrossings;
     activePairs += counts.activePairs;
     newBreaks += counts.newBreaks;
   }
@@ -211,7 +212,7 @@ void sweepParticles(System& s) {
       if (!partnersFrom(s, i, a)) gatherParticle(s, i, &wallCursor, &late);
     }
   }
-  s.narrowPhaseStatistics = {byCircle, byVector, byAxis, clipped};
+  s.narrowPhaseStatistics = {byCircle, byVector, byAxis, clipped, remembered};
   s.contacts.activeCount = activePairs + late.activePairs;  // the bodies' active slots are added by the caller
   if (newBreaks > 0) recordBreaks(s);
 }

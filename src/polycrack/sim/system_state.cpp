@@ -127,14 +127,19 @@ void saveSystemState(BinaryWriter& out, const System& s) {
   out.array(s.contacts.wallCandidates.particle);
   saveSlots(out, s.contacts.wallPairs);
   out.size(s.contacts.activeCount);
-  // pair memory, one record per candidate. The direction of a pair that overlapped is not kept
-  // (the narrow phase clips it directly).
+  // pair memory, one record per candidate: the separating direction, or for a pair that
+  // overlapped its packed crossing edges (-1: none known), which decide how the next step
+  // computes its overlap.
   const bool memoryAligned = s.pairMemory.size() == s.candidates.size();
   out.boolean(memoryAligned);
   if (memoryAligned) {
     for (const PairMemory& m : s.pairMemory) {
       out.boolean(m.overlapped());
-      if (!m.overlapped()) out.vec2(m.direction);
+      if (m.overlapped()) {
+        out.f64(m.direction.y);
+      } else {
+        out.vec2(m.direction);
+      }
     }
   }
   // The neighbour list's build positions: resume rebuilds the same list from them, so that it
@@ -149,6 +154,7 @@ void saveSystemState(BinaryWriter& out, const System& s) {
   out.size(s.narrowPhaseStatistics.separatedByVector);
   out.size(s.narrowPhaseStatistics.separatedByAxis);
   out.size(s.narrowPhaseStatistics.clipped);
+  out.size(s.narrowPhaseStatistics.rememberedCrossings);
   out.endSection(section);
 }
 
@@ -235,6 +241,13 @@ void loadSystemState(BinaryReader& outer, System& s) {
     for (PairMemory& m : s.pairMemory) {
       if (in.boolean()) {
         m.markOverlapped();
+        m.direction.y = in.f64();
+        CrossingEdges e;  // normalised: a packing reads as its edges, anything else as none known
+        if (m.crossings(&e)) {
+          m.markOverlapped(e);
+        } else {
+          m.markOverlapped();
+        }
       } else {
         m.direction = in.vec2();
       }
@@ -267,6 +280,7 @@ void loadSystemState(BinaryReader& outer, System& s) {
   s.narrowPhaseStatistics.separatedByVector = static_cast<std::size_t>(in.u64());
   s.narrowPhaseStatistics.separatedByAxis = static_cast<std::size_t>(in.u64());
   s.narrowPhaseStatistics.clipped = static_cast<std::size_t>(in.u64());
+  s.narrowPhaseStatistics.rememberedCrossings = static_cast<std::size_t>(in.u64());
   in.expectEnd();
   // Derived: the world polygons, exactly as the step's "world polygons" stage computes them.
   if (s.worldPolygon.size() != n || s.localPolygon.size() != n) {
