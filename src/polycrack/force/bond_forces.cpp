@@ -2,8 +2,9 @@
 
 #include <cmath>
 
-#include "polycrack/model/system.hpp"
 #include "polycrack/core/parallel.hpp"
+#include "polycrack/core/small_angle.hpp"
+#include "polycrack/model/system.hpp"
 
 namespace polycrack {
 namespace {
@@ -41,7 +42,7 @@ std::uint32_t addBond(System& s, std::uint32_t i, std::uint32_t j, double h, dou
   b.axialStiffness.push_back(bondModulus * area / restLength);
   b.bendingStiffness.push_back(bondModulus * secondMoment / restLength / (1.0 + phi));
   b.shearParameter.push_back(phi);
-  b.restChordAngle.push_back(std::atan2(d.y, d.x));
+  b.restChordDirection.push_back((1.0 / restLength) * d);
   b.reducedMass.push_back(s.mass[i] * s.mass[j] / (s.mass[i] + s.mass[j]));
   b.strengthFactor.push_back(1.0);
   b.broken.push_back(0);
@@ -68,7 +69,10 @@ bool evaluateBond(System& s, std::size_t k) {
   // end rotations relative to the chord (co-rotational frame), beams only
   double thetaI = 0.0, thetaJ = 0.0;
   if (beams) {
-    const double chordRotation = wrapAngle(std::atan2(d.y, d.x) - b.restChordAngle[k]);
+    // the chord's rotation since the start: the angle from its rest direction r0 to d,
+    // atan2(r0 x d, r0 . d), small in a test (no difference of two angles near pi)
+    const Vec2 r0 = b.restChordDirection[k];
+    const double chordRotation = atan2Small(cross(r0, d), dot(r0, d));
     thetaI = wrapAngle(s.angle[i] - chordRotation);
     thetaJ = wrapAngle(s.angle[j] - chordRotation);
   }

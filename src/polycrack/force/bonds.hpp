@@ -30,7 +30,7 @@ struct BondArrays {
   std::vector<double> bendingStiffness;    // E_b I_b / (L0 (1 + Phi)), I_b = d h^3 / 12 [N m]
   std::vector<double> shearParameter;      // Phi = 12 E_b I_b / (kappa G_b A_b L0^2) [-], 0 for
                                            // Euler-Bernoulli beams and for bars
-  std::vector<double> restChordAngle;      // angle of x_j - x_i at the start [rad]
+  std::vector<Vec2> restChordDirection;    // (x_j - x_i) / L0 at the start [-]
   std::vector<double> reducedMass;         // m_i m_j / (m_i + m_j) [kg]
   std::vector<double> strengthFactor;      // s_k [-] (0, inf): the bond breaks at s_k eps_max and
                                            // s_k th_max (its phase pair's strength scale times

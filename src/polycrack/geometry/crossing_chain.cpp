@@ -100,16 +100,18 @@ ChainOutcome overlapFromCrossings(PolygonView p, PolygonView q, CrossingEdges e,
   if (!(area > 0.0)) return ChainOutcome::NoArea;
 
   // S_q: the q-chain's summed outward normals, rightPerp(X1 - X2) (docs/model.md section 4).
+  // The clip's limit |S_q| > 1e-12 sqrt(area), squared (one square root fewer on the path).
   const Vec2 sQ = rightPerp(x1 - x2);
-  const double sLength = length(sQ);
-  if (!(sLength > 1e-12 * std::sqrt(area))) return ChainOutcome::NotTheCrossings;
+  const double sSquared = dot(sQ, sQ);
+  if (!(sSquared > 1e-24 * area)) return ChainOutcome::NotTheCrossings;
+  const double sLength = std::sqrt(sSquared);
   ContactGeometry g;
   g.area = area;
   g.normal = (-1.0 / sLength) * sQ;
   g.lineStart = x2;
   g.lineEnd = x1;
   g.point = 0.5 * (g.lineStart + g.lineEnd);
-  g.lineLength = length(g.lineEnd - g.lineStart);
+  g.lineLength = sLength;  // |X1 - X2|
   *out = g;
   if (overlapOut != nullptr) {
     overlapOut->clear();
