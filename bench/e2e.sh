@@ -10,16 +10,21 @@
 #      ns per particle-step and the ratio to the 1k case;
 #   4. the peers of ../shared/bench/peers (LAMMPS, Box2D) run by their own run.sh, and the ratio
 #      polycrack / peer. Skipped with a message when they are not installed
-#      (apt-get install -y lammps libbox2d-dev).
+#      (apt-get install -y lammps libbox2d-dev);
+#   5. the paper's test to collapse (issue 18): the cube from rest to the end of the run with 2
+#      threads, once: the loop's wall seconds against the target of 60 s, particle-steps/s against
+#      5 M, and what LAMMPS's polygons on 2 ranks (4.) would need for the same steps of the same
+#      particle count (the peer at the same stiffness needs the same step).
 # Figures on a shared machine drift: compare ratios taken in one session, and quote the load
 # average printed at the start and the end.
 #
 # usage: bench/e2e.sh [--quick | --full] [--runs R] [--peer-runs P] [--steps N] [--bin PATH]
 #                     [--work DIR] [--scaling-threads T] [--no-cube] [--no-memory] [--no-scaling] [--no-peers]
+#                     [--no-collapse]
 #   default  R = 3, cube N = 2000 steps, scaling 4e6 particle-steps per size (at least 200 steps)
 #            up to 100k, peers once (about 8 minutes on the shared 2-core machine)
 #   --quick  R = 1, N = 500, scaling 1e6 particle-steps per size (at least 50 steps) up to 20k,
-#            memory 250/1000 steps
+#            memory 250/1000 steps, no run to collapse
 #   --full   R = 5, N = 5000, scaling 1e7 particle-steps per size (at least 500 steps), peers 3 times
 #   --peer-runs P  runs of each peer script (median; default 1)
 #   --bin    the polycrack binary (default: build-e2e/apps/polycrack/polycrack, else build/...)
@@ -43,11 +48,11 @@ scaling_min_steps=200
 peer_runs=1
 bin=""
 work=/tmp/polycrack-e2e
-do_cube=1 do_memory=1 do_scaling=1 do_peers=1
+do_cube=1 do_memory=1 do_scaling=1 do_peers=1 do_collapse=1
 
 while [ $# -gt 0 ]; do
   case "$1" in
-    --quick) runs=1; steps=500; scaling_budget=1000000; scaling_min_steps=50; scaling_sizes="0.00316 0.0014 0.0007"; memory_steps="250 1000" ;;
+    --quick) runs=1; steps=500; scaling_budget=1000000; scaling_min_steps=50; scaling_sizes="0.00316 0.0014 0.0007"; memory_steps="250 1000"; do_collapse=0 ;;
     --full) runs=5; peer_runs=3; steps=5000; scaling_budget=10000000; scaling_min_steps=500 ;;
     --runs) runs=$2; shift ;;
     --peer-runs) peer_runs=$2; shift ;;
@@ -59,7 +64,8 @@ while [ $# -gt 0 ]; do
     --no-memory) do_memory=0 ;;
     --no-scaling) do_scaling=0 ;;
     --no-peers) do_peers=0 ;;
-    -h|--help) sed -n '2,26p' "$0"; exit 0 ;;
+    --no-collapse) do_collapse=0 ;;
+    -h|--help) sed -n '2,32p' "$0"; exit 0 ;;
     *) echo "e2e.sh: unknown option '$1' (--help lists them)" >&2; exit 2 ;;
   esac
   shift
@@ -216,10 +222,10 @@ if [ "$do_scaling" = 1 ]; then
 fi
 
 # --- 4. peers -------------------------------------------------------------------------------------
+declare -A peer=()
 if [ "$do_peers" = 1 ]; then
   echo
   echo "== 4. peers ($peers_dir), median of $peer_runs run(s) of each run.sh"
-  declare -A peer
   if command -v lmp >/dev/null && command -v mpirun >/dev/null && [ -x /usr/bin/python3 ]; then
     for r in $(seq 1 "$peer_runs"); do
       sh "$peers_dir/lammps/run.sh" "$work/peer-lammps" >"$work/lammps_r$r.txt" 2>&1 || {
@@ -268,6 +274,29 @@ if [ "$do_peers" = 1 ]; then
       fi
     done
     echo "(polycrack = the cube of 1. with the same number of threads or ranks; target: 10x LAMMPS's polygons on 2)"
+  fi
+fi
+
+# --- 5. the run to collapse ----------------------------------------------------------------------
+if [ "$do_collapse" = 1 ]; then
+  echo
+  echo "== 5. the paper's test to collapse: the cube from rest to the end of the run, 2 threads, once"
+  echo "   command: polycrack run examples/cube.toml --out DIR --quiet --no-plots --threads 2 --set output.vtk_every=0 --set output.checkpoint_every=0"
+  d="$work/collapse"
+  rm -rf "$d"
+  /usr/bin/time -v -o "$d.time" "$bin" run "$cube" --out "$d" --quiet --no-plots --threads 2 \
+    --set output.vtk_every=0 --set output.checkpoint_every=0 >"$d.log" 2>&1 || {
+    echo "e2e.sh: polycrack failed (see $d.log):" >&2; tail -n 5 "$d.log" >&2; exit 1; }
+  mv "$d.time" "$d/time.txt"
+  n=$(json_key "$d/summary.json" steps)
+  particles=$(json_key "$d/summary.json" particles)
+  wall=$(json_key "$d/summary.json" wall_s)
+  psteps=$(json_key "$d/summary.json" particle_steps_per_s)
+  echo "steps $n, particles $particles, loop $(calc '%.1f' "$wall") s (target <= 60 s: $(calc '%.2f' "$wall / 60")x of it), whole process $(awk -F': ' '/Elapsed/ { print $2 }' "$d/time.txt") (h:mm:ss)"
+  echo "particle-steps/s $(calc '%.4g' "$psteps") (target >= 5 M: $(calc '%.2f' "$psteps / 5e6")x of it), peak $(calc '%.4g' "$(json_key "$d/summary.json" peak_stress_Pa) / 1e6") MPa"
+  lammps2=${peer["lammps hexagons 2"]:-}
+  if [ -n "$lammps2" ]; then
+    echo "LAMMPS polygons on 2 ranks for the same $n steps of $particles particles: $(calc '%.1f' "$n * $particles / $lammps2") s; polycrack / LAMMPS per run: $(calc '%.2f' "$psteps / $lammps2")x faster"
   fi
 fi
 
