@@ -18,9 +18,11 @@ inline double side(Vec2 a, Vec2 e, Vec2 v) { return e.x * (v.y - a.y) - e.y * (v
 // inside). Branch-free over the edges.
 inline bool insideAll(PolygonView q, Vec2 v) {
   bool inside = true;
+  Vec2 a = q[q.count - 1];  // edges (count - 1 -> 0), (0 -> 1), ...: no index wrap in the loop
   for (int j = 0; j < q.count; ++j) {
-    const Vec2 a = q[j];
-    inside &= side(a, q[nextIndex(j, q.count)] - a, v) >= 0.0;
+    const Vec2 b = q[j];
+    inside &= side(a, b - a, v) >= 0.0;
+    a = b;
   }
   return inside;
 }
