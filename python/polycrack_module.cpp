@@ -499,6 +499,23 @@ PYBIND11_MODULE(polycrack, m) {
         a.attr("setflags")(py::arg("write") = false);
         return a;
       }, "the bonds' broken flags (B,) uint8: a read-only view")
+      .def_property_readonly("phases", [](py::object self) -> py::object {
+        const System& s = self.cast<const Test&>().lab().system();
+        if (s.phase.empty()) return py::none();
+        py::array a(py::dtype::of<std::uint8_t>(), {static_cast<py::ssize_t>(s.phase.size())}, {1}, s.phase.data(), self);
+        a.attr("setflags")(py::arg("write") = false);
+        return a;
+      }, "each particle's phase (N,) uint8, 0 mortar, 1 aggregate ([mesostructure], docs/model.md section 10): a "
+         "read-only view; None for a homogeneous lattice")
+      .def_property_readonly("bond_phase_pairs", [](py::object self) -> py::object {
+        const System& s = self.cast<const Test&>().lab().system();
+        if (s.bonds.phasePair.empty()) return py::none();
+        py::array a(py::dtype::of<std::uint8_t>(), {static_cast<py::ssize_t>(s.bonds.phasePair.size())}, {1},
+                    s.bonds.phasePair.data(), self);
+        a.attr("setflags")(py::arg("write") = false);
+        return a;
+      }, "each bond's phase pair (B,) uint8, 0 mortar-mortar, 1 interface, 2 aggregate-aggregate (breaks.csv's "
+         "phase_pair): a read-only view; None for a homogeneous lattice")
       .def_property_readonly("bonds", [](const Test& t) {
         const System& s = t.lab().system();
         py::array_t<std::uint32_t> pairs({static_cast<py::ssize_t>(s.bonds.size()), py::ssize_t{2}});

@@ -128,6 +128,23 @@ def test_views_alias_the_state():
     assert offsets[-1] == len(vertices) and len(offsets) == test.particle_count + 1
 
 
+def test_phases_of_a_mesostructure():
+    """Particle phases and bond phase pairs: a bond's pair is the sum of its particles' phases, the
+    interface is present, and a homogeneous lattice has neither."""
+    config = quick_as_dict(SMALL + ["specimen.particle_size=0.0025"])
+    config["mesostructure"] = {"area_fraction": 0.35, "min_size": 0.005, "max_size": 0.012, "min_gap": 0.0005}
+    test = polycrack.Test.from_dict(config, threads=1)
+    phases, pairs = test.phases, test.bond_phase_pairs
+    assert phases.shape == (test.particle_count,) and pairs.shape == (test.bond_count,)
+    assert set(np.unique(phases)) == {0, 1}
+    bonds = test.bonds
+    assert np.array_equal(pairs, phases[bonds[:, 0]] + phases[bonds[:, 1]])
+    assert (pairs == 1).any(), "the interface (aggregate-mortar) bonds"
+    assert not phases.flags.writeable
+    plain = polycrack.Test.from_file(QUICK, set=SMALL, threads=1)
+    assert plain.phases is None and plain.bond_phase_pairs is None
+
+
 def test_keyboard_interrupt_leaves_a_usable_test():
     test = polycrack.Test.from_file(QUICK, threads=1)  # the whole quick example: some 20 s to its end
     timer = threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT))
