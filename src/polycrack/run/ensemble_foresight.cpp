@@ -96,10 +96,7 @@ std::vector<ForesightStatistics> writeForesightTables(const fs::path& dir, const
     return it != j.end() && it->is_number() ? it->get<double>() : kNotAvailable;
   };
   const auto appendStatistics = [](std::string& line, const SampleStatistics& s) {
-    for (const double v : {s.mean, s.standardDeviation, s.min, s.max}) {
-      line += ',';
-      appendRoundTrip(line, v);
-    }
+    appendColumns(line, {s.mean, s.standardDeviation, s.min, s.max});
   };
   std::vector<ForesightStatistics> distributions;
   for (const std::string& value : plan.sweepValues) {

@@ -25,4 +25,11 @@ std::string formatRoundTrip(double value) {
   return out;
 }
 
+void appendColumns(std::string& out, std::initializer_list<double> values) {
+  for (const double v : values) {
+    out += ',';
+    appendRoundTrip(out, v);
+  }
+}
+
 }  // namespace polycrack

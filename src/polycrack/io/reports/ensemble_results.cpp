@@ -161,19 +161,13 @@ std::string statisticsCsv(std::span<const RealisationRecord> records, std::strin
     appendRoundTrip(text, sampleStatistics(particles).mean);
     for (const std::vector<double>* column : {&stress, &strain, &broken}) {
       const SampleStatistics s = sampleStatistics(*column);
-      for (const double v : {s.mean, s.standardDeviation, s.coefficientOfVariation, s.min, s.max}) {
-        text += ',';
-        appendRoundTrip(text, v);
-      }
+      appendColumns(text, {s.mean, s.standardDeviation, s.coefficientOfVariation, s.min, s.max});
     }
     const CrackScatter none;
     const CrackScatter& crack = row < scatter.size() ? scatter[row] : none;
     text += "," + std::to_string(crack.pairs.size());
     for (const SampleStatistics* s : {&crack.distance, &crack.overlap}) {
-      for (const double v : {s->mean, s->standardDeviation, s->min, s->max}) {
-        text += ',';
-        appendRoundTrip(text, v);
-      }
+      appendColumns(text, {s->mean, s->standardDeviation, s->min, s->max});
     }
     text += '\n';
     ++row;
