@@ -15,6 +15,7 @@ set(POLYCRACK_SRC ${PROJECT_SOURCE_DIR}/src/polycrack)
 add_library(polycrack_fuzz_sources STATIC
   ${POLYCRACK_SRC}/geometry/convex_polygon.cpp
   ${POLYCRACK_SRC}/geometry/convex_intersection.cpp
+  ${POLYCRACK_SRC}/geometry/crossing_chain.cpp
   ${POLYCRACK_SRC}/io/config/config_reader.cpp
   ${POLYCRACK_SRC}/io/config/config_keys.cpp
   ${POLYCRACK_SRC}/io/config/config_text.cpp

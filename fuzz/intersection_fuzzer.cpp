@@ -11,6 +11,10 @@
 // finite, >= 0, and at most the smaller polygon's area (relative 1e-9); the normal and the force
 // point are finite, the normal a unit vector; overlapArea agrees; the area of q inside p is the
 // area of p inside q (relative 1e-9 of the smaller area, plus rounding of the coordinates).
+// The overlap from the crossing edges (geometry/crossing_chain) where the search finds them and
+// the checks accept them: the clip's area to the same bound (no area where it reports none), a
+// finite unit normal, and a wrong first edge either refused or (a degenerate placement with two
+// descriptions of one polygon) giving the same area.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -18,6 +22,7 @@
 #include <vector>
 
 #include "polycrack/geometry/convex_intersection.hpp"
+#include "polycrack/geometry/crossing_chain.hpp"
 
 namespace {
 using polycrack::ConvexPolygon;
@@ -95,5 +100,29 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   polycrack::ContactGeometry h;
   const double swapped = polycrack::intersectConvex(q, p, &h) ? h.area : 0.0;
   if (!(swapped >= 0.0) || std::abs(swapped - area) > 1e-9 * smaller + rounding) std::abort();
+  polycrack::CrossingEdges e;
+  if (polycrack::findCrossingEdges(p, q, &e)) {
+    polycrack::ContactGeometry c;
+    const polycrack::ChainOutcome outcome = polycrack::overlapFromCrossings(p, q, e, &c);
+    // NotTheCrossings (a degenerate placement, e.g. shared vertices, that the checks refuse) leaves
+    // the pair to the clip, as the narrow phase does; otherwise the chain's area is the clip's.
+    if (outcome == polycrack::ChainOutcome::NotTheCrossings) return 0;
+    const double chain = outcome == polycrack::ChainOutcome::Overlap ? c.area : 0.0;
+    if (!std::isfinite(chain) || std::abs(chain - area) > 1e-9 * smaller + rounding) std::abort();
+    if (outcome == polycrack::ChainOutcome::Overlap &&
+        (!std::isfinite(c.point.x) || !std::isfinite(c.point.y) || std::abs(std::hypot(c.normal.x, c.normal.y) - 1.0) > 1e-9)) {
+      std::abort();
+    }
+    // Shifted indices are not the crossing edges.
+    for (int k = 1; k < 4; ++k) {
+      polycrack::CrossingEdges wrong = e;
+      wrong.enterP = static_cast<std::uint8_t>((e.enterP + k) % p.count);
+      polycrack::ContactGeometry w;
+      if (polycrack::overlapFromCrossings(p, q, wrong, &w) == polycrack::ChainOutcome::Overlap &&
+          std::abs(w.area - chain) > 1e-9 * smaller + rounding) {
+        std::abort();
+      }
+    }
+  }
   return 0;
 }
