@@ -49,16 +49,18 @@ CASES = [
 ]
 
 
-def command(binary, case, run_dir):
-    """The polycrack command line of a case (one thread, as every validation run)."""
+def command(binary, case, run_dir, material_sets=()):
+    """The polycrack command line of a case (one thread, as every validation run); `material_sets`
+    (KEY=VALUE) overlay a material before the case's own sets."""
     line = [binary, "run", os.path.join(ROOT, "examples", case["example"]), "--out", run_dir, "--threads", "1",
             "--quiet", "--set", "output.vtk_every=0", "--set", "output.checkpoint_every=20"]
-    for s in case["sets"]:
+    for s in list(material_sets) + case["sets"]:
         line += ["--set", s]
     return line
 
 
-def _summary(out_dir, name):
+def summary_of(out_dir, name):
+    """The summary.json of case `name` under out_dir/cases, None when it has not run."""
     path = os.path.join(out_dir, "cases", name, "summary.json")
     if not os.path.isfile(path):
         return None
@@ -90,7 +92,7 @@ def _point(name, measured, expected, band, source, unit=""):
 
 def verdicts(out_dir):
     """The laboratory points of the finished cases (a point whose cases are missing is left out)."""
-    s = {c["name"]: _summary(out_dir, c["name"]) for c in CASES}
+    s = {c["name"]: summary_of(out_dir, c["name"]) for c in CASES}
     points = []
     fc = s["compression"]["strength_Pa"] / 1e6 if s["compression"] else None
     if fc and s["tension"]:

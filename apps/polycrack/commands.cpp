@@ -91,6 +91,10 @@ void printSpecimen(const Specimen& specimen, BondModel model) {
   const double outlineArea = signedArea(specimen.outline.data(), static_cast<int>(specimen.outline.size()));
   std::printf("mesostructure: %zu aggregates of %.3g-%.3g mm, area fraction %.4f\n", specimen.aggregates.size(),
               1e3 * smallest, 1e3 * largest, aggregateArea / outlineArea);
+  const SliverMerges& m = specimen.slivers;
+  const double a2 = specimen.particleSize * specimen.particleSize;
+  std::printf("slivers of the cut: %zu merged into a neighbouring piece (%.3g a^2 to the mortar, %.3g a^2 to the "
+              "aggregates), %zu kept\n", m.count, m.toMortar / a2, m.toAggregate / a2, m.kept);
 }
 
 // The hooks of `run` and `resume` around the library's run (run/run_request): this program's

@@ -544,6 +544,7 @@ elongation = 2.0
 angularity = 0.8
 min_gap = 0.0004
 seed = 9
+sliver_area = 0.05
 aggregate_stiffness = 2.8
 aggregate_strength = 0.7
 aggregate_shear_flexibility = 0.9
@@ -650,6 +651,7 @@ TEST(ioConfig, ReadsEveryKey) {
   EXPECT_EQ(m.angularity, 0.8);
   EXPECT_EQ(m.minGap, 0.0004);
   EXPECT_EQ(m.seed, 9u);
+  EXPECT_EQ(m.sliverArea, 0.05);
   EXPECT_EQ(m.aggregate.stiffness, 2.8);
   EXPECT_EQ(m.aggregate.strength, 0.7);
   EXPECT_EQ(m.aggregate.shearFlexibility, 0.9);

@@ -141,6 +141,19 @@ TEST(ioPicture, SingleColourAndDivergingMap) {
   const PictureLayout layout = layoutPicture(scene);
   expectColour(pixelOf(dir / "stress.png", layout.toPixel({0.5, 0.5})), colormapColour(Colormap::Diverging, 0.0), "-2e7");
   expectColour(pixelOf(dir / "stress.png", layout.toPixel({1.5, 0.5})), colormapColour(Colormap::Diverging, 0.75), "1e7");
+
+  // `lighter` (an aggregate): its fill under a white veil of opacity 0.35 (cairo's OVER:
+  // 0.65 c + 0.35), the other polygon untouched.
+  const std::vector<std::uint8_t> lighter{0, 1};
+  scene.lighter = lighter;
+  writePicture(dir / "lighter.png", scene);
+  const Rgb c = colormapColour(Colormap::Diverging, 0.75);
+  expectColour(pixelOf(dir / "lighter.png", layout.toPixel({0.5, 0.5})), colormapColour(Colormap::Diverging, 0.0), "not lighter");
+  expectColour(pixelOf(dir / "lighter.png", layout.toPixel({1.5, 0.5})),
+               {0.65 * c.r + 0.35, 0.65 * c.g + 0.35, 0.65 * c.b + 0.35}, "lighter");
+  const std::vector<std::uint8_t> wrongSize{1};
+  scene.lighter = wrongSize;
+  EXPECT_THROW(writePicture(dir / "bad.png", scene), std::invalid_argument);
 }
 
 // The rig's bodies as drawn: a long lower platen and a lateral platen clipped to the window (bars

@@ -62,6 +62,7 @@ SpecimenParameters concrete(double fraction, std::uint64_t seed = 3) {
   p.mesostructure.maxSize = 20e-3;
   p.mesostructure.minGap = 0.5e-3;  // 0.1 D_min: packs up to 0.6
   p.mesostructure.seed = seed;
+  p.mesostructure.sliverArea = 0.0;  // the exact cut; SliversJoinANeighbourOfTheirCell merges them
   return p;
 }
 
@@ -160,50 +161,65 @@ TEST(specimenAggregates, ReproducibleFromTheSeed) {
   EXPECT_FALSE(c.size() == a.size() && c[0].vertices == a[0].vertices);
 }
 
+// Particle i of `s`: its area, the part of it inside its own aggregate (0 for mortar) and inside
+// any aggregate, by the oracle's intersections.
+struct AreaInAggregates {
+  double area = 0.0, inOwn = 0.0, inAny = 0.0;
+};
+AreaInAggregates areaInAggregates(const Specimen& s, const std::vector<BgPolygon>& aggregates, std::size_t i) {
+  const ConvexPolygon& particle = s.particles[i];
+  AreaInAggregates out;
+  out.area = signedArea(particle);
+  const BgPolygon poly = toBoost(particle);
+  Vec2 lo = particle[0], hi = particle[0];
+  for (int v = 1; v < particle.count; ++v) {
+    lo = {std::min(lo.x, particle[v].x), std::min(lo.y, particle[v].y)};
+    hi = {std::max(hi.x, particle[v].x), std::max(hi.y, particle[v].y)};
+  }
+  for (std::size_t g = 0; g < aggregates.size(); ++g) {
+    Vec2 glo, ghi;
+    outlineBounds(s.aggregates[g].vertices, &glo, &ghi);
+    if (ghi.x < lo.x || glo.x > hi.x || ghi.y < lo.y || glo.y > hi.y) continue;
+    const double shared = intersectionArea(poly, aggregates[g]);
+    out.inAny += shared;
+    if (static_cast<std::int32_t>(g) == s.aggregateIndex[i]) out.inOwn = shared;
+  }
+  return out;
+}
+
+std::vector<BgPolygon> aggregatePolygons(const Specimen& s) {
+  std::vector<BgPolygon> out;
+  for (const Aggregate& g : s.aggregates) out.push_back(toBoost(g.vertices));
+  return out;
+}
+
 // Every particle convex and in exactly one phase (inside its aggregate, or outside all of them,
 // by the oracle's intersection areas to 1e-9 of its area); the area of every aggregate, of the
-// mortar and of the specimen conserved to 1e-9 relative.
+// mortar and of the specimen conserved to 1e-9 relative (the exact cut: no sliver merged).
 TEST(specimenAggregates, ParticlesTileThePhases) {
   const SpecimenParameters p = concrete(0.4);
   const Specimen s = generateSpecimen(p);
   ASSERT_FALSE(s.aggregates.empty());
   ASSERT_EQ(s.phase.size(), s.particles.size());
   ASSERT_EQ(s.aggregateIndex.size(), s.particles.size());
-  std::vector<BgPolygon> aggregates;
+  EXPECT_EQ(s.slivers.count, 0u);
+  const std::vector<BgPolygon> aggregates = aggregatePolygons(s);
   std::vector<double> aggregateArea(s.aggregates.size(), 0.0);
-  for (const Aggregate& g : s.aggregates) aggregates.push_back(toBoost(g.vertices));
   double mortarArea = 0.0, totalArea = 0.0;
   std::size_t aggregateParticles = 0;
   for (std::size_t i = 0; i < s.particles.size(); ++i) {
-    const ConvexPolygon& particle = s.particles[i];
-    ASSERT_TRUE(isConvexCounterClockwise(particle.data(), particle.count)) << "particle " << i;
-    const double area = signedArea(particle);
-    totalArea += area;
-    const BgPolygon poly = toBoost(particle);
+    ASSERT_TRUE(isConvexCounterClockwise(s.particles[i].data(), s.particles[i].count)) << "particle " << i;
+    const AreaInAggregates in = areaInAggregates(s, aggregates, i);
+    totalArea += in.area;
     const std::int32_t k = s.aggregateIndex[i];
     EXPECT_EQ(s.phase[i] == Phase::Aggregate, k >= 0);
-    Vec2 lo = particle[0], hi = particle[0];
-    for (int v = 1; v < particle.count; ++v) {
-      lo = {std::min(lo.x, particle[v].x), std::min(lo.y, particle[v].y)};
-      hi = {std::max(hi.x, particle[v].x), std::max(hi.y, particle[v].y)};
-    }
-    double inAggregates = 0.0;
-    for (std::size_t g = 0; g < aggregates.size(); ++g) {
-      Vec2 glo, ghi;
-      outlineBounds(s.aggregates[g].vertices, &glo, &ghi);
-      if (ghi.x < lo.x || glo.x > hi.x || ghi.y < lo.y || glo.y > hi.y) continue;
-      const double shared = intersectionArea(poly, aggregates[g]);
-      inAggregates += shared;
-      if (static_cast<std::int32_t>(g) == k) {
-        EXPECT_NEAR(shared, area, 1e-9 * area) << "aggregate particle " << i << " not inside aggregate " << k;
-      }
-    }
     if (k >= 0) {
-      aggregateArea[static_cast<std::size_t>(k)] += area;
+      EXPECT_NEAR(in.inOwn, in.area, 1e-9 * in.area) << "aggregate particle " << i << " not inside aggregate " << k;
+      aggregateArea[static_cast<std::size_t>(k)] += in.area;
       ++aggregateParticles;
     } else {
-      mortarArea += area;
-      EXPECT_LE(inAggregates, 1e-9 * area) << "mortar particle " << i << " overlaps an aggregate";
+      mortarArea += in.area;
+      EXPECT_LE(in.inAny, 1e-9 * in.area) << "mortar particle " << i << " overlaps an aggregate";
     }
   }
   const double specimenArea = outlineAreaOf(s.outline);
@@ -216,6 +232,58 @@ TEST(specimenAggregates, ParticlesTileThePhases) {
   EXPECT_NEAR(totalArea, specimenArea, 1e-9 * specimenArea);
   EXPECT_GT(aggregateParticles, s.particles.size() / 4);
   EXPECT_GT(s.subParticleCount, 0u);
+}
+
+// The slivers of the cut merged into a neighbouring piece of their cell (mesostructure.sliver_area,
+// specimen/phase_cut.hpp), against the exact cut of the same aggregates: the area that changed
+// phase is the record's, by the oracle (the aggregate particles' area outside their aggregate sums
+// to `toAggregate`, the mortar particles' area inside an aggregate to `toMortar`, to 1e-9 of the
+// aggregates' area); the specimen's area kept to 1e-9; every particle convex and of one phase; no
+// bond joins two aggregates; below the threshold at most the slivers kept (the exact cut has
+// hundreds there, down to 1e-8 a^2).
+TEST(specimenAggregates, SliversJoinANeighbourOfTheirCell) {
+  SpecimenParameters exact = concrete(0.4);
+  SpecimenParameters merging = exact;
+  merging.mesostructure.sliverArea = 0.1;
+  const Specimen s0 = generateSpecimen(exact);
+  const Specimen s = generateSpecimen(merging);
+  ASSERT_EQ(s.aggregates.size(), s0.aggregates.size());
+  for (std::size_t g = 0; g < s.aggregates.size(); ++g) EXPECT_TRUE(s.aggregates[g].vertices == s0.aggregates[g].vertices);
+  const double a2 = exact.particleSize * exact.particleSize;
+  const auto countBelow = [&](const Specimen& x) {
+    std::size_t n = 0;
+    for (const ConvexPolygon& q : x.particles) n += signedArea(q) < 0.1 * a2 ? 1 : 0;
+    return n;
+  };
+  EXPECT_GT(countBelow(s0), 200u);
+  EXPECT_LE(countBelow(s), s.slivers.kept);
+  EXPECT_GT(s.slivers.count, countBelow(s0) / 2);
+  EXPECT_LT(s.particles.size(), s0.particles.size());
+
+  const std::vector<BgPolygon> aggregates = aggregatePolygons(s);
+  double totalArea = 0.0, outsideOwn = 0.0, mortarInside = 0.0, allAggregates = 0.0;
+  for (std::size_t i = 0; i < s.particles.size(); ++i) {
+    ASSERT_TRUE(isConvexCounterClockwise(s.particles[i].data(), s.particles[i].count)) << "particle " << i;
+    const AreaInAggregates in = areaInAggregates(s, aggregates, i);
+    totalArea += in.area;
+    EXPECT_EQ(s.phase[i] == Phase::Aggregate, s.aggregateIndex[i] >= 0);
+    if (s.aggregateIndex[i] >= 0) {
+      outsideOwn += in.area - in.inOwn;
+      EXPECT_NEAR(in.inAny, in.inOwn, 1e-9 * in.area) << "aggregate particle " << i << " reaches another aggregate";
+    } else {
+      mortarInside += in.inAny;
+    }
+  }
+  for (const Aggregate& g : s.aggregates) allAggregates += g.area;
+  EXPECT_NEAR(outsideOwn, s.slivers.toAggregate, 1e-9 * allAggregates);
+  EXPECT_NEAR(mortarInside, s.slivers.toMortar, 1e-9 * allAggregates);
+  EXPECT_GT(s.slivers.toAggregate + s.slivers.toMortar, 0.0);
+  EXPECT_LT(s.slivers.toAggregate + s.slivers.toMortar, 0.1 * a2 * static_cast<double>(s.slivers.count));
+  EXPECT_NEAR(totalArea, outlineAreaOf(s.outline), 1e-9 * outlineAreaOf(s.outline));
+  for (const BondSite& b : s.bonds) {
+    const std::int32_t gi = s.aggregateIndex[b.i], gj = s.aggregateIndex[b.j];
+    EXPECT_FALSE(gi >= 0 && gj >= 0 && gi != gj) << "bond " << b.i << "-" << b.j << " joins two aggregates";
+  }
 }
 
 // The bonds' phase pairs are those of their particles; a bond inside an aggregate joins two

@@ -105,9 +105,13 @@ bool LabTest::checkStability() {
     instability_ = {s.stepCount, i, buffer};
     return false;
   }
-  // Runaway overlap: any contact deeper than kMaxOverlapFraction of the smaller particle.
+  // Runaway overlap: any contact deeper than kMaxOverlapFraction of the smaller particle, or of
+  // kSliverReferenceArea a^2 where that particle is smaller (a sliver left by the cut along the
+  // aggregates: a tiny piece's overlap with its bonded neighbour is a large share of its own area
+  // at rest already, and says nothing of the step's stability).
+  const double referenceFloor = kSliverReferenceArea * parameters_.specimen.particleSize * parameters_.specimen.particleSize;
   const auto tooDeep = [&](double area, std::uint32_t i, double smallerArea) {
-    if (area <= kMaxOverlapFraction * smallerArea) return false;
+    if (area <= kMaxOverlapFraction * std::max(smallerArea, referenceFloor)) return false;
     std::snprintf(buffer, sizeof buffer,
                   "particle %u overlaps by %.0f %% of its area at step %lld (limit %.0f %%): reduce "
                   "run.time_step_safety (now %g) or loading.velocity, or raise material.normal_damping",

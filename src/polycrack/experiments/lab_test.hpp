@@ -53,6 +53,7 @@ struct InstabilityReport {
 class LabTest {
  public:
   static constexpr double kMaxOverlapFraction = 0.25;  // of the smaller particle's area
+  static constexpr double kSliverReferenceArea = 0.1;  // [a^2]: the least area the fraction is taken of
 
   // The experiment of the parameters (makeExperiment), assembled on the specimen.
   LabTest(const SimulationParameters& parameters, const Specimen& specimen);

@@ -41,6 +41,8 @@ struct MesostructureParameters {
   double minGap = 1.0e-3;         // g [m] (0, inf): least distance aggregate-aggregate and
                                   // aggregate-outline (the packing limit falls with g / D_min)
   std::uint64_t seed = 1;         // [-] random stream of the aggregates' shapes and places
+  double sliverArea = 0.1;        // [-] [0, 0.5]: pieces of the cut below this x a^2 join a neighbouring
+                                  // piece of their cell (specimen/phase_cut.hpp); 0 = every piece kept
   PhaseBondScales aggregate;      // bonds inside one aggregate
   PhaseBondScales mortar;         // bonds inside the mortar
   PhaseBondScales interface;      // bonds that cross an aggregate's boundary (the ITZ)

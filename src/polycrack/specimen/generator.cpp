@@ -177,6 +177,9 @@ Specimen generateSpecimen(const SpecimenParameters& parameters) {
   AggregateGrid aggregateGrid(specimen.aggregates, boxMin, boxMax, std::max(meso.maxSize, a));
   const std::vector<OutlinePiece> pieces = convexPartition(specimen.outline);
   specimen.particles.reserve(static_cast<std::size_t>(activeCount) + activeCount / 8);
+  // Slivers of the cut join a neighbouring piece (phase_cut.hpp); an aggregate grows by less than
+  // half the least gap, so that two never touch.
+  const SliverLimits slivers{meso.sliverArea * a * a, 0.5 * meso.minGap};
   CellPolygon cell;
   std::vector<ConvexPolygon> trimmed;
   std::vector<std::uint32_t> near;
@@ -191,8 +194,8 @@ Specimen generateSpecimen(const SpecimenParameters& parameters) {
       trimCell(cell, pieces, a, &trimmed);
       for (const ConvexPolygon& particle : trimmed) {
         aggregateGrid.near(particle, &near);
-        added += cutAlongAggregates(particle, specimen.aggregates, near, a, &specimen.particles, &specimen.phase,
-                                    &specimen.aggregateIndex);
+        added += cutAlongAggregates(particle, specimen.aggregates, near, a, slivers,
+                                    &specimen.particles, &specimen.phase, &specimen.aggregateIndex, &specimen.slivers);
       }
     }
     for (int i = 0; i < added; ++i) {

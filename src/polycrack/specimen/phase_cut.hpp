@@ -24,8 +24,21 @@ namespace polycrack {
 // round-off and dropped. The mortar pieces go on to the next aggregate. At the end the pieces
 // of each phase (and aggregate) are merged back wherever their union is convex and emitted
 // (trim.hpp's mergeAndEmit), so a particle is split only where the boundary crosses it.
+//
+// Slivers: a boundary that passes close to a cell's vertex or along its edge leaves a piece far
+// smaller than a^2 (a corner, a thin strip, an aggregate's tip). Before the emission, every piece
+// below `slivers.area` (0: none) joins another piece of the same cell where their union is
+// convex (the largest such one; for a cell cut in two, the union is the cell), and takes its
+// phase: the interface then runs along the cell's edge, moved by less than the sliver's
+// thickness (a mortar sliver joins an aggregate only within slivers.maxGrowth of it). `merges`
+// counts them and the area that changed phase.
+struct SliverLimits {
+  double area = 0.0;       // [m^2] pieces below this join a neighbouring piece; 0 = none
+  double maxGrowth = 0.0;  // [m] an aggregate takes mortar slivers only within this of itself
+};
 int cutAlongAggregates(const ConvexPolygon& particle, const std::vector<Aggregate>& aggregates,
-                       std::span<const std::uint32_t> near, double cellSize, std::vector<ConvexPolygon>* out,
-                       std::vector<Phase>* phase, std::vector<std::int32_t>* aggregateIndex);
+                       std::span<const std::uint32_t> near, double cellSize, const SliverLimits& slivers,
+                       std::vector<ConvexPolygon>* out, std::vector<Phase>* phase,
+                       std::vector<std::int32_t>* aggregateIndex, SliverMerges* merges);
 
 }  // namespace polycrack

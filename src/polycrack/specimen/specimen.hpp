@@ -36,6 +36,15 @@ struct BondSite {
   Vec2 edgeMidpoint{};             // midpoint of the common edge [m]
 };
 
+// The slivers of the cut along the aggregates merged into a neighbouring piece of their cell
+// (specimen/phase_cut.hpp, mesostructure.sliver_area), and the area that changed phase with them.
+struct SliverMerges {
+  std::size_t count = 0;        // slivers merged
+  std::size_t kept = 0;         // slivers left (no piece of their cell forms a convex union with them)
+  double toMortar = 0.0;        // [m^2] aggregate area given to the mortar
+  double toAggregate = 0.0;     // [m^2] mortar area given to an aggregate
+};
+
 struct Specimen {
   std::vector<ConvexPolygon> particles;     // world coordinates, CCW, convex
   std::vector<std::int32_t> latticeCell;    // VRL cell each particle was cut from (-1: none)
@@ -56,6 +65,7 @@ struct Specimen {
   std::vector<Aggregate> aggregates;
   std::vector<Phase> phase;
   std::vector<std::int32_t> aggregateIndex;
+  SliverMerges slivers;
 };
 
 }  // namespace polycrack

@@ -136,6 +136,10 @@ const ConfigKey kKeys[] = {
      [](P& p) -> ConfigField { return &p.specimen.mesostructure.minGap; }},
     {"mesostructure.seed", "-", atLeast(0.0), "", "seed of the random stream of the aggregates' shapes and places",
      [](P& p) -> ConfigField { return &p.specimen.mesostructure.seed; }},
+    {"mesostructure.sliver_area", "-", between(0.0, 0.5), "",
+     "pieces of the cut along the aggregates smaller than this x specimen.particle_size^2 join a neighbouring piece "
+     "of their cell where the union is convex, taking its phase; 0 = keep every piece",
+     [](P& p) -> ConfigField { return &p.specimen.mesostructure.sliverArea; }},
     {"mesostructure.aggregate_stiffness", "-", positive(kMaxScale), "",
      "bonds inside an aggregate: E_b = this x bonds.stiffness",
      [](P& p) -> ConfigField { return &p.specimen.mesostructure.aggregate.stiffness; }},

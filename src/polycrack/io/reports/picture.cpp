@@ -26,6 +26,10 @@ extern "C" const char* __lsan_default_suppressions() { return "leak:libfontconfi
 namespace polycrack {
 namespace {
 
+// The opacity of the white veil over a `lighter` polygon: enough to tell an aggregate from the
+// mortar at any damage colour, little enough to read its colour.
+constexpr double kLighterVeil = 0.35;
+
 struct Bands {
   double margin = 0.0;      // [px]
   double titleHeight = 0.0; // [px], 0 without a title
@@ -232,6 +236,9 @@ std::string renderPng(const PictureScene& scene) {
   if (!scene.values.empty() && scene.values.size() != scene.polygons.size()) {
     throw std::invalid_argument("picture: one value per polygon expected");
   }
+  if (!scene.lighter.empty() && scene.lighter.size() != scene.polygons.size()) {
+    throw std::invalid_argument("picture: lighter must have one entry per polygon");
+  }
   const std::size_t bars = scene.barFirst.size();
   if (scene.barSecond.size() != bars || scene.barBroken.size() != bars) {
     throw std::invalid_argument("picture: barFirst, barSecond and barBroken must have one entry per bar");
@@ -258,6 +265,10 @@ std::string renderPng(const PictureScene& scene) {
                                                         : kNoValueColour;
     setColour(cr, colour);
     cairo_fill_preserve(cr);
+    if (!scene.lighter.empty() && scene.lighter[p] != 0) {
+      cairo_set_source_rgba(cr, 1.0, 1.0, 1.0, kLighterVeil);
+      cairo_fill_preserve(cr);
+    }
     cairo_set_source_rgba(cr, 0.0, 0.0, 0.0, 0.25);
     cairo_stroke(cr);
   }

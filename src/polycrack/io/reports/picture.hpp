@@ -43,6 +43,9 @@ struct PictureScene {
   std::optional<double> valueMax;      // (diverging: symmetric about 0, +-max |value|)
   std::string valueName;               // colour bar label, e.g. "sigma_yy"
   std::string valueUnit;               // SI unit of `values`, e.g. "Pa" (labels get a prefix: MPa); "" or "-"
+  // Per polygon (empty = none): 1 draws it lighter, under a translucent white veil over its fill,
+  // e.g. the aggregates of a mesostructure (specimen.hpp Phase) in a damage picture.
+  std::span<const std::uint8_t> lighter;
 
   // Bars between particle centroids: first[b], second[b] index `centroids`.
   std::span<const Vec2> centroids;

@@ -202,6 +202,10 @@ void RunVisuals::writeCrackPicture(const System& s, const StateSnapshot& snap, c
   scene.valueMin = 0.0;
   scene.valueMax = 1.0;
   scene.valueName = "damage (broken fraction of bars)";
+  if (!s.phase.empty()) {
+    scene.lighter = s.phase;  // the aggregates (phase 1) lighter
+    scene.valueName = "damage (broken fraction of bars); aggregates lighter";
+  }
   scene.valueUnit = "-";
   scene.centroids = snap.position;
   scene.barFirst = s.bonds.first;
