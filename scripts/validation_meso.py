@@ -15,8 +15,8 @@ and per material the cases (each an example of examples/ with the material overl
                                        (specimen, aggregates and strength multipliers alike)
   friction_low, friction_high          the cube, seed 1, platen friction 0.02 and 0.6 with the
                                        platens' tangential springs (k_s = 7.5e9 Pa)
-  brazilian, bending, tension,         the laboratory's other tests (scripts/validation_lab.py)
-  biaxial_0.0, _0.5, _1.0
+  brazilian, bending, tension,         the laboratory's other tests (scripts/validation_lab.py);
+  biaxial_0.0, _0.5, _1.0              the biaxial ones end at 1 mm of platen travel (1 % strain)
 
 A material's directory holds cases/NAME like scripts/validation_lab.py's, so that its verdicts
 apply as they are (f_c is the seed-1 cube's). points(dir) adds the compression points of issue 20:
@@ -52,6 +52,7 @@ import validation_metrics
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 PLATEN_SHEAR_STIFFNESS = 7.5e9  # Pa, as the compression suite's friction cases
 SEEDS = 5
+BIAXIAL_TRAVEL = "run.max_displacement=0.001"  # m
 MATERIALS = ("homogeneous", "concrete")
 
 
@@ -80,7 +81,14 @@ def cases():
         out.append({"name": f"friction_{level}", "example": "quick.toml",
                     "sets": seeded(1) + [f"loading.platen_friction={mu}",
                                          f"loading.platen_shear_stiffness={PLATEN_SHEAR_STIFFNESS!r}"]})
-    out += [c for c in validation_lab.CASES if c["name"] != "compression"]
+    # The biaxial cases end at 1 mm of platen travel (1 % strain, five times the uniaxial strain at
+    # the peak) instead of the example's 3 mm: under confinement the lattice's load may still rise
+    # there, and the last 2 mm would cost three times the run.
+    for c in validation_lab.CASES:
+        if c["name"] == "compression":
+            continue
+        extra = [BIAXIAL_TRAVEL] if c["name"].startswith("biaxial") else []
+        out.append(dict(c, sets=c["sets"] + extra))
     return out
 
 
