@@ -330,8 +330,8 @@ def plot(all_points, material_dirs, image_dir):
     ax.set_yticks(range(len(keys)))
     ax.set_yticklabels(keys, fontsize=7)
     ax.invert_yaxis()
-    ax.set_xlabel("measured / laboratory (log; grey: the band; open squares homogeneous, dots concrete; "
-                  "green within, red a miss, grey no verdict)")
+    ax.set_xlabel("measured / laboratory (log; grey: the band)\nopen squares homogeneous, dots concrete; "
+                  "green within, red a miss, grey no verdict")
     ax.set_title("homogeneous lattice and mesostructured concrete in the laboratory's tests")
     validation_lab._save(plt, fig, os.path.join(image_dir, "mesostructure.png"))
 
