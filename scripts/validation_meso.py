@@ -135,8 +135,7 @@ def compression_metrics(run_dir):
     return m
 
 
-def _point(name, measured, expected, band, source, unit=""):
-    return validation_lab._point(name, measured, expected, band, source, unit)
+_point = validation_lab._point  # one laboratory point with its verdict
 
 
 def points(material_dir):

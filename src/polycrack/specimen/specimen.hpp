@@ -40,7 +40,8 @@ struct BondSite {
 // (specimen/phase_cut.hpp, mesostructure.sliver_area), and the area that changed phase with them.
 struct SliverMerges {
   std::size_t count = 0;        // slivers merged
-  std::size_t kept = 0;         // slivers left (no piece of their cell forms a convex union with them)
+  std::size_t kept = 0;         // slivers that found no partner (no convex union within the rules);
+                                // one may still grow later as another sliver's partner
   double toMortar = 0.0;        // [m^2] aggregate area given to the mortar
   double toAggregate = 0.0;     // [m^2] mortar area given to an aggregate
 };
