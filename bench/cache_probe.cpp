@@ -107,9 +107,9 @@ int main(int argc, char** argv) {
   std::printf("CPU ns per particle-step %.1f  (active contacts %zu)\n", 1e9 * (c1 - c0) / (n * measured),
               s.contacts.activeCount);
   const NarrowPhaseStatistics& np = s.narrowPhaseStatistics;
-  std::printf("last step's pairs: circle %zu  separating vector %zu  axis %zu  overlap computed %zu (from the"
+  std::printf("last step's pairs: clearance %zu  circle %zu  separating vector %zu  axis %zu  overlap computed %zu (from the"
               " remembered crossings %zu)\n",
-              np.separatedByCircle, np.separatedByVector, np.separatedByAxis, np.clipped, np.rememberedCrossings);
+              np.separatedByClearance, np.separatedByCircle, np.separatedByVector, np.separatedByAxis, np.clipped, np.rememberedCrossings);
   std::printf("check: x_0 = %.17g, upper platen reaction = %.17g\n", s.position[0].x, s.bodies[1].reaction.y);
   return 0;
 }

@@ -1,7 +1,9 @@
 // The Verlet neighbour list (contact/neighbour_list): after motion it still lists every pair
 // whose bounding circles overlap (brute force over all pairs), sorted by (i, j); it is rebuilt
 // only when a centroid has moved more than half the skin; and the forces do not depend on when
-// it was rebuilt: a run that rebuilds it every step gives the same bits as one that keeps it.
+// it was rebuilt: a run that rebuilds it every step gives the same bits as one that keeps it, nor
+// on the separated pairs' clearances: a run that tests every pair every step gives the same bits
+// as one that skips pairs by them.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -83,6 +85,35 @@ TEST(NeighbourList, ForcesDoNotDependOnWhenTheListWasRebuilt) {
     ASSERT_EQ(kept.torque[i], rebuilt.torque[i]) << "particle " << i;
   }
   EXPECT_GT(kept.contacts.activeCount, 500u);
+}
+
+// The clearances of separated pairs (contact/pair_memory) only skip pairs that are apart: a run
+// that forgets every clearance before each step, so that every pair is tested, gives the same
+// bits as one that skips by them, while the skipping run did skip most of its separated pairs.
+TEST(NeighbourList, ForcesDoNotDependOnTheClearances) {
+  System skipping = movingPacking();
+  System testing = movingPacking();
+  computeForces(skipping);
+  computeForces(testing);
+  std::size_t skipped = 0, separated = 0;
+  for (int n = 0; n < 300; ++n) {
+    step(skipping);
+    for (PairMemory& m : testing.pairMemory) m.clearance = 0.0;
+    step(testing);
+    const NarrowPhaseStatistics& a = skipping.narrowPhaseStatistics;
+    skipped += a.separatedByClearance;
+    separated += a.separatedByClearance + a.separatedByCircle + a.separatedByVector + a.separatedByAxis;
+    ASSERT_EQ(testing.narrowPhaseStatistics.separatedByClearance, 0u);
+  }
+  for (std::uint32_t i = 0; i < skipping.particleCount(); ++i) {
+    ASSERT_EQ(skipping.position[i], testing.position[i]) << "particle " << i;
+    ASSERT_EQ(skipping.force[i], testing.force[i]) << "particle " << i;
+    ASSERT_EQ(skipping.torque[i], testing.torque[i]) << "particle " << i;
+  }
+  EXPECT_GT(skipping.contacts.activeCount, 500u);
+  // At up to 2 m/s and 1000 rad/s a particle travels up to about 6e-7 m per step against gaps of
+  // up to a few 1e-4 m: most separated pairs wait hundreds of steps between two tests.
+  EXPECT_GT(static_cast<double>(skipped), 0.5 * static_cast<double>(separated));
 }
 
 }  // namespace

@@ -244,6 +244,46 @@ TEST(SeparatingVectorRandom, EdgeAxisTestAgreesWithBoost) {
   EXPECT_EQ(nearTouching, 0);
 }
 
+// The gap along a separating direction (gapAlong, and the one findSeparatingVector returns from
+// its last supports) is a lower bound of the distance between the polygons (Boost.Geometry's
+// distance, to the roundoff band of the coordinates), positive exactly when the direction
+// separates; along the best edge normal of a pair whose closest points are a vertex and an edge
+// it is the distance itself.
+TEST(SeparatingVectorRandom, GapAlongADirectionBoundsTheDistance) {
+  Rng rng(14);
+  int separated = 0, tight = 0;
+  for (int i = 0; i < kRandomPairs; ++i) {
+    const test::RandomPair pair = test::randomPair(rng, 1.3);
+    const Oracle o = oracleOf(pair.p, pair.q);
+    if (o.nearTouching || !o.separated || o.distance <= 0.0) continue;
+    ++separated;
+    const double band = roundoffBand(pair.p, pair.q);  // the rounding of both distances
+    Vec2 s = centroid(pair.q) - centroid(pair.p);
+    double gap = -1.0;
+    if (findSeparatingVector(pair.p, pair.q, &s, 64, &gap)) {
+      EXPECT_GT(gap, 0.0) << "pair " << i;
+      EXPECT_NEAR(gap, gapAlong(pair.p, pair.q, s), 1e-12 * o.distance) << "pair " << i;
+      EXPECT_LE(gap, o.distance + band) << "pair " << i;
+    }
+    // The best outward edge normal of either polygon.
+    double best = -INFINITY;
+    for (const ConvexPolygon* poly : {&pair.p, &pair.q}) {
+      for (int k = 0; k < poly->count; ++k) {
+        const Vec2 e = (*poly)[(k + 1) % poly->count] - (*poly)[k];
+        const Vec2 n = poly == &pair.p ? Vec2{e.y, -e.x} : Vec2{-e.y, e.x};
+        best = std::max(best, gapAlong(pair.p, pair.q, n));
+      }
+    }
+    EXPECT_GT(best, 0.0) << "pair " << i << ": some edge normal separates a separated pair";
+    EXPECT_LE(best, o.distance + band) << "pair " << i;
+    tight += best >= o.distance - band;
+  }
+  EXPECT_GT(separated, kRandomPairs / 4);
+  // A vertex against an edge is the usual closest pair of two random convex polygons.
+  EXPECT_GT(tight, separated / 2);
+  recordFigure("gap_equals_distance_share", static_cast<double>(tight) / separated);
+}
+
 // Exact touching (exactly representable coordinates): edge on edge, vertex on edge, vertex on
 // vertex are not separated, by either function nor by the exact test; a gap of 1e-12 of the
 // side (1.25e-13 m, above the roundoff band 64 u X = 5.3e-15 m at these coordinates) is

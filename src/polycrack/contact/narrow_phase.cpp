@@ -1,5 +1,6 @@
 #include "polycrack/contact/narrow_phase.hpp"
 
+#include <cmath>
 #include <cstdint>
 
 #include "polycrack/geometry/separating_vector.hpp"
@@ -7,12 +8,20 @@
 namespace polycrack {
 
 PairOutcome detectPair(const PolygonArray& worldPolygon, const std::vector<Vec2>& position,
-                       const std::vector<double>& boundingRadius, std::uint32_t i, std::uint32_t j, PairMemory* m,
-                       ContactGeometry* g) {
+                       const std::vector<double>& boundingRadius, const std::vector<double>& travel,
+                       std::uint32_t i, std::uint32_t j, PairMemory* m, ContactGeometry* g) {
+  // Step 0: the clearance of a pair found separated before (contact/pair_memory).
+  const double travelled = travel[i] + travel[j];
+  if (travelled < m->clearance) return PairOutcome::SeparatedByClearance;
+  m->clearance = 0.0;  // every outcome below that separates sets it anew
   const Vec2 centres = position[j] - position[i];
   const double reach = boundingRadius[i] + boundingRadius[j];
+  const Vec2 xi = position[i], xj = position[j];
+  const double margin = kClearanceMargin * reach + kClearanceCoordinateMargin * (std::abs(xi.x) + std::abs(xi.y) +
+                                                                                  std::abs(xj.x) + std::abs(xj.y));
   if (!(lengthSquared(centres) < reach * reach)) {
     *m = PairMemory{};
+    m->clearance = travelled + ((length(centres) - reach) - margin);
     return PairOutcome::SeparatedByCircle;
   }
   const PolygonView p = worldPolygon[i];
@@ -30,13 +39,16 @@ PairOutcome detectPair(const PolygonArray& worldPolygon, const std::vector<Vec2>
     }
   } else {
     Vec2 s = m->direction == Vec2{} ? centres : m->direction;
-    if (findSeparatingVector(p, q, &s, kSeparatingVectorIterations)) {
+    double gap = 0.0;
+    if (findSeparatingVector(p, q, &s, kSeparatingVectorIterations, &gap)) {
       m->direction = s;
+      m->clearance = travelled + (gap - margin);
       return PairOutcome::SeparatedByVector;
     }
     Vec2 axis;
     if (separatedByEdgeAxis(p, q, &axis)) {
       m->direction = axis;
+      m->clearance = travelled + (gapAlong(p, q, axis) - margin);
       return PairOutcome::SeparatedByAxis;
     }
   }

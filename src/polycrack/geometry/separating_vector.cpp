@@ -47,14 +47,16 @@ bool edgeOfFirstSeparates(PolygonView a, PolygonView b, Vec2* axis) {
 }  // namespace
 
 bool findSeparatingVector(PolygonView p, PolygonView q, Vec2* direction,
-                          int maxIterations) {
+                          int maxIterations, double* gap) {
   Vec2 s = *direction;
   if (s.x == 0.0 && s.y == 0.0) s = {1.0, 0.0};
   for (int iteration = 0; iteration < maxIterations; ++iteration) {
     const Vec2 pStar = p[supportMax(p, s)];
     const Vec2 qStar = q[supportMin(q, s)];
-    if (dot(s, pStar) < dot(s, qStar)) {
+    const double pReach = dot(s, pStar), qReach = dot(s, qStar);
+    if (pReach < qReach) {
       *direction = s;
+      if (gap != nullptr) *gap = (qReach - pReach) / length(s);
       return true;
     }
     const Vec2 d = qStar - pStar;
@@ -77,6 +79,10 @@ bool separatedByEdgeAxis(PolygonView p, PolygonView q, Vec2* axis) {
     return true;
   }
   return false;
+}
+
+double gapAlong(PolygonView p, PolygonView q, Vec2 s) {
+  return (dot(s, q[supportMin(q, s)]) - dot(s, p[supportMax(p, s)])) / length(s);
 }
 
 }  // namespace polycrack

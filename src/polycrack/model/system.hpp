@@ -9,6 +9,7 @@
 #include "polycrack/contact/narrow_phase.hpp"
 #include "polycrack/contact/neighbour_list.hpp"
 #include "polycrack/contact/pair_memory.hpp"
+#include "polycrack/contact/particle_travel.hpp"
 #include "polycrack/force/bonds.hpp"
 #include "polycrack/force/contact_law.hpp"
 #include "polycrack/model/body.hpp"
@@ -71,6 +72,7 @@ struct System {
   NeighbourList neighbours;           // Verlet list with a skin: rebuilt when stale
   CandidatePairs candidates;          // the list's pairs, sorted by (first, second)
   std::vector<PairMemory> pairMemory; // per candidate: what the narrow phase remembers
+  ParticleTravel travel;              // per particle: the path its points have travelled, for the clearances
   ContactList contacts;               // slot k <-> candidate k
   BondIncidence bondIncidence;        // built at the first gather
   NarrowPhaseStatistics narrowPhaseStatistics;  // of the last force evaluation

@@ -35,7 +35,8 @@ inline void evaluatePair(System& s, std::size_t k, SweepCounts* counts) {
   const std::uint32_t p = s.candidates.first[k], q = s.candidates.second[k];
   ContactSlot& c = s.contacts.particlePairs[k];
   ContactGeometry g;
-  const PairOutcome outcome = detectPair(s.worldPolygon, s.position, s.boundingRadius, p, q, &s.pairMemory[k], &g);
+  const PairOutcome outcome = detectPair(s.worldPolygon, s.position, s.boundingRadius, s.travel.travel, p, q,
+                                           &s.pairMemory[k], &g);
   countOutcome(outcome, &counts->narrowPhase);
   c.active = isContact(outcome);
   if (!c.active) return;
@@ -165,12 +166,12 @@ void sweepParticles(System& s) {
   const std::size_t n = s.particleCount();
   POLYCRACK_ASSERT(s.pairMemory.size() == s.candidates.size(), "pair memory not aligned with the candidates");
   s.contacts.particlePairs.resize(s.candidates.size());
-  std::size_t byCircle = 0, byVector = 0, byAxis = 0, clipped = 0, remembered = 0, activePairs = 0;
+  std::size_t byClearance = 0, byCircle = 0, byVector = 0, byAxis = 0, clipped = 0, remembered = 0, activePairs = 0;
   int newBreaks = 0;
   int threads = 1;
   const std::int64_t count = static_cast<std::int64_t>(n);
 #pragma omp parallel if (count >= parallelMinimumItems()) \
-    reduction(+ : byCircle, byVector, byAxis, clipped, remembered, activePairs, newBreaks)
+    reduction(+ : byClearance, byCircle, byVector, byAxis, clipped, remembered, activePairs, newBreaks)
   {
     int t = 0, team = 1;
 #ifdef _OPENMP
@@ -195,6 +196,7 @@ void sweepParticles(System& s) {
       }
     }
     s.sweepDeferredEnd[static_cast<std::size_t>(t)] = deferredEnd;
+    byClearance += counts.narrowPhase.separatedByClearance;
     byCircle += counts.narrowPhase.separatedByCircle;
     byVector += counts.narrowPhase.separatedByVector;
     byAxis += counts.narrowPhase.separatedByAxis;
@@ -212,7 +214,7 @@ void sweepParticles(System& s) {
       if (!partnersFrom(s, i, a)) gatherParticle(s, i, &wallCursor, &late);
     }
   }
-  s.narrowPhaseStatistics = {byCircle, byVector, byAxis, clipped, remembered};
+  s.narrowPhaseStatistics = {byClearance, byCircle, byVector, byAxis, clipped, remembered};
   s.contacts.activeCount = activePairs + late.activePairs;  // the bodies' active slots are added by the caller
   if (newBreaks > 0) recordBreaks(s);
 }

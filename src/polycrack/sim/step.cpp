@@ -29,9 +29,11 @@ void updateWorldPolygons(System& s) {
 
 namespace {
 
-// Stage "neighbour list": rebuilt (linked cells, sorted pairs, memory carried over) only when
-// some centroid has moved more than half the skin since the last build.
+// Stage "neighbour list": the particles' travel (for the pairs' clearances), and a rebuild
+// (linked cells, sorted pairs, memory carried over) only when some centroid has moved more than
+// half the skin since the last build.
 void updateNeighbourList(System& s) {
+  updateParticleTravel(s.position, s.angle, s.boundingRadius, &s.travel);
   if (!neighbourListIsStale(s.neighbours, s.position)) return;
   buildNeighbourList(s.position, s.boundingRadius, neighbourSkin(s.boundingRadius), &s.neighbours, &s.candidates,
                      &s.pairMemory);

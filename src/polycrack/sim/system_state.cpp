@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "polycrack/sim/step.hpp"
@@ -127,9 +128,9 @@ void saveSystemState(BinaryWriter& out, const System& s) {
   out.array(s.contacts.wallCandidates.particle);
   saveSlots(out, s.contacts.wallPairs);
   out.size(s.contacts.activeCount);
-  // pair memory, one record per candidate: the separating direction, or for a pair that
-  // overlapped its packed crossing edges (-1: none known), which decide how the next step
-  // computes its overlap.
+  // pair memory, one record per candidate: the separating direction and the clearance, or for a
+  // pair that overlapped its packed crossing edges (-1: none known), which decide how the next
+  // step computes its overlap and which pairs it skips.
   const bool memoryAligned = s.pairMemory.size() == s.candidates.size();
   out.boolean(memoryAligned);
   if (memoryAligned) {
@@ -139,6 +140,7 @@ void saveSystemState(BinaryWriter& out, const System& s) {
         out.f64(m.direction.y);
       } else {
         out.vec2(m.direction);
+        out.f64(m.clearance);
       }
     }
   }
@@ -150,6 +152,12 @@ void saveSystemState(BinaryWriter& out, const System& s) {
     out.array(s.neighbours.referencePosition);
     out.i64(s.neighbours.builds);
   }
+  // the particles' travel, against which the clearances hold (the positions and angles of its
+  // last update are those of the last evaluation: the state's own)
+  const bool travelKnown = s.travel.travel.size() == s.particleCount();
+  out.boolean(travelKnown);
+  if (travelKnown) out.array(s.travel.travel);
+  out.size(s.narrowPhaseStatistics.separatedByClearance);
   out.size(s.narrowPhaseStatistics.separatedByCircle);
   out.size(s.narrowPhaseStatistics.separatedByVector);
   out.size(s.narrowPhaseStatistics.separatedByAxis);
@@ -250,6 +258,8 @@ void loadSystemState(BinaryReader& outer, System& s) {
         }
       } else {
         m.direction = in.vec2();
+        m.clearance = in.f64();
+        if (!std::isfinite(m.clearance)) in.fail("a pair's clearance is not finite");
       }
     }
   }
@@ -276,6 +286,16 @@ void loadSystemState(BinaryReader& outer, System& s) {
     }
     s.neighbours.builds = builds;
   }
+  s.travel = ParticleTravel{};
+  if (in.boolean()) {
+    in.arrayOfSize(&s.travel.travel, n, "particle travel");
+    for (double t : s.travel.travel) {
+      if (!(t >= 0.0 && t <= std::numeric_limits<double>::max())) in.fail("a particle's travel is not finite");
+    }
+    s.travel.lastPosition = s.position;
+    s.travel.lastAngle = s.angle;
+  }
+  s.narrowPhaseStatistics.separatedByClearance = static_cast<std::size_t>(in.u64());
   s.narrowPhaseStatistics.separatedByCircle = static_cast<std::size_t>(in.u64());
   s.narrowPhaseStatistics.separatedByVector = static_cast<std::size_t>(in.u64());
   s.narrowPhaseStatistics.separatedByAxis = static_cast<std::size_t>(in.u64());
