@@ -87,9 +87,10 @@ TEST(NeighbourList, ForcesDoNotDependOnWhenTheListWasRebuilt) {
   EXPECT_GT(kept.contacts.activeCount, 500u);
 }
 
-// The clearances of separated pairs (contact/pair_memory) only skip pairs that are apart: a run
-// that forgets every clearance before each step, so that every pair is tested, gives the same
-// bits as one that skips by them, while the skipping run did skip most of its separated pairs.
+// The clearances (contact/pair_memory) only skip pairs that are apart, and inside checks of
+// chains that still hold: a run that forgets every clearance before each step, so that every pair
+// is tested in full, gives the same bits as one that skips by them, while the skipping run did
+// skip most of its separated pairs and holds deep chains.
 TEST(NeighbourList, ForcesDoNotDependOnTheClearances) {
   System skipping = movingPacking();
   System testing = movingPacking();
@@ -111,6 +112,16 @@ TEST(NeighbourList, ForcesDoNotDependOnTheClearances) {
     ASSERT_EQ(skipping.torque[i], testing.torque[i]) << "particle " << i;
   }
   EXPECT_GT(skipping.contacts.activeCount, 500u);
+  // Overlapping pairs whose chain depth holds: their next step checks the remembered crossings
+  // without the chain vertices' inside tests.
+  std::size_t deepChains = 0;
+  for (std::size_t k = 0; k < skipping.candidates.size(); ++k) {
+    const PairMemory& m = skipping.pairMemory[k];
+    const double travelled = skipping.travel.travel[skipping.candidates.first[k]] +
+                             skipping.travel.travel[skipping.candidates.second[k]];
+    deepChains += m.overlapped() && travelled < m.clearance;
+  }
+  EXPECT_GT(deepChains, skipping.contacts.activeCount / 4);
   // At up to 2 m/s and 1000 rad/s a particle travels up to about 6e-7 m per step against gaps of
   // up to a few 1e-4 m: most separated pairs wait hundreds of steps between two tests.
   EXPECT_GT(static_cast<double>(skipped), 0.5 * static_cast<double>(separated));

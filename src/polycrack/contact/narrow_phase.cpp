@@ -10,10 +10,13 @@ namespace polycrack {
 PairOutcome detectPair(const PolygonArray& worldPolygon, const std::vector<Vec2>& position,
                        const std::vector<double>& boundingRadius, const std::vector<double>& travel,
                        std::uint32_t i, std::uint32_t j, PairMemory* m, ContactGeometry* g) {
-  // Step 0: the clearance of a pair found separated before (contact/pair_memory).
+  // Step 0: the clearance of a pair found separated before, or for a pair that overlapped the
+  // depth of its chain vertices inside the other polygon (contact/pair_memory).
   const double travelled = travel[i] + travel[j];
-  if (travelled < m->clearance) return PairOutcome::SeparatedByClearance;
-  m->clearance = 0.0;  // every outcome below that separates sets it anew
+  const double clearance = m->clearance;
+  const bool clearanceHolds = travelled < clearance;
+  if (clearanceHolds && !m->overlapped()) return PairOutcome::SeparatedByClearance;
+  m->clearance = 0.0;  // every outcome below that separates or overlaps by a chain sets it anew
   const Vec2 centres = position[j] - position[i];
   const double reach = boundingRadius[i] + boundingRadius[j];
   const Vec2 xi = position[i], xj = position[j];
@@ -27,11 +30,16 @@ PairOutcome detectPair(const PolygonArray& worldPolygon, const std::vector<Vec2>
   const PolygonView p = worldPolygon[i];
   const PolygonView q = worldPolygon[j];
   if (m->overlapped()) {
-    // Temporal coherence: the edges where the outlines crossed in the previous step.
+    // Temporal coherence: the edges where the outlines crossed in the previous step, and while
+    // the chain's depth holds, without the chain vertices' inside checks.
     CrossingEdges e;
     if (m->crossings(&e)) {
-      const ChainOutcome chain = overlapFromCrossings(p, q, e, g);
-      if (chain == ChainOutcome::Overlap) return PairOutcome::ContactByRememberedCrossings;
+      ChainDepth depth{clearanceHolds, 0.0};
+      const ChainOutcome chain = overlapFromCrossings(p, q, e, g, nullptr, &depth);
+      if (chain == ChainOutcome::Overlap) {
+        m->clearance = clearanceHolds ? clearance : travelled + (depth.depth - margin);
+        return PairOutcome::ContactByRememberedCrossings;
+      }
       if (chain == ChainOutcome::NoArea) {
         m->direction = centres;
         return PairOutcome::ClippedApart;
@@ -55,9 +63,11 @@ PairOutcome detectPair(const PolygonArray& worldPolygon, const std::vector<Vec2>
   // Search the crossing edges; the clip where the outlines do not cross exactly twice.
   CrossingEdges e;
   if (findCrossingEdges(p, q, &e)) {
-    const ChainOutcome chain = overlapFromCrossings(p, q, e, g);
+    ChainDepth depth;
+    const ChainOutcome chain = overlapFromCrossings(p, q, e, g, nullptr, &depth);
     if (chain == ChainOutcome::Overlap) {
       m->markOverlapped(e);
+      m->clearance = travelled + (depth.depth - margin);
       return PairOutcome::Contact;
     }
     if (chain == ChainOutcome::NoArea) {

@@ -6,7 +6,9 @@
 //                                                             -> separated: done;
 //   1. bounding circles apart, |x_i - x_j| >= R_i + R_j      -> separated: done (memory cleared);
 //   2. the pair overlapped in the previous step             -> its overlap from the edges where
-//      the outlines crossed then (geometry/crossing_chain), when they still do -> contact;
+//      the outlines crossed then (geometry/crossing_chain), when they still do -> contact; the
+//      chain vertices' inside checks only when the pair's particles have travelled as far as
+//      the chain's depth inside the other polygon since they last ran (its clearance);
 //   3. else separating vector (Chung & Wang), started from the remembered direction (or the
 //      centre difference), at most kSeparatingVectorIterations  -> separated: done;
 //   4. else the exact separating-axis test                  -> separated: done (its axis is kept);

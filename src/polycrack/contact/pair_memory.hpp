@@ -1,7 +1,7 @@
 #pragma once
 // What the narrow phase remembers of a candidate pair from one step to the next (docs/model.md
-// section 5 levels 1 and 3): the last separating direction, or the fact that the pair overlapped,
-// and for a separated pair its clearance. A separated pair then usually needs no test at all
+// section 5 levels 0 and 3): the last separating direction, or the fact that the pair overlapped,
+// and its clearance. A separated pair then usually needs no test at all
 // (its clearance holds) or one separating-vector iteration, and a pair that overlapped goes
 // straight to its overlap, from the edges where the outlines crossed (geometry/crossing_chain)
 // when they are known. Held per slot of the neighbour list (contact/neighbour_list).
@@ -14,8 +14,10 @@
 // later evaluation t every vertex of i lies within T_i(t) - T_i(t_c) of where it was at t_c, so
 // the pair is still separated while
 //   T_i(t) + T_j(t) < c,
-// and the narrow phase skips it (docs/model.md section 5 level 0). 0 for a pair that overlapped
-// or touched (T >= 0: the test never skips it).
+// and the narrow phase skips it (docs/model.md section 5 level 0). For a pair that overlapped with
+// its crossing edges known, the same form with g the depth of its chain vertices inside the other
+// polygon (geometry/crossing_chain ChainDepth): while it holds, the remembered crossings are
+// checked without the chain's inside tests. 0 otherwise (T >= 0: nothing is skipped).
 //
 // 24 bytes: "overlapped" is a NaN in direction.x (a separating direction is always finite: the
 // separating-vector test fails for a NaN iterate, edge normals and centre differences of finite

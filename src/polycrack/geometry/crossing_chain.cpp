@@ -1,5 +1,6 @@
 #include "polycrack/geometry/crossing_chain.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace polycrack {
@@ -25,6 +26,21 @@ inline bool insideAll(PolygonView q, Vec2 v) {
     a = b;
   }
   return inside;
+}
+
+// insideAll with the depth: `inside` &= v inside or on every edge line of the CCW polygon q (the
+// same side tests), and the smallest squared distance of v from those lines, min |s|^2 / |e|^2
+// with s = side(a, e, v), into `smallest`.
+inline void insideWithDepth(PolygonView q, Vec2 v, bool* inside, double* smallest) {
+  Vec2 a = q[q.count - 1];
+  for (int j = 0; j < q.count; ++j) {
+    const Vec2 b = q[j];
+    const Vec2 e = b - a;
+    const double s = side(a, e, v);
+    *inside &= s >= 0.0;
+    *smallest = std::min(*smallest, s * s / dot(e, e));
+    a = b;
+  }
 }
 
 // Sides of the edge i of p against the line of the edge j of q and of the edge j against the line
@@ -56,7 +72,7 @@ inline Vec2 crossingPoint(PolygonView p, int i, const EdgePair& s, double* t) {
 }  // namespace
 
 ChainOutcome overlapFromCrossings(PolygonView p, PolygonView q, CrossingEdges e, ContactGeometry* out,
-                                  OverlapPolygon* overlapOut) {
+                                  OverlapPolygon* overlapOut, ChainDepth* depth) {
   const int n = p.count, m = q.count;
   const int a = e.enterP, b = e.enterQ, c = e.exitP, d = e.exitQ;
   if (a >= n || c >= n || b >= m || d >= m) return ChainOutcome::NotTheCrossings;
@@ -71,16 +87,31 @@ ChainOutcome overlapFromCrossings(PolygonView p, PolygonView q, CrossingEdges e,
   if (b == d && !(dot(x1 - x2, q[nextIndex(b, m)] - q[b]) >= 0.0)) return ChainOutcome::NotTheCrossings;
   const int chainP = c >= a ? c - a : c - a + n;  // p_(a+1) .. p_c
   const int chainQ = b >= d ? b - d : b - d + m;  // q_(d+1) .. q_b
-  bool inside = true;
-  for (int k = 0, v = a; k < chainP; ++k) {
-    v = nextIndex(v, n);
-    inside &= insideAll(q, p[v]);
+  if (depth == nullptr) {
+    bool inside = true;
+    for (int k = 0, v = a; k < chainP; ++k) {
+      v = nextIndex(v, n);
+      inside &= insideAll(q, p[v]);
+    }
+    for (int k = 0, v = d; k < chainQ; ++k) {
+      v = nextIndex(v, m);
+      inside &= insideAll(p, q[v]);
+    }
+    if (!inside) return ChainOutcome::NotTheCrossings;
+  } else if (!depth->skip) {
+    bool inside = true;
+    double smallest = chainP + chainQ == 0 ? 0.0 : INFINITY;  // no chain vertex: nothing to keep
+    for (int k = 0, v = a; k < chainP; ++k) {
+      v = nextIndex(v, n);
+      insideWithDepth(q, p[v], &inside, &smallest);
+    }
+    for (int k = 0, v = d; k < chainQ; ++k) {
+      v = nextIndex(v, m);
+      insideWithDepth(p, q[v], &inside, &smallest);
+    }
+    if (!inside) return ChainOutcome::NotTheCrossings;
+    depth->depth = std::isfinite(smallest) ? std::sqrt(smallest) : 0.0;
   }
-  for (int k = 0, v = d; k < chainQ; ++k) {
-    v = nextIndex(v, m);
-    inside &= insideAll(p, q[v]);
-  }
-  if (!inside) return ChainOutcome::NotTheCrossings;
 
   // Shoelace about X1 over X1, p-chain, X2, q-chain (the closing term about X1 vanishes).
   double twice = 0.0;

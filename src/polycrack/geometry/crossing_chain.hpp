@@ -44,14 +44,26 @@ enum class ChainOutcome : std::uint8_t {
   Overlap,          // e is, and `out` holds the contact geometry
 };
 
+// How the chain vertices' inside checks run (temporal coherence, docs/model.md section 5): a pair
+// whose chain vertices were inside the other polygon by at least `depth` [m] at some step stays
+// so while its particles have travelled less than that since (contact/particle_travel), so the
+// narrow phase may skip the checks (skip = true) until then. With skip = false the checks run
+// and `depth` receives the smallest distance of a chain vertex from an edge line of the other
+// polygon (0 when one lies on a line).
+struct ChainDepth {
+  bool skip = false;
+  double depth = 0.0;
+};
+
 // The overlap polygon and its contact geometry from the crossing edges `e`, as intersectConvex
 // defines them (area, normal n = -S_q / |S_q| with S_q = rightPerp(X1 - X2), contact line from X2
 // to X1, force point at its midpoint). NotTheCrossings, leaving `out` untouched, when an index is
 // out of range, a crossing does not hold, a chain vertex lies outside the other polygon, or the
 // chord is too short for a normal (|S_q| <= 1e-12 sqrt(area), the clip's own limit, where it
 // falls back to the centre line).
+// `depth` (optional) as ChainDepth says: with skip, the chain vertices are taken as inside.
 ChainOutcome overlapFromCrossings(PolygonView p, PolygonView q, CrossingEdges e, ContactGeometry* out,
-                                  OverlapPolygon* overlapOut = nullptr);
+                                  OverlapPolygon* overlapOut = nullptr, ChainDepth* depth = nullptr);
 
 // The crossing edges of p and q when their outlines cross exactly twice, once entering and once
 // leaving (every edge pair tested: O(n m)); false otherwise (apart, touching without crossing,

@@ -128,9 +128,9 @@ void saveSystemState(BinaryWriter& out, const System& s) {
   out.array(s.contacts.wallCandidates.particle);
   saveSlots(out, s.contacts.wallPairs);
   out.size(s.contacts.activeCount);
-  // pair memory, one record per candidate: the separating direction and the clearance, or for a
-  // pair that overlapped its packed crossing edges (-1: none known), which decide how the next
-  // step computes its overlap and which pairs it skips.
+  // pair memory, one record per candidate: the separating direction, or for a pair that
+  // overlapped its packed crossing edges (-1: none known), and the clearance, which decide how
+  // the next step computes its overlap and which pairs or checks it skips.
   const bool memoryAligned = s.pairMemory.size() == s.candidates.size();
   out.boolean(memoryAligned);
   if (memoryAligned) {
@@ -140,8 +140,8 @@ void saveSystemState(BinaryWriter& out, const System& s) {
         out.f64(m.direction.y);
       } else {
         out.vec2(m.direction);
-        out.f64(m.clearance);
       }
+      out.f64(m.clearance);
     }
   }
   // The neighbour list's build positions: resume rebuilds the same list from them, so that it
@@ -258,9 +258,9 @@ void loadSystemState(BinaryReader& outer, System& s) {
         }
       } else {
         m.direction = in.vec2();
-        m.clearance = in.f64();
-        if (!std::isfinite(m.clearance)) in.fail("a pair's clearance is not finite");
       }
+      m.clearance = in.f64();
+      if (!std::isfinite(m.clearance)) in.fail("a pair's clearance is not finite");
     }
   }
   s.neighbours.valid = false;
