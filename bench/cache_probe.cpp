@@ -5,7 +5,8 @@
 // counts instructions and D1 / "LL" (here: the 2 MiB L2 of one core) misses of the steps alone
 // (bench/README.md, "Memory per particle"); --branch-sim=yes adds the mispredicted branches.
 // Prints the bytes per particle of the System's arrays (capacity x element size), the narrow
-// phase's outcomes and the CPU time per particle-step of the measured steps.
+// phase's outcomes (and how many overlapping pairs skip their chain checks next) and the CPU
+// time per particle-step of the measured steps.
 // usage: cache_probe A WARM MEASURED [PRELOADED]   (run from the repository root)
 // PRELOADED: a state file. Without it the steps start from the unloaded specimen, whose bonded
 // neighbours all touch along their shared edges (neither separated nor overlapping: every such
@@ -110,6 +111,16 @@ int main(int argc, char** argv) {
   std::printf("last step's pairs: clearance %zu  circle %zu  separating vector %zu  axis %zu  overlap computed %zu (from the"
               " remembered crossings %zu)\n",
               np.separatedByClearance, np.separatedByCircle, np.separatedByVector, np.separatedByAxis, np.clipped, np.rememberedCrossings);
+  // The overlapping pairs whose chain depth holds (contact/pair_memory): the next step checks their
+  // remembered crossings without the chain vertices' inside tests.
+  std::size_t deepChains = 0, overlapped = 0;
+  for (std::size_t k = 0; k < s.candidates.size(); ++k) {
+    const PairMemory& m = s.pairMemory[k];
+    if (!m.overlapped()) continue;
+    ++overlapped;
+    deepChains += s.travel.travel[s.candidates.first[k]] + s.travel.travel[s.candidates.second[k]] < m.clearance;
+  }
+  std::printf("overlapping pairs whose chain depth holds for the next step: %zu of %zu\n", deepChains, overlapped);
   std::printf("check: x_0 = %.17g, upper platen reaction = %.17g\n", s.position[0].x, s.bodies[1].reaction.y);
   return 0;
 }

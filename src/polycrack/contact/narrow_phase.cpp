@@ -13,9 +13,19 @@ PairOutcome detectPair(const PolygonArray& worldPolygon, const std::vector<Vec2>
   // Step 0: the clearance of a pair found separated before, or for a pair that overlapped the
   // depth of its chain vertices inside the other polygon (contact/pair_memory).
   const double travelled = travel[i] + travel[j];
-  const double clearance = m->clearance;
-  const bool clearanceHolds = travelled < clearance;
-  if (clearanceHolds && !m->overlapped()) return PairOutcome::SeparatedByClearance;
+  if (travelled < m->clearance) {
+    if (!m->overlapped()) return PairOutcome::SeparatedByClearance;
+    // Its chain vertices are still inside the other polygon (so its bounding circles overlap):
+    // the remembered crossings, without the inside checks; the clearance stays.
+    CrossingEdges e;
+    if (m->crossings(&e)) {
+      ChainDepth held{true, 0.0};
+      if (overlapFromCrossings(worldPolygon[i], worldPolygon[j], e, g, nullptr, &held) == ChainOutcome::Overlap) {
+        return PairOutcome::ContactByRememberedCrossings;
+      }
+    }
+    // Else the levels below in full (the remembered crossings once more, with their checks).
+  }
   m->clearance = 0.0;  // every outcome below that separates or overlaps by a chain sets it anew
   const Vec2 centres = position[j] - position[i];
   const double reach = boundingRadius[i] + boundingRadius[j];
@@ -30,14 +40,13 @@ PairOutcome detectPair(const PolygonArray& worldPolygon, const std::vector<Vec2>
   const PolygonView p = worldPolygon[i];
   const PolygonView q = worldPolygon[j];
   if (m->overlapped()) {
-    // Temporal coherence: the edges where the outlines crossed in the previous step, and while
-    // the chain's depth holds, without the chain vertices' inside checks.
+    // Temporal coherence: the edges where the outlines crossed in the previous step.
     CrossingEdges e;
     if (m->crossings(&e)) {
-      ChainDepth depth{clearanceHolds, 0.0};
+      ChainDepth depth;
       const ChainOutcome chain = overlapFromCrossings(p, q, e, g, nullptr, &depth);
       if (chain == ChainOutcome::Overlap) {
-        m->clearance = clearanceHolds ? clearance : travelled + (depth.depth - margin);
+        m->clearance = travelled + (depth.depth - margin);
         return PairOutcome::ContactByRememberedCrossings;
       }
       if (chain == ChainOutcome::NoArea) {
