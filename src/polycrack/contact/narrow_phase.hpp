@@ -18,8 +18,8 @@
 // Reads the world polygons and each pair's memory of the previous step; writes slot k and the
 // memory k of every candidate k (each pair only its own: any thread count gives the same).
 //
-// detectPair is the test of one pair; the step's sweep (sim/particle_sweep) calls it with the
-// contact law at once, so that a contact's slot is written once, with its force, while in cache.
+// detectPair is the test of one pair; the step's sweep (sim/particle_sweep) calls it for a
+// particle's pairs and then the contact law for its contacts, while their slots are in cache.
 #include <cstdint>
 #include <vector>
 

@@ -12,4 +12,13 @@ inline constexpr long kParallelMinimumItems = 2048;  // [items] the default thre
 // the loops of a small specimen fork so that determinism over threads is tested on it).
 long parallelMinimumItems();
 
+// The threshold for loops whose items each cost about a polygon clip (a fraction of a
+// microsecond, tens of times a particle's kick): parallelMinimumItems() / kHeavyItemWeight, at
+// least 1. The wall contacts of a test (a hundred or so clips) fork with it.
+inline constexpr long kHeavyItemWeight = 32;
+inline long parallelMinimumHeavyItems() {
+  const long items = parallelMinimumItems() / kHeavyItemWeight;
+  return items > 1 ? items : 1;
+}
+
 }  // namespace polycrack

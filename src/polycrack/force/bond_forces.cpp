@@ -83,8 +83,7 @@ bool evaluateBond(System& s, std::size_t k) {
   const double strength = b.strengthFactor[k];
   bool breaks;
   if (beams) {
-    const double tension = strain > 0.0 ? strain / (strength * law.maxStrain) : 0.0;
-    breaks = tension * tension + std::max(std::abs(thetaI), std::abs(thetaJ)) / (strength * law.maxRotation) >= 1.0;
+    breaks = beamReachesBreakRule(strain, thetaI, thetaJ, strength * law.maxStrain, strength * law.maxRotation);
   } else {
     breaks = strain > strength * law.maxStrain;
   }

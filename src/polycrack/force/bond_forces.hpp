@@ -1,4 +1,6 @@
 #pragma once
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 
@@ -18,6 +20,32 @@ double beamShearFlexibility(const BondParameters& parameters);
 // Phi = shearFlexibility (h / L0)^2. Returns its index.
 std::uint32_t addBond(System& system, std::uint32_t i, std::uint32_t j, double sharedEdgeLength,
                       double bondModulus, double shearFlexibility = 0.0);
+
+// The beam's break rule (Herrmann, Hansen & Roux 1989) for strain eps, end rotations th_i, th_j
+// [rad] and the bond's limits eps_max, th_max (> 0):
+//   (max(eps, 0) / eps_max)^2 + max(|th_i|, |th_j|) / th_max >= 1,
+// evaluated as written, with its two divisions, only near the limit: multiplied out by
+// eps_max^2 th_max > 0 the rule reads max(eps, 0)^2 th_max + max|th| eps_max^2 >= eps_max^2 th_max,
+// and wherever these products say it is short of the limit by more than kBreakRuleScreen
+// (relative) the bond cannot break (the rounding of either form, a few units of 1e-16, lies far
+// inside that), so the same decision as the rule alone, bit for bit, without a division for all
+// but the few bonds about to break. NaN and infinite inputs take the rule itself or, where a
+// product is NaN, give false as the rule does.
+inline constexpr double kBreakRuleScreen = 1e-9;
+inline bool beamReachesBreakRule(double strain, double thetaI, double thetaJ, double strainLimit,
+                                 double rotationLimit) {
+  const double stretch = strain > 0.0 ? strain : 0.0;
+  const double rotation = std::max(std::abs(thetaI), std::abs(thetaJ));
+  const double strainLimitSquared = strainLimit * strainLimit;
+  const double scale = strainLimitSquared * rotationLimit;
+  // (Only where the products are far from underflow: the limits of any material are.)
+  if (scale > 1e-250 && !(stretch * stretch * rotationLimit + rotation * strainLimitSquared >=
+                          (1.0 - kBreakRuleScreen) * scale)) {
+    return false;
+  }
+  const double tension = strain > 0.0 ? strain / strainLimit : 0.0;
+  return tension * tension + rotation / rotationLimit >= 1.0;
+}
 
 // Stage "bond forces": reads positions, velocities and angles; writes each intact bond's force
 // slot and strain, flags bonds that reach their break rule (they carry no force from this step

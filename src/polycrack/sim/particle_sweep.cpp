@@ -29,9 +29,8 @@ inline Vec2 pointVelocity(const System& s, std::uint32_t i, Vec2 x) {
   return s.velocity[i] + s.angularVelocity[i] * perp(x - s.position[i]);
 }
 
-// Step 1 for candidate k = (p, q): slot k gets the outcome and, for a contact, its geometry and
-// the law's force on q (p gets -force) and the torques about both centroids.
-inline void evaluatePair(System& s, std::size_t k, SweepCounts* counts) {
+// Step 1a for candidate k = (p, q): slot k gets the outcome and, for a contact, its geometry.
+inline void detectSlot(System& s, std::size_t k, SweepCounts* counts) {
   const std::uint32_t p = s.candidates.first[k], q = s.candidates.second[k];
   ContactSlot& c = s.contacts.particlePairs[k];
   ContactGeometry g;
@@ -43,6 +42,13 @@ inline void evaluatePair(System& s, std::size_t k, SweepCounts* counts) {
   c.area = g.area;
   c.normal = g.normal;
   c.point = g.point;
+}
+
+// Step 1b for an active slot k: the law's force on q (p gets -force) and the torques about both
+// centroids.
+inline void applyContactLaw(System& s, std::size_t k) {
+  const std::uint32_t p = s.candidates.first[k], q = s.candidates.second[k];
+  ContactSlot& c = s.contacts.particlePairs[k];
   const double reducedMass = s.mass[p] * s.mass[q] / (s.mass[p] + s.mass[q]);
   const Vec2 relativeVelocity = pointVelocity(s, q, c.point) - pointVelocity(s, p, c.point);
   const double l = characteristicLength(s.equivalentRadius[p], s.equivalentRadius[q]);
@@ -54,7 +60,14 @@ inline void evaluatePair(System& s, std::size_t k, SweepCounts* counts) {
 // Steps 1 and 2 for particle i: its pairs and its intact bonds as the first particle.
 inline void evaluateRow(System& s, std::uint32_t i, SweepCounts* counts) {
   const NeighbourList& list = s.neighbours;
-  for (std::uint32_t k = list.firstStart[i]; k < list.firstStart[i + 1]; ++k) evaluatePair(s, k, counts);
+  // The geometry of the row's pairs first, then their laws: each pair's geometry ends in a square
+  // root and a division that its law waits for, and the next pair's geometry, independent of
+  // them, runs meanwhile (the same arithmetic in the same order per slot: the same bits).
+  const std::uint32_t begin = list.firstStart[i], end = list.firstStart[i + 1];
+  for (std::uint32_t k = begin; k < end; ++k) detectSlot(s, k, counts);
+  for (std::uint32_t k = begin; k < end; ++k) {
+    if (s.contacts.particlePairs[k].active) applyContactLaw(s, k);
+  }
   const BondIncidence& inc = s.bondIncidence;
   for (std::uint32_t e = inc.firstStart[i]; e < inc.firstStart[i + 1]; ++e) {
     const std::size_t k = inc.asFirst[e];

@@ -1,8 +1,8 @@
 #pragma once
 // The step's fused sweep over the particles (sim/step computeForces): for each particle i in
 // increasing index,
-//   1. its candidate pairs (i, j), j > i: narrow phase (contact/narrow_phase detectPair) and, for a
-//      contact, the contact law (force/contact_law) -> slot k;
+//   1. its candidate pairs (i, j), j > i: narrow phase (contact/narrow_phase detectPair) for all
+//      of them, then for each contact the contact law (force/contact_law) -> slot k;
 //   2. its intact bonds (i, j), j > i: bond force and break rule (force/bond_forces evaluateBond);
 //   3. the gather of i: external load, then its contact slots as second and as first, its wall
 //      slots, its bonds, each in increasing slot (bond) index, exactly the order of the separate

@@ -75,7 +75,7 @@ void evaluateWallContacts(System& s) {
       wall.shearHistory.assign(s.particleCount(), BodyShearHistory{});  // once, at the first evaluation
     }
   }
-#pragma omp parallel for schedule(static) if (n >= parallelMinimumItems())
+#pragma omp parallel for schedule(static) if (n >= parallelMinimumHeavyItems())
   for (std::int64_t kk = 0; kk < n; ++kk) {
     const std::size_t k = static_cast<std::size_t>(kk);
     Body& wall = s.bodies[candidates.wall[k]];  // each (wall, particle) is one candidate: no race
