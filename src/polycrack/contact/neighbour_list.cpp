@@ -67,6 +67,12 @@ void buildIncidence(const CandidatePairs& pairs, std::size_t particles, Neighbou
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     list->asSecond[list->rowStart[pairs.second[k]]++] = static_cast<std::uint32_t>(k);
   }
+  list->lowestFirst.resize(particles);
+  for (std::size_t i = 0; i < particles; ++i) list->lowestFirst[i] = static_cast<std::uint32_t>(i);
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    std::uint32_t& lowest = list->lowestFirst[pairs.second[k]];
+    lowest = std::min(lowest, pairs.first[k]);
+  }
 }
 
 }  // namespace

@@ -40,6 +40,9 @@ struct NeighbourList {
   std::vector<std::uint32_t> firstStart;
   std::vector<std::uint32_t> secondStart;
   std::vector<std::uint32_t> asSecond;
+  // Per particle i, the lowest first particle of the slots i is the second of (i itself when
+  // none): where the sweep's ranges need it (sim/particle_sweep).
+  std::vector<std::uint32_t> lowestFirst;
   // scratch of a build (sized once, reused)
   LinkedCells cells;
   CandidatePairs unsorted;

@@ -26,6 +26,8 @@ struct BondIncidence {
   std::vector<std::uint32_t> entries;
   std::vector<std::uint32_t> firstStart;
   std::vector<std::uint32_t> asFirst;
+  std::vector<std::uint32_t> lowestFirst;  // per particle: the lowest first end of its bonds as
+                                           // second, broken or not (itself when none)
   std::size_t bondCount = 0;  // bonds when built
 };
 

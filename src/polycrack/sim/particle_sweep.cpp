@@ -77,17 +77,10 @@ inline void evaluateRow(System& s, std::uint32_t i, SweepCounts* counts) {
 }
 
 // True when every pair and bond in which i is the second particle has its first at or above a:
-// a sweep that started at a has evaluated them before reaching i.
-bool partnersFrom(const System& s, std::uint32_t i, std::uint32_t a) {
-  const NeighbourList& list = s.neighbours;
-  for (std::uint32_t e = list.secondStart[i]; e < list.secondStart[i + 1]; ++e) {
-    if (s.candidates.first[list.asSecond[e]] < a) return false;
-  }
-  const BondIncidence& inc = s.bondIncidence;
-  for (std::uint32_t e = inc.start[i]; e < inc.start[i + 1]; ++e) {
-    if ((inc.entries[e] & 1u) != 0 && s.bonds.first[inc.entries[e] >> 1] < a) return false;
-  }
-  return true;
+// a sweep that started at a has evaluated them before reaching i (the lowest such first of each
+// particle is kept by the neighbour list and the bond incidence).
+inline bool partnersFrom(const System& s, std::uint32_t i, std::uint32_t a) {
+  return s.neighbours.lowestFirst[i] >= a && s.bondIncidence.lowestFirst[i] >= a;
 }
 
 // First entry of the wall slots' particle order with particle >= i.

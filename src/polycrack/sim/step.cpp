@@ -155,6 +155,12 @@ void updateBondIncidence(System& s) {
     }
     inc.firstStart[i + 1] = static_cast<std::uint32_t>(inc.asFirst.size());
   }
+  inc.lowestFirst.resize(n);
+  for (std::size_t i = 0; i < n; ++i) inc.lowestFirst[i] = static_cast<std::uint32_t>(i);
+  for (std::size_t k = 0; k < s.bonds.size(); ++k) {
+    std::uint32_t& lowest = inc.lowestFirst[s.bonds.second[k]];
+    lowest = std::min(lowest, s.bonds.first[k]);
+  }
   inc.bondCount = s.bonds.size();
 }
 
