@@ -15,22 +15,9 @@ inline Vec2 rightPerp(Vec2 e) { return {e.y, -e.x}; }
 // interior side of a CCW polygon's edge (the clip's expression, so that both classify alike).
 inline double side(Vec2 a, Vec2 e, Vec2 v) { return e.x * (v.y - a.y) - e.y * (v.x - a.x); }
 
-// True when v lies inside or on every edge line of the CCW polygon q (the clip's rule: s >= 0 is
-// inside). Branch-free over the edges.
-inline bool insideAll(PolygonView q, Vec2 v) {
-  bool inside = true;
-  Vec2 a = q[q.count - 1];  // edges (count - 1 -> 0), (0 -> 1), ...: no index wrap in the loop
-  for (int j = 0; j < q.count; ++j) {
-    const Vec2 b = q[j];
-    inside &= side(a, b - a, v) >= 0.0;
-    a = b;
-  }
-  return inside;
-}
-
-// insideAll with the depth: `inside` &= v inside or on every edge line of the CCW polygon q (the
-// same side tests), and the smallest squared distance of v from those lines, min |s|^2 / |e|^2
-// with s = side(a, e, v), into `smallest`.
+// `inside` &= v lies inside or on every edge line of the CCW polygon q (the clip's rule: s >= 0 is
+// inside), and the smallest squared distance of v from those lines, min |s|^2 / |e|^2 with
+// s = side(a, e, v), into `smallest`. Branch-free over the edges.
 inline void insideWithDepth(PolygonView q, Vec2 v, bool* inside, double* smallest) {
   Vec2 a = q[q.count - 1];
   for (int j = 0; j < q.count; ++j) {
@@ -87,18 +74,9 @@ ChainOutcome overlapFromCrossings(PolygonView p, PolygonView q, CrossingEdges e,
   if (b == d && !(dot(x1 - x2, q[nextIndex(b, m)] - q[b]) >= 0.0)) return ChainOutcome::NotTheCrossings;
   const int chainP = c >= a ? c - a : c - a + n;  // p_(a+1) .. p_c
   const int chainQ = b >= d ? b - d : b - d + m;  // q_(d+1) .. q_b
-  if (depth == nullptr) {
-    bool inside = true;
-    for (int k = 0, v = a; k < chainP; ++k) {
-      v = nextIndex(v, n);
-      inside &= insideAll(q, p[v]);
-    }
-    for (int k = 0, v = d; k < chainQ; ++k) {
-      v = nextIndex(v, m);
-      inside &= insideAll(p, q[v]);
-    }
-    if (!inside) return ChainOutcome::NotTheCrossings;
-  } else if (!depth->skip) {
+  ChainDepth checked;  // the checks run when the caller keeps no depth
+  ChainDepth& chainDepth = depth != nullptr ? *depth : checked;
+  if (!chainDepth.skip) {
     bool inside = true;
     double smallest = chainP + chainQ == 0 ? 0.0 : INFINITY;  // no chain vertex: nothing to keep
     for (int k = 0, v = a; k < chainP; ++k) {
@@ -110,7 +88,7 @@ ChainOutcome overlapFromCrossings(PolygonView p, PolygonView q, CrossingEdges e,
       insideWithDepth(p, q[v], &inside, &smallest);
     }
     if (!inside) return ChainOutcome::NotTheCrossings;
-    depth->depth = std::isfinite(smallest) ? std::sqrt(smallest) : 0.0;
+    chainDepth.depth = std::isfinite(smallest) ? std::sqrt(smallest) : 0.0;
   }
 
   // Shoelace about X1 over X1, p-chain, X2, q-chain (the closing term about X1 vanishes).
