@@ -84,16 +84,15 @@ double neighbourSkin(const std::vector<double>& boundingRadius) {
 }
 
 bool neighbourListIsStale(const NeighbourList& list, const std::vector<Vec2>& position) {
-  if (!list.valid || list.referencePosition.size() != position.size()) return true;
-  const double limit = 0.25 * list.skin * list.skin;  // (skin / 2)^2
+  if (!neighbourListHolds(list, position.size())) return true;
   const std::int64_t n = static_cast<std::int64_t>(position.size());
   double largest = 0.0;
 #pragma omp parallel for schedule(static) if (n >= parallelMinimumItems()) reduction(max : largest)
   for (std::int64_t ii = 0; ii < n; ++ii) {
     const std::size_t i = static_cast<std::size_t>(ii);
-    largest = std::max(largest, lengthSquared(position[i] - list.referencePosition[i]));
+    largest = std::max(largest, squaredMoveSinceBuild(list, i, position[i]));
   }
-  return largest > limit;
+  return exceedsHalfSkin(list, largest);
 }
 
 void buildNeighbourList(const std::vector<Vec2>& position, const std::vector<double>& boundingRadius,

@@ -56,6 +56,19 @@ struct NeighbourList {
 // has moved more than skin / 2 since the last build.
 bool neighbourListIsStale(const NeighbourList& list, const std::vector<Vec2>& position);
 
+// The same test in parts, for a stage that visits the particles anyway (sim/step): the list
+// holds n particles, the squared move of one centroid since the build [m^2], and whether the
+// largest of them exceeds (skin / 2)^2.
+inline bool neighbourListHolds(const NeighbourList& list, std::size_t n) {
+  return list.valid && list.referencePosition.size() == n;
+}
+inline double squaredMoveSinceBuild(const NeighbourList& list, std::size_t i, Vec2 position) {
+  return lengthSquared(position - list.referencePosition[i]);
+}
+inline bool exceedsHalfSkin(const NeighbourList& list, double largestSquaredMove) {
+  return largestSquaredMove > 0.25 * list.skin * list.skin;  // (skin / 2)^2
+}
+
 // Builds the list: candidate pairs (i < j) with |x_i - x_j| < R_i + R_j + skin, sorted by
 // (i, j), written to `candidates`; `memory` is carried over pair by pair from the old list
 // (aligned with the old `candidates`), pairs new to the list start with no memory.

@@ -11,6 +11,9 @@
 // which its clearance (contact/pair_memory) records. The motion is read off the state itself, so
 // any change of the positions between two evaluations counts (the integrator's drift, a test
 // that moves particles, a restore), and T never decreases.
+#include <bit>
+#include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "polycrack/core/vec2.hpp"
@@ -22,6 +25,27 @@ struct ParticleTravel {
   std::vector<Vec2> lastPosition;    // x_i at the last evaluation [m]
   std::vector<double> lastAngle;     // phi_i at the last evaluation [rad]
 };
+
+// The smallest double above a + b for a, b >= 0 finite: the sum rounded upwards (and one unit
+// of the last place beyond, when a + b is exact), so that T_i never falls below the exact sum
+// of its increments however many steps it adds up.
+inline double sumRoundedUp(double a, double b) {
+  return std::bit_cast<double>(std::bit_cast<std::uint64_t>(a + b) + 1u);
+}
+
+// True when `travel` keeps n particles (updateParticleTravel has started it for them).
+inline bool travelStarted(const ParticleTravel& travel, std::size_t n) { return travel.travel.size() == n; }
+
+// The update below for particle i alone, from its state now (x [m], phi [rad], R_i [m]); the
+// travel must be started. For a stage that visits the particles anyway (sim/step).
+inline void addParticleTravel(ParticleTravel* t, std::size_t i, Vec2 position, double angle, double boundingRadius) {
+  const Vec2 shift = position - t->lastPosition[i];
+  const double turn = angle - t->lastAngle[i];
+  const double moved = (std::abs(shift.x) + std::abs(shift.y)) + boundingRadius * std::abs(turn);
+  t->travel[i] = sumRoundedUp(t->travel[i], moved);
+  t->lastPosition[i] = position;
+  t->lastAngle[i] = angle;
+}
 
 // Adds the motion since the last call to every T_i (above). The first call, or a call with a
 // different particle count, starts every T_i at 0 from the current state (allocates then only).

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "polycrack/contact/body_reach.hpp"
 #include "polycrack/contact/contact_list.hpp"
 #include "polycrack/contact/narrow_phase.hpp"
 #include "polycrack/contact/neighbour_list.hpp"
@@ -76,6 +77,7 @@ struct System {
   std::vector<PairMemory> pairMemory; // per candidate: what the narrow phase remembers
   ParticleTravel travel;              // per particle: the path its points have travelled, for the clearances
   ContactList contacts;               // slot k <-> candidate k
+  std::vector<BodyReach> bodyReach;   // per body: the particles that can reach it while the list holds
   BondIncidence bondIncidence;        // built at the first gather
   NarrowPhaseStatistics narrowPhaseStatistics;  // of the last force evaluation
   std::vector<std::uint32_t> sweepDeferredEnd;  // per thread of the sweep (sim/particle_sweep)

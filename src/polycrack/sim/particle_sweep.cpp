@@ -13,6 +13,7 @@
 #include "polycrack/core/parallel.hpp"
 #include "polycrack/force/bond_forces.hpp"
 #include "polycrack/force/contact_law.hpp"
+#include "polycrack/integrate/verlet.hpp"
 #include "polycrack/model/system.hpp"
 
 namespace polycrack {
@@ -168,13 +169,15 @@ inline std::uint32_t rangeStart(std::size_t n, int t, int threads) {
 
 }  // namespace
 
-void sweepParticles(System& s) {
+void sweepParticles(System& s, std::optional<double> closingKick) {
   const std::size_t n = s.particleCount();
   POLYCRACK_ASSERT(s.pairMemory.size() == s.candidates.size(), "pair memory not aligned with the candidates");
   s.contacts.particlePairs.resize(s.candidates.size());
   std::size_t byClearance = 0, byCircle = 0, byVector = 0, byAxis = 0, clipped = 0, remembered = 0, activePairs = 0;
   int newBreaks = 0;
   int threads = 1;
+  const bool kick = closingKick.has_value();
+  const double h = closingKick.value_or(0.0);
   const std::int64_t count = static_cast<std::int64_t>(n);
 #pragma omp parallel if (count >= parallelMinimumItems()) \
     reduction(+ : byClearance, byCircle, byVector, byAxis, clipped, remembered, activePairs, newBreaks)
@@ -197,6 +200,7 @@ void sweepParticles(System& s) {
       evaluateRow(s, i, &counts);
       if (a == 0 || partnersFrom(s, i, a)) {
         gatherParticle(s, i, &wallCursor, &counts);
+        if (kick) kickParticle(s, i, h);
       } else {
         deferredEnd = i + 1;
       }
@@ -217,7 +221,9 @@ void sweepParticles(System& s) {
     const std::uint32_t a = rangeStart(n, t, threads);
     std::size_t wallCursor = firstWallSlotFrom(s, a);
     for (std::uint32_t i = a; i < s.sweepDeferredEnd[static_cast<std::size_t>(t)]; ++i) {
-      if (!partnersFrom(s, i, a)) gatherParticle(s, i, &wallCursor, &late);
+      if (partnersFrom(s, i, a)) continue;
+      gatherParticle(s, i, &wallCursor, &late);
+      if (kick) kickParticle(s, i, h);
     }
   }
   s.narrowPhaseStatistics = {byClearance, byCircle, byVector, byAxis, clipped, remembered};

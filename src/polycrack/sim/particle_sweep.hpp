@@ -19,9 +19,17 @@
 //
 // Needs: world polygons, the neighbour list and its incidence, the bond incidence, and the wall
 // slots with their order by particle (ContactList::wallSlotsByParticle), all of this step.
+//
+// With a closing kick h [s] (sim/step's step()), each particle also gets the scheme's second half
+// kick v += h (F/m + g), omega += h tau/theta (integrate/verlet kickParticle) right after its
+// gather: by then every pair and bond that reads its velocity has been evaluated (its own row,
+// and the rows of its partners, which come before it in its thread's range or defer it), so the
+// forces are those of the unkicked velocities, as with a separate kick pass: the same bits.
+#include <optional>
+
 namespace polycrack {
 struct System;
 
-void sweepParticles(System& system);
+void sweepParticles(System& system, std::optional<double> closingKick = std::nullopt);
 
 }  // namespace polycrack

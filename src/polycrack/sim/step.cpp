@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <optional>
 
 #include "polycrack/force/bond_forces.hpp"
 #include "polycrack/geometry/convex_intersection.hpp"
@@ -13,28 +14,72 @@
 
 namespace polycrack {
 
-void updateWorldPolygons(System& s) {
-  const std::int64_t n = s.particleCount();
+namespace {
+
+// Stage "world polygons" for particle i: x_v = x_i + R(phi_i) l_v over its vertices.
+inline void placeParticle(System& s, std::size_t i) {
   const std::uint32_t* start = s.localPolygon.start();
   const Vec2* local = s.localPolygon.vertices();
   Vec2* world = s.worldPolygon.vertices();
+  const Vec2 x = s.position[i];
+  const Rotation rotation = Rotation::fromAngle(s.angle[i]);
+  for (std::uint32_t v = start[i]; v < start[i + 1]; ++v) world[v] = x + rotation.apply(local[v]);
+}
+
+}  // namespace
+
+void updateWorldPolygons(System& s) {
+  const std::int64_t n = s.particleCount();
 #pragma omp parallel for schedule(static) if (n >= parallelMinimumItems())
-  for (std::int64_t ii = 0; ii < n; ++ii) {
-    const std::size_t i = static_cast<std::size_t>(ii);
-    const Vec2 x = s.position[i];
-    const Rotation rotation = Rotation::fromAngle(s.angle[i]);
-    for (std::uint32_t v = start[i]; v < start[i + 1]; ++v) world[v] = x + rotation.apply(local[v]);
-  }
+  for (std::int64_t ii = 0; ii < n; ++ii) placeParticle(s, static_cast<std::size_t>(ii));
 }
 
 namespace {
 
-// Stage "neighbour list": the particles' travel (for the pairs' clearances), and a rebuild
-// (linked cells, sorted pairs, memory carried over) only when some centroid has moved more than
-// half the skin since the last build.
-void updateNeighbourList(System& s) {
-  updateParticleTravel(s.position, s.angle, s.boundingRadius, &s.travel);
-  if (!neighbourListIsStale(s.neighbours, s.position)) return;
+// What the pass over the particles before the forces found: whether the neighbour list must be
+// rebuilt (some centroid has moved more than half the skin since its build).
+struct Placement {
+  bool listStale = true;
+};
+
+// The pass over the particles before the forces: (with kickAndDrift, step()'s first half kick
+// and drift, integrate/verlet), the world polygons, the particles' travel (for the pairs'
+// clearances) and the neighbour list's staleness test, in one loop: one fork-join instead of
+// four, and each particle's arithmetic exactly as in the separate stages, so the same bits.
+// Needs the travel started and a list built for these particles; the separate stages run
+// where not (the first evaluation, a new particle count).
+template <bool kickAndDrift>
+Placement placeParticles(System& s) {
+  const std::size_t n = s.particleCount();
+  if (!travelStarted(s.travel, n) || !neighbourListHolds(s.neighbours, n)) {
+    if constexpr (kickAndDrift) halfKickAndDrift(s);
+    updateWorldPolygons(s);
+    updateParticleTravel(s.position, s.angle, s.boundingRadius, &s.travel);
+    return {neighbourListIsStale(s.neighbours, s.position)};
+  }
+  const double h = 0.5 * s.timeStep;
+  const double dt = s.timeStep;
+  const std::int64_t count = static_cast<std::int64_t>(n);
+  double largestSquaredMove = 0.0;  // [m^2]
+#pragma omp parallel for schedule(static) if (count >= parallelMinimumItems()) reduction(max : largestSquaredMove)
+  for (std::int64_t ii = 0; ii < count; ++ii) {
+    const std::size_t i = static_cast<std::size_t>(ii);
+    if constexpr (kickAndDrift) {
+      kickParticle(s, i, h);
+      driftParticle(s, i, dt);
+    }
+    placeParticle(s, i);
+    addParticleTravel(&s.travel, i, s.position[i], s.angle[i], s.boundingRadius[i]);
+    largestSquaredMove = std::max(largestSquaredMove, squaredMoveSinceBuild(s.neighbours, i, s.position[i]));
+  }
+  if constexpr (kickAndDrift) moveBodies(s);
+  return {exceedsHalfSkin(s.neighbours, largestSquaredMove)};
+}
+
+// Stage "neighbour list": a rebuild (linked cells, sorted pairs, memory carried over) only when
+// the placement found it stale.
+void updateNeighbourList(System& s, Placement placement) {
+  if (!placement.listStale) return;
   buildNeighbourList(s.position, s.boundingRadius, neighbourSkin(s.boundingRadius), &s.neighbours, &s.candidates,
                      &s.pairMemory);
 }
@@ -50,6 +95,7 @@ inline Vec2 pointVelocity(const System& s, std::uint32_t i, Vec2 x) {
 void evaluateWallContacts(System& s) {
   WallCandidates& candidates = s.contacts.wallCandidates;
   candidates.clear();
+  if (s.bodyReach.size() != s.bodies.size()) s.bodyReach.resize(s.bodies.size());  // allocates when bodies are added
   for (std::uint32_t w = 0; w < s.bodies.size(); ++w) {
     const ConvexPolygon& poly = s.bodies[w].polygon;
     if (poly.count == 0) continue;  // a grip without a jaw: no contacts
@@ -58,7 +104,11 @@ void evaluateWallContacts(System& s) {
       lo.x = std::min(lo.x, poly[v].x); lo.y = std::min(lo.y, poly[v].y);
       hi.x = std::max(hi.x, poly[v].x); hi.y = std::max(hi.y, poly[v].y);
     }
-    for (std::uint32_t i = 0; i < s.particleCount(); ++i) {
+    // The particles that can reach the box while the list holds, in increasing index
+    // (contact/body_reach): the same candidates as a test of every particle.
+    BodyReach& reach = s.bodyReach[w];
+    updateBodyReach(s.neighbours, s.boundingRadius, lo, hi, &reach);
+    for (const std::uint32_t i : reach.particles) {
       const Vec2 x = s.position[i];
       const double r = s.boundingRadius[i];
       if (x.x + r < lo.x || x.x - r > hi.x || x.y + r < lo.y || x.y - r > hi.y) continue;
@@ -166,23 +216,29 @@ void updateBondIncidence(System& s) {
 
 }  // namespace
 
-void computeForces(System& s) {
-  updateWorldPolygons(s);
-  updateNeighbourList(s);
+namespace {
+
+// The force pipeline after the placement; with a closing kick h [s], the sweep also kicks each
+// particle after its gather (sim/particle_sweep).
+void computeForcesAfter(System& s, Placement placement, std::optional<double> closingKick) {
+  updateNeighbourList(s, placement);
   updateBondIncidence(s);
   evaluateWallContacts(s);    // before the sweep, whose gather adds the wall slots
   const std::size_t activeWalls = sumWallReactions(s);
-  sweepParticles(s);          // pairs, bonds and the gather (sim/particle_sweep)
+  sweepParticles(s, closingKick);  // pairs, bonds and the gather (sim/particle_sweep)
   addGripReactions(s);        // what the specimen pulls on the gripped particles (sim/body_control)
   s.contacts.activeCount += activeWalls;
 }
 
+}  // namespace
+
+void computeForces(System& s) { computeForcesAfter(s, placeParticles<false>(s), std::nullopt); }
+
 void step(System& s) {
-  halfKickAndDrift(s);
+  const Placement placement = placeParticles<true>(s);  // half kick, drift, world polygons, travel
   s.time += s.timeStep;
   ++s.stepCount;
-  computeForces(s);
-  halfKick(s);
+  computeForcesAfter(s, placement, 0.5 * s.timeStep);  // the forces at t + dt, then the second half kick
   updateBodyControls(s);      // the bodies' velocities for the next drift (sim/body_control)
 }
 

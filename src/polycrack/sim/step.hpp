@@ -6,7 +6,10 @@
 //              -> bonds -> gather -> grip reactions        (positions t+dt, velocities t+dt/2)
 //   halfKick   with the forces at t+dt
 //   controls   the bodies' velocities for the next drift (fixed, prescribed, servo; grips)
-// Velocity-dependent forces (damping, friction) see the half-step velocities.
+// Velocity-dependent forces (damping, friction) see the half-step velocities. The first half
+// kick, the drift, the world polygons, the travel and the list's staleness test run in one pass
+// over the particles, and the second half kick of each particle right after its gather in the
+// sweep (sim/particle_sweep): fewer passes and fork-joins, the same arithmetic per particle.
 namespace polycrack {
 struct System;
 

@@ -287,6 +287,7 @@ void loadSystemState(BinaryReader& outer, System& s) {
     s.neighbours.builds = builds;
   }
   s.travel = ParticleTravel{};
+  s.bodyReach.clear();  // derived from the list's build positions: selected afresh (contact/body_reach)
   if (in.boolean()) {
     in.arrayOfSize(&s.travel.travel, n, "particle travel");
     for (double t : s.travel.travel) {
