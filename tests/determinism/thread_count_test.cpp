@@ -1,4 +1,5 @@
-// Determinism: the same config gives a bit-identical state for 1 and 2 threads (docs/style.md: each
+// Determinism: the same config gives a bit-identical state for 1 and 2 threads, and for any split
+// of the sweep into ranges (docs/style.md: each
 // contact and bond writes its own slot; the gather sums in slot order). The specimen is large
 // enough (2,500 particles, about 8,000 candidate pairs) that every parallel loop really forks.
 #include <gtest/gtest.h>
@@ -6,7 +7,9 @@
 
 #include <cstring>
 
+#include "polycrack/core/rng.hpp"
 #include "polycrack/experiments/lab_test.hpp"
+#include "polycrack/sim/step.hpp"
 #include "polycrack/specimen/generator.hpp"
 
 namespace polycrack {
@@ -28,8 +31,7 @@ std::uint64_t stateHash(const System& s) {
   return h;
 }
 
-std::uint64_t runWithThreads(int threads) {
-  omp_set_num_threads(threads);
+SimulationParameters fastParameters() {
   SimulationParameters p;
   p.specimen.particleSize = 0.002;
   p.material.normalDamping = 1.0e5;
@@ -39,6 +41,12 @@ std::uint64_t runWithThreads(int threads) {
   p.bonds.maxStrain = 1e-5;
   p.output.every = 100;
   p.run.maxSteps = 200;
+  return p;
+}
+
+std::uint64_t runWithThreads(int threads) {
+  omp_set_num_threads(threads);
+  const SimulationParameters p = fastParameters();
   LabTest test(p, generateSpecimen(p.specimen));
   while (test.advance()) {
   }
@@ -50,6 +58,49 @@ TEST(Determinism, BitIdenticalForOneAndTwoThreads) {
   const std::uint64_t one = runWithThreads(1);
   const std::uint64_t two = runWithThreads(2);
   EXPECT_EQ(one, two);
+}
+
+constexpr int kSteps = 200;
+
+// The sweep's particle ranges (sim/particle_sweep, balanced step by step by the threads'
+// timings) decide only which thread evaluates what. Two threads with a random split at every
+// step, empty ranges included, give the state of one thread bit for bit; and the balancing keeps
+// the ranges a partition of the particles, in order.
+TEST(Determinism, AnySplitOfTheSweepGivesTheSameBits) {
+  const SimulationParameters p = fastParameters();
+  const System start = LabTest(p, generateSpecimen(p.specimen)).system();
+  omp_set_num_threads(1);
+  System one = start;
+  for (int k = 0; k < kSteps; ++k) step(one);
+  ASSERT_GT(one.breaks.size(), 0u) << "the test must exercise breaking";
+
+  omp_set_num_threads(2);
+  System split = start;
+  Rng rng(3);
+  const std::uint32_t n = split.particleCount();
+  for (int k = 0; k < kSteps; ++k) {
+    // A random boundary, one step in eight at an end (a thread with an empty range).
+    const double u = rng.uniform(0.0, 1.0);
+    const std::uint32_t boundary = u < 0.0625 ? 0u : (u < 0.125 ? n : static_cast<std::uint32_t>(rng.uniform(0.0, n)));
+    split.sweepRanges.start = {0u, boundary, n};
+    split.sweepRanges.seconds = {0.0, 0.0};
+    step(split);
+  }
+  EXPECT_EQ(stateHash(one), stateHash(split));
+  EXPECT_EQ(one.breaks.size(), split.breaks.size());
+
+  System balanced = start;
+  for (int k = 0; k < kSteps; ++k) {
+    step(balanced);
+    const std::vector<std::uint32_t>& r = balanced.sweepRanges.start;
+    ASSERT_EQ(r.size(), 3u);
+    ASSERT_EQ(r.front(), 0u);
+    ASSERT_EQ(r.back(), n);
+    ASSERT_LE(r[0], r[1]);
+    ASSERT_LE(r[1], r[2]);
+  }
+  EXPECT_EQ(stateHash(one), stateHash(balanced));
+  omp_set_num_threads(1);
 }
 
 }  // namespace

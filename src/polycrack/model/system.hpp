@@ -32,6 +32,15 @@ struct BondIncidence {
   std::size_t bondCount = 0;  // bonds when built
 };
 
+// The sweep's contiguous particle ranges, thread t taking [start[t], start[t + 1]), and the
+// seconds each thread spent in its range at the last sweep (sim/particle_sweep balances the
+// ranges by them; which thread evaluates what never changes a result).
+struct SweepRanges {
+  std::vector<std::uint32_t> start;  // threads + 1 entries, start[0] = 0, start[threads] = n
+  std::vector<double> seconds;       // per thread [s]
+  std::vector<std::uint32_t> previous;  // scratch of the balancing
+};
+
 struct System {
   // --- particles: hot state (read/written every step) ---
   std::vector<Vec2> position;         // centroid [m]
@@ -81,6 +90,7 @@ struct System {
   BondIncidence bondIncidence;        // built at the first gather
   NarrowPhaseStatistics narrowPhaseStatistics;  // of the last force evaluation
   std::vector<std::uint32_t> sweepDeferredEnd;  // per thread of the sweep (sim/particle_sweep)
+  SweepRanges sweepRanges;            // the sweep's particle range per thread, balanced by its timing
 
   std::uint32_t particleCount() const { return static_cast<std::uint32_t>(position.size()); }
 };

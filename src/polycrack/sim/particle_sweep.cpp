@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstdint>
 
 #ifdef _OPENMP
@@ -161,10 +162,44 @@ void gatherParticle(System& s, std::uint32_t i, std::size_t* wallCursor, SweepCo
   s.torque[i] = torque;
 }
 
-// First particle of range t of T over n particles.
-inline std::uint32_t rangeStart(std::size_t n, int t, int threads) {
-  return static_cast<std::uint32_t>(static_cast<std::uint64_t>(n) * static_cast<std::uint64_t>(t) /
-                                    static_cast<std::uint64_t>(threads));
+// The ranges of a team of `threads` over n particles: those of the last sweep when the team and
+// n are the same, else the even split (range t begins at floor(n t / T)).
+void prepareRanges(SweepRanges* r, std::size_t n, int threads) {
+  const std::size_t team = static_cast<std::size_t>(threads);
+  if (r->start.size() == team + 1 && r->start[team] == n) return;
+  r->start.resize(team + 1);  // allocates only when the team grows
+  for (std::size_t t = 0; t <= team; ++t) r->start[t] = static_cast<std::uint32_t>(n * t / team);
+  r->seconds.assign(team, 0.0);
+}
+
+// After a sweep: each inner boundary moves towards the split that would have given every thread
+// the same time, taking each thread's time as spread evenly over its particles, by a quarter of
+// the way and by at most n / 256 particles per sweep, so that one thread's pause (a shared
+// machine) shifts little. The ranges decide only which thread evaluates what: any split gives
+// the same bits.
+void balanceRanges(SweepRanges* r) {
+  const std::size_t team = r->seconds.size();
+  if (team < 2) return;
+  double total = 0.0;
+  for (double t : r->seconds) total += t;
+  if (!(total > 0.0) || !std::isfinite(total)) return;
+  r->previous = r->start;  // reuses its capacity: no allocation once warm
+  const std::vector<std::uint32_t>& old = r->previous;
+  const double n = static_cast<double>(old[team]);
+  const double maxMove = std::max(1.0, n / 256.0);
+  std::size_t u = 0;
+  double before = 0.0;  // the time of ranges [0, u)
+  for (std::size_t t = 1; t < team; ++t) {
+    const double target = total * static_cast<double>(t) / static_cast<double>(team);
+    while (u + 1 < team && before + r->seconds[u] < target) before += r->seconds[u++];
+    const double width = static_cast<double>(old[u + 1] - old[u]);
+    const double into = r->seconds[u] > 0.0 ? std::clamp((target - before) / r->seconds[u], 0.0, 1.0) : 0.5;
+    const double balanced = static_cast<double>(old[u]) + into * width;
+    const double moved = std::clamp(0.25 * (balanced - static_cast<double>(old[t])), -maxMove, maxMove);
+    const double next = std::clamp(std::round(static_cast<double>(old[t]) + moved), static_cast<double>(r->start[t - 1]),
+                                   static_cast<double>(old[t + 1]));
+    r->start[t] = static_cast<std::uint32_t>(next);
+  }
 }
 
 }  // namespace
@@ -191,8 +226,13 @@ void sweepParticles(System& s, std::optional<double> closingKick) {
     {
       threads = team;
       s.sweepDeferredEnd.resize(static_cast<std::size_t>(team));  // allocates only when the team grows
+      prepareRanges(&s.sweepRanges, n, team);
     }
-    const std::uint32_t a = rangeStart(n, t, team), b = rangeStart(n, t + 1, team);
+    const std::uint32_t a = s.sweepRanges.start[static_cast<std::size_t>(t)];
+    const std::uint32_t b = s.sweepRanges.start[static_cast<std::size_t>(t) + 1];
+#ifdef _OPENMP
+    const double began = omp_get_wtime();
+#endif
     SweepCounts counts;
     std::size_t wallCursor = firstWallSlotFrom(s, a);
     std::uint32_t deferredEnd = a;
@@ -206,6 +246,9 @@ void sweepParticles(System& s, std::optional<double> closingKick) {
       }
     }
     s.sweepDeferredEnd[static_cast<std::size_t>(t)] = deferredEnd;
+#ifdef _OPENMP
+    s.sweepRanges.seconds[static_cast<std::size_t>(t)] = omp_get_wtime() - began;
+#endif
     byClearance += counts.narrowPhase.separatedByClearance;
     byCircle += counts.narrowPhase.separatedByCircle;
     byVector += counts.narrowPhase.separatedByVector;
@@ -218,7 +261,7 @@ void sweepParticles(System& s, std::optional<double> closingKick) {
   // The particles left for after the loop: every pair and bond is evaluated now.
   SweepCounts late;
   for (int t = 1; t < threads; ++t) {
-    const std::uint32_t a = rangeStart(n, t, threads);
+    const std::uint32_t a = s.sweepRanges.start[static_cast<std::size_t>(t)];
     std::size_t wallCursor = firstWallSlotFrom(s, a);
     for (std::uint32_t i = a; i < s.sweepDeferredEnd[static_cast<std::size_t>(t)]; ++i) {
       if (partnersFrom(s, i, a)) continue;
@@ -229,6 +272,7 @@ void sweepParticles(System& s, std::optional<double> closingKick) {
   s.narrowPhaseStatistics = {byClearance, byCircle, byVector, byAxis, clipped, remembered};
   s.contacts.activeCount = activePairs + late.activePairs;  // the bodies' active slots are added by the caller
   if (newBreaks > 0) recordBreaks(s);
+  balanceRanges(&s.sweepRanges);
 }
 
 }  // namespace polycrack

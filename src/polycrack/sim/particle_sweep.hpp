@@ -10,8 +10,12 @@
 // Step 3 of i needs steps 1 and 2 of every h < i that shares a pair or bond with i. In one sweep
 // they are done; with T threads each takes a contiguous range [a, b) of particles, and the few
 // particles of a range whose partners reach below a (a lattice row or so) are gathered after the
-// parallel loop. Either way each particle's sums run in the same order: any thread count gives
-// the same bits.
+// parallel loop. Either way each particle's sums run in the same order: any thread count, and
+// any split into ranges, gives the same bits. The ranges follow the threads' timings: after each
+// sweep every boundary moves a quarter of the way (at most n / 256 particles) towards the split
+// that would have given the threads equal times (System::sweepRanges), since the work per
+// particle is not uniform (new contacts, the search of their crossing edges, gather near the
+// loaded platen).
 //
 // Why fused: the slots (80 bytes per pair) and the bond force slots are written and read back
 // while in cache (a partner's slots are at most a lattice row behind), instead of streaming both
