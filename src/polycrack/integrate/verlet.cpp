@@ -15,13 +15,6 @@ void moveBodies(System& s) {
   }
 }
 
-void halfKick(System& s) {
-  const double h = 0.5 * s.timeStep;
-  const std::int64_t n = s.particleCount();
-#pragma omp parallel for schedule(static) if (n >= parallelMinimumItems())
-  for (std::int64_t ii = 0; ii < n; ++ii) kickParticle(s, static_cast<std::size_t>(ii), h);
-}
-
 void halfKickAndDrift(System& s) {
   const double h = 0.5 * s.timeStep;
   const double dt = s.timeStep;

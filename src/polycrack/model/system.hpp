@@ -32,12 +32,13 @@ struct BondIncidence {
   std::size_t bondCount = 0;  // bonds when built
 };
 
-// The sweep's contiguous particle ranges, thread t taking [start[t], start[t + 1]), and the
-// seconds each thread spent in its range at the last sweep (sim/particle_sweep balances the
+// The sweep's contiguous particle ranges, thread t taking [start[t], start[t + 1]), where each
+// range's deferred gathers end, and the seconds each thread spent in its range at the last sweep (sim/particle_sweep balances the
 // ranges by them; which thread evaluates what never changes a result).
 struct SweepRanges {
   std::vector<std::uint32_t> start;  // threads + 1 entries, start[0] = 0, start[threads] = n
   std::vector<double> seconds;       // per thread [s]
+  std::vector<std::uint32_t> deferredEnd;  // per thread: past the last particle its gather deferred
   std::vector<std::uint32_t> previous;  // scratch of the balancing
 };
 
@@ -89,7 +90,6 @@ struct System {
   std::vector<BodyReach> bodyReach;   // per body: the particles that can reach it while the list holds
   BondIncidence bondIncidence;        // built at the first gather
   NarrowPhaseStatistics narrowPhaseStatistics;  // of the last force evaluation
-  std::vector<std::uint32_t> sweepDeferredEnd;  // per thread of the sweep (sim/particle_sweep)
   SweepRanges sweepRanges;            // the sweep's particle range per thread, balanced by its timing
 
   std::uint32_t particleCount() const { return static_cast<std::uint32_t>(position.size()); }
@@ -98,6 +98,11 @@ struct System {
 // Appends a particle with the given world polygon (convex, CCW) and density rho [kg/m^3];
 // the System's thickness must be set before. Returns its index.
 std::uint32_t addParticle(System& system, const ConvexPolygon& worldPolygon, double density);
+
+// Velocity of the material point x of particle i [m/s]: v + omega x (x - x_i).
+inline Vec2 pointVelocity(const System& s, std::uint32_t i, Vec2 x) {
+  return s.velocity[i] + s.angularVelocity[i] * perp(x - s.position[i]);
+}
 
 // Kinetic energy of particle i, translational plus rotational [J]; a gripped particle (zero
 // inverse inertia, model/body.hpp) does not rotate and has only the first.

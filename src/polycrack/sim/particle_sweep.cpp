@@ -26,11 +26,6 @@ struct SweepCounts {
   int newBreaks = 0;
 };
 
-// Velocity of the material point x of particle i [m/s]: v + omega x (x - x_i).
-inline Vec2 pointVelocity(const System& s, std::uint32_t i, Vec2 x) {
-  return s.velocity[i] + s.angularVelocity[i] * perp(x - s.position[i]);
-}
-
 // Step 1a for candidate k = (p, q): slot k gets the outcome and, for a contact, its geometry.
 inline void detectSlot(System& s, std::size_t k, SweepCounts* counts) {
   const std::uint32_t p = s.candidates.first[k], q = s.candidates.second[k];
@@ -170,6 +165,7 @@ void prepareRanges(SweepRanges* r, std::size_t n, int threads) {
   r->start.resize(team + 1);  // allocates only when the team grows
   for (std::size_t t = 0; t <= team; ++t) r->start[t] = static_cast<std::uint32_t>(n * t / team);
   r->seconds.assign(team, 0.0);
+  r->deferredEnd.assign(team, 0);
 }
 
 // After a sweep: each inner boundary moves towards the split that would have given every thread
@@ -225,7 +221,6 @@ void sweepParticles(System& s, std::optional<double> closingKick) {
 #pragma omp single
     {
       threads = team;
-      s.sweepDeferredEnd.resize(static_cast<std::size_t>(team));  // allocates only when the team grows
       prepareRanges(&s.sweepRanges, n, team);
     }
     const std::uint32_t a = s.sweepRanges.start[static_cast<std::size_t>(t)];
@@ -245,7 +240,7 @@ void sweepParticles(System& s, std::optional<double> closingKick) {
         deferredEnd = i + 1;
       }
     }
-    s.sweepDeferredEnd[static_cast<std::size_t>(t)] = deferredEnd;
+    s.sweepRanges.deferredEnd[static_cast<std::size_t>(t)] = deferredEnd;
 #ifdef _OPENMP
     s.sweepRanges.seconds[static_cast<std::size_t>(t)] = omp_get_wtime() - began;
 #endif
@@ -263,7 +258,7 @@ void sweepParticles(System& s, std::optional<double> closingKick) {
   for (int t = 1; t < threads; ++t) {
     const std::uint32_t a = s.sweepRanges.start[static_cast<std::size_t>(t)];
     std::size_t wallCursor = firstWallSlotFrom(s, a);
-    for (std::uint32_t i = a; i < s.sweepDeferredEnd[static_cast<std::size_t>(t)]; ++i) {
+    for (std::uint32_t i = a; i < s.sweepRanges.deferredEnd[static_cast<std::size_t>(t)]; ++i) {
       if (partnersFrom(s, i, a)) continue;
       gatherParticle(s, i, &wallCursor, &late);
       if (kick) kickParticle(s, i, h);

@@ -84,11 +84,6 @@ void updateNeighbourList(System& s, Placement placement) {
                      &s.pairMemory);
 }
 
-// Velocity of the material point x of particle i [m/s]: v + omega x (x - x_i).
-inline Vec2 pointVelocity(const System& s, std::uint32_t i, Vec2 x) {
-  return s.velocity[i] + s.angularVelocity[i] * perp(x - s.position[i]);
-}
-
 // Stage "bodies": candidates by bounding box, clipping, the same contact law with the particle's
 // mass and the wall's friction (with the wall's tangential springs if it has them). Writes the
 // wall slots and the springs' history.
