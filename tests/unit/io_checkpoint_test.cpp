@@ -10,6 +10,7 @@
 
 #include "polycrack/io/checkpoint/checkpoint.hpp"
 #include "polycrack/io/config/config.hpp"
+#include "polycrack/sim/system_state.hpp"
 #include "polycrack/specimen/generator.hpp"
 
 namespace polycrack {
@@ -243,6 +244,31 @@ TEST_F(Checkpoints, AnotherSpecimenIsRefused) {
   finer.specimen.particleSize = 0.004;
   LabTest finerTest(finer, generateSpecimen(finer.specimen));
   EXPECT_NE(messageOf([&] { (void)restoreCheckpoint(checkpoint, finerTest); }).find("cannot resume"), std::string::npos);
+}
+
+// The encoding with the specimen's fingerprint given (as a run gives it, computed once) is the
+// encoding that computes it, byte for byte, after any number of rows: the fingerprint covers only
+// data that a run does not change. A wrong one is written as given and refused on restore.
+TEST_F(Checkpoints, GivenFingerprintEncodesTheSameBytes) {
+  LabTest test(parameters(), specimen());
+  const std::uint64_t fingerprint = systemFingerprint(test.system());
+  const CheckpointRunInfo info{1.5, {}};
+  std::size_t rows = 0;
+  do {
+    std::string computed, given;
+    encodeCheckpointPayload(test, parameters(), info, &computed);
+    encodeCheckpointPayload(test, parameters(), info, fingerprint, &given);
+    EXPECT_TRUE(computed == given) << "row " << rows;
+    ++rows;
+  } while (test.advance());
+  ASSERT_EQ(test.endReason(), EndReason::Collapse) << "the rows should run to collapse, through the breaks";
+  ASSERT_GT(test.system().breaks.size(), 0u);
+  std::string wrong;
+  encodeCheckpointPayload(test, parameters(), info, fingerprint ^ 1u, &wrong);
+  LabTest other(parameters(), specimen());
+  EXPECT_NE(messageOf([&] { (void)restoreCheckpoint(decodeCheckpoint(sealCheckpoint(wrong), "cp.bin"), other); })
+                .find("differs from the one it was written from"),
+            std::string::npos);
 }
 
 // Damage behind a valid checksum (a bug, or a crafted file): every cut of the payload and

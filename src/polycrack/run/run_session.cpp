@@ -7,6 +7,7 @@
 
 #include "polycrack/io/checkpoint/checkpoint.hpp"
 #include "polycrack/io/config/config.hpp"
+#include "polycrack/sim/system_state.hpp"
 
 namespace polycrack {
 namespace fs = std::filesystem;
@@ -45,7 +46,8 @@ RunSession::RunSession(fs::path dir, const SimulationParameters& parameters, con
       test_(test),
       visuals_(visuals),
       control_(std::move(control)),
-      start_(std::chrono::steady_clock::now()) {
+      start_(std::chrono::steady_clock::now()),
+      specimenFingerprint_(systemFingerprint(test.system())) {
   keepLastGood();
 }
 
@@ -54,12 +56,12 @@ double RunSession::wallSeconds() const {
 }
 
 void RunSession::keepLastGood() {
-  encodeCheckpointPayload(test_, parameters_, {wallSeconds(), visuals_.frames()}, &lastGood_);
+  encodeCheckpointPayload(test_, parameters_, {wallSeconds(), visuals_.frames()}, specimenFingerprint_, &lastGood_);
 }
 
 std::string RunSession::checkpointPayload() const {
   std::string payload;
-  encodeCheckpointPayload(test_, parameters_, {wallSeconds(), visuals_.frames()}, &payload);
+  encodeCheckpointPayload(test_, parameters_, {wallSeconds(), visuals_.frames()}, specimenFingerprint_, &payload);
   return payload;
 }
 

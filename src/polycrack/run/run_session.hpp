@@ -7,6 +7,7 @@
 // io/reports/run_visuals). The front end parses, starts, shows progress (RunControl::onRow) and prints.
 #include <chrono>
 #include <csignal>
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -71,6 +72,7 @@ class RunSession {
   RunVisuals& visuals_;
   RunControl control_;
   std::chrono::steady_clock::time_point start_;
+  std::uint64_t specimenFingerprint_;  // of the test's fixed data, for every encoding (computed once)
   std::string lastGood_;  // the state after the last good output row, encoded (a few ms)
 };
 

@@ -33,6 +33,11 @@ std::uint64_t little(std::string_view data, std::size_t at, std::size_t bytes) {
 
 void encodeCheckpointPayload(const LabTest& test, const SimulationParameters& parameters,
                              const CheckpointRunInfo& info, std::string* out) {
+  encodeCheckpointPayload(test, parameters, info, systemFingerprint(test.system()), out);
+}
+
+void encodeCheckpointPayload(const LabTest& test, const SimulationParameters& parameters,
+                             const CheckpointRunInfo& info, std::uint64_t specimenFingerprint, std::string* out) {
   out->clear();
   BinaryWriter w(out);
   w.string(kWriter);
@@ -40,7 +45,7 @@ void encodeCheckpointPayload(const LabTest& test, const SimulationParameters& pa
   const std::size_t specimen = w.beginSection(kSpecimenTag);
   w.size(test.system().particleCount());
   w.size(test.system().bonds.size());
-  w.u64(systemFingerprint(test.system()));
+  w.u64(specimenFingerprint);
   w.endSection(specimen);
   test.saveState(w);
   const std::size_t run = w.beginSection(kRunTag);

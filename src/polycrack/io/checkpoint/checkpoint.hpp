@@ -63,6 +63,12 @@ struct CheckpointRunInfo {
 // `out` is cleared first and its capacity reused.
 void encodeCheckpointPayload(const LabTest& test, const SimulationParameters& parameters,
                              const CheckpointRunInfo& info, std::string* out);
+// The same with the specimen's fingerprint (sim/system_state systemFingerprint of the test's
+// System) given: it covers only data fixed for a run and is about two thirds of an encoding's
+// time (2 of 3 ms for the paper's cube), so a run that encodes its state at every row computes
+// it once.
+void encodeCheckpointPayload(const LabTest& test, const SimulationParameters& parameters,
+                             const CheckpointRunInfo& info, std::uint64_t specimenFingerprint, std::string* out);
 // Header + payload: the bytes of checkpoint.bin.
 std::string sealCheckpoint(std::string_view payload);
 // Writes sealed bytes atomically to `file` (io/formats/atomic_file). Throws std::runtime_error.
