@@ -73,7 +73,7 @@ class RunSession {
   RunControl control_;
   std::chrono::steady_clock::time_point start_;
   std::uint64_t specimenFingerprint_;  // of the test's fixed data, for every encoding (computed once)
-  std::string lastGood_;  // the state after the last good output row, encoded (a few ms)
+  std::string lastGood_;  // the state after the last good output row, encoded (0.7 ms for the paper's cube)
 };
 
 // Runs `test` (fresh, or restored from DIR/checkpoint.bin) to its end, an instability or the stop
