@@ -83,7 +83,7 @@ endif()
 # --- install layout (GNUInstallDirs) -----------------------------------------------------------
 #   bin/polycrack, share/polycrack/plot_*.py, share/doc/polycrack/{README.md,docs/,examples/},
 #   include/polycrack/**.hpp, lib/libpolycrack.a, lib/cmake/polycrack/ (find_package config).
-# The program finds its scripts relative to its own directory (io/reports/plot_process.hpp): the install's
+# The program finds its scripts relative to its own directory (reports/plot_process.hpp): the install's
 # path from bin/ to share/polycrack/, compiled in as a relative path; the build tree gets a copy of
 # the scripts at the same place relative to build/tests/ and one level above build/apps/polycrack/.
 include(GNUInstallDirs)

@@ -30,8 +30,8 @@
 #define CALLGRIND_STOP_INSTRUMENTATION
 #endif
 
-#include "polycrack/io/checkpoint/checkpoint.hpp"
-#include "polycrack/io/config/config.hpp"
+#include "polycrack/checkpoint/checkpoint.hpp"
+#include "polycrack/config/config.hpp"
 #include "polycrack/experiments/lab_test.hpp"
 #include "polycrack/sim/step.hpp"
 #include "polycrack/specimen/generator.hpp"

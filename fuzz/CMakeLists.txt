@@ -13,8 +13,8 @@ endif()
 
 set(POLYCRACK_SRC ${PROJECT_SOURCE_DIR}/src/polycrack)
 # The config fuzzer builds the test of every config it accepts and steps it: the layers from core
-# to experiments and analysis, the config reader and the number format. Not the writers (io/reports,
-# io/checkpoint), the run policy (run/) or the studies: nothing the set-up of a test reaches.
+# to experiments and analysis, the config reader and the number format. Not the writers (reports,
+# checkpoint), the run policy (run/) or the studies: nothing the set-up of a test reaches.
 set(POLYCRACK_FUZZ_FOLDERS core geometry model specimen contact force integrate sim experiments analysis)
 set(POLYCRACK_FUZZ_SOURCE_LIST)
 foreach(folder ${POLYCRACK_FUZZ_FOLDERS})
@@ -22,11 +22,11 @@ foreach(folder ${POLYCRACK_FUZZ_FOLDERS})
   list(APPEND POLYCRACK_FUZZ_SOURCE_LIST ${folder_sources})
 endforeach()
 list(APPEND POLYCRACK_FUZZ_SOURCE_LIST
-  ${POLYCRACK_SRC}/io/config/config_reader.cpp
-  ${POLYCRACK_SRC}/io/config/config_keys.cpp
-  ${POLYCRACK_SRC}/io/config/config_text.cpp
-  ${POLYCRACK_SRC}/io/config/nearest_name.cpp
-  ${POLYCRACK_SRC}/io/formats/number_format.cpp)
+  ${POLYCRACK_SRC}/config/config_reader.cpp
+  ${POLYCRACK_SRC}/config/config_keys.cpp
+  ${POLYCRACK_SRC}/config/config_text.cpp
+  ${POLYCRACK_SRC}/config/nearest_name.cpp
+  ${POLYCRACK_SRC}/formats/number_format.cpp)
 # The outline partition is the one CGAL user; CGAL's -frounding-math stays on that file (as in the
 # library's own build, src/polycrack/CMakeLists.txt).
 set(POLYCRACK_FUZZ_CGAL_SOURCES ${POLYCRACK_SRC}/specimen/outline_partition.cpp)

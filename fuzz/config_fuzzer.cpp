@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "polycrack/experiments/lab_test.hpp"
-#include "polycrack/io/config/config.hpp"
+#include "polycrack/config/config.hpp"
 #include "polycrack/specimen/generator.hpp"
 
 namespace {

@@ -274,7 +274,7 @@ def plot_damage(plt, series, breaks, peak, peak_load, path):
 
 
 def read_vtp_polygons(path):
-    """The polygon cells (Polys) of a polycrack .vtp file (io/formats/vtk_writer: inline binary,
+    """The polygon cells (Polys) of a polycrack .vtp file (formats/vtk_writer: inline binary,
     base64 of a UInt64 byte count and the values, or ascii) as a list of (k, 2) arrays [m]; None
     when the file is missing or unreadable (the crack map is then drawn without the specimen)."""
     import base64

@@ -10,9 +10,9 @@
 #include <system_error>
 
 #include "commands.hpp"
-#include "polycrack/io/reports/calibration_report.hpp"
-#include "polycrack/io/config/config.hpp"
-#include "polycrack/io/config/config_keys.hpp"
+#include "polycrack/reports/calibration_report.hpp"
+#include "polycrack/config/config.hpp"
+#include "polycrack/config/config_keys.hpp"
 #include "polycrack/studies/calibration.hpp"
 #include "polycrack/specimen/generator.hpp"
 #include "progress.hpp"

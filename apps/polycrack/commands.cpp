@@ -9,10 +9,10 @@
 #include <filesystem>
 #include <memory>
 
-#include "polycrack/io/checkpoint/checkpoint.hpp"
-#include "polycrack/io/config/config.hpp"
-#include "polycrack/io/reports/run_directory.hpp"
-#include "polycrack/io/reports/run_visuals.hpp"
+#include "polycrack/checkpoint/checkpoint.hpp"
+#include "polycrack/config/config.hpp"
+#include "polycrack/reports/run_directory.hpp"
+#include "polycrack/reports/run_visuals.hpp"
 #include "polycrack/run/run_request.hpp"
 #include "polycrack/experiments/lab_test.hpp"
 #include "polycrack/sim/system_builder.hpp"

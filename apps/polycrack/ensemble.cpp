@@ -9,7 +9,7 @@
 #include <thread>
 
 #include "commands.hpp"
-#include "polycrack/io/reports/ensemble_results.hpp"
+#include "polycrack/reports/ensemble_results.hpp"
 #include "polycrack/run/ensemble_run.hpp"
 #include "work_sharing.hpp"
 

@@ -18,7 +18,7 @@
 
 #include "commands.hpp"
 #include "ensemble.hpp"
-#include "polycrack/io/config/nearest_name.hpp"
+#include "polycrack/config/nearest_name.hpp"
 
 int main(int argc, char** argv) {
   using namespace polycrack::app;

@@ -23,8 +23,8 @@ if(POLYCRACK_SANITIZE)
   # The instrumented objects need the sanitizer runtimes wherever they are linked.
   target_link_options(polycrack INTERFACE $<INSTALL_INTERFACE:-fsanitize=address,undefined>)
 endif()
-# Where the plotting scripts are, relative to the program's directory (io/reports/plot_process.hpp).
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/io/reports/plot_process.cpp PROPERTIES
+# Where the plotting scripts are, relative to the program's directory (reports/plot_process.hpp).
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/reports/plot_process.cpp PROPERTIES
   COMPILE_DEFINITIONS POLYCRACK_SCRIPTS_RELATIVE_DIR="${POLYCRACK_SCRIPTS_RELATIVE_DIR}")
 if(POLYCRACK_OPENMP)
   target_link_libraries(polycrack PUBLIC OpenMP::OpenMP_CXX)

@@ -10,7 +10,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "polycrack/io/config/config.hpp"
+#include "polycrack/config/config.hpp"
 #include "polycrack/sim/system_builder.hpp"
 #include "polycrack/sim/time_step.hpp"
 #include "polycrack/specimen/generator.hpp"

@@ -15,7 +15,7 @@
 #include "polycrack/experiments/bending.hpp"
 #include "polycrack/experiments/lab_test.hpp"
 #include "polycrack/geometry/convex_polygon.hpp"
-#include "polycrack/io/formats/csv_writer.hpp"
+#include "polycrack/formats/csv_writer.hpp"
 #include "polycrack/sim/system_builder.hpp"
 #include "polycrack/specimen/generator.hpp"
 #include "polycrack/specimen/outline.hpp"

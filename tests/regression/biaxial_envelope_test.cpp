@@ -18,7 +18,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "polycrack/io/reports/ensemble_results.hpp"
+#include "polycrack/reports/ensemble_results.hpp"
 #include "support/process.hpp"
 #include "support/temp_dir.hpp"
 
@@ -138,7 +138,7 @@ TEST_F(BiaxialEnvelope, ARealisationOfAnotherTestFailsTheScriptAndIsReported) {
   EXPECT_NE(r.err.find(reason), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "pictures" / "biaxial_envelope.png"));
 
-  // The ensemble's own call (io/reports/ensemble_results): false, and a warning with that reason.
+  // The ensemble's own call (reports/ensemble_results): false, and a warning with that reason.
   ::testing::internal::CaptureStderr();
   const bool drawn = drawEnsemblePlots(dir);
   const std::string warning = ::testing::internal::GetCapturedStderr();

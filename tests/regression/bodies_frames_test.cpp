@@ -19,9 +19,9 @@
 #include <vector>
 
 #include "polycrack/experiments/lab_test.hpp"
-#include "polycrack/io/config/config.hpp"
-#include "polycrack/io/reports/picture.hpp"
-#include "polycrack/io/reports/run_visuals.hpp"
+#include "polycrack/config/config.hpp"
+#include "polycrack/reports/picture.hpp"
+#include "polycrack/reports/run_visuals.hpp"
 #include "polycrack/specimen/generator.hpp"
 #include "support/process.hpp"
 #include "support/temp_dir.hpp"

@@ -11,7 +11,7 @@
 #include <utility>
 #include <nlohmann/json.hpp>
 
-#include "polycrack/io/formats/csv_writer.hpp"
+#include "polycrack/formats/csv_writer.hpp"
 #include "support/process.hpp"
 #include "support/temp_dir.hpp"
 

@@ -17,8 +17,8 @@
 #include <type_traits>
 #include <vector>
 
-#include "polycrack/io/config/config.hpp"
-#include "polycrack/io/config/config_keys.hpp"
+#include "polycrack/config/config.hpp"
+#include "polycrack/config/config_keys.hpp"
 #include "polycrack/run/run_request.hpp"
 #include "support/temp_dir.hpp"
 

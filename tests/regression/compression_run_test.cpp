@@ -11,7 +11,7 @@
 #include <cstdio>
 #include <unistd.h>
 
-#include "polycrack/io/formats/csv_writer.hpp"
+#include "polycrack/formats/csv_writer.hpp"
 #include "support/process.hpp"
 
 namespace polycrack {

@@ -1,4 +1,4 @@
-// Crack faces in the VTK frames (issue 19, io/reports/run_visuals.hpp): a small run of
+// Crack faces in the VTK frames (issue 19, reports/run_visuals.hpp): a small run of
 // examples/quick.toml (4 cm, to collapse, a frame every 4 rows and the final one) writes
 // vtk/cracks_<step|final>.vtp at every frame, listed in vtk/run.pvd as part 3 at the time of the
 // frame's bars (part 1, the same name after the prefix).
@@ -27,7 +27,7 @@
 #include <string>
 #include <vector>
 
-#include "polycrack/io/formats/csv_writer.hpp"
+#include "polycrack/formats/csv_writer.hpp"
 #include "support/process.hpp"
 #include "support/small_run.hpp"
 #include "support/temp_dir.hpp"

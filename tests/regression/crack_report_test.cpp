@@ -1,4 +1,4 @@
-// The crack analysis of a whole run (io/reports/crack_report, docs/cracks.md) on the small
+// The crack analysis of a whole run (reports/crack_report, docs/cracks.md) on the small
 // compression test (tests/support/small_run.hpp: 64 particles of 5 mm, run to its end):
 //  - every broken bond has a face, and its reference face is the bond's shared edge (1e-12 a);
 //  - the jump of each face has |jump| = hypot(opening, sliding) with the jump from the material
@@ -18,9 +18,9 @@
 
 #include "polycrack/analysis/crack_pattern_distance.hpp"
 #include "polycrack/experiments/lab_test.hpp"
-#include "polycrack/io/formats/csv_writer.hpp"
-#include "polycrack/io/reports/crack_report.hpp"
-#include "polycrack/io/reports/run_directory.hpp"
+#include "polycrack/formats/csv_writer.hpp"
+#include "polycrack/reports/crack_report.hpp"
+#include "polycrack/reports/run_directory.hpp"
 #include "polycrack/specimen/generator.hpp"
 #include "support/small_run.hpp"
 #include "support/temp_dir.hpp"

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "polycrack/io/reports/ensemble_results.hpp"
+#include "polycrack/reports/ensemble_results.hpp"
 #include "polycrack/run/ensemble_plan.hpp"
 #include "polycrack/run/ensemble_run.hpp"
 #include "support/process.hpp"

@@ -22,9 +22,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "polycrack/io/formats/csv_writer.hpp"
+#include "polycrack/formats/csv_writer.hpp"
 #include "polycrack/analysis/crack_pattern_distance.hpp"
-#include "polycrack/io/reports/crack_report.hpp"
+#include "polycrack/reports/crack_report.hpp"
 #include "support/process.hpp"
 #include "support/time_limit.hpp"
 

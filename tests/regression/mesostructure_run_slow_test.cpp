@@ -9,8 +9,8 @@
 #include <fstream>
 #include <string>
 
-#include "polycrack/io/config/config.hpp"
-#include "polycrack/io/formats/csv_writer.hpp"
+#include "polycrack/config/config.hpp"
+#include "polycrack/formats/csv_writer.hpp"
 #include "polycrack/sim/system_builder.hpp"
 #include "polycrack/specimen/generator.hpp"
 #include "support/process.hpp"

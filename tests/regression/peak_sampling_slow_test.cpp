@@ -7,7 +7,7 @@
 #include <cmath>
 #include <string>
 
-#include "polycrack/io/config/config.hpp"
+#include "polycrack/config/config.hpp"
 #include "polycrack/experiments/lab_test.hpp"
 #include "polycrack/specimen/generator.hpp"
 

@@ -13,7 +13,7 @@
 #include "polycrack/experiments/lab_test.hpp"
 #include "polycrack/experiments/tension.hpp"
 #include "polycrack/geometry/convex_polygon.hpp"
-#include "polycrack/io/formats/csv_writer.hpp"
+#include "polycrack/formats/csv_writer.hpp"
 #include "polycrack/specimen/generator.hpp"
 #include "polycrack/specimen/outline.hpp"
 #include "support/process.hpp"

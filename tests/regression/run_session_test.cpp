@@ -7,7 +7,7 @@
 #include <csignal>
 #include <filesystem>
 
-#include "polycrack/io/checkpoint/checkpoint.hpp"
+#include "polycrack/checkpoint/checkpoint.hpp"
 #include "polycrack/run/run_request.hpp"
 #include "polycrack/run/run_session.hpp"
 #include "polycrack/specimen/generator.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// Reading the VTK XML PolyData files that io/formats/vtk_writer writes (inline binary: base64 of a
+// Reading the VTK XML PolyData files that formats/vtk_writer writes (inline binary: base64 of a
 // UInt64 byte count and the raw values, the machine's byte order), in tests.
 #include <gtest/gtest.h>
 

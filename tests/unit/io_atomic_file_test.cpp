@@ -1,4 +1,4 @@
-// Atomic file writing (io/formats/atomic_file): the target holds either the old or the complete new
+// Atomic file writing (formats/atomic_file): the target holds either the old or the complete new
 // content, and no temporary file is left behind.
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -8,7 +8,7 @@
 #include <sstream>
 #include <string>
 
-#include "polycrack/io/formats/atomic_file.hpp"
+#include "polycrack/formats/atomic_file.hpp"
 #include "support/temp_dir.hpp"
 
 namespace polycrack {

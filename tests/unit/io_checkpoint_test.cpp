@@ -1,4 +1,4 @@
-// Checkpoints in process (io/checkpoint/checkpoint, sim/system_state, experiments/lab_test_state): a test
+// Checkpoints in process (checkpoint/checkpoint, sim/system_state, experiments/lab_test_state): a test
 // restored from a checkpoint re-encodes to the same bytes and continues bit for bit as the run
 // it was taken from; every kind of damage is refused with a message; malformed payloads with a
 // valid checksum throw and never crash.
@@ -9,8 +9,8 @@
 #include <functional>
 #include <random>
 
-#include "polycrack/io/checkpoint/checkpoint.hpp"
-#include "polycrack/io/config/config.hpp"
+#include "polycrack/checkpoint/checkpoint.hpp"
+#include "polycrack/config/config.hpp"
 #include "polycrack/sim/system_state.hpp"
 #include "polycrack/specimen/generator.hpp"
 

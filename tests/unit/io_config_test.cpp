@@ -1,4 +1,4 @@
-// Config reading (io/config/config): every key read, defaults, --set, validation messages, the text
+// Config reading (config/config): every key read, defaults, --set, validation messages, the text
 // and JSON forms, and the documentation of every key in docs/config.md.
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "polycrack/io/config/config.hpp"
-#include "polycrack/io/config/config_keys.hpp"
+#include "polycrack/config/config.hpp"
+#include "polycrack/config/config_keys.hpp"
 
 namespace polycrack {
 namespace {

@@ -1,4 +1,4 @@
-// CSV tables (io/formats/csv_writer): header row, round-trip exact numbers, reading back.
+// CSV tables (formats/csv_writer): header row, round-trip exact numbers, reading back.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -10,7 +10,7 @@
 #include <sstream>
 #include <string>
 
-#include "polycrack/io/formats/csv_writer.hpp"
+#include "polycrack/formats/csv_writer.hpp"
 #include "support/temp_dir.hpp"
 
 namespace polycrack {

@@ -1,4 +1,4 @@
-// io/reports/ensemble_results: sample statistics against closed forms, run directory names, the CSV
+// reports/ensemble_results: sample statistics against closed forms, run directory names, the CSV
 // layouts, and the crack-probability map of hand-made breaks.csv files.
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "polycrack/io/reports/crack_report.hpp"
-#include "polycrack/io/reports/ensemble_results.hpp"
+#include "polycrack/reports/crack_report.hpp"
+#include "polycrack/reports/ensemble_results.hpp"
 
 namespace polycrack {
 namespace {

@@ -1,4 +1,4 @@
-// PNG pictures (io/reports/picture): file, signature, size, and the colour at the centre of particles.
+// PNG pictures (reports/picture): file, signature, size, and the colour at the centre of particles.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "polycrack/io/reports/picture.hpp"
+#include "polycrack/reports/picture.hpp"
 #include "support/temp_dir.hpp"
 
 namespace polycrack {

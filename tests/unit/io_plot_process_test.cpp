@@ -1,8 +1,8 @@
-// io/reports/plot_process: a program started by argument vector gets its arguments verbatim (no shell
+// reports/plot_process: a program started by argument vector gets its arguments verbatim (no shell
 // reads them), its exit status, signal and stderr come back, a program that cannot be started
 // says why; the plotting scripts are found next to the executable (build/share/polycrack/ for
 // the build tree's test executables) or in $POLYCRACK_SCRIPTS_DIR.
-#include "polycrack/io/reports/plot_process.hpp"
+#include "polycrack/reports/plot_process.hpp"
 
 #include <gtest/gtest.h>
 

@@ -18,7 +18,7 @@
 #include <sstream>
 #include <string>
 
-#include "polycrack/io/formats/csv_writer.hpp"
+#include "polycrack/formats/csv_writer.hpp"
 #include "support/process.hpp"
 #include "support/temp_dir.hpp"
 

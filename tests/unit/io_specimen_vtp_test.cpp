@@ -8,7 +8,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "polycrack/io/formats/vtk_writer.hpp"
+#include "polycrack/formats/vtk_writer.hpp"
 #include "support/process.hpp"
 #include "support/scenes.hpp"
 

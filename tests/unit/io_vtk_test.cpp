@@ -1,4 +1,4 @@
-// VTK XML PolyData frames (io/formats/vtk_writer) and the .pvd collection, read back with the vtk
+// VTK XML PolyData frames (formats/vtk_writer) and the .pvd collection, read back with the vtk
 // Python module of Debian's /usr/bin/python3 (skipped when it cannot import vtk).
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -13,8 +13,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "polycrack/io/formats/pvd_collection.hpp"
-#include "polycrack/io/formats/vtk_writer.hpp"
+#include "polycrack/formats/pvd_collection.hpp"
+#include "polycrack/formats/vtk_writer.hpp"
 #include "support/process.hpp"
 #include "support/temp_dir.hpp"
 

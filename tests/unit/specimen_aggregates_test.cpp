@@ -14,7 +14,7 @@
 
 #include "polycrack/force/bond_forces.hpp"
 #include "polycrack/force/strength_scatter.hpp"
-#include "polycrack/io/config/config.hpp"
+#include "polycrack/config/config.hpp"
 #include "polycrack/sim/system_builder.hpp"
 #include "polycrack/sim/system_state.hpp"
 #include "polycrack/specimen/aggregates.hpp"

@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "polycrack/experiments/lab_test.hpp"
-#include "polycrack/io/config/config.hpp"
+#include "polycrack/config/config.hpp"
 #include "polycrack/specimen/generator.hpp"
 #include "polycrack/specimen/specimen.hpp"
 #include "support/process.hpp"

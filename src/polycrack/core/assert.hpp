@@ -3,7 +3,7 @@
 //  POLYCRACK_ASSERT    cheap invariant, active unless NDEBUG (on in RelWithDebInfo builds);
 //  POLYCRACK_VALIDATE  costly validation, active only in Debug builds (POLYCRACK_DEBUG_VALIDATE).
 // A failed assertion is a bug in polycrack, never a user error: user input is validated at the
-// boundary (io/config/config) with messages that name the key.
+// boundary (config/config) with messages that name the key.
 #include <cstdio>
 #include <cstdlib>
 

@@ -1,6 +1,6 @@
 #pragma once
 // Little-endian binary encoding of plain values into a byte string, and its checked reader
-// (no files here: io/checkpoint/checkpoint puts the bytes into a file). Doubles are stored as their 64 raw
+// (no files here: checkpoint/checkpoint puts the bytes into a file). Doubles are stored as their 64 raw
 // bits, so a value read back is bit-identical to the one written (NaN payloads included).
 //
 // The reader never trusts the bytes: every read checks the remaining length, and a count read

@@ -69,7 +69,7 @@ class Experiment {
   virtual bool separated(const System&) const { return false; }
 
   // Figures of the whole run for summary.json, computed from the series at the end (the
-  // keys that read one channel at the peak are the summary's own: io/reports/run_directory).
+  // keys that read one channel at the peak are the summary's own: reports/run_directory).
   virtual std::vector<SummaryFigure> summaryFigures(const Series&) const { return {}; }
 };
 

@@ -5,7 +5,7 @@
 #include <limits>
 
 #include "polycrack/experiments/channels.hpp"
-#include "polycrack/io/formats/number_format.hpp"
+#include "polycrack/formats/number_format.hpp"
 #include "polycrack/sim/body_control.hpp"
 #include "polycrack/specimen/generator.hpp"
 #include "polycrack/specimen/outline.hpp"

@@ -1,6 +1,6 @@
 #pragma once
 // A convex polygon clipped to an axis-aligned rectangle: the part of a rig body that a picture
-// shows inside its view window (io/reports/picture), so that a long platen is drawn as a bar
+// shows inside its view window (reports/picture), so that a long platen is drawn as a bar
 // beside the specimen and a small support whole.
 #include "polycrack/geometry/convex_polygon.hpp"
 

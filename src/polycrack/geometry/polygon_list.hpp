@@ -1,5 +1,5 @@
 #pragma once
-// Read-only list of polygons for the writers (io/formats/vtk_writer, io/reports/picture): either fixed-capacity
+// Read-only list of polygons for the writers (formats/vtk_writer, reports/picture): either fixed-capacity
 // polygons (a span of ConvexPolygon, e.g. those placed from a snapshot) or the flat entries of a
 // PolygonArray (the System's world polygons), without copying the latter into ConvexPolygons
 // (264 bytes each: 26 MB at 100k particles, on top of the writers' own buffers).

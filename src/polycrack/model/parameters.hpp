@@ -1,6 +1,6 @@
 #pragma once
 // The physical and numerical parameters of a simulation, as plain values in SI units.
-// io/config/config reads them from TOML (docs/config.md) and validates them; below that boundary they
+// config/config reads them from TOML (docs/config.md) and validates them; below that boundary they
 // are trusted (asserts only). Defaults are the documented defaults of the config keys.
 #include <cstdint>
 #include <string>

@@ -9,11 +9,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "polycrack/io/formats/atomic_file.hpp"
-#include "polycrack/io/config/config.hpp"
-#include "polycrack/io/formats/csv_writer.hpp"
-#include "polycrack/io/formats/number_format.hpp"
-#include "polycrack/io/reports/crack_report.hpp"
+#include "polycrack/formats/atomic_file.hpp"
+#include "polycrack/config/config.hpp"
+#include "polycrack/formats/csv_writer.hpp"
+#include "polycrack/formats/number_format.hpp"
+#include "polycrack/reports/crack_report.hpp"
 #include "polycrack/run/run_status.hpp"
 #include "polycrack/studies/foresight.hpp"
 #include "polycrack/specimen/generator.hpp"

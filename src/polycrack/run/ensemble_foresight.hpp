@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "polycrack/io/reports/ensemble_results.hpp"
+#include "polycrack/reports/ensemble_results.hpp"
 #include "polycrack/run/ensemble_plan.hpp"
 
 namespace polycrack {

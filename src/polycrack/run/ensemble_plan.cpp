@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <charconv>
 
-#include "polycrack/io/config/config_keys.hpp"
+#include "polycrack/config/config_keys.hpp"
 
 namespace polycrack {
 namespace {

@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "polycrack/io/reports/ensemble_results.hpp"
+#include "polycrack/reports/ensemble_results.hpp"
 
 namespace polycrack {
 

@@ -4,9 +4,9 @@
 #include <exception>
 #include <system_error>
 
-#include "polycrack/io/formats/atomic_file.hpp"
-#include "polycrack/io/checkpoint/checkpoint.hpp"
-#include "polycrack/io/config/config.hpp"
+#include "polycrack/formats/atomic_file.hpp"
+#include "polycrack/checkpoint/checkpoint.hpp"
+#include "polycrack/config/config.hpp"
 #include "polycrack/run/ensemble_foresight.hpp"
 
 namespace polycrack {

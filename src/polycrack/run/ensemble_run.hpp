@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "polycrack/io/reports/ensemble_results.hpp"
+#include "polycrack/reports/ensemble_results.hpp"
 #include "polycrack/run/ensemble_foresight.hpp"
 #include "polycrack/run/ensemble_plan.hpp"
 #include "polycrack/run/run_request.hpp"

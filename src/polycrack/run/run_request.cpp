@@ -4,9 +4,9 @@
 #include <system_error>
 
 #include "polycrack/core/parallel.hpp"
-#include "polycrack/io/formats/atomic_file.hpp"
-#include "polycrack/io/checkpoint/checkpoint.hpp"
-#include "polycrack/io/config/config.hpp"
+#include "polycrack/formats/atomic_file.hpp"
+#include "polycrack/checkpoint/checkpoint.hpp"
+#include "polycrack/config/config.hpp"
 #include "polycrack/specimen/generator.hpp"
 
 namespace polycrack {

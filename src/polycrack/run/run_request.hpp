@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "polycrack/io/checkpoint/checkpoint.hpp"
+#include "polycrack/checkpoint/checkpoint.hpp"
 #include "polycrack/run/run_session.hpp"
 
 namespace polycrack {

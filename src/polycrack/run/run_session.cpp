@@ -5,8 +5,8 @@
 #include <chrono>
 #include <string>
 
-#include "polycrack/io/checkpoint/checkpoint.hpp"
-#include "polycrack/io/config/config.hpp"
+#include "polycrack/checkpoint/checkpoint.hpp"
+#include "polycrack/config/config.hpp"
 #include "polycrack/sim/system_state.hpp"
 
 namespace polycrack {

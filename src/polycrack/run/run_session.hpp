@@ -3,8 +3,8 @@
 // Python module): run a test to its end in its run directory, keeping the last good state of
 // every output row, rolling back to it on an instability, writing VTK frames and checkpoints at
 // their cadence (output.vtk_every, output.checkpoint_every rows), stopping cleanly when the
-// front end raises its stop flag, and writing every output at the end (io/reports/run_directory,
-// io/reports/run_visuals). The front end parses, starts, shows progress (RunControl::onRow) and prints.
+// front end raises its stop flag, and writing every output at the end (reports/run_directory,
+// reports/run_visuals). The front end parses, starts, shows progress (RunControl::onRow) and prints.
 #include <chrono>
 #include <csignal>
 #include <cstdint>
@@ -12,8 +12,8 @@
 #include <functional>
 #include <string>
 
-#include "polycrack/io/reports/run_directory.hpp"
-#include "polycrack/io/reports/run_visuals.hpp"
+#include "polycrack/reports/run_directory.hpp"
+#include "polycrack/reports/run_visuals.hpp"
 #include "polycrack/run/run_status.hpp"
 #include "polycrack/experiments/lab_test.hpp"
 #include "polycrack/model/parameters.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// The evolving state of a System in binary form (checkpoints, io/checkpoint/checkpoint): everything that a
+// The evolving state of a System in binary form (checkpoints, checkpoint/checkpoint): everything that a
 // step reads and that is not rebuilt from the specimen and the parameters.
 //   saved:   positions, velocities, angles, angular velocities, external loads, forces and
 //            torques of the last evaluation; bodies (polygon, velocity, friction, displacement,

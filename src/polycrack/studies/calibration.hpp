@@ -9,7 +9,7 @@
 //   2. Brazilian (splitting) test of a disc of diameter D = discDiameter * a with two flat
 //      loading faces of width flatWidth * D (flattened disc): f_t = 2 P_max / (pi D d).
 // The strain rate is that of the config's own test (loading.velocity / specimen.height), so the
-// platen speed scales with each specimen's height. No I/O (io/reports/calibration_report writes it).
+// platen speed scales with each specimen's height. No I/O (reports/calibration_report writes it).
 #include <cstdint>
 #include <functional>
 #include <limits>

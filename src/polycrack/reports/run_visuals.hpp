@@ -36,8 +36,8 @@
 #include <vector>
 
 #include "polycrack/analysis/rve_fields.hpp"
-#include "polycrack/io/formats/pvd_collection.hpp"
-#include "polycrack/io/reports/picture.hpp"
+#include "polycrack/formats/pvd_collection.hpp"
+#include "polycrack/reports/picture.hpp"
 #include "polycrack/experiments/lab_test.hpp"
 #include "polycrack/model/parameters.hpp"
 #include "polycrack/specimen/specimen.hpp"
@@ -61,7 +61,7 @@ class RunVisuals {
   // sigma_yy and eps_xx maps at the peak, in the post-peak branch (if reached) and at the end,
   // from the RVE fields the snapshots carry.
   void writeFieldPictures(const LabTest& test);
-  // Runs plot_run.py DIR with /usr/bin/python3 (io/reports/plot_process: no shell); when it fails, prints
+  // Runs plot_run.py DIR with /usr/bin/python3 (reports/plot_process: no shell); when it fails, prints
   // a warning with the script's own reason (does not fail).
   void writePlots();
 

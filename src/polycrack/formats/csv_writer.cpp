@@ -1,4 +1,4 @@
-#include "polycrack/io/formats/csv_writer.hpp"
+#include "polycrack/formats/csv_writer.hpp"
 
 #include <charconv>
 #include <fstream>
@@ -6,8 +6,8 @@
 #include <stdexcept>
 
 #include "polycrack/core/assert.hpp"
-#include "polycrack/io/formats/atomic_file.hpp"
-#include "polycrack/io/formats/number_format.hpp"
+#include "polycrack/formats/atomic_file.hpp"
+#include "polycrack/formats/number_format.hpp"
 
 namespace polycrack {
 namespace {

@@ -1,4 +1,4 @@
-#include "polycrack/io/config/nearest_name.hpp"
+#include "polycrack/config/nearest_name.hpp"
 
 #include <algorithm>
 #include <cctype>

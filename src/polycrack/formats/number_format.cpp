@@ -1,4 +1,4 @@
-#include "polycrack/io/formats/number_format.hpp"
+#include "polycrack/formats/number_format.hpp"
 
 #include <charconv>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "polycrack/io/reports/colormap.hpp"
+#include "polycrack/reports/colormap.hpp"
 
 #include <algorithm>
 #include <cmath>

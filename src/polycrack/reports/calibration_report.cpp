@@ -1,9 +1,9 @@
-#include "polycrack/io/reports/calibration_report.hpp"
+#include "polycrack/reports/calibration_report.hpp"
 
 #include <cmath>
 #include <cstdio>
 
-#include "polycrack/io/reports/run_directory.hpp"
+#include "polycrack/reports/run_directory.hpp"
 
 namespace polycrack {
 namespace {

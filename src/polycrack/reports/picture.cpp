@@ -4,7 +4,7 @@
 // when particles carry values; the world bounding box of the particles and the drawn bodies is
 // scaled uniformly into the rest and centred, y up. Drawing order: particles (fill, thin edges),
 // intact bars, broken bars, bodies, title, colour bar.
-#include "polycrack/io/reports/picture.hpp"
+#include "polycrack/reports/picture.hpp"
 
 #include <cairo.h>
 
@@ -15,7 +15,7 @@
 #include <memory>
 #include <stdexcept>
 
-#include "polycrack/io/formats/atomic_file.hpp"
+#include "polycrack/formats/atomic_file.hpp"
 
 // fontconfig (behind cairo's text) keeps its configuration for the life of the process and loses
 // some pointers to it; LeakSanitizer reports those at exit (ASan CI), also for the app and for any

@@ -1,4 +1,4 @@
-#include "polycrack/io/reports/plot_process.hpp"
+#include "polycrack/reports/plot_process.hpp"
 
 #include <fcntl.h>
 #include <spawn.h>

@@ -28,7 +28,7 @@
 #include <string_view>
 #include <vector>
 
-#include "polycrack/io/formats/pvd_collection.hpp"
+#include "polycrack/formats/pvd_collection.hpp"
 #include "polycrack/experiments/lab_test.hpp"
 #include "polycrack/model/parameters.hpp"
 
@@ -72,7 +72,7 @@ void encodeCheckpointPayload(const LabTest& test, const SimulationParameters& pa
                              const CheckpointRunInfo& info, std::uint64_t specimenFingerprint, std::string* out);
 // Header + payload: the bytes of checkpoint.bin.
 std::string sealCheckpoint(std::string_view payload);
-// Writes sealed bytes atomically to `file` (io/formats/atomic_file). Throws std::runtime_error.
+// Writes sealed bytes atomically to `file` (formats/atomic_file). Throws std::runtime_error.
 void writeCheckpointFile(const std::filesystem::path& file, std::string_view sealed);
 
 // A checked checkpoint: header, checksum and the leading strings read.

@@ -1,10 +1,10 @@
-#include "polycrack/io/config/config_keys.hpp"
+#include "polycrack/config/config_keys.hpp"
 
 #include <cmath>
 #include <numbers>
 #include <type_traits>
 
-#include "polycrack/io/formats/number_format.hpp"
+#include "polycrack/formats/number_format.hpp"
 
 namespace polycrack {
 namespace {

@@ -18,10 +18,10 @@
 #include <optional>
 #include <type_traits>
 
-#include "polycrack/io/config/config.hpp"
-#include "polycrack/io/config/config_keys.hpp"
-#include "polycrack/io/config/nearest_name.hpp"
-#include "polycrack/io/formats/number_format.hpp"
+#include "polycrack/config/config.hpp"
+#include "polycrack/config/config_keys.hpp"
+#include "polycrack/config/nearest_name.hpp"
+#include "polycrack/formats/number_format.hpp"
 #include "polycrack/specimen/outline.hpp"
 
 namespace polycrack {

@@ -8,7 +8,7 @@
 // Inline binary = base64 of (UInt64 byte count, raw values), encoded as one stream. A String array
 // (field data only) is written as ascii: every string as its bytes in decimal, each followed by
 // 0, as VTK's own XML writer does (vtkXMLWriter, vtkStringArray).
-#include "polycrack/io/formats/vtk_writer.hpp"
+#include "polycrack/formats/vtk_writer.hpp"
 
 #include <bit>
 #include <cstring>
@@ -17,9 +17,9 @@
 #include <type_traits>
 #include <vector>
 
-#include "polycrack/io/formats/atomic_file.hpp"
-#include "polycrack/io/formats/base64.hpp"
-#include "polycrack/io/formats/number_format.hpp"
+#include "polycrack/formats/atomic_file.hpp"
+#include "polycrack/formats/base64.hpp"
+#include "polycrack/formats/number_format.hpp"
 
 namespace polycrack {
 namespace {

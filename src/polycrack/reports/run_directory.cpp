@@ -1,10 +1,10 @@
-#include "polycrack/io/reports/run_directory.hpp"
+#include "polycrack/reports/run_directory.hpp"
 
 #include <cmath>
 #include <system_error>
 
-#include "polycrack/io/formats/atomic_file.hpp"
-#include "polycrack/io/formats/csv_writer.hpp"
+#include "polycrack/formats/atomic_file.hpp"
+#include "polycrack/formats/csv_writer.hpp"
 
 namespace polycrack {
 namespace fs = std::filesystem;

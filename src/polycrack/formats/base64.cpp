@@ -1,4 +1,4 @@
-#include "polycrack/io/formats/base64.hpp"
+#include "polycrack/formats/base64.hpp"
 
 namespace polycrack {
 

@@ -1,7 +1,7 @@
-#include "polycrack/io/formats/pvd_collection.hpp"
+#include "polycrack/formats/pvd_collection.hpp"
 
-#include "polycrack/io/formats/atomic_file.hpp"
-#include "polycrack/io/formats/number_format.hpp"
+#include "polycrack/formats/atomic_file.hpp"
+#include "polycrack/formats/number_format.hpp"
 
 namespace polycrack {
 namespace {

@@ -1,4 +1,4 @@
-#include "polycrack/io/reports/ensemble_results.hpp"
+#include "polycrack/reports/ensemble_results.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,10 +11,10 @@
 #include <nlohmann/json.hpp>
 
 #include "polycrack/analysis/crack_pattern_distance.hpp"
-#include "polycrack/io/formats/csv_writer.hpp"
-#include "polycrack/io/formats/number_format.hpp"
-#include "polycrack/io/reports/crack_report.hpp"
-#include "polycrack/io/reports/plot_process.hpp"
+#include "polycrack/formats/csv_writer.hpp"
+#include "polycrack/formats/number_format.hpp"
+#include "polycrack/reports/crack_report.hpp"
+#include "polycrack/reports/plot_process.hpp"
 
 namespace polycrack {
 namespace fs = std::filesystem;

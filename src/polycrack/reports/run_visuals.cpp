@@ -1,4 +1,4 @@
-#include "polycrack/io/reports/run_visuals.hpp"
+#include "polycrack/reports/run_visuals.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,9 +6,9 @@
 
 #include "polycrack/analysis/crack_faces.hpp"
 #include "polycrack/analysis/cracks.hpp"
-#include "polycrack/io/reports/picture.hpp"
-#include "polycrack/io/reports/plot_process.hpp"
-#include "polycrack/io/formats/vtk_writer.hpp"
+#include "polycrack/reports/picture.hpp"
+#include "polycrack/reports/plot_process.hpp"
+#include "polycrack/formats/vtk_writer.hpp"
 
 namespace polycrack {
 namespace fs = std::filesystem;

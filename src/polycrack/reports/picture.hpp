@@ -16,7 +16,7 @@
 #include "polycrack/geometry/box_clip.hpp"
 #include "polycrack/geometry/convex_polygon.hpp"
 #include "polycrack/geometry/polygon_list.hpp"
-#include "polycrack/io/reports/colormap.hpp"
+#include "polycrack/reports/colormap.hpp"
 
 namespace polycrack {
 

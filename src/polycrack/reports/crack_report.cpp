@@ -1,4 +1,4 @@
-#include "polycrack/io/reports/crack_report.hpp"
+#include "polycrack/reports/crack_report.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <string>
 
 #include "polycrack/experiments/channels.hpp"
-#include "polycrack/io/formats/csv_writer.hpp"
+#include "polycrack/formats/csv_writer.hpp"
 
 namespace polycrack {
 

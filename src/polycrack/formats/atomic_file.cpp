@@ -1,4 +1,4 @@
-#include "polycrack/io/formats/atomic_file.hpp"
+#include "polycrack/formats/atomic_file.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>

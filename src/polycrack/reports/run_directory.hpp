@@ -2,7 +2,7 @@
 // The output directory of a run and its tables (names are a contract, docs/reliability.md):
 //   DIR/summary.json  DIR/series.csv  DIR/breaks.csv  DIR/cracks.csv  DIR/crack_faces.csv
 //   DIR/config.toml  DIR/vtk/  DIR/pictures/
-// Every file is written whole to a temporary name and renamed (io/formats/atomic_file).
+// Every file is written whole to a temporary name and renamed (formats/atomic_file).
 #include <cstdint>
 #include <filesystem>
 #include <span>
@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "polycrack/experiments/lab_test.hpp"
-#include "polycrack/io/reports/crack_report.hpp"
+#include "polycrack/reports/crack_report.hpp"
 
 namespace polycrack {
 

@@ -1,12 +1,12 @@
-#include "polycrack/io/checkpoint/checkpoint.hpp"
+#include "polycrack/checkpoint/checkpoint.hpp"
 
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 
 #include "polycrack/core/binary_stream.hpp"
-#include "polycrack/io/formats/atomic_file.hpp"
-#include "polycrack/io/config/config.hpp"
+#include "polycrack/formats/atomic_file.hpp"
+#include "polycrack/config/config.hpp"
 #include "polycrack/sim/system_state.hpp"
 
 namespace polycrack {

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <type_traits>
 
-#include "polycrack/io/config/config.hpp"
-#include "polycrack/io/config/config_keys.hpp"
+#include "polycrack/config/config.hpp"
+#include "polycrack/config/config_keys.hpp"
 #include "polycrack/specimen/outline.hpp"
 
 namespace polycrack {

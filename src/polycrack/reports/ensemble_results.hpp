@@ -108,7 +108,7 @@ CrackProbabilityMap crackProbability(std::span<const std::filesystem::path> runD
 std::string crackProbabilityCsv(std::span<const CrackProbabilityMap> maps, std::string_view sweepKey,
                                 std::span<const std::string> sweepValues);
 
-// Runs plot_ensemble.py DIR with /usr/bin/python3 (io/reports/plot_process: no shell); false with a
+// Runs plot_ensemble.py DIR with /usr/bin/python3 (reports/plot_process: no shell); false with a
 // warning on stderr that gives the script's own reason if it fails.
 bool drawEnsemblePlots(const std::filesystem::path& dir);
 
