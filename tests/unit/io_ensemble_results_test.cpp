@@ -11,6 +11,7 @@
 
 #include "polycrack/reports/crack_report.hpp"
 #include "polycrack/reports/ensemble_results.hpp"
+#include "polycrack/run/realisation_record.hpp"
 
 namespace polycrack {
 namespace {

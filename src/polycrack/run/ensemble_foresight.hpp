@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "polycrack/reports/ensemble_results.hpp"
+#include "polycrack/run/realisation_record.hpp"
 #include "polycrack/run/ensemble_plan.hpp"
 
 namespace polycrack {

@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "polycrack/reports/ensemble_results.hpp"
+#include "polycrack/run/realisation_record.hpp"
 
 namespace polycrack {
 
