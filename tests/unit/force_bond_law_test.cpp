@@ -2,7 +2,7 @@
 // gets) is the config's default [bonds] section, and buildSystem copies the parameters over.
 #include <gtest/gtest.h>
 
-#include "polycrack/force/bonds.hpp"
+#include "polycrack/model/bonds.hpp"
 #include "polycrack/model/parameters.hpp"
 #include "polycrack/model/system.hpp"
 

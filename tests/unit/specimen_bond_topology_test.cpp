@@ -1,5 +1,6 @@
-// Bond sites (specimen/bond_topology.hpp): the shared edge of two polygons in closed form, and
-// the bond graph of generated specimens: complete, symmetric, connected, ~3 bonds per particle.
+// Bond sites (specimen/bond_topology.hpp): the shared edge of two polygons (geometry/common_edge)
+// in closed form, and the bond graph of generated specimens: complete, symmetric, connected, ~3 bonds
+// per particle.
 #include "polycrack/specimen/bond_topology.hpp"
 
 #include <gtest/gtest.h>
@@ -7,6 +8,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "polycrack/geometry/common_edge.hpp"
 #include "polycrack/specimen/generator.hpp"
 #include "polycrack/specimen/outline.hpp"
 #include "polycrack/specimen/tolerances.hpp"

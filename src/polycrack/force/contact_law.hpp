@@ -10,16 +10,9 @@
 // No tangential spring: the law has no static friction (docs/model.md). The platens may add one
 // (shearSpringForce below, docs/model.md's "extension, off by default").
 #include "polycrack/core/vec2.hpp"
+#include "polycrack/model/contact_law.hpp"
 
 namespace polycrack {
-
-struct ContactLaw {
-  double stiffness = 0.0;          // k [Pa]
-  double thickness = 0.0;          // d [m]
-  double normalDamping = 0.0;      // gamma_n [1/s]
-  double tangentialDamping = 0.0;  // gamma_t [1/s]
-  double friction = 0.0;           // mu between particles [-]
-};
 
 // Characteristic contact length l [m] (docs/model.md's choice, kept in this one function):
 // l = r_p + r_q with r = sqrt(area / pi), so that k d A / l reads as "stiffness times overlap
@@ -44,11 +37,6 @@ inline Vec2 contactForce(const ContactLaw& law, double area, Vec2 normal, double
   const double ft = vt > 0.0 ? -ftMagnitude : (vt < 0.0 ? ftMagnitude : 0.0);
   return fn * normal + ft * tangent;
 }
-
-// Elastic tangential displacement of one contact, kept from step to step (the contact's history).
-struct ShearSpring {
-  Vec2 elongation{};  // xi [m], in the contact's tangent line
-};
 
 // The same normal force as contactForce, with a tangential spring in place of the purely viscous
 // tangential law (Cundall & Strack 1979; the sliding correction as in LAMMPS gran/hooke/history):

@@ -2,6 +2,17 @@
 
 namespace polycrack {
 
+double sharedEdgeLength(const ConvexPolygon& p, const ConvexPolygon& q, double lineTolerance, Vec2* midpoint) {
+  double total = 0.0;
+  Vec2 weighted{};
+  forEachCommonEdgePiece(p, q, lineTolerance, [&](Vec2 e0, Vec2 u, double lo, double hi) {
+    total += hi - lo;
+    weighted += (hi - lo) * (e0 + (0.5 * (lo + hi)) * u);
+  });
+  if (midpoint != nullptr && total > 0.0) *midpoint = (1.0 / total) * weighted;
+  return total;
+}
+
 bool commonEdge(PolygonView p, PolygonView q, double lineTolerance, Vec2* start, Vec2* end) {
   bool found = false;
   Vec2 origin{}, direction{};   // the line of the first piece: origin + s direction

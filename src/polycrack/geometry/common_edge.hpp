@@ -1,7 +1,7 @@
 #pragma once
 // The common edge of two convex polygons that touch along a side (two cells of a tessellation):
-// its two end points, not only its length (specimen/bond_topology's sharedEdgeLength), so that a
-// broken bond's crack face can be placed (analysis/crack_faces).
+// its length (sharedEdgeLength: a bond's width, specimen/bond_topology) and its two end points (commonEdge:
+// where a broken bond's crack face lies, analysis/crack_faces).
 #include <algorithm>
 #include <cmath>
 
@@ -38,8 +38,17 @@ void forEachCommonEdgePiece(PolygonView p, PolygonView q, double lineTolerance, 
   }
 }
 
+// Length [m] of the common boundary of two convex CCW polygons with disjoint interiors: for
+// every edge e of p and f of q that run antiparallel on one line (both ends of f within
+// `lineTolerance` [m] of the line of e), the overlap of f's projection onto e with e itself,
+//   u = (e1 - e0) / |e1 - e0|,  t = dot(f - e0, u),  overlap = [0, |e|] cut with [t_min, t_max].
+// `midpoint`, when given, receives the length-weighted mean of the overlaps' midpoints (the
+// midpoint of the common edge; untouched when the length is 0).
+double sharedEdgeLength(const ConvexPolygon& p, const ConvexPolygon& q, double lineTolerance,
+                        Vec2* midpoint = nullptr);
+
 // The segment that two convex CCW polygons p and q with disjoint interiors share: the pieces of
-// forEachCommonEdgePiece (as in the generator's sharedEdgeLength, specimen/bond_topology.hpp).
+// forEachCommonEdgePiece (as in sharedEdgeLength above).
 // The common boundary of two convex polygons is one segment, so the pieces lie on one line; the
 // result is the extreme piece ends along that line, `start` before `end` in p's counter-clockwise order: p lies to the left of start ->
 // end and q to the right, so the unit normal from p to q is -perp(end - start) / |end - start|.

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "polycrack/core/vec2.hpp"
-#include "polycrack/force/contact_law.hpp"
+#include "polycrack/model/contact_law.hpp"
 #include "polycrack/geometry/convex_polygon.hpp"
 
 namespace polycrack {

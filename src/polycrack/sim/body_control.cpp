@@ -8,17 +8,6 @@
 
 namespace polycrack {
 
-const char* bodyControlName(BodyControlKind kind) {
-  switch (kind) {
-    case BodyControlKind::Fixed: return "fixed";
-    case BodyControlKind::Velocity: return "velocity";
-    case BodyControlKind::Servo: return "servo";
-  }
-  return "unknown";
-}
-
-double servoGain(double stiffness, double relaxationTime) { return 1.0 / (stiffness * relaxationTime); }
-
 void gripParticles(System& s, std::size_t body, std::vector<std::uint32_t> particles) {
   if (body >= s.bodies.size()) throw std::invalid_argument("grip: body " + std::to_string(body) + " does not exist");
   if (s.gravity.x != 0.0 || s.gravity.y != 0.0) {

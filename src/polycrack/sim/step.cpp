@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <optional>
 
+#include "polycrack/force/contact_law.hpp"
 #include "polycrack/force/bond_forces.hpp"
 #include "polycrack/geometry/convex_intersection.hpp"
 #include "polycrack/integrate/verlet.hpp"

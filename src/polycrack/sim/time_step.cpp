@@ -4,8 +4,9 @@
 #include <array>
 #include <cmath>
 
+#include "polycrack/force/contact_law.hpp"
 #include "polycrack/model/system.hpp"
-#include "polycrack/specimen/bond_topology.hpp"
+#include "polycrack/geometry/common_edge.hpp"
 #include "polycrack/specimen/tolerances.hpp"
 
 namespace polycrack {

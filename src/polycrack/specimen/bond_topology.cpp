@@ -38,17 +38,6 @@ int gridIndex(double value, double origin, double cellSize, int count) {
 
 }  // namespace
 
-double sharedEdgeLength(const ConvexPolygon& p, const ConvexPolygon& q, double lineTolerance, Vec2* midpoint) {
-  double total = 0.0;
-  Vec2 weighted{};
-  forEachCommonEdgePiece(p, q, lineTolerance, [&](Vec2 e0, Vec2 u, double lo, double hi) {
-    total += hi - lo;
-    weighted += (hi - lo) * (e0 + (0.5 * (lo + hi)) * u);
-  });
-  if (midpoint != nullptr && total > 0.0) *midpoint = (1.0 / total) * weighted;
-  return total;
-}
-
 std::vector<BondSite> findBondSites(const std::vector<ConvexPolygon>& particles, Vec2 boxMin, Vec2 boxMax,
                                     double cellSize) {
   const double lineTolerance = specimen_tolerance::kCollinearEdge * cellSize;
