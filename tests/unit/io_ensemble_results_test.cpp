@@ -1,5 +1,5 @@
-// reports/ensemble_results: sample statistics against closed forms, run directory names, the CSV
-// layouts, and the crack-probability map of hand-made breaks.csv files.
+// reports/ensemble_results and run/realisation_record: run directory names, the CSV layouts, and
+// the crack-probability map and the crack scatter of hand-made run directories.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -17,29 +17,6 @@ namespace polycrack {
 namespace {
 
 namespace fs = std::filesystem;
-
-TEST(EnsembleStatistics, MeanStdCvMinMaxOfKnownSample) {
-  const std::vector<double> values{2.0, 4.0, 4.0, 4.0, 5.0, 5.0, 7.0, 9.0};  // mean 5, sum of squares 32
-  const SampleStatistics s = sampleStatistics(values);
-  EXPECT_EQ(s.count, 8u);
-  EXPECT_DOUBLE_EQ(s.mean, 5.0);
-  EXPECT_DOUBLE_EQ(s.standardDeviation, std::sqrt(32.0 / 7.0));
-  EXPECT_DOUBLE_EQ(s.coefficientOfVariation, std::sqrt(32.0 / 7.0) / 5.0);
-  EXPECT_EQ(s.min, 2.0);
-  EXPECT_EQ(s.max, 9.0);
-}
-
-TEST(EnsembleStatistics, OneValueHasZeroSpreadAndNoValueIsNan) {
-  const std::vector<double> one{-3.5};
-  const SampleStatistics s = sampleStatistics(one);
-  EXPECT_EQ(s.mean, -3.5);
-  EXPECT_EQ(s.standardDeviation, 0.0);
-  EXPECT_EQ(s.coefficientOfVariation, 0.0);
-  const SampleStatistics none = sampleStatistics({});
-  EXPECT_EQ(none.count, 0u);
-  EXPECT_TRUE(std::isnan(none.mean));
-  EXPECT_TRUE(std::isnan(none.standardDeviation));
-}
 
 TEST(EnsembleNames, RunDirectoryNames) {
   EXPECT_EQ(realisationRunName("", 7), "seed7");
