@@ -51,6 +51,12 @@ foreach(test_source ${POLYCRACK_TEST_SOURCES})
   endif()
 endforeach()
 
+# `polycrack generate` of 3D specimens read back by VTK's XML readers (Debian's python3-vtk9;
+# skipped, status 77, without it).
+add_test(NAME specimen3d.GenerateVtkFiles COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/specimen3d/generate_vtk_test.py
+  $<TARGET_FILE:polycrack_app> ${CMAKE_CURRENT_BINARY_DIR}/specimen3d_generate)
+set_tests_properties(specimen3d.GenerateVtkFiles PROPERTIES LABELS specimen3d SKIP_RETURN_CODE 77 TIMEOUT 300)
+
 # The Python module's tests (tests/python/, pytest through Debian's /usr/bin/python3; docs/python.md).
 if(POLYCRACK_WITH_PYTHON)
   add_test(NAME python.module COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)

@@ -17,6 +17,8 @@
 #include "polycrack/experiments/lab_test.hpp"
 #include "polycrack/sim/system_builder.hpp"
 #include "polycrack/specimen/generator.hpp"
+#include "polycrack/io/formats/vtk_polyhedra.hpp"
+#include "polycrack/specimen3d/specimen.hpp"
 #include "progress.hpp"
 
 namespace polycrack::app {
@@ -182,8 +184,53 @@ int checkConfig(const RunOptions& o) {
   return kExitDone;
 }
 
+namespace {
+
+// `generate` of a 3D config: DIR/specimen.vtu (the polyhedra with their volume) and
+// DIR/specimen_bonds.vtp (the bonds from centroid to centroid with the shared face's area).
+int generateSpecimen3DFiles(const RunOptions& o, const SimulationParameters& parameters) {
+  Specimen3D specimen;
+  try {
+    specimen = generateSpecimen3D(parameters.specimen);
+  } catch (const SpecimenError& e) {
+    std::fprintf(stderr, "polycrack: %s: %s\n", o.config.c_str(), e.what());
+    return kExitBadInput;
+  }
+  const fs::path dir = outputDirectory(o);
+  try {
+    prepareOutputDirectory(dir, o.force);
+  } catch (const OutputDirectoryError& e) {
+    std::fprintf(stderr, "polycrack: %s\n", e.what());
+    return kExitBadInput;
+  }
+  const CellComplex& cells = specimen.cells;
+  const CellField volume{"volume", 1, specimen.volume};
+  writePolyhedraVtu(dir / "specimen.vtu", {cells.vertices, cells.cellFaceBegin, cells.faceCornerBegin, cells.corners},
+                    std::span<const CellField>(&volume, 1));
+  const CellField area{"face_area", 1, specimen.bonds.area};
+  writeLinesVtp(dir / "specimen_bonds.vtp", specimen.centroid, specimen.bonds.cellA, specimen.bonds.cellB,
+                std::span<const CellField>(&area, 1));
+  double total = 0.0;
+  for (double v : specimen.volume) total += v;
+  std::printf("specimen: %d particles (polyhedra, %.3g faces per particle), %zu bonds on shared faces; volume %.6g m^3 "
+              "(outline %.6g m^3)\n",
+              specimen.cellCount(), static_cast<double>(cells.faceCount()) / specimen.cellCount(),
+              specimen.bonds.size(), total, specimen.outline.volume());
+  std::printf("wrote %s/specimen.vtu and %s/specimen_bonds.vtp\n", dir.c_str(), dir.c_str());
+  return kExitDone;
+}
+
+}  // namespace
+
 int generateSpecimenFiles(const RunOptions& o) {
   SimulationParameters parameters;
+  try {
+    parameters = loadConfig(o.config, o.overrides);
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "polycrack: %s\n", e.what());
+    return kExitBadInput;
+  }
+  if (parameters.specimen.dimensions == 3) return generateSpecimen3DFiles(o, parameters);
   Specimen specimen;
   if (!loadInput(o, &parameters, &specimen)) return kExitBadInput;
   const fs::path dir = outputDirectory(o);

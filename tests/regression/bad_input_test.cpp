@@ -51,6 +51,12 @@ const std::string kBareGrip =
     "[test]\nkind = \"tension\"\n[specimen]\nwidth = 0.02\nheight = 0.04\nparticle_size = 0.004\n"
     "[loading]\ngrip_length = 1e-6\n";
 
+// A small 3D box and cylinder (lines 1-6; a key appended to the [specimen] section is line 7).
+const std::string k3DBox =
+    "[specimen]\ndimensions = 3\nwidth = 0.05\nheight = 0.06\ndepth = 0.05\nparticle_size = 0.01\n";
+const std::string k3DCylinder =
+    "[specimen]\ndimensions = 3\nshape = \"cylinder\"\ndiameter = 0.05\nheight = 0.06\nparticle_size = 0.01\n";
+
 const BadInput kCases[] = {
     // TOML syntax
     {"UnclosedSectionHeader", "[specimen\nwidth = 0.1\n", {}, "bad.toml:1:10: TOML syntax error"},
@@ -129,6 +135,28 @@ const BadInput kCases[] = {
     {"RunDiscWithoutLattice", kTinyDisc, {}, "leaves no lattice point inside the outline"},
     {"CheckGripHoldsNothing", kBareGrip, Args{"check", "bad.toml"}, "loading.grip_length: 1e-06 m holds no particle at the lower end"},
     {"RunGripHoldsNothing", kBareGrip, {}, "loading.grip_length: 1e-06 m holds no particle at the lower end"},
+    // the 3D specimen: keys of the other dimension or shape refused by name; a valid 3D config is
+    // refused by run and check alike (no 3D engine yet), and generate writes nothing for a bad one
+    {"ThicknessIn3D", k3DBox + "thickness = 0.1\n", {}, "bad.toml:7: specimen.thickness has no meaning for specimen.dimensions = 3"},
+    {"CheckThicknessIn3D", k3DBox + "thickness = 0.1\n", Args{"check", "bad.toml"}, "specimen.thickness has no meaning for specimen.dimensions = 3"},
+    {"GenerateThicknessIn3D", k3DBox + "thickness = 0.1\n", Args{"generate", "bad.toml", "--out", "out"}, "specimen.thickness has no meaning for specimen.dimensions = 3"},
+    {"DepthIn2D", "[specimen]\ndepth = 0.1\n", {}, "bad.toml:2: specimen.depth has no meaning for specimen.dimensions = 2"},
+    {"CheckDepthIn2D", "[specimen]\ndepth = 0.1\n", Args{"check", "bad.toml"}, "specimen.depth has no meaning for specimen.dimensions = 2"},
+    {"ShapeIn2D", "[specimen]\nshape = \"cylinder\"\n", {}, "specimen.shape has no meaning for specimen.dimensions = 2"},
+    {"OutlineIn3D", k3DBox + "outline = [[0.0, 0.0], [0.1, 0.0], [0.0, 0.1]]\n", {}, "specimen.outline has no meaning for specimen.dimensions = 3"},
+    {"NotchIn3D", k3DBox + "notch_depth = 0.01\n", {}, "specimen.notch_depth has no meaning for specimen.dimensions = 3"},
+    {"AggregatesIn3D", k3DBox + "[mesostructure]\narea_fraction = 0.3\n", {}, "mesostructure.area_fraction has no meaning for specimen.dimensions = 3"},
+    {"GravityIn3D", k3DBox + "[world]\ngravity = [0.0, -9.81]\n", {}, "world.gravity has no meaning for specimen.dimensions = 3"},
+    {"DiameterOfA3DBox", k3DBox + "diameter = 0.1\n", {}, "specimen.diameter has no meaning for specimen.shape = \"box\""},
+    {"WidthOfACylinder", k3DCylinder + "width = 0.1\n", Args{"check", "bad.toml"}, "specimen.width has no meaning for specimen.shape = \"cylinder\""},
+    {"DepthOfACylinder", k3DCylinder + "depth = 0.1\n", {}, "specimen.depth has no meaning for specimen.shape = \"cylinder\""},
+    {"UnknownShape", k3DBox + "shape = \"sphere\"\n", {}, "specimen.shape = \"sphere\": must be one of \"box\" | \"cylinder\""},
+    {"FourDimensions", "[specimen]\ndimensions = 4\n", {}, "specimen.dimensions = 4: must be <= 3"},
+    {"BrazilianIn3D", "[test]\nkind = \"brazilian\"\n" + k3DBox, {}, "test.kind = \"brazilian\": must be \"compression\" for specimen.dimensions = 3"},
+    {"Coarse3DParticles", k3DBox, Args{"run", "bad.toml", "--out", "out", "--set", "specimen.particle_size=0.06"}, "specimen.particle_size = 0.06 m: must be <= 0.05 m, the smallest extent"},
+    {"Run3D", k3DBox, {}, "specimen.dimensions = 3: the 3D engine is not available yet"},
+    {"Check3D", k3DCylinder, Args{"check", "bad.toml"}, "specimen.dimensions = 3: the 3D engine is not available yet"},
+    {"Run3DSet", "[specimen]\nparticle_size = 0.01\n", Args{"run", "bad.toml", "--out", "out", "--set", "specimen.dimensions=3"}, "specimen.dimensions = 3: the 3D engine is not available yet"},
 };
 
 class BadInputTest : public ::testing::TestWithParam<BadInput> {};

@@ -687,13 +687,22 @@ TEST(ioConfig, ReadsEveryKey) {
   EXPECT_EQ(bending.loading.rollerRadius, 0.006);
   const SimulationParameters confined = parseConfig(kConfinedKeys, "confined.toml", {});
   EXPECT_EQ(confined.loading.lateralPressure, 2e6);
+  const SimulationParameters box3d =
+      parseConfig("[specimen]\ndimensions = 3\nwidth = 0.04\nheight = 0.05\ndepth = 0.03\n", "box3d.toml", {});
+  EXPECT_EQ(box3d.specimen.dimensions, 3);
+  EXPECT_EQ(box3d.specimen.shape, SpecimenShape::Box);
+  EXPECT_EQ(box3d.specimen.depth, 0.03);
+  const SimulationParameters cylinder3d = parseConfig(
+      "[specimen]\ndimensions = 3\nshape = \"cylinder\"\ndiameter = 0.05\nheight = 0.1\n", "cylinder3d.toml", {});
+  EXPECT_EQ(cylinder3d.specimen.shape, SpecimenShape::Cylinder);
+  EXPECT_EQ(cylinder3d.specimen.diameter, 0.05);
   // The configs cover the whole table: every key differs from its default in the config of a
   // test it applies to.
   const SimulationParameters defaults;
   for (const ConfigKey& key : configKeys()) {
     bool covered = false;
-    for (const SimulationParameters* q : {&p, &brazilian, &tension, &biaxial, &confined, &bending}) {
-      covered = covered || (key.appliesTo(q->test.kind) && formatKeyValue(key, *q) != formatKeyValue(key, defaults));
+    for (const SimulationParameters* q : {&p, &brazilian, &tension, &biaxial, &confined, &bending, &box3d, &cylinder3d}) {
+      covered = covered || (key.appliesTo(*q) && formatKeyValue(key, *q) != formatKeyValue(key, defaults));
     }
     EXPECT_TRUE(covered) << key.name << " is not covered by the test configs";
   }
@@ -743,10 +752,10 @@ TEST(ioConfig, DescribeListsEveryKeyWithUnitAndMeaning) {
   std::vector<std::string> lines;
   std::istringstream in(text);
   for (std::string line; std::getline(in, line);) lines.push_back(line);
-  // The keys of the compression test (kEveryKey's), in table order.
+  // The keys of the plane compression test (kEveryKey's), in table order.
   std::vector<const ConfigKey*> keys;
   for (const ConfigKey& key : configKeys()) {
-    if (key.appliesTo(p.test.kind)) keys.push_back(&key);
+    if (key.appliesTo(p)) keys.push_back(&key);
   }
   ASSERT_EQ(lines.size(), keys.size());
   for (std::size_t k = 0; k < lines.size(); ++k) {

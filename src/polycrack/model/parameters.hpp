@@ -52,8 +52,13 @@ struct MesostructureParameters {
   std::uint64_t strengthSeed = 1; // [-] random stream of the strength multipliers, in bond order
 };
 
+// The outline of a 3D specimen (specimen.shape): a box width x height x depth, or a cylinder of
+// `diameter` and `height` with its axis along y.
+enum class SpecimenShape { Box, Cylinder };
+
 // [specimen]
 struct SpecimenParameters {
+  int dimensions = 2;              // [-] 2: the plane model; 3: polyhedral particles (specimen3d/)
   double width = 0.1;              // [m] (0, inf), used when `outline` is empty
   double height = 0.1;             // [m] (0, inf)
   double thickness = 0.1;          // d [m] (0, inf): constant thickness of the 2D body
@@ -61,10 +66,12 @@ struct SpecimenParameters {
   double particleSize = 1.4e-3;    // a [m] (0, min(width, height)]: VRL cell size
   double disorder = 1.0;           // xi [-] (0, 1]: side of the point sub-square / a
   std::uint64_t seed = 1;          // random stream of the VRL points
-  double diameter = 0.1;           // D [m] (0, inf): the Brazilian test's disc
+  double diameter = 0.1;           // D [m] (0, inf): the Brazilian test's disc; 3D: the cylinder's
   double notchDepth = 0.0;         // a0 [m] [0, height - 2 a]: the bending beam's notch at mid-span
                                    // from the bottom face; 0 = unnotched
   double notchWidth = 0.0;         // [m] [0, inf): the notch's width; 0 = one particle size a
+  double depth = 0.1;              // [m] (0, inf): 3D box, extent along z
+  SpecimenShape shape = SpecimenShape::Box;  // 3D outline; a cylinder uses diameter and height
   // Not a config key: the outline is the disc of `diameter` (discOutline), set by the config
   // reader for test.kind = "brazilian"; width and height are then D.
   bool disc = false;

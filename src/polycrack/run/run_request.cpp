@@ -25,6 +25,10 @@ bool loadRunInput(const RunRequest& request, SimulationParameters* parameters, S
   try {
     *parameters = request.configText.empty() ? loadConfig(config, request.overrides)
                                              : parseConfig(request.configText, config.string(), request.overrides);
+    if (parameters->specimen.dimensions == 3) {
+      *error = config.string() + ": " + std::string(kNo3DEngineMessage);
+      return false;
+    }
     if (specimen != nullptr) *specimen = generateSpecimen(parameters->specimen);
     return true;
   } catch (const ConfigError& e) {

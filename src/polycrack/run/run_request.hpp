@@ -7,6 +7,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "polycrack/io/checkpoint/checkpoint.hpp"
@@ -47,7 +48,13 @@ RunReport runConfig(const RunRequest& request, const RunHooks& hooks);
 // Continues the interrupted run in `dir` from its checkpoint, bit for bit.
 RunReport resumeRun(const std::filesystem::path& dir, int threads, const RunHooks& hooks);
 
-// The parameters and the specimen of a config (a file, or request.configText) with overrides.
+// What run, check and resume answer for a valid config of specimen.dimensions = 3 (status 2): the
+// 3D specimen is generated (polycrack generate), not yet run.
+inline constexpr std::string_view kNo3DEngineMessage =
+    "specimen.dimensions = 3: the 3D engine is not available yet (`polycrack generate` writes the 3D specimen)";
+
+// The parameters and the specimen of a config (a file, or request.configText) with overrides. A 3D
+// config is refused with kNo3DEngineMessage.
 bool loadRunInput(const RunRequest& request, SimulationParameters* parameters, Specimen* specimen, std::string* error);
 
 // The parameters and the specimen of a config file with overrides. Returns false with *error set (the

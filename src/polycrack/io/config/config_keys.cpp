@@ -42,34 +42,46 @@ const ConfigKey kKeys[] = {
      "of a notched beam, direct tension, biaxial compression (docs/tests.md)",
      [](P& p) -> ConfigField { return &p.test.kind; }},
     // [specimen]
+    {"specimen.dimensions", "-", between(2.0, 3.0), "3: test.kind = \"compression\"; not yet run (no 3D engine)",
+     "2: the plane model (polygons of thickness d); 3: polyhedral particles in a box or a cylinder "
+     "(docs/model.md section 11; `polycrack generate` writes the specimen)",
+     [](P& p) -> ConfigField { return &p.specimen.dimensions; }},
+    {"specimen.shape", "-", {}, "",
+     "3D outline: the box width x height x depth, or the cylinder of diameter and height (axis along y)",
+     [](P& p) -> ConfigField { return &p.specimen.shape; }, kEveryKind, kSpace},
     {"specimen.width", "m", positive(kMaxLength), "",
-     "width (x) of the rectangular specimen [0, width] x [0, height]; bending: the beam's length",
+     "width (x) of the rectangular specimen [0, width] x [0, height]; bending: the beam's length; 3D: the box's",
      [](P& p) -> ConfigField { return &p.specimen.width; }, kCompression | kBending | kTension | kBiaxial},
     {"specimen.height", "m", positive(kMaxLength), "",
-     "height (y, the loading direction) of the rectangular specimen; bending: the beam's depth h",
+     "height (y, the loading direction) of the rectangular specimen; bending: the beam's depth h; 3D: of the box or "
+     "the cylinder",
      [](P& p) -> ConfigField { return &p.specimen.height; }, kCompression | kBending | kTension | kBiaxial},
     {"specimen.diameter", "m", positive(kMaxLength), "",
-     "diameter D of the Brazilian test's disc (the lattice cut to a polygon of the circle, vertices a / 4 apart)",
+     "diameter D of the Brazilian test's disc (the lattice cut to a polygon of the circle, vertices a / 4 apart); 3D: "
+     "of the cylinder (a prism over a regular polygon of about pi D / a facets, at least 64)",
      [](P& p) -> ConfigField { return &p.specimen.diameter; }, kBrazilian},
+    {"specimen.depth", "m", positive(kMaxLength), "", "3D box: its depth (z)",
+     [](P& p) -> ConfigField { return &p.specimen.depth; }, kEveryKind, kSpace},
     {"specimen.notch_depth", "m", nonNegative(kMaxLength), "<= height - 2 x particle_size",
      "depth a0 of the bending beam's notch, cut at mid-span from the bottom face (the lattice trimmed to the "
      "notched outline); 0 = unnotched",
-     [](P& p) -> ConfigField { return &p.specimen.notchDepth; }, kBending},
+     [](P& p) -> ConfigField { return &p.specimen.notchDepth; }, kBending, kPlane},
     {"specimen.notch_width", "m", nonNegative(kMaxLength), "< loading.span",
      "width of the bending beam's notch; 0 = one particle size",
-     [](P& p) -> ConfigField { return &p.specimen.notchWidth; }, kBending},
+     [](P& p) -> ConfigField { return &p.specimen.notchWidth; }, kBending, kPlane},
     {"specimen.thickness", "m", positive(kMaxLength), "", "thickness d of the 2D body (out of plane)",
-     [](P& p) -> ConfigField { return &p.specimen.thickness; }},
+     [](P& p) -> ConfigField { return &p.specimen.thickness; }, kEveryKind, kPlane},
     {"specimen.outline", "m", between(-kMaxLength, kMaxLength),
      "a simple polygon of 3 to 10000 vertices; width and height, if given, must equal its bounding box",
      "outline [[x, y], ...] of any simple polygon (convex or concave); replaces width x height",
-     [](P& p) -> ConfigField { return &p.specimen.outline; }, kCompression | kTension},
+     [](P& p) -> ConfigField { return &p.specimen.outline; }, kCompression | kTension, kPlane},
     {"specimen.particle_size", "m", positive(kMaxLength),
-     "<= the smaller side of the specimen; at most 1e7 lattice cells",
-     "nominal particle size a: cell size of the random lattice",
+     "<= the smaller side of the specimen (3D: the smallest extent); at most 1e7 lattice cells (3D: 4e6)",
+     "nominal particle size a: cell size of the random lattice (square in 2D, cubic in 3D)",
      [](P& p) -> ConfigField { return &p.specimen.particleSize; }},
     {"specimen.disorder", "-", positive(1.0), "",
-     "lattice disorder xi: side of the point sub-square / a (towards 0 regular, 1 full random lattice)",
+     "lattice disorder xi: side of the point sub-square (sub-cube in 3D) / a (towards 0 regular, 1 full random "
+     "lattice)",
      [](P& p) -> ConfigField { return &p.specimen.disorder; }},
     {"specimen.seed", "-", atLeast(0.0), "", "seed of the random stream of the lattice points",
      [](P& p) -> ConfigField { return &p.specimen.seed; }},
@@ -113,70 +125,70 @@ const ConfigKey kKeys[] = {
     {"mesostructure.area_fraction", "-", between(0.0, kMaxAggregateFraction),
      "the take-and-place must place it (about 0.6 at min_gap = 0.1 min_size, 0.35 at 0.5; docs/model.md)",
      "area of the aggregates / area of the specimen (concrete: 0.3-0.45); 0 = no aggregates, a homogeneous lattice",
-     [](P& p) -> ConfigField { return &p.specimen.mesostructure.areaFraction; }},
+     [](P& p) -> ConfigField { return &p.specimen.mesostructure.areaFraction; }, kEveryKind, kPlane},
     {"mesostructure.min_size", "m", positive(kMaxLength), ">= specimen.particle_size and <= max_size",
      "smallest sieve size D_min of the aggregates (their least width); the finer fraction is part of the mortar",
-     [](P& p) -> ConfigField { return &p.specimen.mesostructure.minSize; }},
+     [](P& p) -> ConfigField { return &p.specimen.mesostructure.minSize; }, kEveryKind, kPlane},
     {"mesostructure.max_size", "m", positive(kMaxLength), ">= min_size",
      "largest sieve size D_max of the aggregates",
-     [](P& p) -> ConfigField { return &p.specimen.mesostructure.maxSize; }},
+     [](P& p) -> ConfigField { return &p.specimen.mesostructure.maxSize; }, kEveryKind, kPlane},
     {"mesostructure.fuller_exponent", "-", positive(1.0), "",
      "exponent n of the Fuller curve: the aggregate area with sieve size below D is (D^n - D_min^n) / (D_max^n - "
      "D_min^n)",
-     [](P& p) -> ConfigField { return &p.specimen.mesostructure.fullerExponent; }},
+     [](P& p) -> ConfigField { return &p.specimen.mesostructure.fullerExponent; }, kEveryKind, kPlane},
     {"mesostructure.elongation", "-", between(1.0, 4.0), "",
      "largest axis ratio of an aggregate; each draws its ratio uniformly in [1, elongation]",
-     [](P& p) -> ConfigField { return &p.specimen.mesostructure.elongation; }},
+     [](P& p) -> ConfigField { return &p.specimen.mesostructure.elongation; }, kEveryKind, kPlane},
     {"mesostructure.angularity", "-", between(0.0, 1.0), "",
      "0: rounded aggregates (16 regular vertices), 1: angular ones (5 vertices, random angles and radii)",
-     [](P& p) -> ConfigField { return &p.specimen.mesostructure.angularity; }},
+     [](P& p) -> ConfigField { return &p.specimen.mesostructure.angularity; }, kEveryKind, kPlane},
     {"mesostructure.min_gap", "m", positive(kMaxLength), "",
      "least distance between two aggregates and between an aggregate and the outline (the packing limit falls with "
      "min_gap / min_size)",
-     [](P& p) -> ConfigField { return &p.specimen.mesostructure.minGap; }},
+     [](P& p) -> ConfigField { return &p.specimen.mesostructure.minGap; }, kEveryKind, kPlane},
     {"mesostructure.seed", "-", atLeast(0.0), "", "seed of the random stream of the aggregates' shapes and places",
-     [](P& p) -> ConfigField { return &p.specimen.mesostructure.seed; }},
+     [](P& p) -> ConfigField { return &p.specimen.mesostructure.seed; }, kEveryKind, kPlane},
     {"mesostructure.sliver_area", "-", between(0.0, 0.5), "",
      "pieces of the cut along the aggregates smaller than this x specimen.particle_size^2 join a neighbouring piece "
      "of their cell where the union is convex, taking its phase; 0 = keep every piece",
-     [](P& p) -> ConfigField { return &p.specimen.mesostructure.sliverArea; }},
+     [](P& p) -> ConfigField { return &p.specimen.mesostructure.sliverArea; }, kEveryKind, kPlane},
     {"mesostructure.aggregate_stiffness", "-", positive(kMaxScale), "",
      "bonds inside an aggregate: E_b = this x bonds.stiffness",
-     [](P& p) -> ConfigField { return &p.specimen.mesostructure.aggregate.stiffness; }},
+     [](P& p) -> ConfigField { return &p.specimen.mesostructure.aggregate.stiffness; }, kEveryKind, kPlane},
     {"mesostructure.aggregate_strength", "-", positive(kMaxScale), "",
      "bonds inside an aggregate: break strain and rotation = this x bonds.max_strain, bonds.max_rotation",
-     [](P& p) -> ConfigField { return &p.specimen.mesostructure.aggregate.strength; }},
+     [](P& p) -> ConfigField { return &p.specimen.mesostructure.aggregate.strength; }, kEveryKind, kPlane},
     {"mesostructure.aggregate_shear_flexibility", "-", positive(kMaxScale), "",
      "bonds inside an aggregate: E_b / (kappa G_b) = this x 2 (1 + bonds.poisson_ratio) / bonds.shear_factor "
      "(Timoshenko beams)",
-     [](P& p) -> ConfigField { return &p.specimen.mesostructure.aggregate.shearFlexibility; }},
+     [](P& p) -> ConfigField { return &p.specimen.mesostructure.aggregate.shearFlexibility; }, kEveryKind, kPlane},
     {"mesostructure.mortar_stiffness", "-", positive(kMaxScale), "",
      "bonds in the mortar: E_b = this x bonds.stiffness (also without aggregates)",
-     [](P& p) -> ConfigField { return &p.specimen.mesostructure.mortar.stiffness; }},
+     [](P& p) -> ConfigField { return &p.specimen.mesostructure.mortar.stiffness; }, kEveryKind, kPlane},
     {"mesostructure.mortar_strength", "-", positive(kMaxScale), "",
      "bonds in the mortar: break strain and rotation = this x bonds.max_strain, bonds.max_rotation",
-     [](P& p) -> ConfigField { return &p.specimen.mesostructure.mortar.strength; }},
+     [](P& p) -> ConfigField { return &p.specimen.mesostructure.mortar.strength; }, kEveryKind, kPlane},
     {"mesostructure.mortar_shear_flexibility", "-", positive(kMaxScale), "",
      "bonds in the mortar: E_b / (kappa G_b) = this x 2 (1 + bonds.poisson_ratio) / bonds.shear_factor",
-     [](P& p) -> ConfigField { return &p.specimen.mesostructure.mortar.shearFlexibility; }},
+     [](P& p) -> ConfigField { return &p.specimen.mesostructure.mortar.shearFlexibility; }, kEveryKind, kPlane},
     {"mesostructure.interface_stiffness", "-", positive(kMaxScale), "",
      "bonds across an aggregate's boundary (the interfacial transition zone): E_b = this x bonds.stiffness",
-     [](P& p) -> ConfigField { return &p.specimen.mesostructure.interface.stiffness; }},
+     [](P& p) -> ConfigField { return &p.specimen.mesostructure.interface.stiffness; }, kEveryKind, kPlane},
     {"mesostructure.interface_strength", "-", positive(kMaxScale), "",
      "interface bonds: break strain and rotation = this x bonds.max_strain, bonds.max_rotation",
-     [](P& p) -> ConfigField { return &p.specimen.mesostructure.interface.strength; }},
+     [](P& p) -> ConfigField { return &p.specimen.mesostructure.interface.strength; }, kEveryKind, kPlane},
     {"mesostructure.interface_shear_flexibility", "-", positive(kMaxScale), "",
      "interface bonds: E_b / (kappa G_b) = this x 2 (1 + bonds.poisson_ratio) / bonds.shear_factor",
-     [](P& p) -> ConfigField { return &p.specimen.mesostructure.interface.shearFlexibility; }},
+     [](P& p) -> ConfigField { return &p.specimen.mesostructure.interface.shearFlexibility; }, kEveryKind, kPlane},
     {"mesostructure.strength_spread", "-", between(0.0, 1.0), "",
      "coefficient of variation of a random multiplier (mean 1) of every bond's break strain and rotation; 0 = none "
      "(also without aggregates)",
-     [](P& p) -> ConfigField { return &p.specimen.mesostructure.strengthSpread; }},
+     [](P& p) -> ConfigField { return &p.specimen.mesostructure.strengthSpread; }, kEveryKind, kPlane},
     {"mesostructure.strength_distribution", "-", {}, "",
      "law of the strength multiplier: Weibull of mean 1, or Gaussian 1 + spread Z truncated to > 0",
-     [](P& p) -> ConfigField { return &p.specimen.mesostructure.strengthDistribution; }},
+     [](P& p) -> ConfigField { return &p.specimen.mesostructure.strengthDistribution; }, kEveryKind, kPlane},
     {"mesostructure.strength_seed", "-", atLeast(0.0), "", "seed of the strength multipliers' stream (bond order)",
-     [](P& p) -> ConfigField { return &p.specimen.mesostructure.strengthSeed; }},
+     [](P& p) -> ConfigField { return &p.specimen.mesostructure.strengthSeed; }, kEveryKind, kPlane},
     // [loading]
     {"loading.velocity", "m/s", positive(kMaxVelocity), "",
      "speed of the moving body: the upper platen or strip (down), the loading nose (down), the upper grip (up)",
@@ -211,7 +223,7 @@ const ConfigKey kKeys[] = {
     // [world]
     {"world.gravity", "m/s^2", between(-kMaxGravity, kMaxGravity), "[0, 0] for test.kind = \"tension\"",
      "gravitational acceleration [gx, gy]",
-     [](P& p) -> ConfigField { return &p.world.gravity; }},
+     [](P& p) -> ConfigField { return &p.world.gravity; }, kEveryKind, kPlane},
     // [run]
     {"run.time_step_safety", "-", positive(1.0), "",
      "safety factor c of the time step: dt = c times the stability limit of the bound on the highest frequency",
@@ -240,7 +252,7 @@ const ConfigKey kKeys[] = {
     // [analysis]
     {"analysis.rve_radius", "m", nonNegative(kMaxLength), "< half the smaller side of the specimen",
      "radius r of the representative volume element of the stress/strain fields, 0 = 4 x particle_size",
-     [](P& p) -> ConfigField { return &p.analysis.rveRadius; }},
+     [](P& p) -> ConfigField { return &p.analysis.rveRadius; }, kEveryKind, kPlane},
 };
 
 template <class... Ts>
@@ -285,6 +297,19 @@ std::string formatBound(double bound) {
 }
 
 std::span<const ConfigKey> configKeys() { return kKeys; }
+
+bool ConfigKey::appliesTo(const SimulationParameters& p) const {
+  if (!appliesToDimensions(p.specimen.dimensions)) return false;
+  if (p.specimen.dimensions == 3 && section() == "specimen") return appliesToShape(p.specimen.shape);
+  return appliesTo(p.test.kind);
+}
+
+bool ConfigKey::appliesToShape(SpecimenShape shape) const {
+  const bool cylinder = shape == SpecimenShape::Cylinder;
+  if (name == "specimen.diameter") return cylinder;
+  if (name == "specimen.width" || name == "specimen.depth") return !cylinder;
+  return true;
+}
 
 const ConfigKey* findConfigKey(std::string_view name) {
   for (const ConfigKey& key : kKeys) {

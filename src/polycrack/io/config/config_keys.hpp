@@ -17,16 +17,22 @@ namespace polycrack {
 
 // The field of SimulationParameters a key reads and writes; its type fixes the TOML type:
 // double* a number (integer or float), the integer types an integer, an enum (BondModel*,
-// BeamTheory*, TestKind*, StrengthDistribution*) one of its names (kBondModelNames, ...), Vec2* an array [x, y],
-// std::vector<Vec2>* an array of [x, y] arrays.
+// BeamTheory*, TestKind*, StrengthDistribution*, SpecimenShape*) one of its names (kBondModelNames, ...), Vec2* an
+// array [x, y], std::vector<Vec2>* an array of [x, y] arrays.
 using ConfigField = std::variant<double*, std::int64_t*, std::uint64_t*, int*, BondModel*, BeamTheory*, TestKind*,
-                                 StrengthDistribution*, Vec2*, std::vector<Vec2>*>;
+                                 StrengthDistribution*, SpecimenShape*, Vec2*, std::vector<Vec2>*>;
 
 // The test kinds a key applies to, as a bit set of TestKind (kindBit); a key given for another
 // kind is an error that names the key and the kind.
 using TestKindSet = std::uint8_t;
 constexpr TestKindSet kindBit(TestKind kind) { return static_cast<TestKindSet>(1u << static_cast<unsigned>(kind)); }
 inline constexpr TestKindSet kEveryKind = 0xff;
+
+// The specimen dimensions (specimen.dimensions) a key has a meaning in, as a bit set; a key given
+// in another dimension is an error that names the key and the dimension.
+using DimensionSet = std::uint8_t;
+inline constexpr DimensionSet kPlane = 1, kSpace = 2, kBothDimensions = kPlane | kSpace;
+constexpr DimensionSet dimensionBit(int dimensions) { return dimensions == 3 ? kSpace : kPlane; }
 
 // Allowed interval of a number, of an integer, or of each component of a vector or point.
 struct ConfigRange {
@@ -44,8 +50,16 @@ struct ConfigKey {
   std::string_view meaning;  // one line
   ConfigField (*field)(SimulationParameters&);
   TestKindSet kinds = kEveryKind;  // the tests the key applies to
+  DimensionSet dimensions = kBothDimensions;  // the specimen dimensions it has a meaning in
 
   bool appliesTo(TestKind kind) const { return (kinds & kindBit(kind)) != 0; }
+  bool appliesToDimensions(int specimenDimensions) const { return (dimensions & dimensionBit(specimenDimensions)) != 0; }
+  // In 3D a [specimen] key applies to the outline's shape (width and depth to the box, diameter
+  // to the cylinder) and not to a test kind.
+  bool appliesToShape(SpecimenShape shape) const;
+  // Applies to the dimension of `p`, and to its test kind or (3D [specimen] keys) its shape: the
+  // keys written and described.
+  bool appliesTo(const SimulationParameters& p) const;
   std::string_view section() const { return name.substr(0, name.find('.')); }
   std::string_view leaf() const { return name.substr(name.find('.') + 1); }
 };
@@ -97,6 +111,10 @@ inline std::span<const NamedValue<StrengthDistribution>> namedValues(const Stren
   return kStrengthDistributionNames;
 }
 
+inline constexpr NamedValue<SpecimenShape> kSpecimenShapeNames[] = {
+    {SpecimenShape::Box, "box"}, {SpecimenShape::Cylinder, "cylinder"}};
+inline std::span<const NamedValue<SpecimenShape>> namedValues(const SpecimenShape*) { return kSpecimenShapeNames; }
+
 // The TOML name of an enum value ("beam", "timoshenko").
 template <class Enum>
 std::string_view valueName(Enum value) {
@@ -118,5 +136,7 @@ std::string formatTomlFloat(double value);
 inline constexpr std::size_t kMaxOutlineVertices = 10000;
 // Upper limit on the lattice cells (bounding box / particle_size^2), i.e. on the particle count.
 inline constexpr double kMaxLatticeCells = 1.0e7;
+// The same in 3D (bounding box / particle_size^3): about 2 kB per cell (docs/model.md section 11).
+inline constexpr double kMaxLatticeCells3D = 4.0e6;
 
 }  // namespace polycrack

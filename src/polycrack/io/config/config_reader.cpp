@@ -18,6 +18,7 @@
 #include <optional>
 #include <type_traits>
 
+#include "polycrack/core/vec3.hpp"
 #include "polycrack/io/config/config.hpp"
 #include "polycrack/io/config/config_keys.hpp"
 #include "polycrack/io/config/nearest_name.hpp"
@@ -407,6 +408,46 @@ const ConfigKey& keyNamed(std::string_view name) {
   return *key;
 }
 
+// The 3D specimen: the box width x height x depth or the cylinder diameter x height; the keys of
+// the other shape refused; the particle size against the smallest extent and the cell count.
+void checkRules3D(SimulationParameters& p, const Provenance& from) {
+  auto failKey = [&](const ConfigKey& key, const std::string& allowed) {
+    failValue(from.origin(&key), key, shorten(formatKeyValue(key, p)), allowed, from.defaultNote(&key));
+  };
+  if (p.test.kind != TestKind::Compression) {
+    failKey(keyNamed("test.kind"), "must be \"compression\" for specimen.dimensions = 3 (the one test of the 3D specimen)");
+  }
+  const std::string shape(valueName(p.specimen.shape));
+  for (const ConfigKey& key : configKeys()) {
+    if (from.given(&key) && key.section() == "specimen" && !key.appliesToShape(p.specimen.shape)) {
+      fail(from.origin(&key) + ": " + std::string(key.name) + " has no meaning for specimen.shape = \"" + shape +
+           "\" (docs/config.md lists the keys of each shape)");
+    }
+  }
+  for (const ConfigKey& key : configKeys()) {
+    if (from.given(&key) && key.section() != "specimen" && !key.appliesTo(p.test.kind)) {
+      fail(from.origin(&key) + ": " + std::string(key.name) + " does not apply to test.kind = \"compression\" " +
+           "(docs/config.md lists the keys of each test)");
+    }
+  }
+  const SpecimenParameters& s = p.specimen;
+  const bool cylinder = s.shape == SpecimenShape::Cylinder;
+  const Vec3 box = cylinder ? Vec3{s.diameter, s.height, s.diameter} : Vec3{s.width, s.height, s.depth};
+  const double smallest = std::min({box.x, box.y, box.z});
+  const double a = s.particleSize;
+  const ConfigKey& sizeKey = keyNamed("specimen.particle_size");
+  if (a > smallest) {
+    failKey(sizeKey, "must be <= " + formatRoundTrip(smallest) + " m, the smallest extent of the specimen");
+  }
+  const double cells = std::ceil(box.x / a) * std::ceil(box.y / a) * std::ceil(box.z / a);
+  if (cells > kMaxLatticeCells3D) {
+    char text[160];
+    std::snprintf(text, sizeof text, "gives %.3g lattice cells (particles), at most %.3g allowed in 3D: use >= %.3g m",
+                  cells, kMaxLatticeCells3D, std::cbrt(box.x * box.y * box.z / kMaxLatticeCells3D) * 1.001);
+    failKey(sizeKey, text);
+  }
+}
+
 void checkRules(SimulationParameters& p, const Provenance& from) {
   const ConfigKey& outlineKey = keyNamed("specimen.outline");
   const ConfigKey& widthKey = keyNamed("specimen.width");
@@ -417,6 +458,19 @@ void checkRules(SimulationParameters& p, const Provenance& from) {
   auto failKey = [&](const ConfigKey& key, const std::string& allowed) {
     failValue(from.origin(&key), key, shorten(formatKeyValue(key, p)), allowed, from.defaultNote(&key));
   };
+
+  // Keys of the other dimension: an error that names the key and the dimension.
+  const int dimensions = p.specimen.dimensions;
+  for (const ConfigKey& key : configKeys()) {
+    if (from.given(&key) && !key.appliesToDimensions(dimensions)) {
+      fail(from.origin(&key) + ": " + std::string(key.name) + " has no meaning for specimen.dimensions = " +
+           std::to_string(dimensions) + " (docs/config.md lists the keys of each dimension)");
+    }
+  }
+  if (dimensions == 3) {
+    checkRules3D(p, from);
+    return;
+  }
 
   // Keys of another test: an error that names the key and the kind (in the order of the table).
   const std::string kind(testKindName(p.test.kind));

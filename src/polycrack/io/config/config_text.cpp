@@ -20,10 +20,10 @@ Overloaded(Ts...) -> Overloaded<Ts...>;
 nlohmann::json pointJson(Vec2 v) { return nlohmann::json::array({v.x, v.y}); }
 
 // The outline is written only when one was given (empty = the width x height rectangle).
-// A key is written when it applies to the test (a key of another test would be refused on
-// reading) and, for the outline, when one was given.
+// A key is written when it applies to the test and the dimension (a key of another test or
+// dimension would be refused on reading) and, for the outline, when one was given.
 bool written(const ConfigKey& key, const SimulationParameters& p) {
-  if (!key.appliesTo(p.test.kind)) return false;
+  if (!key.appliesTo(p)) return false;
   const ConfigField field = readField(key, p);
   const auto* outline = std::get_if<std::vector<Vec2>*>(&field);
   return outline == nullptr || !(*outline)->empty();
@@ -52,7 +52,7 @@ std::string describeParameters(const SimulationParameters& parameters) {
   std::vector<std::string> settings;
   std::size_t width = 0;
   for (const ConfigKey& key : configKeys()) {
-    if (!key.appliesTo(parameters.test.kind)) continue;
+    if (!key.appliesTo(parameters)) continue;
     std::string line = std::string(key.name) + " = " + describedValue(key, parameters);
     if (key.unit != "-") line.append(" ").append(key.unit);
     width = std::max(width, std::min<std::size_t>(line.size(), 48));
@@ -61,7 +61,7 @@ std::string describeParameters(const SimulationParameters& parameters) {
   std::string out;
   std::size_t k = 0;
   for (const ConfigKey& key : configKeys()) {
-    if (!key.appliesTo(parameters.test.kind)) continue;
+    if (!key.appliesTo(parameters)) continue;
     const std::string& line = settings[k++];
     out += line + std::string(width > line.size() ? width - line.size() : 0, ' ') + "  # " +
            std::string(key.meaning);

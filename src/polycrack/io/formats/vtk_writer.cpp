@@ -18,13 +18,11 @@
 #include <vector>
 
 #include "polycrack/io/formats/atomic_file.hpp"
-#include "polycrack/io/formats/base64.hpp"
-#include "polycrack/io/formats/number_format.hpp"
+#include "polycrack/io/formats/vtk_data_array.hpp"
 
 namespace polycrack {
-namespace {
 
-std::string xmlEscaped(std::string_view text) {
+std::string vtkXmlEscaped(std::string_view text) {
   std::string out;
   for (char c : text) {
     switch (c) {
@@ -38,17 +36,12 @@ std::string xmlEscaped(std::string_view text) {
   return out;
 }
 
+namespace {
+
 struct StringField {
   std::string_view name;
   std::span<const std::string> values;
 };
-
-template <class T>
-const char* vtkTypeName() {
-  if constexpr (std::is_same_v<T, double>) return "Float64";
-  else if constexpr (std::is_same_v<T, std::int64_t>) return "Int64";
-  else return "UInt8";
-}
 
 // Streams one .vtp file into an AtomicFileWriter, flushing its text buffer per megabyte.
 class VtpStream {
@@ -110,30 +103,12 @@ class VtpStream {
 
   template <class T>
   void dataArray(std::string_view name, int components, std::span<const T> values, const char* extra = "") {
-    const bool ascii = options_.encoding == VtkEncoding::Ascii;
-    text_ += std::string("<DataArray type=\"") + vtkTypeName<T>() + "\" Name=\"" + xmlEscaped(name) +
-             "\" NumberOfComponents=\"" + std::to_string(components) + "\"" + extra + " format=\"" +
-             (ascii ? "ascii" : "binary") + "\">\n";
-    if (ascii) {
-      for (std::size_t i = 0; i < values.size(); ++i) {
-        if constexpr (std::is_same_v<T, double>) appendRoundTrip(text_, values[i]);
-        else text_ += std::to_string(static_cast<long long>(values[i]));
-        text_ += (i + 1) % 12 == 0 || i + 1 == values.size() ? '\n' : ' ';
-      }
-    } else {
-      const std::uint64_t byteCount = values.size() * sizeof(T);
-      std::vector<unsigned char> bytes(sizeof byteCount + byteCount);
-      std::memcpy(bytes.data(), &byteCount, sizeof byteCount);
-      if (byteCount > 0) std::memcpy(bytes.data() + sizeof byteCount, values.data(), byteCount);
-      appendBase64(text_, bytes);
-      text_ += '\n';
-    }
-    text_ += "</DataArray>\n";
+    appendVtkDataArray(text_, name, components, values, options_.encoding, extra);
     if (text_.size() > (1u << 20)) flush();
   }
 
   void stringArray(const StringField& f) {
-    text_ += "<Array type=\"String\" Name=\"" + xmlEscaped(f.name) + "\" NumberOfTuples=\"" +
+    text_ += "<Array type=\"String\" Name=\"" + vtkXmlEscaped(f.name) + "\" NumberOfTuples=\"" +
              std::to_string(f.values.size()) + "\" format=\"ascii\">\n";
     for (const std::string& value : f.values) {
       for (char c : value) text_ += std::to_string(static_cast<unsigned char>(c)) + ' ';

@@ -1,0 +1,42 @@
+#include "polycrack/specimen3d/specimen.hpp"
+
+#include "polycrack/geometry3d/convex_polyhedron.hpp"
+#include "polycrack/specimen/generator.hpp"
+#include "polycrack/specimen3d/lattice.hpp"
+
+namespace polycrack {
+
+Outline3D specimenOutline3D(const SpecimenParameters& p) {
+  if (p.shape == SpecimenShape::Cylinder) {
+    return cylinderOutline(p.diameter, p.height, cylinderFacetCount(p.diameter, p.particleSize));
+  }
+  return boxOutline(p.width, p.height, p.depth);
+}
+
+Specimen3D generateSpecimen3D(const SpecimenParameters& p) {
+  Specimen3D s;
+  s.outline = specimenOutline3D(p);
+  s.particleSize = p.particleSize;
+  const RandomLattice3D lattice = makeRandomLattice3D(s.outline.lo, s.outline.hi, p.particleSize, p.disorder, p.seed);
+  for (const Vec3& point : lattice.points) {
+    if (s.outline.contains(point)) s.generators.push_back(point);
+  }
+  if (s.generators.empty()) throw SpecimenError("3D specimen: no lattice point inside the outline");
+  s.cells = buildCellComplex(s.generators, s.outline, p.particleSize);
+  const auto count = static_cast<std::size_t>(s.cells.cellCount());
+  s.volume.resize(count);
+  s.centroid.resize(count);
+  s.inertia.resize(count);
+  ConvexPolyhedron cell;
+  for (std::size_t c = 0; c < count; ++c) {
+    cellPolyhedron(s.cells, static_cast<int>(c), &cell);
+    const PolyhedronMassProperties m = massProperties(cell);
+    s.volume[c] = m.volume;
+    s.centroid[c] = m.centroid;
+    s.inertia[c] = m.inertia;
+  }
+  s.bonds = faceBonds(s.cells, p.particleSize);
+  return s;
+}
+
+}  // namespace polycrack
