@@ -2,9 +2,11 @@
 // parseConfig may reject the input with ConfigError (one line, non-empty); an accepted config of a
 // small specimen (at most kMaxFuzzCells lattice cells, so that an input takes milliseconds) is then
 // generated and its test built as `run` builds it, where the specimen may still be refused with
-// SpecimenError (one line), and advanced by one time step. Anything else (a crash, a sanitizer
+// SpecimenError (one line), and advanced by one time step; a 3D config (no engine yet) has its
+// specimen generated, whose cells must fill the outline. Anything else (a crash, a sanitizer
 // report, another exception, an accepted config that fails its own invariants) is a finding.
 // Input: TOML text, then optionally 0xFF-separated --set arguments.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -15,6 +17,7 @@
 #include "polycrack/experiments/lab_test.hpp"
 #include "polycrack/io/config/config.hpp"
 #include "polycrack/specimen/generator.hpp"
+#include "polycrack/specimen3d/specimen.hpp"
 
 namespace {
 
@@ -42,6 +45,24 @@ void buildAndStep(polycrack::SimulationParameters p) {
   }
 }
 
+// Generates the 3D specimen of an accepted config: its cells' volumes sum to the outline's.
+void generate3D(const polycrack::SimulationParameters& p) {
+  const polycrack::SpecimenParameters& s = p.specimen;
+  const bool cylinder = s.shape == polycrack::SpecimenShape::Cylinder;
+  const double x = cylinder ? s.diameter : s.width, z = cylinder ? s.diameter : s.depth;
+  if (!(s.particleSize > 0 && s.particleSize <= std::min({x, s.height, z}))) std::abort();
+  const double cells = std::ceil(x / s.particleSize) * std::ceil(s.height / s.particleSize) * std::ceil(z / s.particleSize);
+  if (!(cells <= kMaxFuzzCells)) return;
+  try {
+    const polycrack::Specimen3D specimen = polycrack::generateSpecimen3D(s);
+    double volume = 0.0;
+    for (double v : specimen.volume) volume += v;
+    if (!(std::abs(volume / specimen.outline.volume() - 1.0) < 1e-9)) std::abort();
+  } catch (const polycrack::SpecimenError& e) {
+    expectOneLine(e);
+  }
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -60,13 +81,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   try {
     const polycrack::SimulationParameters p = polycrack::parseConfig(text, "fuzz.toml", overrides);
-    // Accepted: the validated ranges hold, and the TOML written back is read back the same.
+    // Accepted: the TOML written back is read back the same, and the validated ranges hold.
+    const polycrack::SimulationParameters again = polycrack::parseConfig(polycrack::parametersToToml(p), "again", {});
+    if (polycrack::parametersToJson(again) != polycrack::parametersToJson(p)) std::abort();
+    if (p.specimen.dimensions == 3) {
+      generate3D(p);
+      return 0;
+    }
     const bool sane = p.specimen.width > 0 && p.specimen.height > 0 && p.specimen.particleSize > 0 &&
                       p.specimen.particleSize <= std::min(p.specimen.width, p.specimen.height) &&
                       std::isfinite(p.material.contactStiffness) && p.output.every >= 1 && p.run.maxSteps >= 1;
     if (!sane) std::abort();
-    const polycrack::SimulationParameters again = polycrack::parseConfig(polycrack::parametersToToml(p), "again", {});
-    if (polycrack::parametersToJson(again) != polycrack::parametersToJson(p)) std::abort();
     buildAndStep(p);
   } catch (const polycrack::ConfigError& e) {
     expectOneLine(e);

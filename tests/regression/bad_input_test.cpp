@@ -155,6 +155,7 @@ const BadInput kCases[] = {
     {"BrazilianIn3D", "[test]\nkind = \"brazilian\"\n" + k3DBox, {}, "test.kind = \"brazilian\": must be \"compression\" for specimen.dimensions = 3"},
     {"Coarse3DParticles", k3DBox, Args{"run", "bad.toml", "--out", "out", "--set", "specimen.particle_size=0.06"}, "specimen.particle_size = 0.06 m: must be <= 0.05 m, the smallest extent"},
     {"Run3D", k3DBox, {}, "specimen.dimensions = 3: the 3D engine is not available yet"},
+    {"GenerateNearlyRegular3D", k3DBox + "disorder = 1e-7\n", Args{"generate", "bad.toml", "--out", "out"}, "disagree on their shared face: nearly co-spherical points"},
     {"Check3D", k3DCylinder, Args{"check", "bad.toml"}, "specimen.dimensions = 3: the 3D engine is not available yet"},
     {"Run3DSet", "[specimen]\nparticle_size = 0.01\n", Args{"run", "bad.toml", "--out", "out", "--set", "specimen.dimensions=3"}, "specimen.dimensions = 3: the 3D engine is not available yet"},
 };

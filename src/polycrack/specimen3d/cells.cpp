@@ -188,7 +188,8 @@ CellComplex buildCellComplex(const std::vector<Vec3>& generators, const Outline3
       }
       if (!same) {
         throw SpecimenError("3D specimen: cells " + std::to_string(c) + " and " + std::to_string(j) +
-                            " disagree on their shared face (a degenerate point set; try another specimen.seed)");
+                            " disagree on their shared face: nearly co-spherical points, which voro++ resolves differently in each cell "
+                            "(specimen.disorder below about 1e-3 gives them; a larger disorder or another seed does not)");
       }
       cells.faceTwin[static_cast<std::size_t>(f)] = twin;
       cells.faceTwin[static_cast<std::size_t>(twin)] = f;

@@ -39,7 +39,10 @@ struct CellComplex {
 // the index of the vertex of j within 1e-9 a (voro++ computes each cell on its own, so the two
 // copies differ by round-off, ~1e-14 a); a vertex within 1e-9 a of a box wall is put on it.
 // Serial (voro++'s container computes one cell at a time), cells in generator order.
-// Throws SpecimenError (specimen/generator.hpp) when two cells disagree on a shared face.
+// Throws SpecimenError (specimen/generator.hpp) when two cells disagree on a shared face: five or
+// more nearly co-spherical points, whose degenerate vertex voro++ resolves in each cell on its own
+// (a lattice close to regular: measured on 12^3 cells, disorder 1e-3 and above never, 1e-4 for one
+// seed of three, 3e-5 and below always).
 CellComplex buildCellComplex(const std::vector<Vec3>& generators, const Outline3D& outline, double cellSize);
 
 // Cell c as a polyhedron (world coordinates): its vertices, its faces in order (label = the
