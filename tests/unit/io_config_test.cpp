@@ -792,6 +792,28 @@ std::string jsonToToml(const nlohmann::json& json) {
   return text;
 }
 
+// A 3D config written back (summary.json, config.toml of a run directory) holds no key of the
+// other dimension or shape, and reads back to the same parameters.
+TEST(ioConfig, ThreeDimensionalConfigsRoundTripWithoutTheOtherDimensionsKeys) {
+  for (const char* config : {"[specimen]\ndimensions = 3\nwidth = 0.04\ndepth = 0.03\nparticle_size = 0.005\n",
+                             "[specimen]\ndimensions = 3\nshape = \"cylinder\"\ndiameter = 0.05\nheight = 0.1\n"}) {
+    const SimulationParameters p = parseConfig(config, "a.toml", {});
+    const nlohmann::json json = parametersToJson(p);
+    EXPECT_EQ(json["specimen"]["dimensions"], 3);
+    for (const char* absent : {"thickness", "outline", "notch_depth", "notch_width"}) {
+      EXPECT_FALSE(json["specimen"].contains(absent)) << absent;
+    }
+    EXPECT_FALSE(json.contains("mesostructure"));
+    EXPECT_FALSE(json.contains("world"));
+    const bool cylinder = p.specimen.shape == SpecimenShape::Cylinder;
+    EXPECT_EQ(json["specimen"].contains("diameter"), cylinder);
+    EXPECT_EQ(json["specimen"].contains("depth"), !cylinder);
+    EXPECT_EQ(json["specimen"].contains("width"), !cylinder);
+    expectSameParameters(parseConfig(parametersToToml(p), "resolved.toml", {}), p);
+    EXPECT_EQ(parametersToJson(parseConfig(jsonToToml(json), "from-json.toml", {})), json);
+  }
+}
+
 TEST(ioConfig, JsonRoundTripsThroughTheReader) {
   for (const char* config : {kEveryKey, "[specimen]\n", "[specimen]\nwidth = 0.1000000000000001\nseed = 18446744073\n",
                              kBrazilianKeys, kTensionKeys, kBiaxialKeys, kConfinedKeys}) {
