@@ -12,10 +12,12 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 
 set(POLYCRACK_SRC ${PROJECT_SOURCE_DIR}/src/polycrack)
-# The config fuzzer builds the test of every config it accepts and steps it: the layers from core
-# to experiments and analysis, the config reader and the number format. Not the writers (reports,
-# checkpoint), the run policy (run/) or the studies: nothing the set-up of a test reaches.
-set(POLYCRACK_FUZZ_FOLDERS core geometry model specimen contact force integrate sim experiments analysis)
+# The config fuzzer builds the test of every plane config it accepts and steps it, and generates the
+# specimen of every 3D one: the layers from core to experiments and analysis, the 3D geometry and
+# specimen, the config reader and the number format. Not the writers (reports, checkpoint), the run
+# policy (run/) or the studies: nothing the set-up of a test reaches.
+set(POLYCRACK_FUZZ_FOLDERS core geometry geometry3d model specimen specimen3d contact force integrate sim
+  experiments analysis)
 set(POLYCRACK_FUZZ_SOURCE_LIST)
 foreach(folder ${POLYCRACK_FUZZ_FOLDERS})
   file(GLOB folder_sources CONFIGURE_DEPENDS ${POLYCRACK_SRC}/${folder}/*.cpp)
@@ -45,6 +47,9 @@ target_link_libraries(polycrack_fuzz_sources
   PUBLIC polycrack_options nlohmann_json::nlohmann_json $<LINK_ONLY:CGAL::CGAL>
   PRIVATE tomlplusplus::tomlplusplus)
 target_compile_options(polycrack_fuzz_sources PUBLIC ${POLYCRACK_FUZZ_SANITIZERS} -fsanitize=fuzzer-no-link)
+# voro++ (specimen3d/cells.cpp), uninstrumented: its header a system header, as in the library.
+target_include_directories(polycrack_fuzz_sources SYSTEM PRIVATE ${VORO_INCLUDE_DIR})
+target_link_libraries(polycrack_fuzz_sources PRIVATE ${VORO_LIBRARY})
 
 foreach(name config intersection)
   add_executable(fuzz_${name} ${name}_fuzzer.cpp)
