@@ -6,8 +6,11 @@
 // bodies' constant data, gauge bands, specimen size), the RVE analysis and its central gauge
 // region.
 #include <string>
+#include <type_traits>
 
 #include "polycrack/core/binary_stream.hpp"
+#include "polycrack/core/state_archive.hpp"
+#include "polycrack/geometry/polygon_visit.hpp"
 #include "polycrack/experiments/lab_test.hpp"
 #include "polycrack/sim/system_state.hpp"
 
@@ -16,70 +19,83 @@ namespace {
 
 constexpr std::uint32_t kTestTag = sectionTag("TEST");
 
-void saveFields(BinaryWriter& out, const RveFields& f) {
-  out.array(f.stressXx);
-  out.array(f.stressYy);
-  out.array(f.stressXy);
-  out.array(f.strainXx);
-  out.array(f.strainYy);
-  out.array(f.strainXy);
-  out.array(f.setArea);
-  out.array(f.status);
-}
-
 // Fields are empty or have one entry per particle.
-void loadFields(BinaryReader& in, RveFields* f, std::size_t particles) {
-  in.array(&f->stressXx);
-  const std::size_t n = f->stressXx.size();
-  if (n != 0 && n != particles) in.fail("RVE fields: wrong particle count");
-  in.arrayOfSize(&f->stressYy, n, "RVE stress");
-  in.arrayOfSize(&f->stressXy, n, "RVE stress");
-  in.arrayOfSize(&f->strainXx, n, "RVE strain");
-  in.arrayOfSize(&f->strainYy, n, "RVE strain");
-  in.arrayOfSize(&f->strainXy, n, "RVE strain");
-  in.arrayOfSize(&f->setArea, n, "RVE set area");
-  in.arrayOfSize(&f->status, n, "RVE status");
-}
-
-void saveSnapshot(BinaryWriter& out, const StateSnapshot& s) {
-  out.string(s.label);
-  out.i64(s.step);
-  out.f64(s.time);
-  out.f64(s.load);
-  out.array(s.position);
-  out.array(s.angle);
-  out.array(s.velocity);
-  out.array(s.angularVelocity);
-  out.array(s.broken);
-  out.size(s.bodies.size());
-  for (const ConvexPolygon& p : s.bodies) {
-    out.u32(static_cast<std::uint32_t>(p.count));
-    for (int v = 0; v < p.count; ++v) out.vec2(p[v]);
+template <class Archive, class Fields>
+void visitFields(Archive& a, Fields& f, std::size_t particles) {
+  a.array("stress xx", f.stressXx);
+  const std::size_t n = f.stressXx.size();
+  if constexpr (Archive::kLoading) {
+    if (n != 0 && n != particles) a.fail("RVE fields: wrong particle count");
   }
-  saveFields(out, s.fields);
+  a.array("RVE stress", f.stressYy, n);
+  a.array("RVE stress", f.stressXy, n);
+  a.array("RVE strain", f.strainXx, n);
+  a.array("RVE strain", f.strainYy, n);
+  a.array("RVE strain", f.strainXy, n);
+  a.array("RVE set area", f.setArea, n);
+  a.array("RVE status", f.status, n);
 }
 
 // A snapshot is empty (not taken yet) or has one entry per particle and bond.
-void loadSnapshot(BinaryReader& in, StateSnapshot* s, std::size_t particles, std::size_t bonds) {
-  s->label = in.string();
-  s->step = in.i64();
-  s->time = in.f64();
-  s->load = in.f64();
-  in.array(&s->position);
-  const std::size_t n = s->position.size();
-  if (n != 0 && n != particles) in.fail("snapshot '" + s->label + "': wrong particle count");
-  in.arrayOfSize(&s->angle, n, "snapshot angle");
-  in.arrayOfSize(&s->velocity, n, "snapshot velocity");
-  in.arrayOfSize(&s->angularVelocity, n, "snapshot angular velocity");
-  in.arrayOfSize(&s->broken, n == 0 ? 0 : bonds, "snapshot broken flags");
-  const std::size_t bodies = in.count(4);
-  s->bodies.assign(bodies, ConvexPolygon{});
-  for (ConvexPolygon& p : s->bodies) {
-    const std::uint32_t count = in.u32();
-    if (count > static_cast<std::uint32_t>(kMaxPolygonVertices)) in.fail("snapshot body: too many vertices");
-    for (std::uint32_t v = 0; v < count; ++v) p.push(in.vec2());
+template <class Archive, class Snapshot>
+void visitSnapshot(Archive& a, Snapshot& s, std::size_t particles, std::size_t bonds) {
+  a.value("label", s.label);
+  a.value("step", s.step);
+  a.value("time", s.time);
+  a.value("load", s.load);
+  a.array("position", s.position);
+  const std::size_t n = s.position.size();
+  if constexpr (Archive::kLoading) {
+    if (n != 0 && n != particles) a.fail("snapshot '" + s.label + "': wrong particle count");
   }
-  loadFields(in, &s->fields, particles);
+  a.array("snapshot angle", s.angle, n);
+  a.array("snapshot velocity", s.velocity, n);
+  a.array("snapshot angular velocity", s.angularVelocity, n);
+  a.array("snapshot broken flags", s.broken, n == 0 ? 0 : bonds);
+  a.records("bodies", s.bodies, 4, Archive::kAnyCount, "",
+            [](auto& a, auto& p) { visitPolygon(a, p, "snapshot body: too many vertices"); });
+  a.nested("fields", s.fields, [particles](auto& a, auto& f) { visitFields(a, f, particles); });
+}
+
+// The test's own state, after the System's: references to its members, const for a save.
+template <bool kConst>
+struct TestState {
+  template <class T>
+  using Ref = std::conditional_t<kConst, const T&, T&>;
+  Ref<Series> series;
+  Ref<std::size_t> peakRow;
+  Ref<EndReason> endReason;
+  Ref<std::int64_t> instabilityStep;
+  Ref<std::uint32_t> instabilityParticle;
+  Ref<std::string> instabilityMessage;
+  Ref<RveFields> fields;
+  Ref<StateSnapshot> peak;
+  Ref<StateSnapshot> postPeak;
+  Ref<double> bodyWork;
+};
+
+template <class Archive, class State>
+void visitTestState(Archive& a, State& t, std::size_t particles, std::size_t bonds) {
+  if constexpr (Archive::kLoading) {
+    t.series.load(a.reader());
+  } else {
+    t.series.save(a.writer());
+  }
+  a.value("peak row", t.peakRow);
+  std::uint32_t reason = static_cast<std::uint32_t>(t.endReason);
+  a.value("end reason", reason);
+  if constexpr (Archive::kLoading) {
+    if (!(t.peakRow == 0 || t.peakRow < t.series.rowCount())) a.fail("peak row out of range");
+    if (reason > static_cast<std::uint32_t>(EndReason::Separated)) a.fail("unknown end reason");
+    t.endReason = static_cast<EndReason>(reason);
+  }
+  a.value("instability step", t.instabilityStep);
+  a.value("instability particle", t.instabilityParticle);
+  a.value("instability message", t.instabilityMessage);
+  a.nested("fields", t.fields, [particles](auto& a, auto& f) { visitFields(a, f, particles); });
+  a.nested("peak snapshot", t.peak, [&](auto& a, auto& s) { visitSnapshot(a, s, particles, bonds); });
+  a.nested("post-peak snapshot", t.postPeak, [&](auto& a, auto& s) { visitSnapshot(a, s, particles, bonds); });
+  a.value("body work", t.bodyWork);
 }
 
 }  // namespace
@@ -87,36 +103,21 @@ void loadSnapshot(BinaryReader& in, StateSnapshot* s, std::size_t particles, std
 void LabTest::saveState(BinaryWriter& out) const {
   const std::size_t section = out.beginSection(kTestTag);
   saveSystemState(out, system_);
-  series_.save(out);
-  out.size(peakRow_);
-  out.u32(static_cast<std::uint32_t>(endReason_));
-  out.i64(instability_.step);
-  out.u32(instability_.particle);
-  out.string(instability_.message);
-  saveFields(out, fields_);
-  saveSnapshot(out, peakSnapshot_);
-  saveSnapshot(out, postPeakSnapshot_);
-  out.f64(bodyWork_);
+  SaveArchive archive(&out);
+  const TestState<true> state{series_, peakRow_, endReason_, instability_.step, instability_.particle,
+                              instability_.message, fields_, peakSnapshot_, postPeakSnapshot_, bodyWork_};
+  visitTestState(archive, state, system_.particleCount(), system_.bonds.size());
   out.endSection(section);
 }
 
 void LabTest::loadState(BinaryReader& outer) {
   BinaryReader in = outer.section(kTestTag, "TEST");
   loadSystemState(in, system_);
-  const std::size_t particles = system_.particleCount(), bonds = system_.bonds.size();
-  series_.load(in);
-  peakRow_ = static_cast<std::size_t>(in.u64());
-  if (!(peakRow_ == 0 || peakRow_ < series_.rowCount())) in.fail("peak row out of range");
-  const std::uint32_t reason = in.u32();
-  if (reason > static_cast<std::uint32_t>(EndReason::Separated)) in.fail("unknown end reason");
-  endReason_ = static_cast<EndReason>(reason);
-  instability_.step = in.i64();
-  instability_.particle = in.u32();
-  instability_.message = in.string();
-  loadFields(in, &fields_, particles);
-  loadSnapshot(in, &peakSnapshot_, particles, bonds);
-  loadSnapshot(in, &postPeakSnapshot_, particles, bonds);
-  bodyWork_ = in.f64();
+  LoadArchive archive(&in);
+  TestState<false> state{
+      series_, peakRow_, endReason_, instability_.step, instability_.particle, instability_.message,
+      fields_, peakSnapshot_, postPeakSnapshot_, bodyWork_};
+  visitTestState(archive, state, system_.particleCount(), system_.bonds.size());
   in.expectEnd();
 }
 
