@@ -23,7 +23,9 @@ namespace {
 
 // A field added to one of these structs must be added to its visit (sim/system_state.cpp) and
 // to the perturbations below; these sizes say that one was (g++ 12, x86-64).
-static_assert(sizeof(System) == 2104, "System changed: visit the new field and perturb it below");
+static_assert(sizeof(SystemState) == 720, "SystemState changed: visit the new field and perturb it below");
+static_assert(sizeof(SystemConstants) == 360, "SystemConstants changed: visit the new field and perturb it below");
+static_assert(sizeof(StepWorkspace) == 1016, "StepWorkspace changed: visit the new field and perturb it below");
 static_assert(sizeof(Body) == 512, "Body changed: visit the new field and perturb it below");
 static_assert(sizeof(BondArrays) == 408, "BondArrays changed: visit the new field and perturb it below");
 static_assert(sizeof(BondBreak) == 64, "BondBreak changed: visit the new field and perturb it below");
@@ -93,7 +95,7 @@ SimulationParameters* SystemVisit::parameters_ = nullptr;
 Specimen* SystemVisit::specimen_ = nullptr;
 LabTest* SystemVisit::test_ = nullptr;
 
-using Compare = std::optional<FieldDifference> (*)(const System&, const System&);
+using Compare = std::function<std::optional<FieldDifference>(const System&, const System&)>;
 
 void expectEachNamed(const System& base, const std::vector<Perturbation>& perturbations, Compare compare) {
   EXPECT_FALSE(compare(base, base).has_value());
@@ -160,7 +162,7 @@ TEST_F(SystemVisit, CompareNamesEachStateField) {
       {"time", -1, [](System& s) { nudge(s.time); }},
       {"step count", -1, [](System& s) { nudge(s.stepCount); }},
   };
-  expectEachNamed(s, perturbations, firstStateDifference);
+  expectEachNamed(s, perturbations, [](const System& a, const System& b) { return firstStateDifference(a, b); });
   // the state's visit does not see the workspace or the constants, nor they the state
   System changed = s;
   nudgeMiddle(changed.position);

@@ -122,7 +122,7 @@ void BiaxialExperiment::measure(const System& s, const MeasurementContext&, std:
   std::copy(std::begin(values), std::end(values), row.begin());
 }
 
-void BiaxialExperiment::afterRow(System& s, const Series& series) {
+void BiaxialExperiment::afterRow(SystemState& s, const Series& series) {
   Body& upper = s.bodies[kUpper];
   if (parameters_.loading.lateralPressure <= 0.0 || upper.control.velocity.y != 0.0) return;
   const double p = parameters_.loading.lateralPressure;

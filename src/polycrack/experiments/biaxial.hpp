@@ -38,7 +38,7 @@ class BiaxialExperiment : public Experiment {
   double instantaneousLoad(const System& system) const override;
   void measure(const System& system, const MeasurementContext& context, std::span<const double> intervalMeans,
                std::span<double> row) const override;
-  void afterRow(System& system, const Series& series) override;
+  void afterRow(SystemState& state, const Series& series) override;
 
  private:
   static constexpr std::size_t kLower = 0, kUpper = 1, kLeft = 2, kRight = 3;  // body indices

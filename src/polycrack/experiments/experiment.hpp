@@ -60,9 +60,10 @@ class Experiment {
 
   // Called after each series row, before the end criteria: an experiment may change its bodies'
   // controls between rows (the biaxial test starts its axial platen once the confinement is
-  // reached). What it changes must be state of the System (sim/system_state saves a body's
-  // prescribed velocity and servo state).
-  virtual void afterRow(System&, const Series&) {}
+  // reached). It gets the System's state alone (model/system.hpp SystemState: what a checkpoint
+  // saves, a body's prescribed velocity and servo state included), never its constants or the
+  // step's workspace.
+  virtual void afterRow(SystemState&, const Series&) {}
 
   // Whether the specimen has come apart (the tension test: no intact bond joins the grips); the
   // run then ends (EndReason::Separated). Checked once per series row.

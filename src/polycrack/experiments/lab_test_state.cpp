@@ -1,4 +1,5 @@
-// LabTest::saveState / loadState (checkpoints, io/checkpoint/checkpoint). Saved: the System's
+// LabTest::saveState / loadState (checkpoints, io/checkpoint/checkpoint), one visit of the test's
+// state on the archive of core/state_archive.hpp. Saved: the System's
 // evolving state (sim/system_state), the series (its channel names and rows), the peak row, the end reason and the
 // instability report, the RVE fields of the last row, the three snapshots of the pictures and
 // the bodies' work of the kinetic-energy guard. Not saved, because the constructor rebuilds them

@@ -1,6 +1,7 @@
 #pragma once
 // The System owns every array of a simulation (docs/style.md: plain arrays addressed by uint32_t
-// index, hot state apart from cold reference data, scratch buffers reused by every step).
+// index, hot state apart from cold reference data, scratch buffers reused by every step), in
+// three parts: the state a run advances, the constants it never changes, the step's workspace.
 // The step pipeline (sim/step) reads and writes it; analysis only reads it.
 #include <cstdint>
 #include <vector>
@@ -43,7 +44,13 @@ struct SweepRanges {
   int team = 0;                         // the threads that ran the last sweep (its OpenMP team)
 };
 
-struct System {
+// The System in three parts (sim/system_state.hpp: each part's visit saves, loads, fingerprints
+// and compares it). A field belongs to the part whose visit names it; a new field is one line
+// in that visit (docs/architecture.md, "The System in three parts").
+
+// What a run advances and a checkpoint saves (visitSystemState). Experiments write it between
+// rows (a body's prescribed velocity); analysis reads it.
+struct SystemState {
   // --- particles: hot state (read/written every step) ---
   std::vector<Vec2> position;         // centroid [m]
   std::vector<Vec2> velocity;         // [m/s]
@@ -52,9 +59,30 @@ struct System {
   std::vector<Vec2> externalForce;    // prescribed point load at the centroid [N], usually 0
   std::vector<Vec2> force;            // total force of the last evaluation [N]
   std::vector<double> torque;         // about the centroid [N m]
-  PolygonArray worldPolygon;          // cached world vertices of the current positions (flat)
+  PolygonArray worldPolygon;          // cached world vertices of the current positions (flat):
+                                      // derived (placeShape of position and angle), not saved
 
-  // --- particles: constants ---
+  // --- the rig's rigid bodies (model/body.hpp): their motion and control state; their constant
+  // columns (name, axis, servo settings, grip) are visited with the constants ---
+  std::vector<Body> bodies;
+
+  // --- bonds (bars or beams), flagged when broken, never erased: broken flags, strains and force
+  // slots are state; ends, rest geometry, stiffness and strength are visited with the constants ---
+  BondArrays bonds;
+  std::vector<BondBreak> breaks;      // every break in the order it happened
+
+  // --- clock ---
+  double timeStep = 0.0;              // dt [s]
+  double time = 0.0;                  // [s]
+  std::int64_t stepCount = 0;
+
+  std::uint32_t particleCount() const { return static_cast<std::uint32_t>(position.size()); }
+};
+
+// What a run never changes: built from the specimen and the parameters (sim/system_builder) and
+// fingerprinted (visitSystemConstants), so that a checkpoint knows the specimen it belongs to.
+struct SystemConstants {
+  // --- particles ---
   std::vector<double> mass;           // m = rho A d [kg]
   std::vector<double> inverseMass;    // [1/kg]
   std::vector<double> inverseInertia; // 1 / (rho d J_z) [1/(kg m^2)]
@@ -66,27 +94,18 @@ struct System {
   std::vector<std::uint8_t> phase;       // Phase (specimen.hpp: 0 mortar, 1 aggregate), cold; empty
                                          // without aggregates ([mesostructure] area_fraction = 0)
 
-  // --- the rig's rigid bodies (model/body.hpp) ---
-  std::vector<Body> bodies;
-
-  // --- bonds (bars or beams), flagged when broken, never erased ---
-  BondArrays bonds;
-  std::vector<BondBreak> breaks;      // every break in the order it happened
-
   // --- models and constants ---
   ContactLaw contactLaw;
   BondLaw bondLaw;
   double thickness = 0.1;             // d [m]
   Vec2 gravity{};                     // [m/s^2]
-  double timeStep = 0.0;              // dt [s]
-  double time = 0.0;                  // [s]
-  std::int64_t stepCount = 0;
+};
 
-  // --- run settings (not model data: not fingerprinted, not in checkpoints, no result depends on them) ---
-  int threadCount = 1;                // [threads] >= 1: the team of every parallel loop of the step and its
-                                      // analysis (num_threads; core/parallel.hpp); buildSystem sets run.threads
-
-  // --- scratch of the step pipeline (sized once, reused) ---
+// The step's own data, owned by sim/ (sized once, reused): only the step pipeline and the
+// System's load write it; experiments and analysis read the last evaluation's candidates and
+// contact slots. What a resume needs of it is saved after the state (visitStepWorkspace); the
+// rest is rebuilt by the step.
+struct StepWorkspace {
   NeighbourList neighbours;           // Verlet list with a skin: rebuilt when stale
   CandidatePairs candidates;          // the list's pairs, sorted by (first, second)
   std::vector<PairMemory> pairMemory; // per candidate: what the narrow phase remembers
@@ -96,8 +115,12 @@ struct System {
   BondIncidence bondIncidence;        // built at the first gather
   NarrowPhaseStatistics narrowPhaseStatistics;  // of the last force evaluation
   SweepRanges sweepRanges;            // the sweep's particle range per thread, balanced by its timing
+};
 
-  std::uint32_t particleCount() const { return static_cast<std::uint32_t>(position.size()); }
+struct System : SystemState, SystemConstants, StepWorkspace {
+  // --- run settings (not model data: not fingerprinted, not in checkpoints, no result depends on them) ---
+  int threadCount = 1;                // [threads] >= 1: the team of every parallel loop of the step and its
+                                      // analysis (num_threads; core/parallel.hpp); buildSystem sets run.threads
 };
 
 // Appends a particle with the given world polygon (convex, CCW) and density rho [kg/m^3];

@@ -38,6 +38,7 @@ void checkIndices(const LoadArchive& a, const std::vector<std::uint32_t>& v, std
   }
 }
 
+// S: SystemState or const SystemState.
 template <class Archive, class S>
 void visitSystemState(Archive& a, S& s) {
   const std::size_t n = s.particleCount(), bonds = s.bonds.size(), bodies = s.bodies.size();
@@ -307,7 +308,7 @@ void visitSystemConstants(Archive& a, const System& s) {
 void saveSystemState(BinaryWriter& out, const System& s) {
   const std::size_t section = out.beginSection(kSystemTag);
   SaveArchive archive(&out);
-  visitSystemState(archive, s);
+  visitSystemState(archive, static_cast<const SystemState&>(s));
   visitStepWorkspace(archive, s);
   out.endSection(section);
 }
@@ -315,7 +316,7 @@ void saveSystemState(BinaryWriter& out, const System& s) {
 void loadSystemState(BinaryReader& outer, System& s) {
   BinaryReader in = outer.section(kSystemTag, "SYST");
   LoadArchive archive(&in);
-  visitSystemState(archive, s);
+  visitSystemState(archive, static_cast<SystemState&>(s));
   visitStepWorkspace(archive, s);
   in.expectEnd();
   // Derived: the world polygons, exactly as the step's "world polygons" stage computes them.
@@ -335,8 +336,8 @@ std::uint64_t systemFingerprint(const System& s) {
   return fingerprintOf(s, [](auto& a, const System& system) { visitSystemConstants(a, system); });
 }
 
-std::optional<FieldDifference> firstStateDifference(const System& a, const System& b) {
-  return firstDifference(a, b, [](auto& archive, const System& s) { visitSystemState(archive, s); });
+std::optional<FieldDifference> firstStateDifference(const SystemState& a, const SystemState& b) {
+  return firstDifference(a, b, [](auto& archive, const SystemState& s) { visitSystemState(archive, s); });
 }
 
 std::optional<FieldDifference> firstWorkspaceDifference(const System& a, const System& b) {

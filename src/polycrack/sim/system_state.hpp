@@ -50,7 +50,7 @@ std::uint64_t systemFingerprint(const System& system);
 
 // Compare mode: the first field, in visit order, where two Systems' state, workspace or
 // constants differ bit for bit (NaN payloads included); nullopt when that part is equal.
-std::optional<FieldDifference> firstStateDifference(const System& a, const System& b);
+std::optional<FieldDifference> firstStateDifference(const SystemState& a, const SystemState& b);
 std::optional<FieldDifference> firstWorkspaceDifference(const System& a, const System& b);
 std::optional<FieldDifference> firstConstantDifference(const System& a, const System& b);
 
