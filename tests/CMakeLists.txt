@@ -57,3 +57,7 @@ if(POLYCRACK_WITH_PYTHON)
   set_tests_properties(python.module PROPERTIES LABELS python
     ENVIRONMENT "PYTHONPATH=${POLYCRACK_PYTHON_BUILD_DIR};POLYCRACK_BIN=$<TARGET_FILE:polycrack_app>;POLYCRACK_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endif()
+
+# Eigen 3 (Debian's libeigen3-dev, header-only) is the principal axes' oracle only.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+target_link_libraries(unit_principal_axes_test PRIVATE Eigen3::Eigen)
