@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <utility>
 #include <vector>
 
 #include "polycrack/core/quaternion.hpp"
@@ -149,23 +150,40 @@ TEST(RigidRotation, SymmetricTopPrecessesAsTheClosedForm) {
 // omega along a principal axis: the rotors about the other two axes turn by zeta = 0 (the body
 // momentum has no component there), the one about the axis by omega dt exactly, so q(t) =
 // q0 rot(e_k, omega t) to rounding. The rounding of |p| and |q| random-walks the rotors' zeta by
-// about 20 operations times eps sqrt(n) at step n, so the phase by about 20 eps omega dt
-// N^{3/2} = 4.4e-12 rad over N = 10^4 steps of omega dt = 2e-3 (measured: 1e-14 for I = 1 and
-// 2, 1.8e-12 for I = 3, whose inverse is inexact); the tolerance 5e-12 rad.
+// about 20 operations times eps sqrt(n) at step n (eps = 2^-52), so the phase by about
+// 20 eps omega dt N^{3/2} over N steps (8.9e-12 rad for N = 10^4 steps of omega dt = 2e-3; measured 1e-14 for I = 1 and
+// 2, 1.8e-12 for I = 3, whose inverse is inexact). Two steps: dt = 1e-3 s (zeta = 5e-4, the
+// Taylor branch of cosAndSin) and dt = 0.05 s (zeta = 0.025 and 0.05, the library's sin and cos).
 TEST(RigidRotation, RotationAboutAPrincipalAxisIsExact) {
-  for (int axis = 0; axis < 3; ++axis) {
-    Vec3 e;
-    (axis == 0 ? e.x : axis == 1 ? e.y : e.z) = 1.0;
-    const double omega = 2.0, dt = 1e-3;
-    OneBody b({1.0, 2.0, 3.0}, kTurned, omega * e);
-    double maxAngle = 0.0;
-    for (long n = 1; n <= 10000; ++n) {
-      step(&b, dt);
-      maxAngle = std::max(maxAngle, rotationAngleBetween(b.orientation, kTurned * quaternionFromAxisAngle(e, omega * n * dt)));
+  const double omega = 2.0;
+  for (const auto& [dt, steps] : {std::pair{1e-3, 10000L}, std::pair{0.05, 400L}}) {
+    const double tolerance = 20.0 * 0x1.0p-52 * omega * dt * std::pow(static_cast<double>(steps), 1.5);
+    for (int axis = 0; axis < 3; ++axis) {
+      Vec3 e;
+      (axis == 0 ? e.x : axis == 1 ? e.y : e.z) = 1.0;
+      OneBody b({1.0, 2.0, 3.0}, kTurned, omega * e);
+      double maxAngle = 0.0;
+      for (long n = 1; n <= steps; ++n) {
+        step(&b, dt);
+        maxAngle = std::max(maxAngle, rotationAngleBetween(b.orientation, kTurned * quaternionFromAxisAngle(e, omega * n * dt)));
+      }
+      std::printf("principal axis %d, dt %g s: orientation error %.3e rad after %g rad (tolerance %.1e)\n", axis + 1, dt, maxAngle,
+                  omega * dt * steps, tolerance);
+      EXPECT_LE(maxAngle, tolerance);
+      EXPECT_LE(length(b.bodyOmega() - omega * e), 1e-12 * omega);
     }
-    std::printf("principal axis %d: orientation error %.3e rad after 20 rad\n", axis + 1, maxAngle);
-    EXPECT_LE(maxAngle, 5e-12);
-    EXPECT_LE(length(b.bodyOmega() - omega * e), 1e-12 * omega);
+  }
+}
+
+// The rotors' cos and sin: within an ulp of the library's on both sides of the Taylor branch's
+// bound 2^-7 (and equal to them beyond it).
+TEST(RigidRotation, CosAndSinMatchTheLibrary) {
+  for (int k = -20000; k <= 20000; ++k) {
+    const double zeta = k * (0x1.0p-7 / 10000.0) + 1e-9;  // up to twice the bound
+    double c = 0.0, s = 0.0;
+    cosAndSin(zeta, &c, &s);
+    ASSERT_LE(std::abs(c - std::cos(zeta)), 0x1.0p-52 * std::abs(std::cos(zeta))) << zeta;
+    ASSERT_LE(std::abs(s - std::sin(zeta)), 0x1.0p-52 * std::abs(std::sin(zeta))) << zeta;
   }
 }
 

@@ -83,12 +83,29 @@ constexpr Quaternion permuteAbout(int axis, const Quaternion& a) {
   return {-a.z, a.y, -a.x, a.w};
 }
 
+// cos(zeta) and sin(zeta). A particle of the engine turns by |zeta| = |omega_k| dt / 2 << 1 in a
+// step (about 1e-6 rad), where the Taylor polynomials to zeta^6 and zeta^5 are correctly rounded
+// but for the last bit: for |zeta| < 2^-7 the first terms left out, zeta^8 / 8! and zeta^7 / 7!,
+// are below 2^-55 of the result. They cost about a tenth of the library's sin and cos and give
+// the same bits on every platform; larger angles take std::cos and std::sin.
+inline void cosAndSin(double zeta, double* c, double* s) {
+  if (std::abs(zeta) < 0x1.0p-7) {
+    const double z2 = zeta * zeta;
+    *c = 1.0 - z2 * (1.0 / 2.0 - z2 * (1.0 / 24.0 - z2 * (1.0 / 720.0)));
+    *s = zeta * (1.0 - z2 * (1.0 / 6.0 - z2 * (1.0 / 120.0)));
+  } else {
+    *c = std::cos(zeta);
+    *s = std::sin(zeta);
+  }
+}
+
 // R_k(t): the exact free rotation about body axis k for the time t [s] (see above).
 inline void freeRotationAbout(int axis, double t_s, double inverseInertia, Quaternion* q, Quaternion* p) {
   const Quaternion pq = permuteAbout(axis, *q);
   const Quaternion pp = permuteAbout(axis, *p);
   const double zeta = 0.25 * t_s * inverseInertia * dot(*p, pq);
-  const double c = std::cos(zeta), s = std::sin(zeta);
+  double c = 0.0, s = 0.0;
+  cosAndSin(zeta, &c, &s);
   *q = c * *q + s * pq;
   *p = c * *p + s * pp;
 }
