@@ -25,7 +25,14 @@ struct Particles {
   std::vector<double> inverseMass;
 
   explicit Particles(std::size_t n)
-      : position(n), velocity(n), force(n), torque(n), inverseInertia(n), orientation(n), momentum(n), inverseMass(n) {
+      : position(n),
+        velocity(n),
+        force(n),
+        torque(n),
+        inverseInertia(n),
+        orientation(n),
+        momentum(n),
+        inverseMass(n) {
     Rng rng(7);
     for (std::size_t i = 0; i < n; ++i) {
       position[i] = {rng.uniform(0, 0.1), rng.uniform(0, 0.1), rng.uniform(0, 0.1)};
@@ -35,12 +42,16 @@ struct Particles {
       const Vec3 inertia{rng.uniform(1, 3), rng.uniform(1, 3), rng.uniform(1, 3)};
       inverseInertia[i] = {1.0 / inertia.x, 1.0 / inertia.y, 1.0 / inertia.z};
       inverseMass[i] = 1.0 / rng.uniform(1, 2);
-      orientation[i] = normalized(Quaternion{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)});
-      momentum[i] = rotationMomentumOf(orientation[i], {inertia.x * rng.uniform(-1, 1), inertia.y * rng.uniform(-1, 1), inertia.z * rng.uniform(-1, 1)});
+      orientation[i] = normalized(
+          Quaternion{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)});
+      momentum[i] = rotationMomentumOf(
+          orientation[i],
+          {inertia.x * rng.uniform(-1, 1), inertia.y * rng.uniform(-1, 1), inertia.z * rng.uniform(-1, 1)});
     }
   }
   RigidBodyArrays arrays() {
-    return {position.data(), velocity.data(), orientation.data(), momentum.data(), force.data(), torque.data(), inverseMass.data(), inverseInertia.data()};
+    return {position.data(), velocity.data(), orientation.data(), momentum.data(),
+            force.data(),    torque.data(),   inverseMass.data(), inverseInertia.data()};
   }
 };
 
@@ -56,7 +67,9 @@ void BM_RigidStep(benchmark::State& state) {
     rigidHalfKick(a, 0, n, kTimeStep, kGravity);
     benchmark::ClobberMemory();
   }
-  state.counters["ns_per_particle"] = benchmark::Counter(static_cast<double>(n) * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_particle"] =
+      benchmark::Counter(static_cast<double>(n) * 1e-9,
+                         benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_RigidStep)->Arg(1000)->Arg(64000);
 
@@ -72,7 +85,9 @@ void BM_RigidTranslationOnly(benchmark::State& state) {
     for (std::size_t i = 0; i < n; ++i) p.velocity[i] += h * (p.inverseMass[i] * p.force[i] + kGravity);
     benchmark::ClobberMemory();
   }
-  state.counters["ns_per_particle"] = benchmark::Counter(static_cast<double>(n) * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_particle"] =
+      benchmark::Counter(static_cast<double>(n) * 1e-9,
+                         benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_RigidTranslationOnly)->Arg(1000)->Arg(64000);
 

@@ -4,6 +4,8 @@
 // precesses as Euler's equations solve; a rotation about a principal axis is exact; the steps
 // retrace under p -> -p, v -> -v; a constant torque on a sphere and a constant force give the
 // closed forms; the quaternion's norm without renormalisation; a range split changes no bit.
+#include "polycrack/integrate/rigid_rotation.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -14,7 +16,6 @@
 #include <vector>
 
 #include "polycrack/core/quaternion.hpp"
-#include "polycrack/integrate/rigid_rotation.hpp"
 
 namespace polycrack {
 namespace {
@@ -30,9 +31,12 @@ struct OneBody {
   OneBody(Vec3 principalInertia, Quaternion q, Vec3 bodyOmega) {
     inverseInertia = {1.0 / principalInertia.x, 1.0 / principalInertia.y, 1.0 / principalInertia.z};
     orientation = q;
-    momentum = rotationMomentumOf(q, {principalInertia.x * bodyOmega.x, principalInertia.y * bodyOmega.y, principalInertia.z * bodyOmega.z});
+    momentum = rotationMomentumOf(q, {principalInertia.x * bodyOmega.x, principalInertia.y * bodyOmega.y,
+                                      principalInertia.z * bodyOmega.z});
   }
-  RigidBodyArrays arrays() { return {&position, &velocity, &orientation, &momentum, &force, &torque, &inverseMass, &inverseInertia}; }
+  RigidBodyArrays arrays() {
+    return {&position, &velocity, &orientation, &momentum, &force, &torque, &inverseMass, &inverseInertia};
+  }
   double rotationalEnergy() const { return rotationalKineticEnergy(orientation, momentum, inverseInertia); }
   Vec3 angularMomentum() const { return worldAngularMomentum(orientation, momentum); }
   Vec3 bodyOmega() const {
@@ -69,7 +73,8 @@ FreeRotorErrors runAsymmetric(double dt, long steps) {
   for (long n = 1; n <= steps; ++n) {
     step(&b, dt);
     const double de = std::abs(b.rotationalEnergy() - e0) / e0;
-    (n <= steps / 2 ? err.energyFirstHalf : err.energySecondHalf) = std::max(n <= steps / 2 ? err.energyFirstHalf : err.energySecondHalf, de);
+    (n <= steps / 2 ? err.energyFirstHalf : err.energySecondHalf) =
+        std::max(n <= steps / 2 ? err.energyFirstHalf : err.energySecondHalf, de);
     err.momentum = std::max(err.momentum, length(b.angularMomentum() - l0) / length(l0));
   }
   return err;
@@ -81,9 +86,10 @@ FreeRotorErrors runAsymmetric(double dt, long steps) {
 TEST(RigidRotation, TorqueFreeAsymmetricBodyKeepsEnergyAndAngularMomentum) {
   const FreeRotorErrors coarse = runAsymmetric(0.01, 100000);
   const FreeRotorErrors fine = runAsymmetric(0.005, 200000);
-  std::printf("energy error dt=0.01: first half %.3e, second half %.3e; dt=0.005: %.3e, %.3e; |dL|/|L| %.3e, %.3e\n",
-              coarse.energyFirstHalf, coarse.energySecondHalf, fine.energyFirstHalf, fine.energySecondHalf,
-              coarse.momentum, fine.momentum);
+  std::printf(
+      "energy error dt=0.01: first half %.3e, second half %.3e; dt=0.005: %.3e, %.3e; |dL|/|L| %.3e, %.3e\n",
+      coarse.energyFirstHalf, coarse.energySecondHalf, fine.energyFirstHalf, fine.energySecondHalf,
+      coarse.momentum, fine.momentum);
   // Bounded, not growing: the method is the exact flow of a modified Hamiltonian H + O(dt^2)
   // (backward error analysis; Hairer, Lubich and Wanner, "Geometric Numerical Integration",
   // ch. IX), so the energy error oscillates and its maximum over the second half is that of
@@ -94,7 +100,8 @@ TEST(RigidRotation, TorqueFreeAsymmetricBodyKeepsEnergyAndAngularMomentum) {
   const double omegaDt = 1.5 * 0.01;
   EXPECT_LE(coarse.energyFirstHalf, omegaDt * omegaDt);
   // Second order: halving dt divides the error by 4 (3.6 to 4.4).
-  const double ratio = std::max(coarse.energyFirstHalf, coarse.energySecondHalf) / std::max(fine.energyFirstHalf, fine.energySecondHalf);
+  const double ratio = std::max(coarse.energyFirstHalf, coarse.energySecondHalf) /
+                       std::max(fine.energyFirstHalf, fine.energySecondHalf);
   EXPECT_GT(ratio, 3.6);
   EXPECT_LT(ratio, 4.4);
   // The world angular momentum is kept by every sub-rotation exactly (see rigid_rotation.hpp),
@@ -118,8 +125,10 @@ double symmetricTopError(double dt, long steps, double* omegaErrorOut) {
     step(&b, dt);
     const double t = n * dt;
     const Vec3 w = b.bodyOmega();
-    maxOmega = std::max(maxOmega, length(w - Vec3{wPerp * std::cos(omegaBody * t), wPerp * std::sin(omegaBody * t), w3}));
-    const Quaternion exact = quaternionFromAxisAngle(normalized(l), precession * t) * kTurned * quaternionFromAxisAngle({0, 0, 1}, -omegaBody * t);
+    maxOmega = std::max(
+        maxOmega, length(w - Vec3{wPerp * std::cos(omegaBody * t), wPerp * std::sin(omegaBody * t), w3}));
+    const Quaternion exact = quaternionFromAxisAngle(normalized(l), precession * t) * kTurned *
+                             quaternionFromAxisAngle({0, 0, 1}, -omegaBody * t);
     maxAngle = std::max(maxAngle, rotationAngleBetween(b.orientation, exact));
   }
   *omegaErrorOut = maxOmega;
@@ -131,8 +140,10 @@ TEST(RigidRotation, SymmetricTopPrecessesAsTheClosedForm) {
   double omegaCoarse = 0.0, omegaFine = 0.0;
   const double coarse = symmetricTopError(0.01, 10000, &omegaCoarse);
   const double fine = symmetricTopError(0.005, 20000, &omegaFine);
-  std::printf("symmetric top: orientation error %.3e rad (dt=0.01), %.3e rad (dt=0.005); body omega error %.3e, %.3e rad/s\n",
-              coarse, fine, omegaCoarse, omegaFine);
+  std::printf(
+      "symmetric top: orientation error %.3e rad (dt=0.01), %.3e rad (dt=0.005); body omega error %.3e, %.3e "
+      "rad/s\n",
+      coarse, fine, omegaCoarse, omegaFine);
   // The tolerance: the scheme is the exact flow of H + dt^2 H_2 with |H_2| of order omega^2 H / 12
   // (the double brackets of the Strang splitting), so each frequency is off by a relative
   // (omega dt)^2 / 12 at most and the phase by (omega dt)^2 omega T / 12; with omega the largest
@@ -151,9 +162,9 @@ TEST(RigidRotation, SymmetricTopPrecessesAsTheClosedForm) {
 // momentum has no component there), the one about the axis by omega dt exactly, so q(t) =
 // q0 rot(e_k, omega t) to rounding. The rounding of |p| and |q| random-walks the rotors' zeta by
 // about 20 operations times eps sqrt(n) at step n (eps = 2^-52), so the phase by about
-// 20 eps omega dt N^{3/2} over N steps (8.9e-12 rad for N = 10^4 steps of omega dt = 2e-3; measured 1e-14 for I = 1 and
-// 2, 1.8e-12 for I = 3, whose inverse is inexact). Two steps: dt = 1e-3 s (zeta = 5e-4, the
-// Taylor branch of cosAndSin) and dt = 0.05 s (zeta = 0.025 and 0.05, the library's sin and cos).
+// 20 eps omega dt N^{3/2} over N steps (8.9e-12 rad for N = 10^4 steps of omega dt = 2e-3; measured 1e-14 for
+// I = 1 and 2, 1.8e-12 for I = 3, whose inverse is inexact). Two steps: dt = 1e-3 s (zeta = 5e-4, the Taylor
+// branch of cosAndSin) and dt = 0.05 s (zeta = 0.025 and 0.05, the library's sin and cos).
 TEST(RigidRotation, RotationAboutAPrincipalAxisIsExact) {
   const double omega = 2.0;
   for (const auto& [dt, steps] : {std::pair{1e-3, 10000L}, std::pair{0.05, 400L}}) {
@@ -165,10 +176,11 @@ TEST(RigidRotation, RotationAboutAPrincipalAxisIsExact) {
       double maxAngle = 0.0;
       for (long n = 1; n <= steps; ++n) {
         step(&b, dt);
-        maxAngle = std::max(maxAngle, rotationAngleBetween(b.orientation, kTurned * quaternionFromAxisAngle(e, omega * n * dt)));
+        maxAngle = std::max(maxAngle, rotationAngleBetween(b.orientation, kTurned * quaternionFromAxisAngle(
+                                                                                        e, omega * n * dt)));
       }
-      std::printf("principal axis %d, dt %g s: orientation error %.3e rad after %g rad (tolerance %.1e)\n", axis + 1, dt, maxAngle,
-                  omega * dt * steps, tolerance);
+      std::printf("principal axis %d, dt %g s: orientation error %.3e rad after %g rad (tolerance %.1e)\n",
+                  axis + 1, dt, maxAngle, omega * dt * steps, tolerance);
       EXPECT_LE(maxAngle, tolerance);
       EXPECT_LE(length(b.bodyOmega() - omega * e), 1e-12 * omega);
     }
@@ -272,7 +284,8 @@ TEST(RigidRotation, QuaternionNormDriftWithoutRenormalisation) {
     step(&b, 0.01);
     maxNormalised = std::max(maxNormalised, std::abs(norm(b.orientation) - 1.0));
   }
-  std::printf("| |q| - 1 | over 10^5 steps: %.3e without renormalisation, %.3e with\n", maxDrift, maxNormalised);
+  std::printf("| |q| - 1 | over 10^5 steps: %.3e without renormalisation, %.3e with\n", maxDrift,
+              maxNormalised);
   EXPECT_LE(maxDrift, 1e-12);
   EXPECT_LE(maxNormalised, 4.5e-16);
 }
@@ -296,8 +309,10 @@ TEST(RigidRotation, RangeSplitChangesNoBit) {
   }
   auto x2 = x, v2 = v;
   auto q2 = q, p2 = p;
-  const RigidBodyArrays whole{x.data(), v.data(), q.data(), p.data(), f.data(), tau.data(), invM.data(), invI.data()};
-  const RigidBodyArrays split{x2.data(), v2.data(), q2.data(), p2.data(), f.data(), tau.data(), invM.data(), invI.data()};
+  const RigidBodyArrays whole{x.data(), v.data(),   q.data(),    p.data(),
+                              f.data(), tau.data(), invM.data(), invI.data()};
+  const RigidBodyArrays split{x2.data(), v2.data(),  q2.data(),   p2.data(),
+                              f.data(),  tau.data(), invM.data(), invI.data()};
   const Vec3 g{0, -9.81, 0};
   for (int s = 0; s < 100; ++s) {
     rigidHalfKickAndDrift(whole, 0, n, 1e-3, g);

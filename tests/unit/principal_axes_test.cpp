@@ -4,6 +4,8 @@
 // eigenvalues (the cube's and the regular tetrahedron's isotropic inertia, a square prism's), and
 // on the inertia of random convex polyhedra (geometry3d), which turned into their principal frame
 // have the diagonal tensor of the principal moments.
+#include "polycrack/core/principal_axes.hpp"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
@@ -11,7 +13,6 @@
 #include <cmath>
 
 #include "geometry3d_oracle.hpp"
-#include "polycrack/core/principal_axes.hpp"
 #include "polycrack/core/rng.hpp"
 #include "polycrack/geometry3d/convex_polyhedron.hpp"
 #include "polycrack/geometry3d/polyhedron_clip.hpp"
@@ -20,7 +21,8 @@ namespace polycrack {
 namespace {
 
 double maxAbsEntry(const SymmetricMatrix3& m) {
-  return std::max({std::abs(m.xx), std::abs(m.yy), std::abs(m.zz), std::abs(m.xy), std::abs(m.yz), std::abs(m.zx)});
+  return std::max(
+      {std::abs(m.xx), std::abs(m.yy), std::abs(m.zz), std::abs(m.xy), std::abs(m.yz), std::abs(m.zx)});
 }
 
 // A^T diag(m) A: the matrix put back together from its decomposition.
@@ -47,7 +49,8 @@ void expectDecomposes(const SymmetricMatrix3& m, const PrincipalAxes& d, double 
   EXPECT_LE(d.moments.y, d.moments.z);
   EXPECT_LE(maxAbsEntry(reassembled(d) - m), relative * scale);
   const SymmetricMatrix3 diagonal = rotated(d.axes, m);
-  EXPECT_LE(maxAbsEntry(diagonal - SymmetricMatrix3{d.moments.x, d.moments.y, d.moments.z, 0, 0, 0}), relative * scale);
+  EXPECT_LE(maxAbsEntry(diagonal - SymmetricMatrix3{d.moments.x, d.moments.y, d.moments.z, 0, 0, 0}),
+            relative * scale);
 }
 
 // Eigen's eigenvalues (increasing) and eigenvectors (columns) of m.
@@ -104,7 +107,8 @@ TEST(PrincipalAxes, WideRangeOfMoments) {
   for (int trial = 0; trial < 500; ++trial) {
     // Moments from 1e-9 to 1 (a thin needle, a flat plate): the small ones to 1e-14 of the
     // largest, as a backward-stable method gives.
-    const SymmetricMatrix3 diagonal{std::pow(10.0, rng.uniform(-9, 0)), std::pow(10.0, rng.uniform(-9, 0)), 1.0, 0, 0, 0};
+    const SymmetricMatrix3 diagonal{
+        std::pow(10.0, rng.uniform(-9, 0)), std::pow(10.0, rng.uniform(-9, 0)), 1.0, 0, 0, 0};
     const SymmetricMatrix3 m = rotated(test3d::randomRotation(rng), diagonal);
     const PrincipalAxes d = principalAxes(m);
     expectDecomposes(m, d, kRelative);
@@ -117,7 +121,8 @@ TEST(PrincipalAxes, WideRangeOfMoments) {
 ConvexPolyhedron regularTetrahedron() {
   ConvexPolyhedron p = makeBox({-1, -1, -1}, {1, 1, 1});
   const Vec3 d[4] = {{-1, -1, -1}, {-1, 1, 1}, {1, -1, 1}, {1, 1, -1}};
-  for (int k = 0; k < 4; ++k) cutByPlane(&p, normalized(d[k]), 1.0 / std::sqrt(3.0), static_cast<std::uint16_t>(6 + k));
+  for (int k = 0; k < 4; ++k)
+    cutByPlane(&p, normalized(d[k]), 1.0 / std::sqrt(3.0), static_cast<std::uint16_t>(6 + k));
   return p;
 }
 
@@ -130,7 +135,8 @@ TEST(PrincipalAxes, RepeatedMoments) {
   const double cubeMoment = 8.0 * 4.0 / 6.0, tetrahedronMoment = 8.0 / 3.0 * 8.0 / 20.0;
   for (int trial = 0; trial < 200; ++trial) {
     const Matrix3 r = test3d::randomRotation(rng);
-    for (const auto& [tensor, moment] : {std::pair{cube, cubeMoment}, std::pair{tetrahedron, tetrahedronMoment}}) {
+    for (const auto& [tensor, moment] :
+         {std::pair{cube, cubeMoment}, std::pair{tetrahedron, tetrahedronMoment}}) {
       const SymmetricMatrix3 m = rotated(r, tensor);
       const PrincipalAxes d = principalAxes(m);
       expectDecomposes(m, d, kRelative);
@@ -140,7 +146,8 @@ TEST(PrincipalAxes, RepeatedMoments) {
     }
     // Two equal moments (a square prism a x a x b: I_1 = I_2 != I_3, or I_1 != I_2 = I_3), and
     // two nearly equal (1e-13 apart).
-    const double equalPairs[4][3] = {{1.0, 1.0, 2.5}, {0.3, 2.0, 2.0}, {1.0, 1.0 + 1e-13, 3.0}, {2.0, 5.0, 5.0 * (1 + 1e-13)}};
+    const double equalPairs[4][3] = {
+        {1.0, 1.0, 2.5}, {0.3, 2.0, 2.0}, {1.0, 1.0 + 1e-13, 3.0}, {2.0, 5.0, 5.0 * (1 + 1e-13)}};
     for (const auto& e : equalPairs) {
       const SymmetricMatrix3 m = rotated(r, SymmetricMatrix3{e[0], e[1], e[2], 0, 0, 0});
       const PrincipalAxes d = principalAxes(m);
@@ -149,7 +156,8 @@ TEST(PrincipalAxes, RepeatedMoments) {
     }
   }
   // A diagonal matrix, a zero matrix and an indefinite one decompose too.
-  for (const SymmetricMatrix3& m : {SymmetricMatrix3{3, 1, 2, 0, 0, 0}, SymmetricMatrix3{}, SymmetricMatrix3{0, 0, 0, 1, -2, 0.5}}) {
+  for (const SymmetricMatrix3& m :
+       {SymmetricMatrix3{3, 1, 2, 0, 0, 0}, SymmetricMatrix3{}, SymmetricMatrix3{0, 0, 0, 1, -2, 0.5}}) {
     const PrincipalAxes d = principalAxes(m);
     expectDecomposes(m, d, kRelative);
     expectMomentsMatchEigen(m, d, kRelative);
@@ -159,7 +167,8 @@ TEST(PrincipalAxes, RepeatedMoments) {
 TEST(PrincipalAxes, RandomPolyhedraTurnedIntoTheirPrincipalFrame) {
   Rng rng(34);
   for (int trial = 0; trial < 500; ++trial) {
-    const ConvexPolyhedron world = test3d::randomPolyhedron(rng, {rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)}, rng.uniform(0.01, 2.0));
+    const ConvexPolyhedron world = test3d::randomPolyhedron(
+        rng, {rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)}, rng.uniform(0.01, 2.0));
     Vec3 centroid;
     const PolyhedronShape shape = makePolyhedronShape(world, &centroid);
     const PrincipalAxes d = principalAxes(shape.inertia);

@@ -1,11 +1,12 @@
 // Quaternions (core/quaternion.hpp): the rotation of a vector, the matrix and the Hamilton product
 // against Rodrigues' formula (Matrix3::fromAxisAngle) and matrix products, the conjugate as the
 // inverse, and the quaternion of a matrix through all four of Shepperd's branches.
+#include "polycrack/core/quaternion.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "polycrack/core/quaternion.hpp"
 #include "polycrack/core/rng.hpp"
 
 namespace polycrack {
@@ -18,7 +19,9 @@ Vec3 randomUnit(Rng& rng) {
   }
 }
 
-Quaternion randomUnitQuaternion(Rng& rng) { return quaternionFromAxisAngle(randomUnit(rng), rng.uniform(-M_PI, M_PI)); }
+Quaternion randomUnitQuaternion(Rng& rng) {
+  return quaternionFromAxisAngle(randomUnit(rng), rng.uniform(-M_PI, M_PI));
+}
 
 void expectVecNear(Vec3 a, Vec3 b, double tolerance) {
   EXPECT_NEAR(a.x, b.x, tolerance);

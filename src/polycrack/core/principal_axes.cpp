@@ -23,7 +23,8 @@ PrincipalAxes principalAxes(const SymmetricMatrix3& m) {
       // scale (where the diagonal entries are 0), is set to zero: its rotation would change the
       // eigenvalues by less than their rounding.
       const double g = 100.0 * std::abs(apq);
-      if ((sweep >= 3 && std::abs(a[p][p]) + g == std::abs(a[p][p]) && std::abs(a[q][q]) + g == std::abs(a[q][q])) ||
+      if ((sweep >= 3 && std::abs(a[p][p]) + g == std::abs(a[p][p]) &&
+           std::abs(a[q][q]) + g == std::abs(a[q][q])) ||
           std::abs(apq) <= eps * eps * scale) {
         a[p][q] = a[q][p] = 0.0;
         continue;

@@ -2,7 +2,8 @@
 
 namespace polycrack {
 
-void rigidHalfKickAndDrift(const RigidBodyArrays& bodies, std::size_t first, std::size_t last, double dt_s, Vec3 gravity) {
+void rigidHalfKickAndDrift(const RigidBodyArrays& bodies, std::size_t first, std::size_t last, double dt_s,
+                           Vec3 gravity) {
   const double h = 0.5 * dt_s;
   for (std::size_t i = first; i < last; ++i) {
     kickRigidParticle(bodies, i, h, gravity);
@@ -10,7 +11,8 @@ void rigidHalfKickAndDrift(const RigidBodyArrays& bodies, std::size_t first, std
   }
 }
 
-void rigidHalfKick(const RigidBodyArrays& bodies, std::size_t first, std::size_t last, double dt_s, Vec3 gravity) {
+void rigidHalfKick(const RigidBodyArrays& bodies, std::size_t first, std::size_t last, double dt_s,
+                   Vec3 gravity) {
   const double h = 0.5 * dt_s;
   for (std::size_t i = first; i < last; ++i) kickRigidParticle(bodies, i, h, gravity);
 }
