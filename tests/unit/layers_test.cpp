@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <regex>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
@@ -29,13 +29,40 @@ struct LayerMap {
 
 std::vector<std::string> backticked(const std::string& cell) {
   std::vector<std::string> names;
-  static const std::regex word("`([^`]+)`");
-  for (auto it = std::sregex_iterator(cell.begin(), cell.end(), word); it != std::sregex_iterator(); ++it) {
-    std::string name = (*it)[1];
+  std::size_t open = cell.find('`');
+  while (open != std::string::npos) {
+    const std::size_t close = cell.find('`', open + 1);
+    if (close == std::string::npos) break;
+    std::string name = cell.substr(open + 1, close - open - 1);
     if (!name.empty() && name.back() == '/') name.pop_back();
-    names.push_back(name);
+    if (!name.empty()) names.push_back(name);
+    open = cell.find('`', close + 1);
   }
   return names;
+}
+
+// The quoted path of an `#include "..."` line (spaces allowed around '#'), or nothing for any
+// other line (angle-bracket includes among them).
+std::optional<std::string> quotedInclude(const std::string& line) {
+  std::size_t at = line.find_first_not_of(" \t");
+  if (at == std::string::npos || line[at] != '#') return std::nullopt;
+  at = line.find_first_not_of(" \t", at + 1);
+  const std::string keyword = "include";
+  if (at == std::string::npos || line.compare(at, keyword.size(), keyword) != 0) return std::nullopt;
+  at = line.find_first_not_of(" \t", at + keyword.size());
+  if (at == std::string::npos || line[at] != '"') return std::nullopt;
+  const std::size_t close = line.find('"', at + 1);
+  if (close == std::string::npos) return std::nullopt;
+  return line.substr(at + 1, close - at - 1);
+}
+
+// The folder of "polycrack/<folder>/<file>", or nothing when the path has another form.
+std::optional<std::string> polycrackFolder(const std::string& path) {
+  const std::string root = "polycrack/";
+  if (path.compare(0, root.size(), root) != 0) return std::nullopt;
+  const std::size_t slash = path.find('/', root.size());
+  if (slash == std::string::npos || slash == root.size() || slash + 1 == path.size()) return std::nullopt;
+  return path.substr(root.size(), slash - root.size());
 }
 
 std::vector<std::string> cells(const std::string& row) {
@@ -108,20 +135,18 @@ std::vector<std::string> includeProblems(const LayerMap& map, const std::string&
   std::vector<std::string> problems;
   bool cycle = false;
   const std::set<std::string> allowed = reachable(map, folder, &cycle);
-  static const std::regex include(R"(^\s*#\s*include\s*"([^"]*)\")");
-  static const std::regex ours(R"(^polycrack/([^/]+)/.+)");
   std::string line;
   for (int number = 1; std::getline(source, line); ++number) {
-    std::smatch m;
-    if (!std::regex_search(line, m, include)) continue;
-    const std::string path = m[1];
+    const std::optional<std::string> included = quotedInclude(line);
+    if (!included) continue;
+    const std::string& path = *included;
     const std::string at = name + ":" + std::to_string(number) + ": ";
-    std::smatch p;
-    if (!std::regex_match(path, p, ours)) {
+    const std::optional<std::string> folderOfPath = polycrackFolder(path);
+    if (!folderOfPath) {
       problems.push_back(at + "\"" + path + "\" is not of the form \"polycrack/<folder>/...\"");
       continue;
     }
-    const std::string target = p[1];
+    const std::string& target = *folderOfPath;
     if (target == folder || allowed.count(target) > 0) continue;
     std::string below;
     for (const std::string& b : allowed) below += (below.empty() ? "" : ", ") + b;
