@@ -43,14 +43,6 @@ struct CellPair {
   SeparatingPlane restPlane;    // found for (a, restB)
 };
 
-ConvexPolyhedron moved(const ConvexPolyhedron& p, Vec3 shift) {
-  ConvexPolyhedron out = p;
-  for (int i = 0; i < p.vertexCount; ++i) out.vertices[static_cast<std::size_t>(i)] += shift;
-  for (int f = 0; f < p.faceCount; ++f) out.faces[static_cast<std::size_t>(f)].offset += dot(p.faces[static_cast<std::size_t>(f)].normal, shift);
-  out.centre += shift;
-  return out;
-}
-
 const std::vector<CellPair>& cellPairs() {
   static const std::vector<CellPair> pairs = [] {
     constexpr int n = 7;
@@ -87,10 +79,10 @@ const std::vector<CellPair>& cellPairs() {
         for (int it = 0; it < 50; ++it) {
           const double mid = 0.5 * (lo + hi);
           PolyhedronOverlap o;
-          const double v = intersectPolyhedra(pair.a, moved(cells[j], mid * towards), &o) ? o.volume : 0.0;
+          const double v = intersectPolyhedra(pair.a, translated(cells[j], mid * towards), &o) ? o.volume : 0.0;
           (v < target ? lo : hi) = mid;
         }
-        pair.b = moved(cells[j], hi * towards);
+        pair.b = translated(cells[j], hi * towards);
         out.push_back(pair);
       }
     }

@@ -60,14 +60,6 @@ struct PressedPair {
   ConvexPolyhedron a, b, restB;
 };
 
-ConvexPolyhedron moved(const ConvexPolyhedron& p, Vec3 shift) {
-  ConvexPolyhedron out = p;
-  for (int i = 0; i < p.vertexCount; ++i) out.vertices[static_cast<std::size_t>(i)] += shift;
-  for (int f = 0; f < p.faceCount; ++f) out.faces[static_cast<std::size_t>(f)].offset += dot(p.faces[static_cast<std::size_t>(f)].normal, shift);
-  out.centre += shift;
-  return out;
-}
-
 const std::vector<PressedPair>& pressedPairs() {
   static const std::vector<PressedPair> pairs = [] {
     SpecimenParameters p;
@@ -88,10 +80,10 @@ const std::vector<PressedPair>& pressedPairs() {
       for (int it = 0; it < 50; ++it) {
         const double mid = 0.5 * (lo + hi);
         PolyhedronOverlap o;
-        const double v = intersectPolyhedra(pair.a, moved(pair.restB, mid * towards), &o) ? o.volume : 0.0;
+        const double v = intersectPolyhedra(pair.a, translated(pair.restB, mid * towards), &o) ? o.volume : 0.0;
         (v < target ? lo : hi) = mid;
       }
-      pair.b = moved(pair.restB, hi * towards);
+      pair.b = translated(pair.restB, hi * towards);
       out.push_back(pair);
     }
     return out;

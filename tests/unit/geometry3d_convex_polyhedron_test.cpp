@@ -131,6 +131,28 @@ TEST(PolyhedronMass, MovedAndTurnedCopies) {
   }
 }
 
+// A translated copy is the same solid moved: valid, with the volume and inertia unchanged (to
+// rounding, 1e-14 relative), the centroid and bounding centre moved by the shift, and every
+// vertex on its faces' moved planes.
+TEST(PolyhedronMass, TranslatedCopies) {
+  Rng rng(11);
+  const ConvexPolyhedron shapes[3] = {makeBox({0, 0, 0}, {0.3, 1.7, 0.9}), regularTetrahedron(), regularOctahedron()};
+  for (const ConvexPolyhedron& p : shapes) {
+    const PolyhedronMassProperties reference = massProperties(p);
+    for (int trial = 0; trial < 20; ++trial) {
+      const Vec3 shift{rng.uniform(-10, 10), rng.uniform(-10, 10), rng.uniform(-10, 10)};
+      const ConvexPolyhedron moved = translated(p, shift);
+      ASSERT_TRUE(isValidConvexPolyhedron(moved, 1e-13));
+      const PolyhedronMassProperties m = massProperties(moved);
+      EXPECT_NEAR(m.volume, reference.volume, 1e-14 * reference.volume);
+      expectVecNear(m.centroid, reference.centroid + shift, 1e-14 * 10);
+      expectTensorNear(m.inertia, reference.inertia, 1e-13 * reference.inertia.trace());
+      expectVecNear(moved.centre, p.centre + shift, 1e-14 * 10);
+      EXPECT_EQ(moved.boundingRadius, p.boundingRadius);
+    }
+  }
+}
+
 // Random hulls and Voronoi-like cells at specimen scale (radius 0.5..2 mm, anywhere in a 10 cm
 // cube): volume and centroid against CGAL's PMP::volume / PMP::centroid of the triangulated
 // mesh (relative to the cell's nominal centre), the inertia tensor against the sum over CGAL's Delaunay tetrahedralisation of the

@@ -149,6 +149,20 @@ void updateBoundingSphere(PolyhedronBuffer<F>* p) {
   p->boundingRadius = boundingRadius(*p, p->centre);
 }
 
+// The polyhedron moved by `shift` [m]: vertices and the bounding sphere's centre x + s, the
+// planes n . x = d + n . s (normals, loops and bounding radius unchanged).
+template <int F>
+PolyhedronBuffer<F> translated(const PolyhedronBuffer<F>& p, Vec3 shift) {
+  PolyhedronBuffer<F> out = p;
+  for (int i = 0; i < p.vertexCount; ++i) out.vertices[static_cast<std::size_t>(i)] += shift;
+  for (int f = 0; f < p.faceCount; ++f) {
+    PolyhedronFace& face = out.faces[static_cast<std::size_t>(f)];
+    face.offset += dot(face.normal, shift);
+  }
+  out.centre += shift;
+  return out;
+}
+
 // Checks the representation (costly; for tests and debug validation): every loop has >= 3
 // corners and lies in its plane within `tolerance` [m], every normal is a unit vector, every
 // vertex lies inside every face plane within `tolerance`, and every directed edge (u, v) of a
