@@ -54,7 +54,7 @@ void visitSystemState(Archive& a, S& s) {
   a.array("force", s.force, n);
   a.array("torque", s.torque, n);
   // bodies
-  a.each("bodies", s.bodies, [n](auto& a, auto& w) {
+  a.each("bodies", s.bodies, [=](auto& a, auto& w) {
     a.nested("polygon", w.polygon, [](auto& a, auto& p) { visitPolygon(a, p, "a body polygon has too many vertices"); });
     a.value("velocity", w.velocity);
     a.value("friction", w.friction);
@@ -93,7 +93,7 @@ void visitSystemState(Archive& a, S& s) {
   a.array("bond force", s.bonds.forceOnFirst, bonds);
   a.array("bond torque first", s.bonds.torqueFirst, bonds);
   a.array("bond torque second", s.bonds.torqueSecond, bonds);
-  a.records("breaks", s.breaks, 4 + 8 * 7, Archive::kAnyCount, "", [bonds](auto& a, auto& b) {
+  a.records("breaks", s.breaks, 4 + 8 * 7, Archive::kAnyCount, "", [=](auto& a, auto& b) {
     a.value("bond", b.bond);
     if constexpr (Archive::kLoading) {
       if (b.bond >= bonds) a.fail("a break record names a bond out of range");
