@@ -23,16 +23,16 @@ constexpr std::uint32_t kTestTag = sectionTag("TEST");
 // Fields are empty or have one entry per particle.
 template <class Archive, class Fields>
 void visitFields(Archive& a, Fields& f, std::size_t particles) {
-  a.array("stress xx", f.stressXx);
+  a.array("RVE stress xx", f.stressXx);
   const std::size_t n = f.stressXx.size();
   if constexpr (Archive::kLoading) {
     if (n != 0 && n != particles) a.fail("RVE fields: wrong particle count");
   }
-  a.array("RVE stress", f.stressYy, n);
-  a.array("RVE stress", f.stressXy, n);
-  a.array("RVE strain", f.strainXx, n);
-  a.array("RVE strain", f.strainYy, n);
-  a.array("RVE strain", f.strainXy, n);
+  a.array("RVE stress yy", f.stressYy, n);
+  a.array("RVE stress xy", f.stressXy, n);
+  a.array("RVE strain xx", f.strainXx, n);
+  a.array("RVE strain yy", f.strainYy, n);
+  a.array("RVE strain xy", f.strainXy, n);
   a.array("RVE set area", f.setArea, n);
   a.array("RVE status", f.status, n);
 }
