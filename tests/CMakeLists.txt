@@ -64,6 +64,8 @@ if(POLYCRACK_WITH_PYTHON)
     ENVIRONMENT "PYTHONPATH=${POLYCRACK_PYTHON_BUILD_DIR};POLYCRACK_BIN=$<TARGET_FILE:polycrack_app>;POLYCRACK_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endif()
 
-# Eigen 3 (Debian's libeigen3-dev, header-only) is the principal axes' oracle only.
+# Eigen 3 (Debian's libeigen3-dev, header-only) is an oracle only: of the principal axes and of the
+# 3D time step's bound (the largest eigenvalue of the assembled stiffness).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 target_link_libraries(unit_principal_axes_test PRIVATE Eigen3::Eigen)
+target_link_libraries(physics_time_step_bound3d_test PRIVATE Eigen3::Eigen)
