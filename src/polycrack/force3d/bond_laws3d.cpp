@@ -197,8 +197,10 @@ void evaluateBond3D(const BondRest3D& b, double damping, const BondEnd3D& i, con
 bool bondReachesBreakRule3D(const BondDeformation3D& g, double strainLimit, double rotationLimit,
                             double twistLimit) {
   const double tension = g.normalStrain > 0.0 ? g.normalStrain / strainLimit : 0.0;
-  const double rotation =
-      std::max(std::hypot(g.bendingI[0], g.bendingI[1]), std::hypot(g.bendingJ[0], g.bendingJ[1]));
+  // |th| as sqrt(y^2 + z^2), not std::hypot: rotations are far from overflow, and hypot is slow
+  const double rotationI = std::sqrt(g.bendingI[0] * g.bendingI[0] + g.bendingI[1] * g.bendingI[1]);
+  const double rotationJ = std::sqrt(g.bendingJ[0] * g.bendingJ[0] + g.bendingJ[1] * g.bendingJ[1]);
+  const double rotation = std::max(rotationI, rotationJ);
   return tension * tension + rotation / rotationLimit + std::abs(g.twist) / twistLimit >= 1.0;
 }
 
