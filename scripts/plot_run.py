@@ -24,8 +24,15 @@ strain_long, strain_lat, strain_ratio, optional strain_ratio_rve) and RUN_DIR/br
                          all faces at the end, with their axial mean (docs/cracks.md)
   crack_length_load.png  the total reference length of the faces broken up to each series row against
                          the row's load [kN] and against load / peak load
+  ae_events_map.png      the acoustic-emission events (events.csv, docs/emission.md) at their
+                         locations over the crack faces at the end, coloured by time, sized by magnitude
+  ae_load.png            the load, the cumulative events (ae_events) and the b-value (b_value) against
+                         the moving body's travel, the peak marked
+  magnitude_frequency.png  the events' magnitude-frequency distribution, cumulative and per bin of 0.1,
+                         with the completeness magnitude and Aki's b (the maximum-curvature method)
 
-The crack pictures need RUN_DIR/crack_faces.csv; a run without crack faces (or a run directory
+The AE pictures need RUN_DIR/events.csv and the series channels ae_events and b_value; a run without
+them skips them with a note on stderr. The crack pictures need RUN_DIR/crack_faces.csv; a run without crack faces (or a run directory
 from before issue 19) skips them with a note on stderr and still ends with status 0.
 
 Runs with Debian's /usr/bin/python3 (matplotlib, numpy). Each PNG is written to a temporary name
@@ -46,6 +53,9 @@ TEST_TITLES = {"compression": "compression", "brazilian": "Brazilian splitting",
                "tension": "direct tension", "biaxial": "biaxial compression"}
 BREAKS_COLUMNS = ["time_s", "x_m", "y_m", "angle_rad", "load_N"]
 FACE_COLUMNS = ["crack", "x0_m", "y0_m", "x1_m", "y1_m", "length_m", "opening_m", "birth_time_s"]
+EVENT_COLUMNS = ["id", "time_s", "x_m", "y_m", "breaks", "energy_J", "moment_Nm", "magnitude", "source_type",
+                 "load_N"]
+MAGNITUDE_BIN = 0.1  # dM of the b-value (analysis/emission.hpp kMagnitudeBin)
 ROSE_BIN_DEG = 7.5  # width of a rose diagram's sectors [deg]
 LAB_RATIO_BAND = (0.15, 0.22)  # lateral/longitudinal strain ratio of normal concrete (docs/model.md 8)
 
@@ -54,8 +64,9 @@ class InputError(Exception):
     pass
 
 
-def read_table(path, required):
-    """Columns of a numeric CSV as {name: numpy array}; InputError names the file and the problem."""
+def read_table(path, required, text=()):
+    """Columns of a CSV as {name: numpy array}, numbers but for the `text` columns (arrays of words);
+    InputError names the file and the problem."""
     if not os.path.isfile(path):
         raise InputError(f"{path}: missing")
     try:
@@ -73,7 +84,10 @@ def read_table(path, required):
     values = {}
     for c, name in enumerate(header):
         try:
-            values[name] = np.array([float(row[c]) for row in data], dtype=float)
+            if name in text:
+                values[name] = np.array([row[c] for row in data], dtype=object)
+            else:
+                values[name] = np.array([float(row[c]) for row in data], dtype=float)
         except (ValueError, IndexError):
             raise InputError(f"{path}: column {name}: not a number in every row")
     return values
@@ -478,6 +492,111 @@ def plot_crack_length_load(plt, faces, series, peak, peak_load, path):
     plt.close(figure)
 
 
+def read_events(run_dir):
+    """events.csv as columns (source_type as an array of words), or None with a note on stderr."""
+    path = os.path.join(run_dir, "events.csv")
+    if not os.path.isfile(path):
+        print(f"plot_run.py: note: {path} missing, the acoustic-emission pictures are skipped", file=sys.stderr)
+        return None
+    return read_table(path, EVENT_COLUMNS, text=("source_type",))
+
+
+def aki_b(magnitudes):
+    """(b, M_c, N): Aki's b with Utsu's correction above the maximum-curvature M_c (docs/emission.md)."""
+    finite = magnitudes[np.isfinite(magnitudes)]
+    if finite.size < 2:
+        return float("nan"), float("nan"), 0
+    bins = np.rint(finite / MAGNITUDE_BIN).astype(int)
+    values, counts = np.unique(bins, return_counts=True)
+    complete = values[int(np.argmax(counts))]
+    above = bins[bins >= complete] * MAGNITUDE_BIN
+    completeness = complete * MAGNITUDE_BIN
+    if above.size < 2:
+        return float("nan"), completeness, int(above.size)
+    return float(np.log10(np.e) / (above.mean() - (completeness - MAGNITUDE_BIN / 2))), completeness, int(above.size)
+
+
+def plot_ae_map(plt, events, faces, path):
+    from matplotlib.collections import LineCollection
+    figure, axes = plt.subplots(figsize=(6.5, 5.5))
+    if faces is not None and faces["x0_m"].size:
+        segments = np.stack([np.column_stack([faces["x0_m"], faces["y0_m"]]),
+                             np.column_stack([faces["x1_m"], faces["y1_m"]])], axis=1) * 1e3
+        axes.add_collection(LineCollection(segments, colors="0.55", linewidth=0.8, zorder=1))
+    magnitude = events["magnitude"]
+    finite = magnitude[np.isfinite(magnitude)]
+    low = float(finite.min()) if finite.size else 0.0
+    size = 6.0 + 40.0 * (np.where(np.isfinite(magnitude), magnitude, low) - low) / max(float(np.ptp(finite)) if finite.size else 1.0, 1e-9)
+    points = axes.scatter(events["x_m"] * 1e3, events["y_m"] * 1e3, c=events["time_s"] * 1e3, s=size, cmap="viridis",
+                          edgecolors="none", alpha=0.85, zorder=2)
+    figure.colorbar(points, ax=axes).set_label("time of the event [ms]")
+    axes.set_aspect("equal")
+    axes.autoscale()
+    axes.set_xlabel("x [mm]")
+    axes.set_ylabel("y [mm] (loading axis)")
+    kinds = {kind: int(np.sum(events["source_type"] == kind)) for kind in ("tensile", "mixed", "shear")}
+    axes.set_title(f"{events['id'].size} AE events over the crack faces at the end (size: magnitude)\n"
+                   f"tensile {kinds['tensile']}, mixed {kinds['mixed']}, shear {kinds['shear']}", fontsize=10)
+    figure.tight_layout()
+    save(figure, path)
+    plt.close(figure)
+
+
+def plot_ae_load(plt, series, peak, path):
+    travel = series["displacement_m"] * 1e3
+    load = series["load_N"] / 1e3
+    figure, (top, bottom) = plt.subplots(2, 1, figsize=(6.5, 6.5), sharex=True)
+    top.plot(travel, load, color="tab:blue", lw=1.5, label="load")
+    top.plot([travel[peak]], [load[peak]], "o", color="tab:red", label=f"peak {load[peak]:.3g} kN")
+    top.set_ylabel("load [kN]")
+    events_axes = top.twinx()
+    events_axes.plot(travel, series["ae_events"], color="tab:orange", lw=1.5, label="AE events (cumulative)")
+    events_axes.set_ylabel("AE events (cumulative)")
+    handles = top.get_legend_handles_labels()[0] + events_axes.get_legend_handles_labels()[0]
+    top.legend(handles, [h.get_label() for h in handles], loc="upper left", fontsize=8)
+    top.grid(True, alpha=0.3)
+    top.set_title("Acoustic emission against the loading")
+    bottom.plot(travel, series["b_value"], color="tab:green", lw=1.5)
+    if not np.any(np.isfinite(series["b_value"])):
+        bottom.text(0.5, 0.5, "no b-value: fewer closed events than emission.b_window", transform=bottom.transAxes,
+                    ha="center", va="center", color="0.4")
+    bottom.axvline(travel[peak], color="tab:red", lw=0.8, ls="--", label="peak")
+    bottom.set_xlabel("travel of the moving body [mm]")
+    bottom.set_ylabel("b-value (last closed events)")
+    bottom.grid(True, alpha=0.3)
+    bottom.legend(loc="best", fontsize=8)
+    figure.tight_layout()
+    save(figure, path)
+    plt.close(figure)
+
+
+def plot_magnitude_frequency(plt, events, path):
+    magnitude = events["magnitude"]
+    finite = np.sort(magnitude[np.isfinite(magnitude)])
+    figure, axes = plt.subplots(figsize=(6, 4.5))
+    if finite.size:
+        bins = np.rint(finite / MAGNITUDE_BIN).astype(int)
+        values, counts = np.unique(bins, return_counts=True)
+        centres = values * MAGNITUDE_BIN
+        cumulative = np.cumsum(counts[::-1])[::-1]
+        axes.semilogy(centres, cumulative, "o", color="tab:blue", ms=4, label="N(>= M)")
+        axes.semilogy(centres, counts, "s", color="tab:gray", ms=3, label="per bin of 0.1")
+        b, completeness, count = aki_b(finite)
+        if np.isfinite(b):
+            line = np.linspace(completeness, centres.max(), 20)
+            axes.semilogy(line, count * 10.0 ** (-b * (line - completeness)), color="tab:red",
+                          label=f"Aki b = {b:.2f} +- {b / np.sqrt(count):.2f} (M_c = {completeness:.1f}, N = {count})")
+            axes.axvline(completeness, color="tab:red", lw=0.6, ls=":")
+    axes.set_xlabel("magnitude M_w")
+    axes.set_ylabel("number of events")
+    axes.set_title(f"Magnitude-frequency distribution ({finite.size} events)")
+    axes.grid(True, which="both", alpha=0.3)
+    axes.legend(loc="best", fontsize=8)
+    figure.tight_layout()
+    save(figure, path)
+    plt.close(figure)
+
+
 def main(argv):
     if len(argv) != 2 or argv[1] in ("-h", "--help"):
         print("usage: plot_run.py RUN_DIR", file=sys.stderr)
@@ -532,6 +651,15 @@ def main(argv):
         plot_crack_opening(plt, faces, run_dir, os.path.join(pictures, "crack_opening.png"))
         plot_crack_rose(plt, faces, series, peak, os.path.join(pictures, "crack_rose.png"))
         plot_crack_length_load(plt, faces, series, peak, peak_load, os.path.join(pictures, "crack_length_load.png"))
+    try:
+        events = read_events(run_dir)
+    except InputError as error:
+        print(f"plot_run.py: {error}", file=sys.stderr)
+        return 2
+    if events is not None and "ae_events" in series and "b_value" in series:
+        plot_ae_map(plt, events, faces, os.path.join(pictures, "ae_events_map.png"))
+        plot_ae_load(plt, series, peak, os.path.join(pictures, "ae_load.png"))
+        plot_magnitude_frequency(plt, events, os.path.join(pictures, "magnitude_frequency.png"))
     return 0
 
 

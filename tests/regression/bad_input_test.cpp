@@ -103,6 +103,11 @@ const BadInput kCases[] = {
     {"ParticleLargerThanSpecimen", "[specimen]\nwidth = 0.05\nheight = 0.05\nparticle_size = 0.06\n", {}, "specimen.particle_size = 0.06 m: must be <= 0.05 m, the smaller side of the specimen"},
     {"NoParticleInsideSliver", "[specimen]\nparticle_size = 0.01\noutline = [[0,0],[0.1,0.1],[0.0999,0.1]]\n", {}, "leaves no lattice point inside the outline"},
     {"RveLargerThanSpecimen", "[analysis]\nrve_radius = 0.06\n", {}, "analysis.rve_radius = 0.06 m: must be < 0.05 m"},
+    // the acoustic-emission clustering (docs/emission.md)
+    {"ZeroClusterDistance", "[emission]\ncluster_distance = 0\n", {}, "emission.cluster_distance = 0 particle sizes: must be > 0"},
+    {"CrackFasterThanShearWave", "[emission]\ncrack_speed_fraction = 1.5\n", {}, "emission.crack_speed_fraction = 1.5: must be <= 1"},
+    {"NegativeShearWaveSpeed", "[emission]\nshear_wave_speed = -1.0\n", {}, "emission.shear_wave_speed = -1.0 m/s: must be >= 0"},
+    {"TinyBWindow", "[emission]\nb_window = 5\n", {}, "emission.b_window = 5 events: must be >= 10"},
     // files
     {"EmptyFile", "", {}, "bad.toml: the file has no settings"},
     {"OnlyComments", "# nothing here\n\n", {}, "the file has no settings"},

@@ -94,7 +94,7 @@ TEST_P(BodiesInOutputs, FramesAndPicturesHoldEveryBody) {
   expectBodiesFile(dir / "vtk" / "bodies_initial.vtp", test.system().bodies);
   for (int row = 0; row < 4; ++row) ASSERT_TRUE(test.advance());
   const System& s = test.system();
-  visuals.writeFrame(s, s.time, "");
+  visuals.writeFrame(s, test.emission(), s.time, "");
   char name[64];
   std::snprintf(name, sizeof name, "bodies_%09lld.vtp", static_cast<long long>(s.stepCount));
   expectBodiesFile(dir / "vtk" / name, s.bodies);

@@ -1,5 +1,5 @@
 // Interrupt and resume, end to end (issue 7): a run stopped by SIGINT, SIGTERM or SIGKILL and
-// continued with `polycrack resume DIR` writes the same series.csv, breaks.csv, vtk/run.pvd and
+// continued with `polycrack resume DIR` writes the same series.csv, breaks.csv, events.csv, vtk/run.pvd and
 // summary numbers (wall time aside) as the same run uninterrupted, bit for bit; a damaged
 // checkpoint is refused with status 2 and one line.
 #include <gtest/gtest.h>
@@ -99,7 +99,7 @@ class Interrupt : public ::testing::Test {
   // the summary number for number except the wall-time and memory figures.
   void expectSameAsReference(const std::string& dir) {
     const fs::path a = work_ / "reference", b = work_ / dir;
-    for (const char* file : {"series.csv", "breaks.csv", "vtk/run.pvd", "config.toml"}) {
+    for (const char* file : {"series.csv", "breaks.csv", "events.csv", "vtk/run.pvd", "config.toml"}) {
       EXPECT_EQ(readTextFile(a / file), readTextFile(b / file)) << file << " differs";
     }
     nlohmann::json sa = readJson(a / "summary.json"), sb = readJson(b / "summary.json");
@@ -146,7 +146,7 @@ TEST_F(Interrupt, SigtermThenResumeWithOtherThreadCountGivesTheUninterruptedOutp
   const testing::ProcessResult resumed = runPolycrack({"resume", "run", "--quiet", "--no-plots", "--threads", "1"}, work_);
   ASSERT_EQ(resumed.status, 0) << resumed.err;
   const fs::path a = work_ / "reference", b = work_ / "run";
-  for (const char* file : {"series.csv", "breaks.csv", "vtk/run.pvd"}) {
+  for (const char* file : {"series.csv", "breaks.csv", "events.csv", "vtk/run.pvd"}) {
     EXPECT_EQ(readTextFile(a / file), readTextFile(b / file)) << file << " differs";
   }
 }

@@ -535,6 +535,12 @@ checkpoint_every = 7
 
 [analysis]
 rve_radius = 0.01
+
+[emission]
+cluster_distance = 2.5
+crack_speed_fraction = 0.4
+shear_wave_speed = 2200.0
+b_window = 40
 [mesostructure]
 area_fraction = 0.35
 min_size = 0.003
@@ -642,6 +648,10 @@ TEST(ioConfig, ReadsEveryKey) {
   EXPECT_EQ(p.output.vtkEvery, 0);
   EXPECT_EQ(p.output.checkpointEvery, 7);
   EXPECT_EQ(p.analysis.rveRadius, 0.01);
+  EXPECT_EQ(p.emission.clusterDistance, 2.5);
+  EXPECT_EQ(p.emission.crackSpeedFraction, 0.4);
+  EXPECT_EQ(p.emission.shearWaveSpeed, 2200.0);
+  EXPECT_EQ(p.emission.bWindow, 40);
   const MesostructureParameters& m = p.specimen.mesostructure;
   EXPECT_EQ(m.areaFraction, 0.35);
   EXPECT_EQ(m.minSize, 0.003);
@@ -819,7 +829,7 @@ TEST(ioConfig, JsonRoundTripsThroughTheReader) {
                              kBrazilianKeys, kTensionKeys, kBiaxialKeys, kConfinedKeys}) {
     const SimulationParameters p = parseConfig(config, "a.toml", {});
     const nlohmann::json json = parametersToJson(p);
-    EXPECT_EQ(json.size(), 10u);  // the sections, [test] first
+    EXPECT_EQ(json.size(), 11u);  // the sections, [test] first
     const SimulationParameters back = parseConfig(jsonToToml(json), "from-json.toml", {});
     expectSameParameters(back, p);
     EXPECT_EQ(parametersToJson(back), json);

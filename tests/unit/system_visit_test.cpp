@@ -23,12 +23,12 @@ namespace {
 
 // A field added to one of these structs must be added to its visit (sim/system_state.cpp) and
 // to the perturbations below; these sizes say that one was (g++ 12, x86-64).
-static_assert(sizeof(SystemState) == 720, "SystemState changed: visit the new field and perturb it below");
+static_assert(sizeof(SystemState) == 768, "SystemState changed: visit the new field and perturb it below");
 static_assert(sizeof(SystemConstants) == 360, "SystemConstants changed: visit the new field and perturb it below");
 static_assert(sizeof(StepWorkspace) == 1016, "StepWorkspace changed: visit the new field and perturb it below");
 static_assert(sizeof(Body) == 512, "Body changed: visit the new field and perturb it below");
-static_assert(sizeof(BondArrays) == 408, "BondArrays changed: visit the new field and perturb it below");
-static_assert(sizeof(BondBreak) == 64, "BondBreak changed: visit the new field and perturb it below");
+static_assert(sizeof(BondArrays) == 456, "BondArrays changed: visit the new field and perturb it below");
+static_assert(sizeof(BondBreak) == 104, "BondBreak changed: visit the new field and perturb it below");
 static_assert(sizeof(ContactList) == 128, "ContactList changed: visit the new field and perturb it below");
 static_assert(sizeof(ContactSlot) == 80, "ContactSlot changed: visit the new field and perturb it below");
 static_assert(sizeof(PairMemory) == 24, "PairMemory changed: visit the new field and perturb it below");
@@ -158,6 +158,9 @@ TEST_F(SystemVisit, CompareNamesEachStateField) {
       {"breaks[0].angle", -1, [](System& s) { nudge(s.breaks[0].angle); }},
       {"breaks[0].strain", -1, [](System& s) { nudge(s.breaks[0].strain); }},
       {"breaks[0].load", -1, [](System& s) { nudge(s.breaks[0].load); }},
+      {"breaks[0].energy", -1, [](System& s) { nudge(s.breaks[0].energy); }},
+      {"breaks[0].force", -1, [](System& s) { nudge(s.breaks[0].force); }},
+      {"breaks[0].chord", -1, [](System& s) { nudge(s.breaks[0].chord); }},
       {"time step", -1, [](System& s) { nudge(s.timeStep); }},
       {"time", -1, [](System& s) { nudge(s.time); }},
       {"step count", -1, [](System& s) { nudge(s.stepCount); }},
@@ -292,7 +295,8 @@ TEST_F(SystemVisit, FingerprintCoversEachConstantThatDeterminesTheSpecimen) {
 std::vector<const void*> bufferAddresses(const System& s) {
   std::vector<const void*> a = {
       s.position.data(), s.velocity.data(), s.angle.data(), s.angularVelocity.data(), s.externalForce.data(),
-      s.force.data(), s.torque.data(), s.bonds.broken.data(), s.bonds.justBroken.data(), s.bonds.strain.data(),
+      s.force.data(), s.torque.data(), s.bonds.broken.data(), s.bonds.justBroken.data(), s.bonds.breakEnergy.data(),
+      s.bonds.breakForce.data(), s.bonds.strain.data(),
       s.bonds.forceOnFirst.data(), s.bonds.torqueFirst.data(), s.bonds.torqueSecond.data(), s.breaks.data(),
       s.candidates.first.data(), s.candidates.second.data(), s.contacts.particlePairs.data(),
       s.contacts.bodyCandidates.body.data(), s.contacts.bodyCandidates.particle.data(), s.contacts.bodyPairs.data(),

@@ -253,6 +253,21 @@ const ConfigKey kKeys[] = {
     {"analysis.rve_radius", "m", nonNegative(kMaxLength), "< half the smaller side of the specimen",
      "radius r of the representative volume element of the stress/strain fields, 0 = 4 x particle_size",
      [](P& p) -> ConfigField { return &p.analysis.rveRadius; }, kEveryKind, kPlane},
+    // [emission]
+    {"emission.cluster_distance", "particle sizes", positive(1.0e3), "",
+     "r_c: a break joins the acoustic-emission event of an earlier break at most r_c particle sizes away and "
+     "at most r_c particle_size / (crack_speed_fraction v_s) earlier (docs/emission.md)",
+     [](P& p) -> ConfigField { return &p.emission.clusterDistance; }, kEveryKind, kPlane},
+    {"emission.crack_speed_fraction", "-", {0.0, false, 1.0, true}, "",
+     "the speed of a crack across r_c as a fraction of the shear wave speed v_s (docs/emission.md)",
+     [](P& p) -> ConfigField { return &p.emission.crackSpeedFraction; }, kEveryKind, kPlane},
+    {"emission.shear_wave_speed", "m/s", nonNegative(1.0e5), "",
+     "v_s of the clustering's time window, 0 = sqrt(E_b / (2 (1 + 0.2) rho)) from bonds.stiffness and "
+     "material.density",
+     [](P& p) -> ConfigField { return &p.emission.shearWaveSpeed; }, kEveryKind, kPlane},
+    {"emission.b_window", "events", atLeast(10.0), "",
+     "the b-value's sliding window: the last this many closed events (docs/emission.md)",
+     [](P& p) -> ConfigField { return &p.emission.bWindow; }, kEveryKind, kPlane},
 };
 
 template <class... Ts>

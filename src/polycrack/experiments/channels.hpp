@@ -15,6 +15,11 @@ inline constexpr const char* kBrokenBars = "broken_bars";
 inline constexpr const char* kKineticEnergy = "kinetic_energy_J";
 inline constexpr const char* kContacts = "contacts";
 inline constexpr const char* kStep = "step";
+// Every test, after the experiment's own channels (LabTest): the acoustic emission of the breaks
+// (analysis/emission, docs/emission.md), the events so far and Aki's b of the last
+// emission.b_window closed events (NaN while fewer are closed).
+inline constexpr const char* kAeEvents = "ae_events";
+inline constexpr const char* kBValue = "b_value";
 
 // Compression (experiments/compression.hpp).
 inline constexpr const char* kStrainLong = "strain_long";

@@ -26,6 +26,17 @@ const char* endReasonName(EndReason reason) {
   return "unknown";
 }
 
+namespace {
+// The experiment's channels and, last, those every test records.
+std::vector<Channel> testChannels(const Experiment& experiment) {
+  std::vector<Channel> channels = experiment.channels();
+  channels.push_back({channel::kAeEvents, "acoustic-emission events so far (docs/emission.md)"});
+  channels.push_back({channel::kBValue,
+                      "Aki's b-value of the last emission.b_window closed events, NaN while fewer (docs/emission.md)"});
+  return channels;
+}
+}  // namespace
+
 LabTest::LabTest(const SimulationParameters& parameters, const Specimen& specimen)
     : LabTest(parameters, specimen, makeExperiment(parameters)) {}
 
@@ -34,7 +45,8 @@ LabTest::LabTest(const SimulationParameters& parameters, const Specimen& specime
     : parameters_(parameters),
       experiment_(std::move(experiment)),
       system_(buildSystem(specimen, parameters)),
-      series_(experiment_->channels()) {
+      series_(testChannels(*experiment_)),
+      emission_(emissionWindow(parameters)) {
   experiment_->assemble(system_, specimen);
   reactionBefore_.resize(system_.bodies.size());
   displacementBefore_.resize(system_.bodies.size());
@@ -207,6 +219,9 @@ bool LabTest::advance() {
   const double stepsInInterval = static_cast<double>(steps);
   for (double& sum : intervalSum_) sum /= stepsInInterval;  // the interval means
   experiment_->measure(system_, MeasurementContext{fields_, rveGauge_}, intervalSum_, row_);
+  emission_.update(system_.breaks);
+  row_[row_.size() - 2] = static_cast<double>(emission_.events().size());
+  row_[row_.size() - 1] = emission_.bValue(system_.time, static_cast<std::size_t>(parameters_.emission.bWindow));
   series_.append(row_);
   const std::size_t rowIndex = series_.rowCount() - 1;
   const std::size_t loadChannel = series_.channel(channel::kLoad);

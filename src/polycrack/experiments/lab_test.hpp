@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "polycrack/analysis/emission.hpp"
 #include "polycrack/analysis/rve_fields.hpp"
 #include "polycrack/experiments/channels.hpp"
 #include "polycrack/experiments/experiment.hpp"
@@ -77,6 +78,9 @@ class LabTest {
   double atPeak(std::string_view channelName) const { return series_.at(peakRow_, channelName); }
   double progress() const;  // 0..1 of the nearest end criterion (for the progress bar)
   const InstabilityReport& instability() const { return instability_; }
+  // The acoustic-emission events of the breaks so far (analysis/emission), updated at every row
+  // and rebuilt from the breaks by loadState; the series' ae_events and b_value read it.
+  const EventCatalogue& emission() const { return emission_; }
 
   // RVE stress and strain (analysis/rve_fields), evaluated at every series row (and at the
   // start) from the state of that row; the strain ratio of the row averages the central gauge
@@ -125,6 +129,7 @@ class LabTest {
   RveFields fields_;                      // of the last series row
   std::vector<std::uint32_t> rveGauge_;   // central gauge region of strainRatioRve
   Series series_;
+  EventCatalogue emission_;
   std::size_t peakRow_ = 0;
   EndReason endReason_ = EndReason::Running;
   InstabilityReport instability_;

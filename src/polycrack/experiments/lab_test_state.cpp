@@ -5,7 +5,7 @@
 // the bodies' work of the kinetic-energy guard. Not saved, because the constructor rebuilds them
 // bit for bit from the same parameters and specimen: the parameters, the experiment (its
 // bodies' constant data, gauge bands, specimen size), the RVE analysis and its central gauge
-// region.
+// region, and the acoustic-emission events (clustered afresh from the saved breaks).
 #include <string>
 #include <type_traits>
 
@@ -120,6 +120,9 @@ void LabTest::loadState(BinaryReader& outer) {
       fields_, peakSnapshot_, postPeakSnapshot_, bodyWork_};
   visitTestState(archive, state, system_.particleCount(), system_.bonds.size());
   in.expectEnd();
+  // The events are a function of the breaks: clustered afresh, they are those of the saved run.
+  emission_.clear();
+  emission_.update(system_.breaks);
 }
 
 }  // namespace polycrack

@@ -37,6 +37,8 @@ std::uint32_t addBond(System& s, std::uint32_t i, std::uint32_t j, double h, dou
   b.strengthFactor.push_back(1.0);
   b.broken.push_back(0);
   b.justBroken.push_back(0);
+  b.breakEnergy.push_back(0.0);
+  b.breakForce.push_back({});
   b.strain.push_back(0.0);
   b.forceOnFirst.push_back({});
   b.torqueFirst.push_back(0.0);
@@ -78,6 +80,19 @@ bool evaluateBond(System& s, std::size_t k) {
     breaks = strain > strength * law.maxStrain;
   }
   if (breaks) {
+    // What the break releases (docs/emission.md): the stored energy 1/2 k_a (L - L0)^2, for beams
+    // plus the bending energy of the end rotations, U_b = b/2 ((4 + Phi) (th_i^2 + th_j^2)
+    // + 2 (2 - Phi) th_i th_j) (the end moments above are -dU_b/dth), and the force slot of the
+    // last evaluation before it is zeroed.
+    const double stretch = L - L0;
+    double energy = 0.5 * b.axialStiffness[k] * stretch * stretch;
+    if (beams) {
+      const double phi = b.shearParameter[k];
+      energy += 0.5 * b.bendingStiffness[k] *
+                ((4.0 + phi) * (thetaI * thetaI + thetaJ * thetaJ) + 2.0 * (2.0 - phi) * thetaI * thetaJ);
+    }
+    b.breakEnergy[k] = energy;
+    b.breakForce[k] = b.forceOnFirst[k];
     b.broken[k] = 1;
     b.justBroken[k] = 1;
     b.forceOnFirst[k] = {};
@@ -127,6 +142,9 @@ void recordBreaks(System& s) {
     record.midpoint = 0.5 * (s.position[i] + s.position[j]);
     record.angle = std::atan2(d.y, d.x);
     record.strain = b.strain[k];
+    record.energy = b.breakEnergy[k];
+    record.force = b.breakForce[k];
+    record.chord = d;
     s.breaks.push_back(record);
   }
 }

@@ -49,7 +49,8 @@ class VtpStream {
   VtpStream(const std::filesystem::path& file, const VtkOptions& options) : out_(file), options_(options) {}
 
   // `strings`: named String arrays of the field data, after TimeValue.
-  void begin(std::size_t points, std::size_t lines, std::size_t polys, std::span<const StringField> strings = {}) {
+  void begin(std::size_t points, std::size_t lines, std::size_t polys, std::span<const StringField> strings = {},
+             std::size_t verts = 0) {
     text_ += "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"";
     text_ += std::endian::native == std::endian::little ? "LittleEndian" : "BigEndian";
     text_ += "\" header_type=\"UInt64\">\n<PolyData>\n";
@@ -62,7 +63,8 @@ class VtpStream {
       for (const StringField& f : strings) stringArray(f);
       text_ += "</FieldData>\n";
     }
-    text_ += "<Piece NumberOfPoints=\"" + std::to_string(points) + "\" NumberOfVerts=\"0\" NumberOfLines=\"" +
+    text_ += "<Piece NumberOfPoints=\"" + std::to_string(points) + "\" NumberOfVerts=\"" + std::to_string(verts) +
+             "\" NumberOfLines=\"" +
              std::to_string(lines) + "\" NumberOfStrips=\"0\" NumberOfPolys=\"" + std::to_string(polys) + "\">\n";
   }
 
@@ -72,7 +74,7 @@ class VtpStream {
     text_ += "</Points>\n";
   }
 
-  // `section` is "Lines" or "Polys".
+  // `section` is "Verts", "Lines" or "Polys".
   void cells(const char* section, std::span<const std::int64_t> connectivity, std::span<const std::int64_t> offsets) {
     text_ += std::string("<") + section + ">\n";
     dataArray<std::int64_t>("connectivity", 1, connectivity);
@@ -244,6 +246,29 @@ void writeCrackFacesVtp(const std::filesystem::path& file, std::span<const Vec2>
   out.dataArray<std::int64_t>("bond", 1, bond);
   out.dataArray<std::int64_t>("crack_id", 1, crackId);
   for (const CellField& field : fields) out.field(field, faceCount);
+  out.endCellData();
+  out.finish();
+}
+
+void writePointsVtp(const std::filesystem::path& file, std::span<const Vec2> points, std::span<const CellField> fields,
+                    const VtkOptions& options) {
+  const std::size_t count = points.size();
+  std::vector<double> xyz;
+  xyz.reserve(3 * count);
+  std::vector<std::int64_t> connectivity, offsets;
+  connectivity.reserve(count);
+  offsets.reserve(count);
+  for (std::size_t p = 0; p < count; ++p) {
+    xyz.insert(xyz.end(), {points[p].x, points[p].y, 0.0});
+    connectivity.push_back(static_cast<std::int64_t>(p));
+    offsets.push_back(static_cast<std::int64_t>(p + 1));
+  }
+  VtpStream out(file, options);
+  out.begin(count, 0, 0, {}, count);
+  out.points(xyz);
+  out.cells("Verts", connectivity, offsets);
+  out.beginCellData();
+  for (const CellField& field : fields) out.field(field, count);
   out.endCellData();
   out.finish();
 }

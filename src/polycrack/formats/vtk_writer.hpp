@@ -63,6 +63,10 @@ void writeCrackFacesVtp(const std::filesystem::path& file, std::span<const Vec2>
                         std::span<const std::int64_t> bond, std::span<const std::int64_t> crackId,
                         std::span<const CellField> fields, const VtkOptions& options = {});
 
+// Points, one vertex cell each (z = 0), with the fields as cell data (one tuple per point).
+void writePointsVtp(const std::filesystem::path& file, std::span<const Vec2> points, std::span<const CellField> fields,
+                    const VtkOptions& options = {});
+
 // The specimen in one file: the particles as polygons and the bars as lines between the
 // particle centroids (points after the polygons' vertices). Cell data, over all cells (VTK
 // numbers the lines before the polys): `particle` (the particle index, -1 on bars), `bar_first`

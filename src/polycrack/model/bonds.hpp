@@ -39,6 +39,10 @@ struct BondArrays {
                                            // without aggregates
   std::vector<std::uint8_t> broken;        // 1 once broken
   std::vector<std::uint8_t> justBroken;    // scratch: broken in the current evaluation
+  std::vector<double> breakEnergy;         // scratch, set with justBroken: stored elastic energy at
+                                           // the break [J] (BondBreak::energy)
+  std::vector<Vec2> breakForce;            // scratch, set with justBroken: the force slot of the
+                                           // last evaluation before the break [N] (BondBreak::force)
   std::vector<double> strain;              // (L - L0) / L0 of the last evaluation [-]
   // Force slots of the last evaluation (gathered in bond order).
   std::vector<Vec2> forceOnFirst;          // [N]; the second particle gets the opposite
@@ -58,6 +62,12 @@ struct BondBreak {
   double angle = 0.0;       // orientation of the bar, atan2 of x_j - x_i, in (-pi, pi] [rad]
   double strain = 0.0;      // strain at the break [-]
   double load = 0.0;        // load of the test at that moment [N] (set by the test driver)
+  // What the break releases (the acoustic emission's source, analysis/emission, docs/emission.md):
+  double energy = 0.0;      // stored elastic energy at the break, 1/2 k_a (L - L0)^2 plus the
+                            // beam's bending energy [J]
+  Vec2 force{};             // force on the first particle in the bond's last evaluation before
+                            // the break (the second carried the opposite) [N]
+  Vec2 chord{};             // x_j - x_i at the break [m]
 };
 
 }  // namespace polycrack

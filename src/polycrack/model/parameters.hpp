@@ -156,6 +156,16 @@ struct AnalysisParameters {
   double rveRadius = 0.0;             // [m] [0, inf): 0 = 4 x particle_size
 };
 
+// [emission]: the acoustic-emission events clustered from the breaks (analysis/emission,
+// docs/emission.md).
+struct EmissionParameters {
+  double clusterDistance = 2.0;       // [particle sizes] (0, inf): r_c, a break joins the event of an
+                                      // earlier break at most r_c * particle_size away ...
+  double crackSpeedFraction = 0.5;    // [-] (0, 1]: ... and at most r_c particle_size / (f v_s) earlier
+  double shearWaveSpeed = 0.0;        // [m/s] [0, inf): v_s; 0 = sqrt(E_b / (2 (1 + 0.2) rho))
+  std::int64_t bWindow = 30;          // [events] [10, inf): the b-value's sliding window
+};
+
 struct SimulationParameters {
   TestParameters test;
   SpecimenParameters specimen;
@@ -166,6 +176,7 @@ struct SimulationParameters {
   RunParameters run;
   OutputParameters output;
   AnalysisParameters analysis;
+  EmissionParameters emission;
 };
 
 }  // namespace polycrack

@@ -19,7 +19,8 @@ void prepareOutputDirectory(const fs::path& dir, bool force) {
   }
   if (holdsRun) {
     for (const char* name :
-         {"summary.json", "series.csv", "breaks.csv", "cracks.csv", "crack_faces.csv", "config.toml", "checkpoint.bin"}) {
+         {"summary.json", "series.csv", "breaks.csv", "events.csv", "cracks.csv", "crack_faces.csv", "config.toml",
+          "checkpoint.bin"}) {
       fs::remove(dir / name, ec);
     }
     for (const char* name : {"vtk", "pictures"}) fs::remove_all(dir / name, ec);
@@ -90,6 +91,13 @@ nlohmann::json makeSummary(const LabTest& test, const RunFigures& figures, const
     j["broken_bars_at_peak"] = hasPeak ? static_cast<std::size_t>(test.atPeak(channel::kBrokenBars)) : 0;
   }
   j["broken_bars_final"] = s.breaks.size();
+  // The acoustic emission (docs/emission.md): the events of the whole run and the b-value at the
+  // peak row (null while fewer than emission.b_window events were closed).
+  j["ae_events"] = test.emission().events().size();
+  if (series.hasChannel(channel::kBValue)) {
+    const double b = hasPeak ? test.atPeak(channel::kBValue) : NAN;
+    j["b_value_at_peak"] = std::isfinite(b) ? nlohmann::json(b) : nlohmann::json(nullptr);
+  }
   addCrackSummary(cracks, &j);
   // The test's own figures of the whole run (the bending test's fracture energy).
   for (const SummaryFigure& figure : test.experiment().summaryFigures(series)) {

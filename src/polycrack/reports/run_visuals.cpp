@@ -6,6 +6,7 @@
 
 #include "polycrack/analysis/crack_faces.hpp"
 #include "polycrack/analysis/cracks.hpp"
+#include "polycrack/reports/emission_report.hpp"
 #include "polycrack/reports/picture.hpp"
 #include "polycrack/reports/plot_process.hpp"
 #include "polycrack/formats/vtk_writer.hpp"
@@ -149,7 +150,7 @@ void RunVisuals::writeSpecimen(const System& s) {
   writePicture(dir_ / "pictures" / "specimen.png", scene);
 }
 
-void RunVisuals::writeFrame(const System& s, double time_s, const std::string& tag) {
+void RunVisuals::writeFrame(const System& s, const EventCatalogue& events, double time_s, const std::string& tag) {
   char name[64];
   if (tag.empty()) std::snprintf(name, sizeof name, "%09lld", static_cast<long long>(s.stepCount));
   else std::snprintf(name, sizeof name, "%s", tag.c_str());
@@ -157,6 +158,7 @@ void RunVisuals::writeFrame(const System& s, double time_s, const std::string& t
   const std::string bars = std::string("bars_") + name + ".vtp";
   const std::string bodies = std::string("bodies_") + name + ".vtp";
   const std::string cracks = std::string("cracks_") + name + ".vtp";
+  const std::string eventPoints = std::string("events_") + name + ".vtp";
   const std::uint32_t n = s.particleCount();
   std::vector<double> velocity(2 * n), displacement(2 * n), rotation(n);
   for (std::uint32_t i = 0; i < n; ++i) {
@@ -185,10 +187,12 @@ void RunVisuals::writeFrame(const System& s, double time_s, const std::string& t
   writeBarsVtp(dir_ / "vtk" / bars, s.position, s.bonds.first, s.bonds.second, s.bonds.broken, barFields, options);
   writeBodiesFrame(dir_ / "vtk" / bodies, s.bodies, options);
   writeCracksFrame(dir_ / "vtk" / cracks, s, particleSize_, options);
+  writeEventsVtp(dir_ / "vtk" / eventPoints, events, options);
   collection_.add(time_s, particles, 0);
   collection_.add(time_s, bars, 1);
   collection_.add(time_s, bodies, 2);
   collection_.add(time_s, cracks, 3);
+  collection_.add(time_s, eventPoints, 4);
 }
 
 void RunVisuals::writeCrackPicture(const System& s, const StateSnapshot& snap, const std::string& file,

@@ -3,9 +3,10 @@
 //   vtk/specimen.vtp                               the specimen as generated (particles + bars)
 //   vtk/bodies_initial.vtp                         the rig's bodies as assembled (when it has any)
 //   vtk/particles_NNNNNNNNN.vtp, vtk/bars_NNNNNNNNN.vtp, vtk/bodies_NNNNNNNNN.vtp,
-//   vtk/cracks_NNNNNNNNN.vtp                       frames (NNNNNNNNN the step, or `final`),
+//   vtk/cracks_NNNNNNNNN.vtp, vtk/events_NNNNNNNNN.vtp
+//                                                  frames (NNNNNNNNN the step, or `final`),
 //                                                  collected over time in vtk/run.pvd as parts
-//                                                  0, 1, 2 and 3
+//                                                  0, 1, 2, 3 and 4
 //   pictures/specimen.png                          particles and bars as generated
 //   pictures/crack_peak.png, crack_post_peak.png, crack_collapse.png   crack patterns
 //   pictures/sigma_yy_peak.png, sigma_yy_post_peak.png, sigma_yy_collapse.png   RVE stress maps
@@ -24,6 +25,8 @@
 // ids in birth order, so at the final frame those of cracks.csv; a crack may take another id
 // at a later frame when cracks join), opening_m, sliding_m [m], birth_time_s [s], length_m and
 // reference_length_m [m]. A frame without broken bonds writes an empty but valid file.
+// Event points (the acoustic-emission events known at the frame, reports/emission_report.hpp,
+// docs/emission.md): id, time_s, breaks, energy_J, moment_Nm, magnitude, source_type.
 // The pictures draw the bodies clipped to the specimen's bounding box enlarged by
 // kBodyWindowMargin of its larger side on every side: long platens as bars beside the specimen,
 // lateral platens at its sides, a support or a loading nose of up to that size whole.
@@ -53,8 +56,8 @@ class RunVisuals {
 
   // vtk/specimen.vtp, vtk/bodies_initial.vtp and pictures/specimen.png.
   void writeSpecimen(const System& system);
-  // One frame of the current state; `tag` "" numbers the frame by its step.
-  void writeFrame(const System& system, double time_s, const std::string& tag);
+  // One frame of the current state and of the events so far; `tag` "" numbers the frame by its step.
+  void writeFrame(const System& system, const EventCatalogue& events, double time_s, const std::string& tag);
   // Crack patterns at the peak, in the post-peak branch (if reached) and at the end, then the
   // field maps of the same three states (writeFieldPictures).
   void writeCrackPictures(const LabTest& test);

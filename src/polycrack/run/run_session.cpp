@@ -21,7 +21,8 @@ void writeRunOutputs(const fs::path& dir, const LabTest& test, const SimulationP
   const CrackAnalysis cracks = analyseCracks(test);
   writeCracks(dir / "cracks.csv", cracks);
   writeCrackFaces(dir / "crack_faces.csv", cracks);
-  visuals.writeFrame(test.system(), test.system().time, "final");
+  writeEvents(dir / "events.csv", test.emission());
+  visuals.writeFrame(test.system(), test.emission(), test.system().time, "final");
   visuals.writeCrackPictures(test);
   writeJson(dir / "summary.json",
             makeSummary(test, figures, parametersToJson(parameters), specimen.subParticleCount, cracks));
@@ -72,7 +73,7 @@ bool RunSession::advanceRow() {
   const std::int64_t checkpointEvery = parameters_.output.checkpointEvery;
   if (control_.onRow) control_.onRow(test_);
   if (vtkEvery > 0 && rows % static_cast<std::size_t>(vtkEvery) == 0) {
-    visuals_.writeFrame(test_.system(), test_.series().last(channel::kTime), "");
+    visuals_.writeFrame(test_.system(), test_.emission(), test_.series().last(channel::kTime), "");
     writeSeries(dir_ / "series.csv", test_.series());
   }
   keepLastGood();
@@ -80,6 +81,7 @@ bool RunSession::advanceRow() {
     writeCheckpointFile(dir_ / kCheckpointFileName, sealCheckpoint(lastGood_));
     writeSeries(dir_ / "series.csv", test_.series());
     writeBreaks(dir_ / "breaks.csv", test_.system().breaks, test_.system().bonds.phasePair);
+    writeEvents(dir_ / "events.csv", test_.emission());
   }
   return true;
 }

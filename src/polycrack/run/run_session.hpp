@@ -12,6 +12,7 @@
 #include <functional>
 #include <string>
 
+#include "polycrack/reports/emission_report.hpp"
 #include "polycrack/reports/run_directory.hpp"
 #include "polycrack/reports/run_visuals.hpp"
 #include "polycrack/run/run_status.hpp"

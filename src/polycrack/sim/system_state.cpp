@@ -88,12 +88,14 @@ void visitSystemState(Archive& a, S& s) {
       if (b > 1) a.fail("a bond's broken flag is neither 0 nor 1");
     }
     s.bonds.justBroken.assign(bonds, 0);
+    s.bonds.breakEnergy.assign(bonds, 0.0);
+    s.bonds.breakForce.assign(bonds, Vec2{});
   }
   a.array("bond strain", s.bonds.strain, bonds);
   a.array("bond force", s.bonds.forceOnFirst, bonds);
   a.array("bond torque first", s.bonds.torqueFirst, bonds);
   a.array("bond torque second", s.bonds.torqueSecond, bonds);
-  a.records("breaks", s.breaks, 4 + 8 * 7, Archive::kAnyCount, "", [=](auto& a, auto& b) {
+  a.records("breaks", s.breaks, 4 + 8 * 12, Archive::kAnyCount, "", [=](auto& a, auto& b) {
     a.value("bond", b.bond);
     if constexpr (Archive::kLoading) {
       if (b.bond >= bonds) a.fail("a break record names a bond out of range");
@@ -104,6 +106,9 @@ void visitSystemState(Archive& a, S& s) {
     a.value("angle", b.angle);
     a.value("strain", b.strain);
     a.value("load", b.load);
+    a.value("energy", b.energy);
+    a.value("force", b.force);
+    a.value("chord", b.chord);
   });
   // clock
   a.value("time step", s.timeStep);
