@@ -100,7 +100,7 @@ TEST_P(BodiesInOutputs, FramesAndPicturesHoldEveryBody) {
   expectBodiesFile(dir / "vtk" / name, s.bodies);
   const std::string pvd = testing::readTextFile(dir / "vtk" / "run.pvd");
   EXPECT_NE(pvd.find(std::string("part=\"2\" file=\"") + name + "\""), std::string::npos) << pvd;
-  ASSERT_EQ(visuals.frames().size(), 4u) << "particles, bars, bodies and cracks";
+  ASSERT_EQ(visuals.frames().size(), 5u) << "particles, bars, bodies, cracks and events";
 
   // The pictures: every body drawn, clipped to the window, inside the layout's world box.
   PictureScene scene;

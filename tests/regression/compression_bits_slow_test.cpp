@@ -4,6 +4,10 @@
 // rig (issue 16) replaced the two hard-wired platens by bodies with controls and the fixed series
 // row by named channels; a refactoring above the step must leave them unchanged.
 //
+// The acoustic emission's outputs (docs/emission.md) are left out of the digests: series.csv's
+// last two channels ae_events and b_value, run.pvd's part 4 and its files vtk/events_*.vtp; the
+// rest of those files keeps its recorded bytes.
+//
 // A deliberate change of the model or of the defaults moves them: rerun this test with
 // POLYCRACK_UPDATE_BITS=1 to record the new digests, and say in the commit which numbers moved
 // and why (docs/style.md).
@@ -46,14 +50,40 @@ std::string hex(std::uint64_t v) {
   return buffer;
 }
 
+// The lines of `text` without the acoustic emission's part: in series.csv the last two columns
+// (ae_events, b_value), in run.pvd the DataSets of part 4.
+std::string withoutEmission(const std::string& text, bool series) {
+  std::istringstream in(text);
+  std::string kept;
+  bool header = true;
+  for (std::string line; std::getline(in, line); header = false) {
+    if (series) {
+      if (header) {
+        EXPECT_EQ(line.substr(line.size() - std::string(",ae_events,b_value").size()), ",ae_events,b_value");
+      }
+      for (int column = 0; column < 2; ++column) line.erase(line.rfind(','));
+    } else if (line.find("part=\"4\"") != std::string::npos) {
+      continue;
+    }
+    kept += line + '\n';
+  }
+  return kept;
+}
+
 // name -> digest of series.csv, breaks.csv and vtk/* of a run directory.
 std::map<std::string, std::string> digestsOf(const fs::path& dir) {
   std::map<std::string, std::string> d;
-  for (const char* name : {"series.csv", "breaks.csv"}) d[name] = hex(fnv1a(polycrack::testing::readText(dir / name)));
+  d["series.csv"] = hex(fnv1a(withoutEmission(polycrack::testing::readText(dir / "series.csv"), true)));
+  d["breaks.csv"] = hex(fnv1a(polycrack::testing::readText(dir / "breaks.csv")));
   std::vector<fs::path> frames;
-  for (const auto& e : fs::directory_iterator(dir / "vtk")) frames.push_back(e.path());
+  for (const auto& e : fs::directory_iterator(dir / "vtk")) {
+    if (e.path().filename().string().rfind("events_", 0) != 0) frames.push_back(e.path());
+  }
   std::sort(frames.begin(), frames.end());
-  for (const fs::path& f : frames) d["vtk/" + f.filename().string()] = hex(fnv1a(polycrack::testing::readText(f)));
+  for (const fs::path& f : frames) {
+    const std::string text = polycrack::testing::readText(f);
+    d["vtk/" + f.filename().string()] = hex(fnv1a(f.extension() == ".pvd" ? withoutEmission(text, false) : text));
+  }
   return d;
 }
 

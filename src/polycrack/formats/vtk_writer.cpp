@@ -1,9 +1,9 @@
 // VTK XML PolyData writer (vtk_writer.hpp). File layout (VTK "XML file formats"):
 //   <VTKFile type="PolyData" version="1.0" byte_order=".." header_type="UInt64">
 //    <PolyData> [<FieldData> TimeValue, String arrays </FieldData>]
-//     <Piece NumberOfPoints NumberOfVerts=0 NumberOfLines NumberOfStrips=0 NumberOfPolys>
+//     <Piece NumberOfPoints NumberOfVerts NumberOfLines NumberOfStrips=0 NumberOfPolys>
 //      <Points> Float64 x 3 </Points>
-//      <Lines> or <Polys>: Int64 connectivity (point indices), Int64 offsets (end of each cell)
+//      <Verts>, <Lines> or <Polys>: Int64 connectivity (point indices), Int64 offsets (end of each cell)
 //      <CellData> one DataArray per field </CellData>
 // Inline binary = base64 of (UInt64 byte count, raw values), encoded as one stream. A String array
 // (field data only) is written as ascii: every string as its bytes in decimal, each followed by
