@@ -32,7 +32,7 @@ strain_long, strain_lat, strain_ratio, optional strain_ratio_rve) and RUN_DIR/br
                          with the completeness magnitude and Aki's b (the maximum-curvature method)
 
 The AE pictures need RUN_DIR/events.csv and the series channels ae_events and b_value; a run without
-them skips them with a note on stderr. The crack pictures need RUN_DIR/crack_faces.csv; a run without crack faces (or a run directory
+the channels skips them, a run with the channels but without events.csv with a note on stderr. The crack pictures need RUN_DIR/crack_faces.csv; a run without crack faces (or a run directory
 from before issue 19) skips them with a note on stderr and still ends with status 0.
 
 Runs with Debian's /usr/bin/python3 (matplotlib, numpy). Each PNG is written to a temporary name
@@ -492,8 +492,11 @@ def plot_crack_length_load(plt, faces, series, peak, peak_load, path):
     plt.close(figure)
 
 
-def read_events(run_dir):
-    """events.csv as columns (source_type as an array of words), or None with a note on stderr."""
+def read_events(run_dir, series):
+    """events.csv as columns (source_type as an array of words), or None: without the series' AE
+    channels (a run directory written before them) silently, without the file with a note on stderr."""
+    if "ae_events" not in series or "b_value" not in series:
+        return None
     path = os.path.join(run_dir, "events.csv")
     if not os.path.isfile(path):
         print(f"plot_run.py: note: {path} missing, the acoustic-emission pictures are skipped", file=sys.stderr)
@@ -652,11 +655,11 @@ def main(argv):
         plot_crack_rose(plt, faces, series, peak, os.path.join(pictures, "crack_rose.png"))
         plot_crack_length_load(plt, faces, series, peak, peak_load, os.path.join(pictures, "crack_length_load.png"))
     try:
-        events = read_events(run_dir)
+        events = read_events(run_dir, series)
     except InputError as error:
         print(f"plot_run.py: {error}", file=sys.stderr)
         return 2
-    if events is not None and "ae_events" in series and "b_value" in series:
+    if events is not None:
         plot_ae_map(plt, events, faces, os.path.join(pictures, "ae_events_map.png"))
         plot_ae_load(plt, series, peak, os.path.join(pictures, "ae_load.png"))
         plot_magnitude_frequency(plt, events, os.path.join(pictures, "magnitude_frequency.png"))
