@@ -94,13 +94,13 @@ TEST_P(BodiesInOutputs, FramesAndPicturesHoldEveryBody) {
   expectBodiesFile(dir / "vtk" / "bodies_initial.vtp", test.system().bodies);
   for (int row = 0; row < 4; ++row) ASSERT_TRUE(test.advance());
   const System& s = test.system();
-  visuals.writeFrame(s, s.time, "");
+  visuals.writeFrame(s, test.emission(), s.time, "");
   char name[64];
   std::snprintf(name, sizeof name, "bodies_%09lld.vtp", static_cast<long long>(s.stepCount));
   expectBodiesFile(dir / "vtk" / name, s.bodies);
   const std::string pvd = testing::readTextFile(dir / "vtk" / "run.pvd");
   EXPECT_NE(pvd.find(std::string("part=\"2\" file=\"") + name + "\""), std::string::npos) << pvd;
-  ASSERT_EQ(visuals.frames().size(), 4u) << "particles, bars, bodies and cracks";
+  ASSERT_EQ(visuals.frames().size(), 5u) << "particles, bars, bodies, cracks and events";
 
   // The pictures: every body drawn, clipped to the window, inside the layout's world box.
   PictureScene scene;
