@@ -213,7 +213,8 @@ def kupfer_gerstle_envelope(np):
 def biaxial_envelope_points(directory, key, rows):
     """The envelope of a loading.stress_ratio sweep from the completed realisations' summary.json:
     (reference ratio, f_c0 [Pa], [(alpha, sigma_lat / f_c0, sigma_axial / f_c0)]), stresses at the
-    peak, compression positive (strength_Pa, lateral_stress_at_peak_Pa). f_c0 is the mean strength
+    peak, compression positive (strength_Pa, lateral_stress_at_peak_Pa; at the end for a run that
+    has not peaked by run.max_strain: stress_at_end_Pa, lateral_stress_at_end_Pa). f_c0 is the mean strength
     of the realisations at ratio 0, or, without any, at the smallest ratio (the reference)."""
     realisations = os.path.join(directory, "realisations.csv")
     members = []
@@ -223,7 +224,11 @@ def biaxial_envelope_points(directory, key, rows):
         if summary.get("test") != "biaxial":
             raise InputError(f"{path}: test {summary.get('test')!r}: a sweep of {key} needs biaxial runs")
         values = []
-        for name in ("strength_Pa", "lateral_stress_at_peak_Pa"):
+        # A run that ended at run.max_strain without a peak: the stresses at its end (a lower bound).
+        names = ("strength_Pa", "lateral_stress_at_peak_Pa")
+        if summary.get("peak_reached") is False and summary.get("end_reason") == "no_peak_by_max_strain":
+            names = ("stress_at_end_Pa", "lateral_stress_at_end_Pa")
+        for name in names:
             value = summary.get(name)
             if not isinstance(value, (int, float)) or isinstance(value, bool) or not math.isfinite(value):
                 raise InputError(f"{path}: {name}: not a number ({value!r})")

@@ -13,6 +13,10 @@ strain_long, strain_lat, strain_ratio, optional strain_ratio_rve) and RUN_DIR/br
                          strain [per mille]
   load_displacement.png  every other test: load [kN] against the moving body's travel [mm], with
                          the test's nominal stress on the right axis, peak marked
+  cyclic_load_displacement.png  a run with loading.displacement_path (series.csv's path_segment,
+                         path_direction): load [kN] against the travel [mm], the loading rows in blue,
+                         the unloading ones in red, each cycle's residual displacement of
+                         summary.json ("cycles") marked on the zero-load line
   load_cmod.png          bending: load [kN] against the crack mouth opening [mm] (and the
                          fracture energy of summary.json in the legend)
   damage.png             broken bars against load / peak load and against time (paper Fig. 5)
@@ -132,6 +136,39 @@ def plot_load_displacement(plt, series, peak, test, path):
     low, high = axes.get_ylim()
     stress_axes.set_ylim(low * 1e3 * ratio / 1e6, high * 1e3 * ratio / 1e6)
     stress_axes.set_ylabel("nominal stress [MPa]")
+    axes.grid(True, alpha=0.3)
+    axes.legend(loc="best")
+    figure.tight_layout()
+    save(figure, path)
+    plt.close(figure)
+
+
+def plot_cyclic(plt, series, summary, test, path):
+    travel = series["displacement_m"] * 1e3   # [mm]
+    load = series["load_N"] / 1e3              # [kN]
+    direction = series["path_direction"]
+    figure, axes = plt.subplots(figsize=(6, 4.5))
+    # Consecutive rows of one direction as one line, joined to the row before so the curve is whole.
+    start = 0
+    labelled = set()
+    for end in range(1, travel.size + 1):
+        if end < travel.size and direction[end] == direction[start]:
+            continue
+        loading = direction[start] > 0
+        label = "loading" if loading else "unloading"
+        first = max(start - 1, 0)
+        axes.plot(travel[first:end], load[first:end], color="tab:blue" if loading else "tab:red", lw=1.3,
+                  label=None if label in labelled else label)
+        labelled.add(label)
+        start = end
+    residuals = [c["residual_displacement_m"] for c in summary.get("cycles", [])
+                 if isinstance(c.get("residual_displacement_m"), (int, float))]
+    if residuals:
+        axes.plot(np.array(residuals) * 1e3, np.zeros(len(residuals)), "kx", ms=7, label="residual displacement")
+    axes.axhline(0.0, color="0.6", lw=0.8)
+    axes.set_xlabel("travel of the moving body [mm]")
+    axes.set_ylabel("load [kN]")
+    axes.set_title(f"Cyclic load-displacement curve ({TEST_TITLES.get(test, test)})")
     axes.grid(True, alpha=0.3)
     axes.legend(loc="best")
     figure.tight_layout()
@@ -522,6 +559,9 @@ def main(argv):
         plot_load_displacement(plt, series, peak, test_kind(run_dir), os.path.join(pictures, "load_displacement.png"))
         if "cmod_m" in series:
             plot_load_cmod(plt, series, peak, read_summary(run_dir), os.path.join(pictures, "load_cmod.png"))
+    if "path_segment" in series and "path_direction" in series:
+        plot_cyclic(plt, series, read_summary(run_dir), test_kind(run_dir),
+                    os.path.join(pictures, "cyclic_load_displacement.png"))
     plot_damage(plt, series, breaks, peak, peak_load, os.path.join(pictures, "damage.png"))
     try:
         faces = read_faces(run_dir)

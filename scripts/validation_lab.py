@@ -115,8 +115,12 @@ def verdicts(out_dir):
     for alpha, expected in kupfer.items():
         case = s[f"biaxial_{alpha}"]
         if fc and case:
-            ratio = case["strength_Pa"] / 1e6 / fc
-            points.append(_point(f"f_c (alpha = {alpha}) / f_c", ratio, expected, (0.9 * expected, 1.1 * expected),
+            # A confined run that has not peaked by run.max_strain has no strength: its axial stress
+            # at the end is a lower bound, and the point says so.
+            peaked = case.get("peak_reached", True)
+            stress = case["strength_Pa"] if peaked else case["stress_at_end_Pa"]
+            name = f"f_c (alpha = {alpha}) / f_c" + ("" if peaked else " (no peak: stress at the end)")
+            points.append(_point(name, stress / 1e6 / fc, expected, (0.9 * expected, 1.1 * expected),
                                  "Kupfer et al. 1969; Kupfer & Gerstle 1973 (1 + 3.65 a) / (1 + a)^2"))
     if s["brazilian"]:
         d = s["brazilian"]["config"]["specimen"]["diameter"]

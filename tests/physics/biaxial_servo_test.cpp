@@ -13,21 +13,12 @@
 #include "polycrack/experiments/biaxial.hpp"
 #include "polycrack/experiments/lab_test.hpp"
 #include "polycrack/specimen/generator.hpp"
+#include "support/small_run.hpp"
 
 namespace polycrack {
 namespace {
 
-SimulationParameters biaxialParameters() {
-  SimulationParameters p;
-  p.test.kind = TestKind::Biaxial;
-  p.specimen.width = p.specimen.height = 0.04;
-  p.specimen.particleSize = 0.004;
-  p.specimen.seed = 2;
-  p.loading.velocity = 0.2;
-  p.run.maxDisplacement = 0.0003;
-  p.output.every = 100;
-  return p;
-}
+SimulationParameters biaxialParameters() { return testing::smallBiaxialParameters(); }
 
 TEST(BiaxialServo, LateralStressFollowsTheAxialOneInProportion) {
   SimulationParameters p = biaxialParameters();

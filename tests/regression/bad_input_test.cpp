@@ -126,6 +126,16 @@ const BadInput kCases[] = {
     {"ResumeZeroThreads", kNoFile, Args{"resume", "out", "--threads", "0"}, "--threads: Value 0 not in range"},
     {"GenerateBadConfig", "[specimen]\nwidth = -1\n", Args{"generate", "bad.toml", "--out", "out"}, "specimen.width = -1 m: must be > 0"},
     {"CheckBadConfig", "[bonds]\nmax_strain = 0\n", Args{"check", "bad.toml"}, "bonds.max_strain = 0: must be > 0"},
+    // loading paths: refused by check and run alike, naming the key
+    {"PathNegative", "[loading]\ndisplacement_path = [1e-4, -1e-5]\n", {}, "loading.displacement_path[1] = -1e-05 m: must be >= 0"},
+    {"CheckPathNegative", "[loading]\ndisplacement_path = [1e-4, -1e-5]\n", Args{"check", "bad.toml"}, "loading.displacement_path[1] = -1e-05 m: must be >= 0"},
+    {"PathNotFinite", "[loading]\ndisplacement_path = [nan]\n", {}, "loading.displacement_path[0] = nan m: must be a finite number"},
+    {"CheckPathNotFinite", "[loading]\ndisplacement_path = [inf]\n", Args{"check", "bad.toml"}, "loading.displacement_path[0] = inf m: must be a finite number"},
+    {"PathBeyondMaxDisplacement", "[loading]\ndisplacement_path = [0.006]\n", {}, "loading.displacement_path = [0.006] m: target 0 (0.006 m) must be <= 0.005 m, run.max_displacement"},
+    {"CheckPathBeyondMaxDisplacement", "[loading]\ndisplacement_path = [0.006]\n", Args{"check", "bad.toml"}, "target 0 (0.006 m) must be <= 0.005 m, run.max_displacement"},
+    {"PathNotAList", "[loading]\ndisplacement_path = \"1e-4\"\n", {}, "loading.displacement_path: expected an array of numbers [a, b, ...] (m), got a string"},
+    {"CheckPathNotAList", "[loading]\ndisplacement_path = [[1e-4]]\n", Args{"check", "bad.toml"}, "loading.displacement_path: expected an array of numbers [a, b, ...] (m), got an array"},
+    {"SetPathBeyondMaxDisplacement", "[loading]\n", Args{"run", "bad.toml", "--out", "out", "--set", "loading.displacement_path=[1e-4,0.01]"}, "target 1 (0.01 m) must be <= 0.005 m, run.max_displacement"},
     // rules between keys, and refusals that need the specimen generated or the test built: `check`
     // answers what `run` answers, and `run` refuses before it writes
     {"TensionWithGravity", kTensionWithGravity, {}, "world.gravity = [0.0, -9.81] m/s^2: must be [0, 0] for test.kind = \"tension\""},

@@ -98,6 +98,13 @@ std::vector<std::string> randomOverrides(TestKind kind, Rng& rng) {
             value = "[" + tomlNumber(chance(rng, 0.5) ? 0.0 : g) + ", " + tomlNumber(-g) + "]";
           } else if constexpr (std::is_same_v<T, std::vector<Vec2>>) {
             // the outline is drawn above
+          } else if constexpr (std::is_same_v<T, std::vector<double>>) {
+            // a loading path of one to three targets around the default travel limit
+            const int targets = 1 + static_cast<int>(rng() % 3);
+            for (int t = 0; t < targets; ++t) {
+              value += (t == 0 ? "[" : ", ") + tomlNumber(randomNumber(key.range, 1e-4, rng));
+            }
+            value += "]";
           } else {
             const auto names = namedValues(static_cast<const T*>(nullptr));
             value = "\"" + std::string(names[rng() % names.size()].name) + "\"";

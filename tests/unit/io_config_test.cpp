@@ -324,6 +324,44 @@ std::vector<BadInput> badInputs() {
        {},
        "specimen.outline: expected every vertex to be an array [x, y] of two numbers (m), got an array "
        "[0.1]"},
+      // A loading path: a list of finite travels in [0, run.max_displacement] (m).
+      {"PathNegative",
+       "[loading]\ndisplacement_path = [1e-4, -1e-5]\n",
+       {},
+       "cube.toml:2: loading.displacement_path[1] = -1e-05 m: must be >= 0"},
+      {"PathNotFinite",
+       "[loading]\ndisplacement_path = [1e-4, nan]\n",
+       {},
+       "cube.toml:2: loading.displacement_path[1] = nan m: must be a finite number"},
+      {"PathInfinite",
+       "[loading]\ndisplacement_path = [inf]\n",
+       {},
+       "cube.toml:2: loading.displacement_path[0] = inf m: must be a finite number"},
+      {"PathBeyondMaxDisplacement",
+       "[loading]\ndisplacement_path = [1e-4, 0.006]\n",
+       {},
+       "cube.toml:2: loading.displacement_path = [1e-04, 0.006] m: target 1 (0.006 m) must be <= 0.005 m, "
+       "run.max_displacement"},
+      {"PathBeyondMaxDisplacementSet",
+       "[loading]\ndisplacement_path = [1e-4, 3e-4]\n",
+       {"run.max_displacement=2e-4"},
+       "target 1 (3e-04 m) must be <= 2e-04 m, run.max_displacement"},
+      {"PathNotAList",
+       "[loading]\ndisplacement_path = 1e-4\n",
+       {},
+       "cube.toml:2: loading.displacement_path: expected an array of numbers [a, b, ...] (m), got a float 1e-04"},
+      {"PathOfStrings",
+       "[loading]\ndisplacement_path = [1e-4, \"2e-4\"]\n",
+       {},
+       "loading.displacement_path: expected an array of numbers [a, b, ...] (m), got a string \"2e-4\" at index 1"},
+      {"PathNested",
+       "[loading]\ndisplacement_path = [[1e-4, 2e-4]]\n",
+       {},
+       "loading.displacement_path: expected an array of numbers [a, b, ...] (m), got an array"},
+      {"MaxStrainAboveOne",
+       "[run]\nmax_strain = 1.5\n",
+       {},
+       "cube.toml:2: run.max_strain = 1.5: must be <= 1"},
       {"OutlineConflictsWithWidth",
        "[specimen]\nwidth = 0.2\noutline = [[0, 0], [0.1, 0], [0.1, 0.1], [0, 0.1]]\n",
        {},
@@ -417,6 +455,24 @@ INSTANTIATE_TEST_SUITE_P(io, ConfigBadInput, ::testing::ValuesIn(badInputs()),
                          });
 
 TEST(ioConfig, BadInputTableIsLarge) { EXPECT_GE(badInputs().size(), 30u); }
+
+// A loading path reads as its list of targets, is left out of the resolved config when empty,
+// and its TOML text reads back to the same values.
+TEST(ioConfig, DisplacementPathReadsAndRoundTrips) {
+  const SimulationParameters p =
+      parseConfig("[loading]\ndisplacement_path = [1e-4, 5e-5, 0, 2.5e-4]\n", "path.toml", {});
+  EXPECT_EQ(p.loading.displacementPath, (std::vector<double>{1e-4, 5e-5, 0.0, 2.5e-4}));
+  const std::string toml = parametersToToml(p);
+  EXPECT_NE(toml.find("displacement_path = [1e-04, 5e-05, 0.0, 0.00025]"), std::string::npos) << toml;
+  expectSameParameters(parseConfig(toml, "resolved.toml", {}), p);
+  EXPECT_EQ(parametersToJson(p)["loading"]["displacement_path"], nlohmann::json::array({1e-4, 5e-5, 0.0, 2.5e-4}));
+  const SimulationParameters none = parseConfig("[loading]\nvelocity = 0.1\n", "plain.toml", {});
+  EXPECT_TRUE(none.loading.displacementPath.empty());
+  EXPECT_EQ(parametersToToml(none).find("displacement_path"), std::string::npos);
+  EXPECT_FALSE(parametersToJson(none)["loading"].contains("displacement_path"));
+  const SimulationParameters set = parseConfig("[loading]\n", "set.toml", {"loading.displacement_path=[2e-4, 1e-4]"});
+  EXPECT_EQ(set.loading.displacementPath, (std::vector<double>{2e-4, 1e-4}));
+}
 
 TEST(ioConfig, FileProblemsNameTheFile) {
   TempDir dir;
@@ -516,6 +572,7 @@ shear_factor = 0.9
 velocity = 0.05
 platen_friction = 0.25
 platen_shear_stiffness = 2.5e9
+displacement_path = [1e-4, 5e-5, 1.5e-3]
 
 [world]
 gravity = [0.5, -9.81]
@@ -525,6 +582,7 @@ time_step_safety = 0.1
 mass_scaling = 0.3
 end_load_fraction = 0.3
 max_displacement = 0.002
+max_strain = 0.02
 max_steps = 1e6
 threads = 3
 
@@ -636,6 +694,8 @@ TEST(ioConfig, ReadsEveryKey) {
   EXPECT_EQ(p.run.massScaling, 0.3);
   EXPECT_EQ(p.run.endLoadFraction, 0.3);
   EXPECT_EQ(p.run.maxDisplacement, 0.002);
+  EXPECT_EQ(p.run.maxStrain, 0.02);
+  EXPECT_EQ(p.loading.displacementPath, (std::vector<double>{1e-4, 5e-5, 1.5e-3}));
   EXPECT_EQ(p.run.maxSteps, 1000000);
   EXPECT_EQ(p.run.threads, 3);
   EXPECT_EQ(p.output.every, 250);

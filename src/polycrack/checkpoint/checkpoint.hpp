@@ -39,9 +39,9 @@ inline constexpr char kCheckpointMagic[9] = "PCRKCKPT";
 // the neighbour list), 3 (the platens' tangential springs), 4 (series rows with the upper platen's
 // interval-mean load), 5 (the rig's bodies: control kind, servo state, gripped particles), 6 (a
 // body's prescribed velocity as state), 7 (an overlapped pair's crossing edges), 8 (a separated
-// pair's clearance, the neighbour list's build angles), 9 (a servo's filtered leader force). Only
-// the current version is read.
-inline constexpr std::uint32_t kCheckpointFormatVersion = 9;
+// pair's clearance, the neighbour list's build angles), 9 (a servo's filtered leader force), 10 (the segment of the loading path). Only the current
+// version is read.
+inline constexpr std::uint32_t kCheckpointFormatVersion = 10;
 inline constexpr std::size_t kCheckpointHeaderBytes = 32;
 inline constexpr const char* kCheckpointFileName = "checkpoint.bin";
 

@@ -220,6 +220,10 @@ const ConfigKey kKeys[] = {
     {"loading.roller_radius", "m", nonNegative(kMaxLength), "",
      "bending: the radius of the supports and of the loading nose (rigid half-cylinders); 0 = 2 x particle_size",
      [](P& p) -> ConfigField { return &p.loading.rollerRadius; }, kBending},
+    {"loading.displacement_path", "m", nonNegative(kMaxLength), "each target <= run.max_displacement",
+     "travel targets [d1, d2, ...] of the moving body, reached in turn at loading.velocity (a target below the "
+     "travel unloads); after the last the test loads on to its end; the biaxial test's servos keep their law",
+     [](P& p) -> ConfigField { return &p.loading.displacementPath; }, kEveryKind, kPlane},
     // [world]
     {"world.gravity", "m/s^2", between(-kMaxGravity, kMaxGravity), "[0, 0] for test.kind = \"tension\"",
      "gravitational acceleration [gx, gy]",
@@ -237,6 +241,11 @@ const ConfigKey kKeys[] = {
      [](P& p) -> ConfigField { return &p.run.endLoadFraction; }},
     {"run.max_displacement", "m", positive(kMaxLength), "", "stop when the moving body has travelled this far",
      [](P& p) -> ConfigField { return &p.run.maxDisplacement; }},
+    {"run.max_strain", "-", between(0.0, 1.0), "",
+     "a run that has not peaked (no row's load below 0.7 of the largest before it) stops when the moving body's travel "
+     "reaches this x specimen height (end_reason \"no_peak_by_max_strain\"); 0 = the test's own: 0.01 for a "
+     "confined biaxial test, none for the others",
+     [](P& p) -> ConfigField { return &p.run.maxStrain; }},
     {"run.max_steps", "-", atLeast(1.0), "", "stop after this many time steps",
      [](P& p) -> ConfigField { return &p.run.maxSteps; }},
     {"run.threads", "-", between(0.0, 1024.0), "", "worker threads, 0 = OpenMP default (--threads overrides)",
@@ -342,6 +351,7 @@ std::string rangeText(const ConfigKey& key) {
           [&]<class Enum>(Enum* field) requires std::is_enum_v<Enum> { return enumNames(field, " | "); },
           [&](Vec2*) { return "each component " + intervalText(key.range); },
           [&](std::vector<Vec2>*) { return "coordinates " + intervalText(key.range); },
+          [&](std::vector<double>*) { return "each " + intervalText(key.range); },
       },
       key.field(probe));
   if (!key.rule.empty()) text += "; " + std::string(key.rule);
@@ -361,6 +371,7 @@ std::string expectedText(const ConfigKey& key) {
                         },
                         [&](Vec2*) { return "an array [x, y] of two numbers " + unit; },
                         [&](std::vector<Vec2>*) { return "an array of points [[x, y], ...] " + unit; },
+                        [&](std::vector<double>*) { return "an array of numbers [a, b, ...] " + unit; },
                     },
                     key.field(probe));
 }
@@ -380,13 +391,21 @@ std::string formatKeyValue(const ConfigKey& key, const SimulationParameters& par
                           for (std::size_t i = 0; i < v->size(); ++i) text += (i ? ", " : "") + formatPoint((*v)[i]);
                           return text + "]";
                         },
+                        [](const std::vector<double>* v) {
+                          std::string text = "[";
+                          for (std::size_t i = 0; i < v->size(); ++i) text += (i ? ", " : "") + formatTomlFloat((*v)[i]);
+                          return text + "]";
+                        },
                     },
                     readField(key, parameters));
 }
 
 std::string defaultText(const ConfigKey& key) {
   const SimulationParameters defaults;
-  if (std::holds_alternative<std::vector<Vec2>*>(readField(key, defaults))) return "none";
+  const ConfigField field = readField(key, defaults);
+  if (std::holds_alternative<std::vector<Vec2>*>(field) || std::holds_alternative<std::vector<double>*>(field)) {
+    return "none";
+  }
   return formatKeyValue(key, defaults);
 }
 

@@ -18,9 +18,10 @@ namespace polycrack {
 // The field of SimulationParameters a key reads and writes; its type fixes the TOML type:
 // double* a number (integer or float), the integer types an integer, an enum (BondModel*,
 // BeamTheory*, TestKind*, StrengthDistribution*, SpecimenShape*) one of its names (kBondModelNames, ...), Vec2* an
-// array [x, y], std::vector<Vec2>* an array of [x, y] arrays.
+// array [x, y], std::vector<Vec2>* an array of [x, y] arrays, std::vector<double>* an array of numbers.
 using ConfigField = std::variant<double*, std::int64_t*, std::uint64_t*, int*, BondModel*, BeamTheory*, TestKind*,
-                                 StrengthDistribution*, SpecimenShape*, Vec2*, std::vector<Vec2>*>;
+                                 StrengthDistribution*, SpecimenShape*, Vec2*, std::vector<Vec2>*,
+                                 std::vector<double>*>;
 
 // The test kinds a key applies to, as a bit set of TestKind (kindBit); a key given for another
 // kind is an error that names the key and the kind.

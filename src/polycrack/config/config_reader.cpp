@@ -265,6 +265,27 @@ void readValue(const ConfigKey& key, const toml::node& node, const std::string& 
             }
             *field = std::move(outline);
           },
+          [&](std::vector<double>* field) {
+            const toml::array* array = node.as_array();
+            if (array == nullptr) failType(origin, key, node);
+            std::vector<double> values;
+            values.reserve(array->size());
+            for (std::size_t i = 0; i < array->size(); ++i) {
+              const toml::node& item = *array->get(i);
+              const std::optional<double> value = numberOf(item);
+              if (!value) {
+                fail(origin + ": " + std::string(key.name) + ": expected " + expectedText(key) + ", got " +
+                     typeName(item) + (item.is_table() ? "" : " " + nodeText(item)) + " at index " +
+                     std::to_string(i));
+              }
+              if (std::string problem = rangeViolation(key.range, *value); !problem.empty()) {
+                fail(origin + ": " + std::string(key.name) + "[" + std::to_string(i) + "] = " + nodeText(item) +
+                     unitSuffix(key) + ": " + problem);
+              }
+              values.push_back(*value);
+            }
+            *field = std::move(values);
+          },
       },
       key.field(p));
 }
@@ -559,6 +580,15 @@ void checkRules(SimulationParameters& p, const Provenance& from) {
   if (p.test.kind == TestKind::Tension && (p.world.gravity.x != 0.0 || p.world.gravity.y != 0.0)) {
     failKey(keyNamed("world.gravity"),
             "must be [0, 0] for test.kind = \"tension\" (its grips glue the particles they hold to the grip bodies)");
+  }
+
+  // A loading path stays within the run's travel.
+  for (std::size_t i = 0; i < p.loading.displacementPath.size(); ++i) {
+    if (!(p.loading.displacementPath[i] <= p.run.maxDisplacement)) {
+      failKey(keyNamed("loading.displacement_path"),
+              "target " + std::to_string(i) + " (" + formatRoundTrip(p.loading.displacementPath[i]) +
+                  " m) must be <= " + formatRoundTrip(p.run.maxDisplacement) + " m, run.max_displacement");
+    }
   }
 
   if (p.loading.stressRatio > 0.0 && p.loading.lateralPressure > 0.0) {

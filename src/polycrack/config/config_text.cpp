@@ -19,14 +19,16 @@ Overloaded(Ts...) -> Overloaded<Ts...>;
 
 nlohmann::json pointJson(Vec2 v) { return nlohmann::json::array({v.x, v.y}); }
 
-// The outline is written only when one was given (empty = the width x height rectangle).
+// The outline is written only when one was given (empty = the width x height rectangle), and
+// so is the loading path (empty = none).
 // A key is written when it applies to the test and the dimension (a key of another test or
-// dimension would be refused on reading) and, for the outline, when one was given.
+// dimension would be refused on reading) and, for the outline and the path, when one was given.
 bool written(const ConfigKey& key, const SimulationParameters& p) {
   if (!key.appliesTo(p)) return false;
   const ConfigField field = readField(key, p);
-  const auto* outline = std::get_if<std::vector<Vec2>*>(&field);
-  return outline == nullptr || !(*outline)->empty();
+  if (const auto* outline = std::get_if<std::vector<Vec2>*>(&field)) return !(*outline)->empty();
+  if (const auto* list = std::get_if<std::vector<double>*>(&field)) return !(*list)->empty();
+  return true;
 }
 
 // Long outlines are shortened for the terminal: the first vertices and the count.
@@ -88,6 +90,7 @@ nlohmann::json parametersToJson(const SimulationParameters& parameters) {
                      slot = nlohmann::json::array();
                      for (Vec2 point : *v) slot.push_back(pointJson(point));
                    },
+                   [&](const std::vector<double>* v) { slot = *v; },
                },
                readField(key, parameters));
   }

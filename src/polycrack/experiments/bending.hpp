@@ -47,6 +47,7 @@ class BendingExperiment : public Experiment {
   explicit BendingExperiment(const SimulationParameters& parameters) : parameters_(parameters) {}
 
   const char* kind() const override { return "bending"; }
+  MovingBody movingBody() const override { return {kNoseBody, {0.0, -1.0}}; }
   void assemble(System& system, const Specimen& specimen) override;
   std::vector<Channel> channels() const override { return bendingChannels(); }
   std::size_t intervalQuantities() const override { return 2; }

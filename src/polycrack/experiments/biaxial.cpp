@@ -88,6 +88,11 @@ void BiaxialExperiment::assemble(System& system, const Specimen& specimen) {
   gauges_ = makeGaugeBands(system, lo, hi, band);
 }
 
+double BiaxialExperiment::defaultMaxStrain() const {
+  const bool confined = parameters_.loading.stressRatio > 0.0 || parameters_.loading.lateralPressure > 0.0;
+  return confined ? kConfinedMaxStrain : 0.0;
+}
+
 void BiaxialExperiment::sampleInterval(const System& s, std::span<double> values) const {
   values[0] = s.bodies[kUpper].axialForce();
   values[1] = s.bodies[kLower].axialForce();

@@ -27,10 +27,20 @@ class BiaxialExperiment : public Experiment {
   // The confinement counts as reached when the lateral stress of a row is within this fraction
   // of loading.lateral_pressure.
   static constexpr double kConfinementTolerance = 0.005;
+  // The strain limit of a confined run (LabTest::maxStrain): a run that has not peaked by 1 %
+  // axial strain ends there. Kupfer et al. 1969 measured the axial strain at the biaxial peak at
+  // 2.5-3.5 per mille (alpha = 0.5 to 1); 1 % is three times the most, and the 2D lattice, which
+  // cannot split out of its plane, has not peaked by then (docs/validation.md, "The 2D biaxial
+  // envelope").
+  static constexpr double kConfinedMaxStrain = 0.01;
 
   explicit BiaxialExperiment(const SimulationParameters& parameters) : parameters_(parameters) {}
 
   const char* kind() const override { return "biaxial"; }
+  MovingBody movingBody() const override { return {kUpper, {0.0, -1.0}}; }
+  // kConfinedMaxStrain under a confinement (loading.stress_ratio or loading.lateral_pressure > 0),
+  // none without (the uniaxial case peaks as the compression test does).
+  double defaultMaxStrain() const override;
   void assemble(System& system, const Specimen& specimen) override;
   std::vector<Channel> channels() const override { return biaxialChannels(); }
   std::size_t intervalQuantities() const override { return 4; }

@@ -26,6 +26,7 @@ class BrazilianExperiment : public Experiment {
   explicit BrazilianExperiment(const SimulationParameters& parameters) : parameters_(parameters) {}
 
   const char* kind() const override { return "brazilian"; }
+  MovingBody movingBody() const override { return {pair_.upper, {0.0, -1.0}}; }
   void assemble(System& system, const Specimen& specimen) override;
   std::vector<Channel> channels() const override { return brazilianChannels(); }
   std::size_t intervalQuantities() const override { return 2; }

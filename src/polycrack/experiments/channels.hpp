@@ -45,4 +45,10 @@ inline constexpr const char* kStressLat = "stress_lat_Pa";
 inline constexpr const char* kLoadLeft = "load_left_N";
 inline constexpr const char* kLoadRight = "load_right_N";
 
+// A loading path (loading.displacement_path, experiments/loading_path.hpp), only with one: the
+// segment of the row (k < n: towards target k; n: the loading after the last target) and its
+// direction (+1 the travel grows, loading; -1 it shrinks, unloading).
+inline constexpr const char* kPathSegment = "path_segment";
+inline constexpr const char* kPathDirection = "path_direction";
+
 }  // namespace polycrack::channel

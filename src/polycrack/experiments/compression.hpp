@@ -23,6 +23,7 @@ class CompressionExperiment : public Experiment {
   explicit CompressionExperiment(const SimulationParameters& parameters) : parameters_(parameters) {}
 
   const char* kind() const override { return "compression"; }
+  MovingBody movingBody() const override { return {kUpper, {0.0, -1.0}}; }
   void assemble(System& system, const Specimen& specimen) override;
   std::vector<Channel> channels() const override { return compressionChannels(); }
   std::size_t intervalQuantities() const override { return 2; }

@@ -31,6 +31,14 @@ struct SummaryFigure {
   double value = 0.0;
 };
 
+// The body a test moves at loading.velocity (the upper platen, strip or grip, the loading nose):
+// its index and the unit direction of its travel (the series' displacement_m is the body's
+// displacement along it).
+struct MovingBody {
+  std::size_t body = 0;
+  Vec2 direction{0.0, -1.0};
+};
+
 class Experiment {
  public:
   virtual ~Experiment() = default;
@@ -68,6 +76,12 @@ class Experiment {
   // Whether the specimen has come apart (the tension test: no intact bond joins the grips); the
   // run then ends (EndReason::Separated). Checked once per series row.
   virtual bool separated(const System&) const { return false; }
+
+  // The moving body, which loading.displacement_path steers (experiments/loading_path.hpp).
+  virtual MovingBody movingBody() const = 0;
+
+  // The strain limit of the test where run.max_strain is 0 (LabTest::maxStrain); 0 = none.
+  virtual double defaultMaxStrain() const { return 0.0; }
 
   // Figures of the whole run for summary.json, computed from the series at the end (the
   // keys that read one channel at the peak are the summary's own: reports/run_directory).

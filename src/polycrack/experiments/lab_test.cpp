@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "polycrack/experiments/loading_path.hpp"
+#include "polycrack/sim/body_control.hpp"
 #include "polycrack/sim/energy_balance.hpp"
 #include "polycrack/sim/step.hpp"
 #include "polycrack/sim/system_builder.hpp"
@@ -22,9 +24,25 @@ const char* endReasonName(EndReason reason) {
     case EndReason::MaxSteps: return "max_steps";
     case EndReason::Unstable: return "unstable";
     case EndReason::Separated: return "separated";
+    case EndReason::NoPeakByMaxStrain: return "no_peak_by_max_strain";
   }
   return "unknown";
 }
+
+namespace {
+
+// The experiment's channels, and with a loading path its segment and direction.
+std::vector<Channel> testChannels(const Experiment& experiment, const SimulationParameters& parameters) {
+  std::vector<Channel> channels = experiment.channels();
+  if (!parameters.loading.displacementPath.empty()) {
+    channels.push_back({channel::kPathSegment,
+                        "segment of loading.displacement_path: k < n towards target k, n after the last [count]"});
+    channels.push_back({channel::kPathDirection, "+1 the travel grows (loading), -1 it shrinks (unloading) [-]"});
+  }
+  return channels;
+}
+
+}  // namespace
 
 LabTest::LabTest(const SimulationParameters& parameters, const Specimen& specimen)
     : LabTest(parameters, specimen, makeExperiment(parameters)) {}
@@ -34,8 +52,9 @@ LabTest::LabTest(const SimulationParameters& parameters, const Specimen& specime
     : parameters_(parameters),
       experiment_(std::move(experiment)),
       system_(buildSystem(specimen, parameters)),
-      series_(experiment_->channels()) {
+      series_(testChannels(*experiment_, parameters)) {
   experiment_->assemble(system_, specimen);
+  moving_ = experiment_->movingBody();
   reactionBefore_.resize(system_.bodies.size());
   displacementBefore_.resize(system_.bodies.size());
   intervalSample_.resize(experiment_->intervalQuantities());
@@ -43,6 +62,7 @@ LabTest::LabTest(const SimulationParameters& parameters, const Specimen& specime
   row_.resize(series_.channelCount());
   Vec2 lo, hi;
   outlineBounds(specimen.outline, &lo, &hi);
+  specimenHeight_ = hi.y - lo.y;
   rve_ = RveAnalysis(system_, specimen.outline, rveRadius(parameters));
   rveGauge_ = centralParticles(system_, lo, hi, 0.5);
   system_.timeStep = stableTimeStep(system_, parameters.run.timeStepSafety);
@@ -160,10 +180,30 @@ bool LabTest::checkStability() {
   return true;
 }
 
+double LabTest::maxStrain() const {
+  return parameters_.run.maxStrain > 0.0 ? parameters_.run.maxStrain : experiment_->defaultMaxStrain();
+}
+
+void LabTest::steerAlongPath() {
+  const std::vector<double>& path = parameters_.loading.displacementPath;
+  Body& body = system_.bodies[moving_.body];
+  // A body the experiment holds still is not steered (the biaxial test's axial platen until the
+  // confinement is reached); the path never stops the body, so this holds only before it starts.
+  if (body.control.velocity.x == 0.0 && body.control.velocity.y == 0.0) return;
+  const double travel = dot(body.displacement, moving_.direction);
+  const PathVelocity next =
+      pathVelocity(path, pathSegment_, travel, parameters_.loading.velocity, system_.timeStep);
+  pathSegment_ = next.segment;
+  prescribeBodyVelocity(system_, moving_.body, next.speed * moving_.direction);
+}
+
 double LabTest::progress() const {
   if (series_.empty()) return 0.0;
   double p = std::max(series_.last(channel::kDisplacement) / parameters_.run.maxDisplacement,
                       series_.last(channel::kStep) / static_cast<double>(parameters_.run.maxSteps));
+  if (maxStrain() > 0.0 && !peaked()) {
+    p = std::max(p, series_.last(channel::kDisplacement) / (maxStrain() * specimenHeight_));
+  }
   const double peakLoad = atPeak(channel::kLoad);
   if (peakLoad > 0.0 && peakRow_ + 1 < series_.rowCount()) {
     // Past the peak: the load falls from the peak towards end_load_fraction of it.
@@ -177,6 +217,7 @@ bool LabTest::advance() {
   if (endReason_ != EndReason::Running) return false;
   const RunParameters& run = parameters_.run;
   const std::int64_t steps = std::min(parameters_.output.every, run.maxSteps - system_.stepCount);
+  const bool steered = !parameters_.loading.displacementPath.empty();
   // The experiment's interval quantities (the platens' loads) summed over the interval (a load
   // cell's average; docs/model.md section 7).
   std::fill(intervalSum_.begin(), intervalSum_.end(), 0.0);
@@ -186,6 +227,7 @@ bool LabTest::advance() {
       reactionBefore_[b] = system_.bodies[b].reaction;
       displacementBefore_[b] = system_.bodies[b].displacement;
     }
+    if (steered) steerAlongPath();
     step(system_);
     for (std::size_t b = 0; b < system_.bodies.size(); ++b) {
       const Body& body = system_.bodies[b];
@@ -207,6 +249,10 @@ bool LabTest::advance() {
   const double stepsInInterval = static_cast<double>(steps);
   for (double& sum : intervalSum_) sum /= stepsInInterval;  // the interval means
   experiment_->measure(system_, MeasurementContext{fields_, rveGauge_}, intervalSum_, row_);
+  if (steered) {
+    row_[row_.size() - 2] = static_cast<double>(pathSegment_);
+    row_[row_.size() - 1] = pathDirection(parameters_.loading.displacementPath, pathSegment_);
+  }
   series_.append(row_);
   const std::size_t rowIndex = series_.rowCount() - 1;
   const std::size_t loadChannel = series_.channel(channel::kLoad);
@@ -218,18 +264,27 @@ bool LabTest::advance() {
   }
   experiment_->afterRow(system_, series_);
   const double peakLoad = series_.at(peakRow_, loadChannel);
-  const bool pastPeak = rowIndex > peakRow_ && peakLoad > 0.0;
+  const double travel = series_.at(rowIndex, channel::kDisplacement);
+  // While a loading path runs, an unloading is no failure: the post-peak state, the collapse and
+  // the strain limit wait until the loading after the last target has passed the path's largest
+  // target (the travel beyond anything the path reached: the test as without a path).
+  const std::vector<double>& path = parameters_.loading.displacementPath;
+  const bool pathDone = path.empty() || (pathSegment_ >= path.size() && travel > *std::max_element(path.begin(), path.end()));
+  const bool pastPeak = pathDone && rowIndex > peakRow_ && peakLoad > 0.0;
   if (pastPeak && !postPeakSnapshot_.valid() && load < kPostPeakFraction * peakLoad) {
     postPeakSnapshot_ = snapshot("post-peak");
   }
-  // Collapse: past the peak, below end_load_fraction of it, and damaged (a load dip from a
-  // stress wave before any bond has broken is not a collapse).
+  // Peaked and collapse: past the peak, below kPostPeakFraction or end_load_fraction of it, and
+  // damaged (a load dip from a stress wave before any bond has broken is neither).
   const bool damaged = system_.bonds.size() == 0 || !system_.breaks.empty();
+  if (pastPeak && damaged && load < kPostPeakFraction * peakLoad) peaked_ = true;
   if (pastPeak && damaged && load < run.endLoadFraction * peakLoad) {
     endReason_ = EndReason::Collapse;
   } else if (experiment_->separated(system_)) {
     endReason_ = EndReason::Separated;
-  } else if (series_.at(rowIndex, channel::kDisplacement) >= run.maxDisplacement) {
+  } else if (pathDone && maxStrain() > 0.0 && !peaked() && travel >= maxStrain() * specimenHeight_) {
+    endReason_ = EndReason::NoPeakByMaxStrain;
+  } else if (travel >= run.maxDisplacement) {
     endReason_ = EndReason::MaxDisplacement;
   } else if (system_.stepCount >= run.maxSteps) {
     endReason_ = EndReason::MaxSteps;

@@ -3,7 +3,9 @@
 // channels of its Experiment (experiments/experiment.hpp: compression, Brazilian splitting,
 // notched bending, direct tension, biaxial compression; makeExperiment picks it by test.kind), run
 // in output intervals until the collapse (load below run.end_load_fraction of the peak after the
-// peak, with damage), the separation of a tension test's grips, max_displacement or max_steps.
+// peak, with damage), the separation of a tension test's grips, the strain limit of a run that
+// has not peaked (run.max_strain), max_displacement or max_steps. With loading.displacement_path
+// the moving body travels to the path's targets in turn before it loads as without one.
 // The run is the same for every test: steps, stability guards, the series row, the peak (the row
 // of the largest load_N), snapshots for the pictures, checkpoints. No I/O: the run layer writes
 // what this records.
@@ -25,7 +27,10 @@ namespace polycrack {
 class BinaryWriter;
 class BinaryReader;
 
-enum class EndReason { Running, Collapse, MaxDisplacement, MaxSteps, Unstable, Separated };
+// NoPeakByMaxStrain: the travel reached the strain limit (LabTest::maxStrain) before the load
+// had peaked (LabTest::peaked); the run ends with status 0 and its summary says that no peak was
+// reached.
+enum class EndReason { Running, Collapse, MaxDisplacement, MaxSteps, Unstable, Separated, NoPeakByMaxStrain };
 const char* endReasonName(EndReason reason);
 
 // Positions and damage at one moment, enough to draw the crack pattern.
@@ -76,6 +81,21 @@ class LabTest {
   // A channel's value at the peak row (the row of the largest load_N; hasPeak() must hold).
   double atPeak(std::string_view channelName) const { return series_.at(peakRow_, channelName); }
   double progress() const;  // 0..1 of the nearest end criterion (for the progress bar)
+
+  // Whether the load has peaked: some row's load fell below kPostPeakFraction of the largest load
+  // of the rows before it, with a bond broken (a maximum the load has fallen 30 % below; a dip of
+  // the loading wave before any damage is none; a run stays peaked when its load climbs again).
+  // A run that has not peaked ends at the strain limit.
+  bool peaked() const { return peaked_; }
+  // The strain limit [-]: run.max_strain, or the experiment's defaultMaxStrain() where that is 0;
+  // 0 = none. The nominal strain is the moving body's travel over the specimen's height (its
+  // extent along y, the loading direction of every test).
+  double maxStrain() const;
+  double specimenHeight() const { return specimenHeight_; }
+
+  // The segment of loading.displacement_path the moving body is on: k < n travels to target k,
+  // n (the path's length) loads as without a path (experiments/loading_path.hpp).
+  std::size_t pathSegment() const { return pathSegment_; }
   const InstabilityReport& instability() const { return instability_; }
 
   // RVE stress and strain (analysis/rve_fields), evaluated at every series row (and at the
@@ -117,6 +137,7 @@ class LabTest {
 
  private:
   bool checkStability();
+  void steerAlongPath();
 
   SimulationParameters parameters_;
   std::unique_ptr<Experiment> experiment_;
@@ -130,6 +151,10 @@ class LabTest {
   InstabilityReport instability_;
   StateSnapshot peakSnapshot_, postPeakSnapshot_;
   double bodyWork_ = 0.0;  // [J]
+  double specimenHeight_ = 0.0;  // [m]: the outline's extent along y
+  MovingBody moving_;            // the experiment's moving body (the path steers it)
+  std::size_t pathSegment_ = 0;  // state: the segment of loading.displacement_path
+  bool peaked_ = false;          // state: see peaked()
   // Scratch of advance(), sized once: per body, and the experiment's interval quantities.
   std::vector<Vec2> reactionBefore_, displacementBefore_;
   std::vector<double> intervalSample_, intervalSum_, row_;

@@ -1,8 +1,9 @@
 // LabTest::saveState / loadState (checkpoints, checkpoint/checkpoint), one visit of the test's
 // state on the archive of core/state_archive.hpp. Saved: the System's
 // evolving state (sim/system_state), the series (its channel names and rows), the peak row, the end reason and the
-// instability report, the RVE fields of the last row, the three snapshots of the pictures and
-// the bodies' work of the kinetic-energy guard. Not saved, because the constructor rebuilds them
+// instability report, the RVE fields of the last row, the three snapshots of the pictures, the
+// bodies' work of the kinetic-energy guard, whether the load has peaked and the segment of the
+// loading path. Not saved, because the constructor rebuilds them
 // bit for bit from the same parameters and specimen: the parameters, the experiment (its
 // bodies' constant data, gauge bands, specimen size), the RVE analysis and its central gauge
 // region.
@@ -73,10 +74,12 @@ struct TestState {
   Ref<StateSnapshot> peak;
   Ref<StateSnapshot> postPeak;
   Ref<double> bodyWork;
+  Ref<std::size_t> pathSegment;
+  Ref<bool> peaked;
 };
 
 template <class Archive, class State>
-void visitTestState(Archive& a, State& t, std::size_t particles, std::size_t bonds) {
+void visitTestState(Archive& a, State& t, std::size_t particles, std::size_t bonds, std::size_t pathLength) {
   if constexpr (Archive::kLoading) {
     t.series.load(a.reader());
   } else {
@@ -87,7 +90,7 @@ void visitTestState(Archive& a, State& t, std::size_t particles, std::size_t bon
   a.value("end reason", reason);
   if constexpr (Archive::kLoading) {
     if (!(t.peakRow == 0 || t.peakRow < t.series.rowCount())) a.fail("peak row out of range");
-    if (reason > static_cast<std::uint32_t>(EndReason::Separated)) a.fail("unknown end reason");
+    if (reason > static_cast<std::uint32_t>(EndReason::NoPeakByMaxStrain)) a.fail("unknown end reason");
     t.endReason = static_cast<EndReason>(reason);
   }
   a.value("instability step", t.instabilityStep);
@@ -97,6 +100,11 @@ void visitTestState(Archive& a, State& t, std::size_t particles, std::size_t bon
   a.nested("peak snapshot", t.peak, [&](auto& a, auto& s) { visitSnapshot(a, s, particles, bonds); });
   a.nested("post-peak snapshot", t.postPeak, [&](auto& a, auto& s) { visitSnapshot(a, s, particles, bonds); });
   a.value("body work", t.bodyWork);
+  a.value("path segment", t.pathSegment);
+  a.value("peaked", t.peaked);
+  if constexpr (Archive::kLoading) {
+    if (t.pathSegment > pathLength) a.fail("path segment beyond loading.displacement_path");
+  }
 }
 
 }  // namespace
@@ -106,8 +114,10 @@ void LabTest::saveState(BinaryWriter& out) const {
   saveSystemState(out, system_);
   SaveArchive archive(&out);
   const TestState<true> state{series_, peakRow_, endReason_, instability_.step, instability_.particle,
-                              instability_.message, fields_, peakSnapshot_, postPeakSnapshot_, bodyWork_};
-  visitTestState(archive, state, system_.particleCount(), system_.bonds.size());
+                              instability_.message, fields_, peakSnapshot_, postPeakSnapshot_, bodyWork_,
+                              pathSegment_, peaked_};
+  visitTestState(archive, state, system_.particleCount(), system_.bonds.size(),
+                 parameters_.loading.displacementPath.size());
   out.endSection(section);
 }
 
@@ -117,8 +127,9 @@ void LabTest::loadState(BinaryReader& outer) {
   LoadArchive archive(&in);
   TestState<false> state{
       series_, peakRow_, endReason_, instability_.step, instability_.particle, instability_.message,
-      fields_, peakSnapshot_, postPeakSnapshot_, bodyWork_};
-  visitTestState(archive, state, system_.particleCount(), system_.bonds.size());
+      fields_, peakSnapshot_, postPeakSnapshot_, bodyWork_, pathSegment_, peaked_};
+  visitTestState(archive, state, system_.particleCount(), system_.bonds.size(),
+                 parameters_.loading.displacementPath.size());
   in.expectEnd();
 }
 

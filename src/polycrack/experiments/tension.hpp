@@ -33,6 +33,7 @@ class TensionExperiment : public Experiment {
   explicit TensionExperiment(const SimulationParameters& parameters) : parameters_(parameters) {}
 
   const char* kind() const override { return "tension"; }
+  MovingBody movingBody() const override { return {pair_.upper, {0.0, 1.0}}; }
   void assemble(System& system, const Specimen& specimen) override;
   std::vector<Channel> channels() const override { return tensionChannels(); }
   std::size_t intervalQuantities() const override { return 2; }

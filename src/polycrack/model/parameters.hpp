@@ -124,6 +124,8 @@ struct LoadingParameters {
   double span = 0.0;                  // S [m] [0, width]: bending, the supports' distance; 0 = 0.8 width
   double rollerRadius = 0.0;          // [m] [0, inf): bending, the supports' and the nose's radius;
                                       // 0 = 2 particle sizes
+  std::vector<double> displacementPath;  // [m] each in [0, run.max_displacement]: travel targets of the
+                                      // moving body, reached in turn at `velocity`; empty = none
 };
 
 // [world]
@@ -139,6 +141,8 @@ struct RunParameters {
                                       // (sim/time_step scaleLightParticles); 0 = off
   double endLoadFraction = 0.2;       // [-] (0, 1): stop after the peak below this * peak load
   double maxDisplacement = 0.005;     // [m] (0, inf): stop at this platen travel
+  double maxStrain = 0.0;             // [-] [0, 1]: a run that has not peaked stops at this travel /
+                                      // specimen height; 0 = the test's own (Experiment::defaultMaxStrain)
   std::int64_t maxSteps = 10'000'000; // [-] (0, inf)
   int threads = 0;                    // [threads] [0, 1024]: the run's own team (System::threadCount);
                                       // 0 = OpenMP's default; 1 without OpenMP

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <system_error>
 
+#include "polycrack/experiments/loading_path.hpp"
 #include "polycrack/formats/atomic_file.hpp"
 #include "polycrack/formats/csv_writer.hpp"
 
@@ -52,6 +53,28 @@ void writeBreaks(const fs::path& file, const std::vector<BondBreak>& breaks, std
   table.writeAtomically(file);
 }
 
+namespace {
+
+nlohmann::json finiteOrNull(double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr); }
+
+// With a loading path: the virgin stiffness and one entry per unloading (experiments/loading_path.hpp).
+void addPathSummary(const LabTest& test, nlohmann::json* summary) {
+  const std::vector<double>& path = test.parameters().loading.displacementPath;
+  if (path.empty()) return;
+  nlohmann::json& j = *summary;
+  j["virgin_stiffness_N_per_m"] = finiteOrNull(virginStiffness(test.series(), path));
+  j["cycles"] = nlohmann::json::array();
+  for (const PathCycle& cycle : pathCycles(test.series(), path)) {
+    j["cycles"].push_back({{"segment", cycle.segment},
+                           {"peak_load_N", finiteOrNull(cycle.peakLoad)},
+                           {"unloading_stiffness_N_per_m", finiteOrNull(cycle.unloadingStiffness)},
+                           {"residual_displacement_m", finiteOrNull(cycle.residualDisplacement)},
+                           {"reloading_stiffness_N_per_m", finiteOrNull(cycle.reloadingStiffness)}});
+  }
+}
+
+}  // namespace
+
 nlohmann::json makeSummary(const LabTest& test, const RunFigures& figures, const nlohmann::json& config,
                            std::size_t subParticles) {
   return makeSummary(test, figures, config, subParticles, analyseCracks(test));
@@ -75,25 +98,39 @@ nlohmann::json makeSummary(const LabTest& test, const RunFigures& figures, const
   const bool hasPeak = test.hasPeak();
   // Read by channel name: a test without a channel leaves its key out.
   const Series& series = test.series();
-  const auto atPeak = [&](const char* key, const char* channelName) {
-    if (series.hasChannel(channelName)) j[key] = hasPeak ? test.atPeak(channelName) : 0.0;
-  };
   j["test"] = test.experiment().kind();
-  atPeak("peak_load_N", channel::kLoad);
-  atPeak("peak_stress_Pa", channel::kStress);
-  atPeak("strength_Pa", channel::kStress);  // the test's nominal strength (docs/tests.md)
-  atPeak("lateral_stress_at_peak_Pa", channel::kStressLat);
-  atPeak("cmod_at_peak_m", channel::kCmod);
-  atPeak("strain_at_peak", channel::kStrainLong);
-  atPeak("displacement_at_peak_m", channel::kDisplacement);
-  if (series.hasChannel(channel::kBrokenBars)) {
-    j["broken_bars_at_peak"] = hasPeak ? static_cast<std::size_t>(test.atPeak(channel::kBrokenBars)) : 0;
+  j["peak_reached"] = test.peaked();
+  if (test.endReason() == EndReason::NoPeakByMaxStrain) {
+    // No peak: the state at the end under names that cannot be read as a strength.
+    const auto atEnd = [&](const char* key, const char* channelName) {
+      if (series.hasChannel(channelName)) j[key] = series.last(channelName);
+    };
+    atEnd("load_at_end_N", channel::kLoad);
+    atEnd("stress_at_end_Pa", channel::kStress);
+    atEnd("lateral_stress_at_end_Pa", channel::kStressLat);
+    atEnd("strain_at_end", channel::kStrainLong);
+    atEnd("displacement_at_end_m", channel::kDisplacement);
+  } else {
+    const auto atPeak = [&](const char* key, const char* channelName) {
+      if (series.hasChannel(channelName)) j[key] = hasPeak ? test.atPeak(channelName) : 0.0;
+    };
+    atPeak("peak_load_N", channel::kLoad);
+    atPeak("peak_stress_Pa", channel::kStress);
+    atPeak("strength_Pa", channel::kStress);  // the test's nominal strength (docs/tests.md)
+    atPeak("lateral_stress_at_peak_Pa", channel::kStressLat);
+    atPeak("cmod_at_peak_m", channel::kCmod);
+    atPeak("strain_at_peak", channel::kStrainLong);
+    atPeak("displacement_at_peak_m", channel::kDisplacement);
+    if (series.hasChannel(channel::kBrokenBars)) {
+      j["broken_bars_at_peak"] = hasPeak ? static_cast<std::size_t>(test.atPeak(channel::kBrokenBars)) : 0;
+    }
   }
   j["broken_bars_final"] = s.breaks.size();
   addCrackSummary(cracks, &j);
+  addPathSummary(test, &j);
   // The test's own figures of the whole run (the bending test's fracture energy).
   for (const SummaryFigure& figure : test.experiment().summaryFigures(series)) {
-    j[figure.name] = std::isfinite(figure.value) ? nlohmann::json(figure.value) : nlohmann::json(nullptr);
+    j[figure.name] = finiteOrNull(figure.value);
   }
   j["end_reason"] = figures.endReason;
   if (!figures.message.empty()) j["message"] = figures.message;

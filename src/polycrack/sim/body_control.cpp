@@ -69,4 +69,14 @@ void updateBodyControls(System& s) {
   }
 }
 
+void prescribeBodyVelocity(System& s, std::size_t body, Vec2 velocity) {
+  Body& b = s.bodies[body];
+  b.control.velocity = velocity;
+  b.velocity = velocity;
+  for (std::uint32_t i : b.gripped) {
+    s.velocity[i] = velocity;
+    s.angularVelocity[i] = 0.0;
+  }
+}
+
 }  // namespace polycrack

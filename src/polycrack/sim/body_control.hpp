@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "polycrack/core/vec2.hpp"
+
 namespace polycrack {
 struct System;
 
@@ -24,5 +26,10 @@ void addGripReactions(System& system);
 // velocity of every body from its control (model/body.hpp: a servo from the reactions of this
 // step), and the velocity of the particles it grips.
 void updateBodyControls(System& system);
+
+// A new prescribed velocity [m/s] of a body of BodyControlKind::Velocity between two steps: its
+// control, its current velocity (the next drift) and that of the particles it grips, as
+// updateBodyControls would have set them (a loading path, experiments/loading_path.hpp).
+void prescribeBodyVelocity(System& system, std::size_t body, Vec2 velocity);
 
 }  // namespace polycrack
