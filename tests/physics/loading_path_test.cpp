@@ -14,6 +14,8 @@
 // - a damaged specimen (unloaded on the falling branch past the peak) reloads with a stiffness below
 //   90 % of the virgin one;
 // - a checkpoint in the middle of a path resumes bit for bit (series, breaks, segment).
+#include "polycrack/experiments/loading_path.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -23,7 +25,6 @@
 #include "polycrack/config/config_keys.hpp"
 #include "polycrack/core/binary_stream.hpp"
 #include "polycrack/experiments/lab_test.hpp"
-#include "polycrack/experiments/loading_path.hpp"
 #include "polycrack/specimen/generator.hpp"
 #include "support/small_run.hpp"
 
@@ -139,15 +140,18 @@ TEST_P(PathForEveryTest, TravelMeetsEveryTarget) {
       worst = std::max(worst, std::abs(s.at(r, channel::kStressLat) / s.at(r, channel::kStress) / 0.5 - 1.0));
       ++rows;
     }
-    std::printf("biaxial after the path: %d rows, largest deviation of the ratio %.2f %%\n", rows, 100.0 * worst);
+    std::printf("biaxial after the path: %d rows, largest deviation of the ratio %.2f %%\n", rows,
+                100.0 * worst);
     EXPECT_GT(rows, 10);
     EXPECT_LT(worst, 0.02);
   }
 }
 
 INSTANTIATE_TEST_SUITE_P(kinds, PathForEveryTest,
-                         ::testing::Values(KindCase{TestKind::Compression, 0.04}, KindCase{TestKind::Tension, 0.04},
-                                           KindCase{TestKind::Bending, 0.03}, KindCase{TestKind::Brazilian, 0.04},
+                         ::testing::Values(KindCase{TestKind::Compression, 0.04},
+                                           KindCase{TestKind::Tension, 0.04},
+                                           KindCase{TestKind::Bending, 0.03},
+                                           KindCase{TestKind::Brazilian, 0.04},
                                            KindCase{TestKind::Biaxial, 0.04}),
                          [](const ::testing::TestParamInfo<KindCase>& info) {
                            return std::string(testKindName(info.param.kind));
@@ -191,9 +195,10 @@ TEST(LoadingPath, ElasticUnloadingReturnsToZeroLoadAtZeroTravel) {
   EXPECT_LT(std::abs(cycles[0].residualDisplacement), 0.02 * turn);
   const double loading = segmentStiffness(s, 0.0, 0.2, 0.9, peakLoad);
   const double unloading = segmentStiffness(s, 1.0, 0.2, 0.9, peakLoad);
-  std::printf("elastic cycle to %.3g m: peak %.4g N, loading %.5g N/m, unloading %.5g N/m, residual %.3g m, "
-              "load at zero travel %.3g N\n",
-              turn, peakLoad, loading, unloading, cycles[0].residualDisplacement, s.at(back - 1, channel::kLoad));
+  std::printf(
+      "elastic cycle to %.3g m: peak %.4g N, loading %.5g N/m, unloading %.5g N/m, residual %.3g m, "
+      "load at zero travel %.3g N\n",
+      turn, peakLoad, loading, unloading, cycles[0].residualDisplacement, s.at(back - 1, channel::kLoad));
   EXPECT_NEAR(unloading / loading, 1.0, 0.05);
 }
 
@@ -210,11 +215,12 @@ TEST(LoadingPath, DamagedSpecimenReloadsSofterThanTheVirginOne) {
   const std::vector<PathCycle> cycles = pathCycles(s, p.loading.displacementPath);
   ASSERT_EQ(cycles.size(), 1u);
   const double virgin = virginStiffness(s, p.loading.displacementPath);
-  std::printf("damaged cycle: peak of the run %.4g N, turn %.4g N, %zu breaks at the end; virgin %.5g N/m, "
-              "unloading %.5g N/m (%.3f), reloading %.5g N/m (%.3f), residual %.3g m; %s\n",
-              test.atPeak(channel::kLoad), cycles[0].peakLoad, test.system().breaks.size(), virgin,
-              cycles[0].unloadingStiffness, cycles[0].unloadingStiffness / virgin, cycles[0].reloadingStiffness,
-              cycles[0].reloadingStiffness / virgin, cycles[0].residualDisplacement, endReasonName(test.endReason()));
+  std::printf(
+      "damaged cycle: peak of the run %.4g N, turn %.4g N, %zu breaks at the end; virgin %.5g N/m, "
+      "unloading %.5g N/m (%.3f), reloading %.5g N/m (%.3f), residual %.3g m; %s\n",
+      test.atPeak(channel::kLoad), cycles[0].peakLoad, test.system().breaks.size(), virgin,
+      cycles[0].unloadingStiffness, cycles[0].unloadingStiffness / virgin, cycles[0].reloadingStiffness,
+      cycles[0].reloadingStiffness / virgin, cycles[0].residualDisplacement, endReasonName(test.endReason()));
   ASSERT_GT(test.system().breaks.size(), 0u);
   ASSERT_TRUE(std::isfinite(virgin) && std::isfinite(cycles[0].reloadingStiffness));
   EXPECT_LT(cycles[0].reloadingStiffness, 0.9 * virgin);

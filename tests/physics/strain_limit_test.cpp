@@ -90,11 +90,13 @@ TEST(StrainLimit, ConfinedRunWithoutPeakEndsAtTheLimitAndSaysSo) {
   EXPECT_EQ(summary["stress_at_end_Pa"].get<double>(), s.last(channel::kStress));
   EXPECT_EQ(summary["lateral_stress_at_end_Pa"].get<double>(), s.last(channel::kStressLat));
   EXPECT_EQ(summary["load_at_end_N"].get<double>(), s.last(channel::kLoad));
-  for (const char* key : {"strength_Pa", "peak_stress_Pa", "peak_load_N", "lateral_stress_at_peak_Pa", "strain_at_peak"}) {
+  for (const char* key :
+       {"strength_Pa", "peak_stress_Pa", "peak_load_N", "lateral_stress_at_peak_Pa", "strain_at_peak"}) {
     EXPECT_FALSE(summary.contains(key)) << key;
   }
-  std::printf("equal biaxial, 4 cm: stress at the limit (%.4g m) %.2f MPa, lateral %.2f MPa, %zu breaks\n", limit,
-              1e-6 * s.last(channel::kStress), 1e-6 * s.last(channel::kStressLat), test.system().breaks.size());
+  std::printf("equal biaxial, 4 cm: stress at the limit (%.4g m) %.2f MPa, lateral %.2f MPa, %zu breaks\n",
+              limit, 1e-6 * s.last(channel::kStress), 1e-6 * s.last(channel::kStressLat),
+              test.system().breaks.size());
 }
 
 TEST(StrainLimit, RunThatPeaksEndsAsWithoutALimit) {
@@ -107,7 +109,8 @@ TEST(StrainLimit, RunThatPeaksEndsAsWithoutALimit) {
   const Series& s = reference.series();
   // The first row after the peak below 0.7 of it: where the run counts as peaked.
   std::size_t first = reference.peakRow() + 1;
-  while (s.at(first, channel::kLoad) >= LabTest::kPostPeakFraction * reference.atPeak(channel::kLoad)) ++first;
+  while (s.at(first, channel::kLoad) >= LabTest::kPostPeakFraction * reference.atPeak(channel::kLoad))
+    ++first;
   ASSERT_LT(first + 1, s.rowCount()) << "the collapse comes later than the peaked row";
   const double height = reference.specimenHeight();
 

@@ -269,7 +269,8 @@ bool LabTest::advance() {
   // the strain limit wait until the loading after the last target has passed the path's largest
   // target (the travel beyond anything the path reached: the test as without a path).
   const std::vector<double>& path = parameters_.loading.displacementPath;
-  const bool pathDone = path.empty() || (pathSegment_ >= path.size() && travel > *std::max_element(path.begin(), path.end()));
+  const bool pathDone =
+      path.empty() || (pathSegment_ >= path.size() && travel > *std::max_element(path.begin(), path.end()));
   const bool pastPeak = pathDone && rowIndex > peakRow_ && peakLoad > 0.0;
   if (pastPeak && !postPeakSnapshot_.valid() && load < kPostPeakFraction * peakLoad) {
     postPeakSnapshot_ = snapshot("post-peak");

@@ -97,7 +97,8 @@ std::vector<PathCycle> pathCycles(const Series& series, std::span<const double> 
     cycle.reloadingStiffness = kNaN;
     for (std::size_t j = k + 1; j <= path.size(); ++j) {
       if (pathDirection(path, j) < 0.0) continue;
-      cycle.reloadingStiffness = slopeOf(branchFit(series, segmentRows(series, segmentChannel, j), cycle.peakLoad, true));
+      cycle.reloadingStiffness =
+          slopeOf(branchFit(series, segmentRows(series, segmentChannel, j), cycle.peakLoad, true));
       break;
     }
     cycles.push_back(cycle);

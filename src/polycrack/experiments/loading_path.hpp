@@ -37,8 +37,8 @@
 namespace polycrack {
 
 struct PathVelocity {
-  double speed = 0.0;        // [m/s] along the body's direction; negative unloads
-  std::size_t segment = 0;   // the segment after this step
+  double speed = 0.0;       // [m/s] along the body's direction; negative unloads
+  std::size_t segment = 0;  // the segment after this step
 };
 
 // The speed of the moving body for the next step and the segment it ends on. `segment` <=
@@ -51,11 +51,11 @@ PathVelocity pathVelocity(std::span<const double> path, std::size_t segment, dou
 double pathDirection(std::span<const double> path, std::size_t segment);
 
 struct PathCycle {
-  std::size_t segment = 0;                 // the unloading segment
-  double peakLoad = 0.0;                   // [N] the load at the unloading's start
-  double unloadingStiffness = 0.0;         // [N/m]; NaN when the window has too few rows
-  double residualDisplacement = 0.0;       // [m] the travel at zero load (NaN without a fit)
-  double reloadingStiffness = 0.0;         // [N/m]; NaN when the window has too few rows
+  std::size_t segment = 0;            // the unloading segment
+  double peakLoad = 0.0;              // [N] the load at the unloading's start
+  double unloadingStiffness = 0.0;    // [N/m]; NaN when the window has too few rows
+  double residualDisplacement = 0.0;  // [m] the travel at zero load (NaN without a fit)
+  double reloadingStiffness = 0.0;    // [N/m]; NaN when the window has too few rows
 };
 
 inline constexpr double kFitLowFraction = 0.1;   // of the cycle's peak load
