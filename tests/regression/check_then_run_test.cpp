@@ -99,10 +99,12 @@ std::vector<std::string> randomOverrides(TestKind kind, Rng& rng) {
           } else if constexpr (std::is_same_v<T, std::vector<Vec2>>) {
             // the outline is drawn above
           } else if constexpr (std::is_same_v<T, std::vector<double>>) {
-            // a loading path of one to three targets around the default travel limit
+            // a loading path of one to three targets within 0.1 mm (inside the default travel
+            // limit), one in ten of them negative (refused)
             const int targets = 1 + static_cast<int>(rng() % 3);
             for (int t = 0; t < targets; ++t) {
-              value += (t == 0 ? "[" : ", ") + tomlNumber(randomNumber(key.range, 1e-4, rng));
+              const double target = uniform(rng, 0.0, 1e-4);
+              value += (t == 0 ? "[" : ", ") + tomlNumber(chance(rng, 0.1) ? -target : target);
             }
             value += "]";
           } else {
@@ -163,7 +165,9 @@ TEST(CheckThenRun, EveryAcceptedConfigBuildsItsTestAndSteps) {
 
 TEST(CheckThenRun, EveryAcceptedConfigRunsToStatusDoneOrUnstable) {
   Rng rng(7);
-  constexpr int kCases = 15;
+  // The draws reach the tests: at least a quarter of 30 configs valid (9 are with this stream; each
+  // key of the table is a draw that can be refused, so the valid share falls as the table grows).
+  constexpr int kCases = 30;
   testing::TempDir dir("check_then_run", "whole");
   int ran = 0;
   for (int c = 0; c < kCases; ++c) {
@@ -187,7 +191,7 @@ TEST(CheckThenRun, EveryAcceptedConfigRunsToStatusDoneOrUnstable) {
     ++ran;
     EXPECT_TRUE(report.status == kRunDone || report.status == kRunUnstable) << report.status << ": " << report.error;
   }
-  EXPECT_GE(ran, kCases / 3);
+  EXPECT_GE(ran, kCases / 4);
 }
 
 }  // namespace
