@@ -142,7 +142,10 @@ void BM_SurfaceGivenStrains(benchmark::State& state) {
     for (std::size_t k = 0; k < beams.size(); ++k) damage += updateBondFailure(c, bonds.softening[k], strains[k], bonds.states[k]);
     benchmark::DoNotOptimize(damage);
   }
-  reportPerBond(state, beams.size(), 0.0);
+  // the passes after the first leave every history as it was: no bond took the exact path
+  double beyond = 0.0;
+  for (std::size_t k = 0; k < beams.size(); ++k) beyond += faceLoadsBeyond(c, bonds.softening[k], strains[k], bonds.states[k].maxLoadingRatio);
+  reportPerBond(state, beams.size(), beyond * static_cast<double>(state.iterations()));
 }
 BENCHMARK(BM_SurfaceGivenStrains);
 

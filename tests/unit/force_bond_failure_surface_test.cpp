@@ -213,7 +213,7 @@ TEST(BondFailureSurface, FastTestDecidesAsTheExactRatio) {
     BondSoftening bond = bondSoftening(c, kModulus, 1e-3, rng.uniform(0.5, 2.0));
     const double history = rng.uniform(1.0, 3.0);
     const double ratio = faceLoadingRatio(c, bond.modulus, bond.strengthScale, e);
-    if (std::abs(ratio - history) <= 1e-12 * history) {  // the two may round apart only here
+    if (std::abs(ratio - history) <= 2e-12 * history) {  // the tolerance's band, and the rounding
       ++nearLimit;
       continue;
     }
@@ -224,6 +224,23 @@ TEST(BondFailureSurface, FastTestDecidesAsTheExactRatio) {
   EXPECT_GT(beyond, 100000);
   EXPECT_LT(beyond, 900000);
   EXPECT_LT(nearLimit, 10);
+}
+
+TEST(BondFailureSurface, AHistoryJustSetHoldsItsOwnStrains) {
+  // a bond loaded beyond its history and then held at the same strains takes the exact path once
+  const BondFailureParameters p = someConcrete();
+  const BondFailureConstants c = bondFailureConstants(p);
+  Rng rng(14);
+  const double scale = p.tensileStrength / kModulus;
+  for (int n = 0; n < 100000; ++n) {
+    BondFaceStrains e{scale * rng.uniform(-60.0, 3.0), scale * rng.uniform(0.0, 40.0), scale * rng.uniform(0.0, 2.0)};
+    const BondSoftening bond = bondSoftening(c, kModulus, rng.uniform(1e-3, 5e-3), rng.uniform(0.5, 2.0));
+    BondFailureState state;
+    state.maxLoadingRatio = 0.5 * faceLoadingRatio(c, bond.modulus, bond.strengthScale, e) + 0.5;
+    if (!faceLoadsBeyond(c, bond, e, state.maxLoadingRatio)) continue;
+    updateBondFailure(c, bond, e, state);
+    ASSERT_FALSE(faceLoadsBeyond(c, bond, e, state.maxLoadingRatio)) << e.normal << " " << e.shear << " " << e.bending;
+  }
 }
 
 TEST(BondFailureSurface, BeamFaceStrainsOfPureBendingAndPureShear) {
@@ -361,9 +378,10 @@ TEST(BondSoftening, UnloadingIsSecantAndReloadingRetracesIt) {
   for (double s = 0.0; s <= 1.5 * peak; s += 1e-3 * peak) updateBondFailure(c, bond, {s, 0.0, 0.0}, state);
   updateBondFailure(c, bond, {1.5 * peak, 0.0, 0.0}, state);
   const BondFailureState atTurn = state;
-  EXPECT_NEAR(atTurn.damage, 1.0 - std::exp(-0.5 / 0.5) / 1.5, 1e-15);
+  // (the history lags the exact ratio by at most kHistoryTolerance, 1e-12 relative)
+  EXPECT_NEAR(atTurn.damage, 1.0 - std::exp(-0.5 / 0.5) / 1.5, 1e-11);
   const double turnTraction = (1.0 - atTurn.damage) * kModulus * 1.5 * peak;
-  EXPECT_NEAR(turnTraction / monotone(1.5 * peak), 1.0, 1e-14);
+  EXPECT_NEAR(turnTraction / monotone(1.5 * peak), 1.0, 1e-11);
   // unloading to the origin and into compression (below the surface), then reloading: the
   // state stays, the traction is the secant's
   for (double s = 1.5 * peak; s >= -3.0 * peak; s -= 1e-2 * peak) {

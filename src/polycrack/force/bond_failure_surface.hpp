@@ -180,9 +180,14 @@ inline bool fibreLoadsBeyond(const BondFailureConstants& c, double normalStrain,
   return shearTraction - c.frictionSlope * compression * c.inverseShearStrength > limit ||
          compression * c.inverseCompressiveStrength > limit;
 }
+// The face's test takes lambda_max larger by kHistoryTolerance (relative), so that a bond whose
+// history was just set at these strains is inside it despite the rounding of L (the exact path
+// would otherwise run again at every call until the strains change); a history lags the exact
+// ratio by at most that much.
+inline constexpr double kHistoryTolerance = 1e-12;
 inline bool faceLoadsBeyond(const BondFailureConstants& c, const BondSoftening& bond, const BondFaceStrains& e,
                             double maxLoadingRatio) {
-  const double limit = maxLoadingRatio * bond.strengthScale * bond.inverseModulus;
+  const double limit = maxLoadingRatio * (1.0 + kHistoryTolerance) * bond.strengthScale * bond.inverseModulus;
   if (e.bending == 0.0) return fibreLoadsBeyond(c, e.normal, e.shear, limit);
   return fibreLoadsBeyond(c, e.normal + e.bending, e.shear, limit) ||
          fibreLoadsBeyond(c, e.normal - e.bending, e.shear, limit);
