@@ -3,9 +3,9 @@
 //                  4096 pre-generated contacts cycled in a fixed order, so the loop times the law
 //                  only; counter "contacts" = contacts per CPU second, "capped" = fraction of the
 //                  contacts whose tangential force is the Coulomb cap.
-//   evaluateBonds  the stage "bond forces" (force/bond_forces.hpp) on every bond of the paper's
-//                  cube preloaded to 0.4 per mille of platen strain, bars and beams; one stage per
-//                  iteration; counter "bonds_per_s" = bonds per CPU second. Run with
+//   evaluateBond   the bond kind's evaluation (force/bond_forces.hpp, as the step's sweep runs it)
+//                  on every intact bond of the paper's cube preloaded to 0.4 per mille of platen
+//                  strain, bars and beams, in bond order, serial; all bonds per iteration; counter "bonds_per_s" = bonds per CPU second. Run with
 //                  OMP_NUM_THREADS=1 (the CPU time counted is the calling thread's).
 #include <benchmark/benchmark.h>
 
@@ -99,7 +99,13 @@ void bondForces(benchmark::State& state, BondModel model) {
   }
   System& s = it->second.system();
   const std::size_t breaksBefore = s.breaks.size();
-  for (auto _ : state) evaluateBonds(s);
+  withBondKind(bondKindOf(s.bondLaw), [&](auto kind) {
+    for (auto _ : state) {
+      for (std::size_t k = 0; k < s.bonds.size(); ++k) {
+        if (!s.bonds.broken[k]) evaluateBond<decltype(kind)>(s, k);
+      }
+    }
+  });
   const double bonds = static_cast<double>(s.bonds.size());
   state.counters["particles"] = s.particleCount();
   state.counters["bonds"] = bonds;

@@ -1,6 +1,6 @@
 // The Timoshenko beam element against its closed forms (docs/model.md section 3; CALFEM's beam2t,
 // Przemieniecki 1968 section 5.6): a single bond between two particles, one end held, the
-// other displaced or rotated by a small amount, the slot forces read from evaluateBond.
+// other displaced or rotated by a small amount, the slot forces read after one force evaluation (computeForces).
 // With b = E I / L, Phi = 12 E I / (kappa G A L^2):
 //   transverse end stiffness (rotations held)   12 E I / (L^3 (1 + Phi))
 //   end-rotation stiffness (positions held)     (4 + Phi) E I / ((1 + Phi) L)
@@ -81,7 +81,8 @@ TEST(TimoshenkoBeam, TransverseEndStiffnessIs12EIOverL3OnePlusPhi) {
   for (const double h : {0.2 * kLength, kLength, 2.0 * kLength}) {
     System s = twoParticleBeam(h, shearFlexibility());
     s.position[1].y += v;
-    ASSERT_FALSE(evaluateBond(s, 0));
+    computeForces(s);
+    ASSERT_EQ(s.bonds.broken[0], 0);
     const Section c = section(h);
     const double expected = 12.0 * c.EI / (kLength * kLength * kLength * (1.0 + c.phi));
     const Vec2 onSecond = -s.bonds.forceOnFirst[0];
@@ -98,7 +99,8 @@ TEST(TimoshenkoBeam, EndRotationStiffnessAndCarryOver) {
   for (const double h : {0.2 * kLength, kLength, 2.0 * kLength}) {
     System s = twoParticleBeam(h, shearFlexibility());
     s.angle[1] = phi;
-    ASSERT_FALSE(evaluateBond(s, 0));
+    computeForces(s);
+    ASSERT_EQ(s.bonds.broken[0], 0);
     const Section c = section(h);
     const double rotational = (4.0 + c.phi) * c.EI / ((1.0 + c.phi) * kLength);
     EXPECT_NEAR(-s.bonds.torqueSecond[0] / phi, rotational, 1e-12 * rotational) << "h / L = " << h / kLength;
@@ -114,7 +116,8 @@ TEST(TimoshenkoBeam, PhiZeroIsEulerBernoulli) {
   const Section c = section(h);
   System s = twoParticleBeam(h, 0.0);
   s.angle[1] = 1.0e-6;
-  ASSERT_FALSE(evaluateBond(s, 0));
+  computeForces(s);
+  ASSERT_EQ(s.bonds.broken[0], 0);
   EXPECT_NEAR(-s.bonds.torqueSecond[0] / 1.0e-6, 4.0 * c.EI / kLength, 1e-12 * c.EI / kLength);
   EXPECT_NEAR(s.bonds.torqueFirst[0] / s.bonds.torqueSecond[0], 0.5, 1e-12);
 }

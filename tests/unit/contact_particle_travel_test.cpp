@@ -17,6 +17,21 @@
 namespace polycrack {
 namespace {
 
+// One evaluation of the travel as the step's placement makes it (sim/step): started from the
+// state at the first evaluation, then each particle's motion added.
+void evaluateTravel(const std::vector<Vec2>& position, const std::vector<double>& angle,
+                    const std::vector<double>& radius, ParticleTravel* travel) {
+  const bool started = travelStarted(*travel, position.size());
+  if (!started) startParticleTravel(travel, position.size());
+  for (std::size_t i = 0; i < position.size(); ++i) {
+    if (started) {
+      addParticleTravel(travel, i, position[i], angle[i], radius[i]);
+    } else {
+      restartParticleTravel(travel, i, position[i], angle[i]);
+    }
+  }
+}
+
 struct Body {
   std::vector<Vec2> local;  // vertices about the centroid [m]
   double radius = 0.0;      // largest |v| [m]
@@ -69,7 +84,7 @@ TEST(ParticleTravel, BoundsEveryVertexDisplacementBetweenAnyTwoEvaluations) {
           angle[i] += (scale / 1.0e-3) * rng.uniform(-1.0, 1.0);
         }
       }
-      updateParticleTravel(position, angle, radius, 1, &travel);
+      evaluateTravel(position, angle, radius, &travel);
       ASSERT_EQ(travel.travel.size(), static_cast<std::size_t>(kParticles));
       std::vector<std::vector<Vec2>> now;
       for (int i = 0; i < kParticles; ++i) now.push_back(world(bodies[i], position[i], angle[i]));
@@ -98,13 +113,13 @@ TEST(ParticleTravel, NeverDecreasesAndStartsAtZero) {
   std::vector<Vec2> position{{0.0, 0.0}, {1.0, 1.0}};
   std::vector<double> angle{0.0, 0.5};
   ParticleTravel travel;
-  updateParticleTravel(position, angle, radius, 1, &travel);
+  evaluateTravel(position, angle, radius, &travel);
   EXPECT_EQ(travel.travel, (std::vector<double>{0.0, 0.0}));
   double last = 0.0;
   for (int t = 0; t < 1000; ++t) {
     position[1].x += 1.0e-9;
     angle[1] -= 1.0e-7;
-    updateParticleTravel(position, angle, radius, 1, &travel);
+    evaluateTravel(position, angle, radius, &travel);
     EXPECT_GT(travel.travel[0], last);  // the still particle's T creeps up by the rounding
     last = travel.travel[0];
   }

@@ -1,9 +1,10 @@
-// The per-bond strength factor s_k of the break rule (force/bond_forces, docs/model.md section 10):
+// The per-bond strength factor s_k of the break rule (force/bar_bond, force/frame_bond; docs/model.md section 10):
 // a bar breaks past s_k eps_max, a beam at (eps / (s_k eps_max))^2 + |th| / (s_k th_max) >= 1.
 #include <gtest/gtest.h>
 
 #include "polycrack/force/bond_forces.hpp"
 #include "polycrack/model/system.hpp"
+#include "polycrack/sim/step.hpp"
 #include "support/scenes.hpp"
 
 namespace polycrack {
@@ -26,7 +27,7 @@ bool breaksAt(BondModel model, double strengthFactor, double strain, double rota
   s.bonds.strengthFactor[0] = strengthFactor;
   s.position[1].x += strain * kSide;
   s.angle[1] = rotation;
-  evaluateBonds(s);
+  computeForces(s);
   return s.bonds.broken[0] != 0;
 }
 

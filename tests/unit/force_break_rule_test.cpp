@@ -1,4 +1,4 @@
-// The beam's break rule (force/bond_forces beamReachesBreakRule): its screen by products decides
+// The beam's break rule (force/frame_bond beamReachesBreakRule): its screen by products decides
 // exactly as the rule written with its two divisions, on random bonds of every regime and on
 // bonds placed on the limit to within 1e-16 .. 1e-6 (relative), where the screen hands over to
 // the rule; and on zero, infinite and NaN inputs.

@@ -23,11 +23,11 @@ namespace {
 
 // A field added to one of these structs must be added to its visit (sim/system_state.cpp) and
 // to the perturbations below; these sizes say that one was (g++ 12, x86-64).
-static_assert(sizeof(SystemState) == 720, "SystemState changed: visit the new field and perturb it below");
-static_assert(sizeof(SystemConstants) == 360, "SystemConstants changed: visit the new field and perturb it below");
-static_assert(sizeof(StepWorkspace) == 1016, "StepWorkspace changed: visit the new field and perturb it below");
+static_assert(sizeof(SystemState) == 744, "SystemState changed: visit the new field and perturb it below");
+static_assert(sizeof(SystemConstants) == 368, "SystemConstants changed: visit the new field and perturb it below");
+static_assert(sizeof(StepWorkspace) == 1040, "StepWorkspace changed: visit the new field and perturb it below");
 static_assert(sizeof(Body) == 512, "Body changed: visit the new field and perturb it below");
-static_assert(sizeof(BondArrays) == 408, "BondArrays changed: visit the new field and perturb it below");
+static_assert(sizeof(BondArrays) == 432, "BondArrays changed: visit the new field and perturb it below");
 static_assert(sizeof(BondBreak) == 64, "BondBreak changed: visit the new field and perturb it below");
 static_assert(sizeof(ContactList) == 128, "ContactList changed: visit the new field and perturb it below");
 static_assert(sizeof(ContactSlot) == 80, "ContactSlot changed: visit the new field and perturb it below");
@@ -262,6 +262,7 @@ TEST_F(SystemVisit, FingerprintCoversEachConstantThatDeterminesTheSpecimen) {
       {"bond reduced mass", b, [](System& s) { nudgeMiddle(s.bonds.reducedMass); }},
       {"bond phase pair", -1, [](System& s) { s.bonds.phasePair.assign(s.bonds.size(), 0); }},
       {"contact thickness", -1, [](System& s) { nudge(s.contactLaw.thickness); }},
+      {"bond beam theory", -1, [](System& s) { s.bondLaw.beamTheory = BeamTheory::EulerBernoulli; }},
       {"bodies[1].name", -1, [](System& s) { s.bodies[1].name += "x"; }},
       {"bodies[1].axis", -1, [](System& s) { nudge(s.bodies[1].axis); }},
       {"bodies[1].servo target force", -1, [](System& s) { nudge(s.bodies[1].control.servo.targetForce); }},
@@ -337,6 +338,37 @@ TEST_F(SystemVisit, LoadRestoresBitForBitIntoTheExistingStorage) {
   ASSERT_EQ(target.worldPolygon.size(), s.worldPolygon.size());
   const std::size_t vertices = s.worldPolygon.start()[s.worldPolygon.size()];
   EXPECT_EQ(std::memcmp(target.worldPolygon.vertices(), s.worldPolygon.vertices(), vertices * sizeof(Vec2)), 0);
+}
+
+// A bond kind with per-bond state (force/bond_kind.hpp kStateColumns; here two columns, as a
+// damage and a history maximum would be): its column BondArrays::lawState is saved after the
+// bonds' force slots, loaded into its storage, and named by the compare mode; the bars' and
+// beams' checkpoints, without it, are the format-9 bytes (tests/unit/io_checkpoint_test.cpp).
+TEST_F(SystemVisit, ABondKindsStateIsSavedLoadedAndCompared) {
+  System s = base();
+  ASSERT_TRUE(s.bonds.lawState.empty()) << "bars keep no state of their own";
+  std::string without;
+  BinaryWriter plain(&without);
+  saveSystemState(plain, s);
+  s.bonds.lawState.resize(2 * s.bonds.size());
+  for (std::size_t e = 0; e < s.bonds.lawState.size(); ++e) s.bonds.lawState[e] = 1e-3 * static_cast<double>(e);
+  std::string bytes;
+  BinaryWriter out(&bytes);
+  saveSystemState(out, s);
+  EXPECT_EQ(bytes.size(), without.size() + 8 + 8 * s.bonds.lawState.size()) << "its count and its doubles";
+
+  System changed = s;
+  nudgeMiddle(changed.bonds.lawState);
+  const std::optional<FieldDifference> d = firstStateDifference(s, changed);
+  ASSERT_TRUE(d.has_value());
+  EXPECT_EQ(d->field, "bond law state");
+  EXPECT_EQ(d->entry, static_cast<std::int64_t>(s.bonds.lawState.size() / 2));
+
+  const void* storage = changed.bonds.lawState.data();
+  BinaryReader in(bytes);
+  loadSystemState(in, changed);
+  EXPECT_FALSE(firstStateDifference(s, changed).has_value());
+  EXPECT_EQ(changed.bonds.lawState.data(), storage);
 }
 
 }  // namespace

@@ -30,6 +30,9 @@ struct BodyCandidates {
 // cache line per slot where it can.
 struct ContactSlot {
   bool active = false;     // overlap area > 0
+  std::uint32_t written = 0;  // the force evaluation that wrote the slot (SweepRanges::evaluation),
+                              // for the gather's check that it reads this evaluation's slots;
+                              // in the padding after `active`, not saved
   Vec2 force{};            // force on the second body; the first gets -force [N]
   double torqueFirst = 0.0;   // torque on the first body about its centroid [N m]
   double torqueSecond = 0.0;  // torque on the second body [N m]

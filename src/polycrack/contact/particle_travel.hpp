@@ -33,11 +33,27 @@ inline double sumRoundedUp(double a, double b) {
   return std::bit_cast<double>(std::bit_cast<std::uint64_t>(a + b) + 1u);
 }
 
-// True when `travel` keeps n particles (updateParticleTravel has started it for them).
+// True when `travel` keeps n particles (startParticleTravel has sized it for them).
 inline bool travelStarted(const ParticleTravel& travel, std::size_t n) { return travel.travel.size() == n; }
 
-// The update below for particle i alone, from its state now (x [m], phi [rad], R_i [m]); the
-// travel must be started. For a stage that visits the particles anyway (sim/step).
+// Sizes the travel for n particles (allocates; at the first evaluation or a new particle count):
+// each particle's T_i then starts with restartParticleTravel.
+inline void startParticleTravel(ParticleTravel* t, std::size_t n) {
+  t->travel.assign(n, 0.0);
+  t->lastPosition.resize(n);
+  t->lastAngle.resize(n);
+}
+
+// T_i = 0 from particle i's state now (x [m], phi [rad]): its first evaluation.
+inline void restartParticleTravel(ParticleTravel* t, std::size_t i, Vec2 position, double angle) {
+  t->travel[i] = 0.0;
+  t->lastPosition[i] = position;
+  t->lastAngle[i] = angle;
+}
+
+// Adds particle i's motion since the last evaluation to T_i (above), from its state now
+// (x [m], phi [rad], R_i [m]); the travel must be started. Called per particle by the step's
+// placement (sim/step), which visits the particles anyway.
 inline void addParticleTravel(ParticleTravel* t, std::size_t i, Vec2 position, double angle, double boundingRadius) {
   const Vec2 shift = position - t->lastPosition[i];
   const double turn = angle - t->lastAngle[i];
@@ -46,11 +62,5 @@ inline void addParticleTravel(ParticleTravel* t, std::size_t i, Vec2 position, d
   t->lastPosition[i] = position;
   t->lastAngle[i] = angle;
 }
-
-// Adds the motion since the last call to every T_i (above). The first call, or a call with a
-// different particle count, starts every T_i at 0 from the current state (allocates then only).
-// A parallel loop of `threads` threads.
-void updateParticleTravel(const std::vector<Vec2>& position, const std::vector<double>& angle,
-                          const std::vector<double>& boundingRadius, int threads, ParticleTravel* travel);
 
 }  // namespace polycrack

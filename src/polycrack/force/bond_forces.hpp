@@ -1,13 +1,16 @@
 #pragma once
-#include <algorithm>
-#include <cmath>
+// The bonds' evaluation, shared by every bond kind (force/bond_kind.hpp): the deformation of a
+// bond, its kind's law, the break branch and the break record, and the assembly of a bond.
 #include <cstddef>
 #include <cstdint>
 
+#include "polycrack/core/small_angle.hpp"
+#include "polycrack/core/wrap_angle.hpp"
+#include "polycrack/force/bond_kinds.hpp"
 #include "polycrack/model/parameters.hpp"
+#include "polycrack/model/system.hpp"
 
 namespace polycrack {
-struct System;
 
 // The beam's shear flexibility E_b / (kappa G_b) = 2 (1 + nu_b) / kappa [-] of the parameters: the
 // factor in Phi = 12 E_b I_b / (kappa G_b A_b L0^2) = (E_b / (kappa G_b)) (h / L0)^2 (I_b / A_b =
@@ -17,46 +20,63 @@ double beamShearFlexibility(const BondParameters& parameters);
 // Adds a bond between particles i and j that share an edge of length h [m]; E_b [Pa] the bond
 // modulus, shearFlexibility E_b / (kappa G_b) [-] (beamShearFlexibility; 0: Euler-Bernoulli).
 // Rest length = current centroid distance, A_b = h d, I_b = d h^3 / 12,
-// Phi = shearFlexibility (h / L0)^2. Returns its index.
+// Phi = shearFlexibility (h / L0)^2; the kind's state (kStateColumns of the System's bond law,
+// which must be set before) starts at 0. Returns its index.
 std::uint32_t addBond(System& system, std::uint32_t i, std::uint32_t j, double sharedEdgeLength,
                       double bondModulus, double shearFlexibility = 0.0);
 
-// The beam's break rule (Herrmann, Hansen & Roux 1989) for strain eps, end rotations th_i, th_j
-// [rad] and the bond's limits eps_max, th_max (> 0):
-//   (max(eps, 0) / eps_max)^2 + max(|th_i|, |th_j|) / th_max >= 1,
-// evaluated as written, with its two divisions, only near the limit: multiplied out by
-// eps_max^2 th_max > 0 the rule reads max(eps, 0)^2 th_max + max|th| eps_max^2 >= eps_max^2 th_max,
-// and wherever these products say it is short of the limit by more than kBreakRuleScreen
-// (relative) the bond cannot break (the rounding of either form, a few units of 1e-16, lies far
-// inside that), so the same decision as the rule alone, bit for bit, without a division for all
-// but the few bonds about to break. NaN and infinite inputs take the rule itself or, where a
-// product is NaN, give false as the rule does.
-inline constexpr double kBreakRuleScreen = 1e-9;
-inline bool beamReachesBreakRule(double strain, double thetaI, double thetaJ, double strainLimit,
-                                 double rotationLimit) {
-  const double stretch = strain > 0.0 ? strain : 0.0;
-  const double rotation = std::max(std::abs(thetaI), std::abs(thetaJ));
-  const double strainLimitSquared = strainLimit * strainLimit;
-  const double scale = strainLimitSquared * rotationLimit;
-  // (Only where the products are far from underflow: the limits of any material are.)
-  if (scale > 1e-250 && !(stretch * stretch * rotationLimit + rotation * strainLimitSquared >=
-                          (1.0 - kBreakRuleScreen) * scale)) {
-    return false;
-  }
-  const double tension = strain > 0.0 ? strain / strainLimit : 0.0;
-  return tension * tension + rotation / rotationLimit >= 1.0;
+// The break branch of every kind, the one place where a bond breaks: bond k is flagged broken
+// (for the rest of the run) and justBroken (recordBreaks makes its record after the sweep), and
+// its force slots are cleared (it carries no load from this step on).
+inline void breakBond(BondArrays& b, std::size_t k) {
+  b.broken[k] = 1;
+  b.justBroken[k] = 1;
+  b.forceOnFirst[k] = {};
+  b.torqueFirst[k] = b.torqueSecond[k] = 0.0;
 }
 
-// Stage "bond forces": reads positions, velocities and angles; writes each intact bond's force
-// slot and strain, flags bonds that reach their break rule (they carry no force from this step
-// on) and appends their BondBreak records in bond order.
-void evaluateBonds(System& system);
+// The record of bond k's break, made from the state after the evaluation that broke it.
+BondBreak breakRecord(const System& system, std::size_t k);
 
-// The pieces of evaluateBonds, for the step's fused sweep (sim/step): evaluateBond evaluates the
-// intact bond k (force slot, strain, break rule) and returns true when it broke now (flagged
-// justBroken); recordBreaks appends the records of the flagged bonds in bond order and clears
-// the flags.
-bool evaluateBond(System& system, std::size_t k);
+// Appends the records of the flagged bonds (breakRecord) in bond order, so that they do not
+// depend on the thread count, and clears the flags.
 void recordBreaks(System& system);
+
+// Evaluates the intact bond k of kind K (the step's sweep, sim/particle_sweep, instantiated per
+// kind): its strain, then its kind's law, which either breaks it (breakBond; returns true) or
+// gives its loads (written to its force slots).
+template <class K>
+inline bool evaluateBond(System& s, std::size_t k) {
+  BondArrays& b = s.bonds;
+  const std::uint32_t i = b.first[k], j = b.second[k];
+  const Vec2 d = s.position[j] - s.position[i];
+  BondDeformation deformation;
+  deformation.length = length(d);
+  deformation.direction = (1.0 / deformation.length) * d;
+  deformation.restLength = b.restLength[k];
+  deformation.strain = (deformation.length - deformation.restLength) / deformation.restLength;
+  b.strain[k] = deformation.strain;
+  if constexpr (K::kEndRotations) {
+    // end rotations relative to the chord (co-rotational frame): the chord's rotation since the
+    // start is the angle from its rest direction r0 to d, atan2(r0 x d, r0 . d), small in a test
+    // (no difference of two angles near pi)
+    const Vec2 r0 = b.restChordDirection[k];
+    const double chordRotation = atan2Small(cross(r0, d), dot(r0, d));
+    deformation.rotationFirst = wrapAngle(s.angle[i] - chordRotation);
+    deformation.rotationSecond = wrapAngle(s.angle[j] - chordRotation);
+  }
+  deformation.elongationRate = dot(s.velocity[j] - s.velocity[i], deformation.direction);
+  double* state = nullptr;
+  if constexpr (K::kStateColumns > 0) state = &b.lawState[k * K::kStateColumns];
+  BondLoads loads;
+  if (K::evaluate(s.bondLaw, b, k, deformation, state, &loads)) {
+    breakBond(b, k);
+    return true;
+  }
+  b.forceOnFirst[k] = loads.forceOnFirst;
+  b.torqueFirst[k] = loads.torqueFirst;
+  b.torqueSecond[k] = loads.torqueSecond;
+  return false;
+}
 
 }  // namespace polycrack

@@ -18,12 +18,8 @@ inline void driftParticle(System& s, std::size_t i, double dt) {
   s.angle[i] += dt * s.angularVelocity[i];
 }
 
-// The first half kick v += dt/2 (F/m + g), omega += dt/2 tau/theta, then the drift
-// x += dt v, phi += dt omega, in one pass over the particles (a
-// particle's drift reads only its own new velocity); the bodies advance with their prescribed
-// velocity (moveBodies). Writes velocities and positions. (The second half kick is step()'s sweep:
-// sim/particle_sweep.)
-void halfKickAndDrift(System& system);
+// (The step's placement, sim/step, runs kickParticle with h = dt/2 and driftParticle over the
+// particles in one pass, then moveBodies; its sweep, sim/particle_sweep, the second half kick.)
 // The bodies' drift: each body's polygon and displacement advance by dt times its velocity.
 void moveBodies(System& system);
 

@@ -18,6 +18,7 @@ struct BondLaw {
   double maxStrain = BondParameters{}.maxStrain;      // eps_max [-]
   double maxRotation = BondParameters{}.maxRotation;  // th_max [rad] (beams)
   double damping = BondParameters{}.damping;          // axial damping rate c [1/s]: F_d = m_red c dL/dt
+  BeamTheory beamTheory = BondParameters{}.beamTheory;  // beams: Timoshenko or Euler-Bernoulli
 };
 
 // Flat arrays, one entry per bond (docs/style.md). Index k is stable for the whole run.
@@ -40,6 +41,8 @@ struct BondArrays {
   std::vector<std::uint8_t> broken;        // 1 once broken
   std::vector<std::uint8_t> justBroken;    // scratch: broken in the current evaluation
   std::vector<double> strain;              // (L - L0) / L0 of the last evaluation [-]
+  std::vector<double> lawState;            // the bond kind's own state, kStateColumns per bond
+                                           // (force/bond_kind.hpp); empty for bars and beams
   // Force slots of the last evaluation (gathered in bond order).
   std::vector<Vec2> forceOnFirst;          // [N]; the second particle gets the opposite
   std::vector<double> torqueFirst;         // [N m] (beams)

@@ -31,6 +31,8 @@ struct BondIncidence {
   std::vector<std::uint32_t> lowestFirst;  // per particle: the lowest first end of its bonds as
                                            // second, broken or not (itself when none)
   std::size_t bondCount = 0;  // bonds when built
+  std::vector<std::uint32_t> written;  // per bond: the force evaluation that wrote its force slot
+                                       // (SweepRanges::evaluation), for the gather's check
 };
 
 // The sweep's contiguous particle ranges, thread t taking [start[t], start[t + 1]), where each
@@ -42,6 +44,8 @@ struct SweepRanges {
   std::vector<std::uint32_t> deferredEnd;  // per thread: past the last particle its gather deferred
   std::vector<std::uint32_t> previous;  // scratch of the balancing
   int team = 0;                         // the threads that ran the last sweep (its OpenMP team)
+  std::uint32_t evaluation = 0;         // the force evaluations so far (wrapping): the stamp every
+                                        // slot gets when written, which the gather checks
 };
 
 // The System in three parts (sim/system_state.hpp: each part's visit saves, loads, fingerprints

@@ -30,6 +30,7 @@ inline void detectSlot(System& s, std::size_t k, SweepCounts* counts) {
   const PairOutcome outcome = detectPair(s.worldPolygon, s.position, s.boundingRadius, s.travel.travel, p, q,
                                            &s.pairMemory[k], &g);
   countOutcome(outcome, &counts->narrowPhase);
+  c.written = s.sweepRanges.evaluation;
   c.active = isContact(outcome);
   if (!c.active) return;
   c.area = g.area;
@@ -50,7 +51,8 @@ inline void applyContactLaw(System& s, std::size_t k) {
   c.torqueFirst = -cross(c.point - s.position[p], c.force);
 }
 
-// Steps 1 and 2 for particle i: its pairs and its intact bonds as the first particle.
+// Steps 1 and 2 for particle i: its pairs and its intact bonds (of kind K) as the first particle.
+template <class K>
 inline void evaluateRow(System& s, std::uint32_t i, SweepCounts* counts) {
   const NeighbourList& list = s.neighbours;
   // The geometry of the row's pairs first, then their laws: each pair's geometry ends in a square
@@ -61,11 +63,12 @@ inline void evaluateRow(System& s, std::uint32_t i, SweepCounts* counts) {
   for (std::uint32_t k = begin; k < end; ++k) {
     if (s.contacts.particlePairs[k].active) applyContactLaw(s, k);
   }
-  const BondIncidence& inc = s.bondIncidence;
+  BondIncidence& inc = s.bondIncidence;
   for (std::uint32_t e = inc.firstStart[i]; e < inc.firstStart[i + 1]; ++e) {
     const std::size_t k = inc.asFirst[e];
     if (s.bonds.broken[k]) continue;
-    if (evaluateBond(s, k)) ++counts->newBreaks;
+    inc.written[k] = s.sweepRanges.evaluation;
+    if (evaluateBond<K>(s, k)) ++counts->newBreaks;
   }
 }
 
@@ -111,20 +114,28 @@ inline double either(bool pickA, double a, double b) {
   return std::bit_cast<double>((std::bit_cast<std::uint64_t>(a) & m) | (std::bit_cast<std::uint64_t>(b) & ~m));
 }
 
+// The gather's check (an assertion, active unless NDEBUG) that every slot it reads was written
+// by this force evaluation: a kind whose slots the sweep does not evaluate, or an incidence that
+// does not match its slots, fails it instead of summing the last evaluation's forces.
+constexpr const char* kUnwrittenSlot = "the gather reads a slot not written in this force evaluation";
+
 // Step 3 for particle i. `bodyCursor` is an entry of the body slots' particle order at or before
 // i's first; it returns past i's last.
 void gatherParticle(System& s, std::uint32_t i, std::size_t* bodyCursor, SweepCounts* counts) {
   const std::vector<ContactSlot>& pairs = s.contacts.particlePairs;
   const NeighbourList& list = s.neighbours;
+  [[maybe_unused]] const std::uint32_t evaluation = s.sweepRanges.evaluation;
   Vec2 force = s.externalForce[i];
   double torque = 0.0;
   for (std::uint32_t a = list.secondStart[i]; a < list.secondStart[i + 1]; ++a) {
     const ContactSlot& c = pairs[list.asSecond[a]];
+    POLYCRACK_ASSERT(c.written == evaluation, kUnwrittenSlot);
     force += termOrIdentity(c.active, c.force);
     torque += termOrIdentity(c.active, c.torqueSecond);
   }
   for (std::uint32_t k = list.firstStart[i]; k < list.firstStart[i + 1]; ++k) {
     const ContactSlot& c = pairs[k];
+    POLYCRACK_ASSERT(c.written == evaluation, kUnwrittenSlot);
     counts->activePairs += c.active;  // each active pair counted once, at its first particle
     force += termOrIdentity(c.active, -c.force);  // a + (-b) == a - b exactly
     torque += termOrIdentity(c.active, c.torqueFirst);
@@ -135,6 +146,7 @@ void gatherParticle(System& s, std::uint32_t i, std::size_t* bodyCursor, SweepCo
   while (w < order.size() && bodyParticle[order[w]] < i) ++w;
   for (; w < order.size() && bodyParticle[order[w]] == i; ++w) {
     const ContactSlot& c = s.contacts.bodyPairs[order[w]];
+    POLYCRACK_ASSERT(c.written == evaluation, kUnwrittenSlot);
     if (!c.active) continue;
     force += c.force;
     torque += c.torqueSecond;
@@ -145,6 +157,7 @@ void gatherParticle(System& s, std::uint32_t i, std::size_t* bodyCursor, SweepCo
   for (std::uint32_t e = inc.start[i]; e < inc.start[i + 1]; ++e) {
     const std::uint32_t k = inc.entries[e] >> 1;
     if (b.broken[k]) continue;
+    POLYCRACK_ASSERT(inc.written[k] == evaluation, kUnwrittenSlot);
     const bool second = (inc.entries[e] & 1u) != 0;
     force += negatedIf(second, b.forceOnFirst[k]);
     torque += either(second, b.torqueSecond[k], b.torqueFirst[k]);
@@ -194,9 +207,9 @@ void balanceRanges(SweepRanges* r) {
   }
 }
 
-}  // namespace
-
-void sweepParticles(System& s, std::optional<double> closingKick) {
+// The sweep with the bonds of kind K.
+template <class K>
+void sweepWith(System& s, std::optional<double> closingKick) {
   const std::size_t n = s.particleCount();
   POLYCRACK_ASSERT(s.pairMemory.size() == s.candidates.size(), "pair memory not aligned with the candidates");
   POLYCRACK_ASSERT(s.threadCount >= 1, "a System's thread count is at least 1");
@@ -223,7 +236,7 @@ void sweepParticles(System& s, std::optional<double> closingKick) {
     std::size_t bodyCursor = firstBodySlotFrom(s, a);
     std::uint32_t deferredEnd = a;
     for (std::uint32_t i = a; i < b; ++i) {
-      evaluateRow(s, i, &counts);
+      evaluateRow<K>(s, i, &counts);
       if (a == 0 || partnersFrom(s, i, a)) {
         gatherParticle(s, i, &bodyCursor, &counts);
         if (kick) kickParticle(s, i, h);
@@ -258,6 +271,13 @@ void sweepParticles(System& s, std::optional<double> closingKick) {
   s.contacts.activeCount = activePairs + late.activePairs;  // the bodies' active slots are added by the caller
   if (newBreaks > 0) recordBreaks(s);
   balanceRanges(&s.sweepRanges);
+}
+
+}  // namespace
+
+void sweepParticles(System& s, std::optional<double> closingKick) {
+  POLYCRACK_ASSERT(s.bondIncidence.written.size() == s.bonds.size(), "bond incidence not built for these bonds");
+  withBondKind(bondKindOf(s.bondLaw), [&](auto kind) { sweepWith<decltype(kind)>(s, closingKick); });
 }
 
 }  // namespace polycrack

@@ -3,7 +3,8 @@
 // increasing index,
 //   1. its candidate pairs (i, j), j > i: narrow phase (contact/narrow_phase detectPair) for all
 //      of them, then for each contact the contact law (force/contact_law) -> slot k;
-//   2. its intact bonds (i, j), j > i: bond force and break rule (force/bond_forces evaluateBond);
+//   2. its intact bonds (i, j), j > i: force and break rule of the law's bond kind
+//      (force/bond_forces evaluateBond<K>; the sweep is instantiated per kind, force/bond_kinds);
 //   3. the gather of i: external load, then its contact slots as second and as first, its body
 //      slots, its bonds, each in increasing slot (bond) index, exactly the order of the separate
 //      gather pass it replaces, so the same bits.

@@ -5,7 +5,6 @@
 #include <optional>
 
 #include "polycrack/force/contact_law.hpp"
-#include "polycrack/force/bond_forces.hpp"
 #include "polycrack/geometry/convex_intersection.hpp"
 #include "polycrack/integrate/verlet.hpp"
 #include "polycrack/sim/body_control.hpp"
@@ -46,18 +45,14 @@ struct Placement {
 // The pass over the particles before the forces: (with kickAndDrift, step()'s first half kick
 // and drift, integrate/verlet), the world polygons, the particles' travel (for the pairs'
 // clearances) and the neighbour list's staleness test, in one loop: one fork-join instead of
-// four, and each particle's arithmetic exactly as in the separate stages, so the same bits.
-// Needs the travel started and a list built for these particles; the separate stages run
-// where not (the first evaluation, a new particle count).
+// four. At the first evaluation (or a new particle count) the travel starts at 0 from the
+// placed state and the list is stale without a test.
 template <bool kickAndDrift>
 Placement placeParticles(System& s) {
   const std::size_t n = s.particleCount();
-  if (!travelStarted(s.travel, n) || !neighbourListHolds(s.neighbours, n)) {
-    if constexpr (kickAndDrift) halfKickAndDrift(s);
-    updateWorldPolygons(s);
-    updateParticleTravel(s.position, s.angle, s.boundingRadius, s.threadCount, &s.travel);
-    return {neighbourListIsStale(s.neighbours, s.position, s.threadCount)};
-  }
+  const bool travelling = travelStarted(s.travel, n);
+  if (!travelling) startParticleTravel(&s.travel, n);  // allocates, once
+  const bool listHolds = neighbourListHolds(s.neighbours, n);
   const double h = 0.5 * s.timeStep;
   const double dt = s.timeStep;
   const std::int64_t count = static_cast<std::int64_t>(n);
@@ -71,11 +66,15 @@ Placement placeParticles(System& s) {
       driftParticle(s, i, dt);
     }
     placeParticle(s, i);
-    addParticleTravel(&s.travel, i, s.position[i], s.angle[i], s.boundingRadius[i]);
-    largestSquaredMove = std::max(largestSquaredMove, squaredMoveSinceBuild(s.neighbours, i, s.position[i]));
+    if (travelling) {
+      addParticleTravel(&s.travel, i, s.position[i], s.angle[i], s.boundingRadius[i]);
+    } else {
+      restartParticleTravel(&s.travel, i, s.position[i], s.angle[i]);
+    }
+    if (listHolds) largestSquaredMove = std::max(largestSquaredMove, squaredMoveSinceBuild(s.neighbours, i, s.position[i]));
   }
   if constexpr (kickAndDrift) moveBodies(s);
-  return {exceedsHalfSkin(s.neighbours, largestSquaredMove)};
+  return {!listHolds || exceedsHalfSkin(s.neighbours, largestSquaredMove)};
 }
 
 // Stage "neighbour list": a rebuild (linked cells, sorted pairs, memory carried over) only when
@@ -115,6 +114,7 @@ void evaluateBodyContacts(System& s) {
   }
   std::vector<ContactSlot>& slots = s.contacts.bodyPairs;
   slots.resize(candidates.size());
+  const std::uint32_t evaluation = s.sweepRanges.evaluation;
   const PolygonArray& world = s.worldPolygon;
   const std::int64_t n = static_cast<std::int64_t>(candidates.size());
   for (Body& body : s.bodies) {
@@ -129,6 +129,7 @@ void evaluateBodyContacts(System& s) {
     const std::uint32_t q = candidates.particle[k];
     ContactSlot& c = slots[k];
     ContactGeometry g;
+    c.written = evaluation;
     c.active = intersectConvex(body.polygon, world[q], &g);
     if (!c.active) continue;
     c.area = g.area;
@@ -208,6 +209,7 @@ void updateBondIncidence(System& s) {
     std::uint32_t& lowest = inc.lowestFirst[s.bonds.second[k]];
     lowest = std::min(lowest, s.bonds.first[k]);
   }
+  inc.written.assign(s.bonds.size(), 0);
   inc.bondCount = s.bonds.size();
 }
 
@@ -218,6 +220,7 @@ namespace {
 // The force pipeline after the placement; with a closing kick h [s], the sweep also kicks each
 // particle after its gather (sim/particle_sweep).
 void computeForcesAfter(System& s, Placement placement, std::optional<double> closingKick) {
+  ++s.sweepRanges.evaluation;  // the stamp of every slot this evaluation writes
   updateNeighbourList(s, placement);
   updateBondIncidence(s);
   evaluateBodyContacts(s);    // before the sweep, whose gather adds the body slots

@@ -16,7 +16,7 @@ System buildSystem(const Specimen& specimen, const SimulationParameters& paramet
   s.contactLaw = {material.contactStiffness, s.thickness, material.normalDamping, material.tangentialDamping,
                   material.friction};
   s.bondLaw = {parameters.bonds.model, parameters.bonds.maxStrain, parameters.bonds.maxRotation,
-               parameters.bonds.damping};
+               parameters.bonds.damping, parameters.bonds.beamTheory};
   const std::size_t n = specimen.particles.size();
   for (const ConvexPolygon& polygon : specimen.particles) addParticle(s, polygon, material.density);
   const MesostructureParameters& meso = parameters.specimen.mesostructure;

@@ -93,6 +93,9 @@ void visitSystemState(Archive& a, S& s) {
   a.array("bond force", s.bonds.forceOnFirst, bonds);
   a.array("bond torque first", s.bonds.torqueFirst, bonds);
   a.array("bond torque second", s.bonds.torqueSecond, bonds);
+  // the bond kind's own state (force/bond_kind.hpp kStateColumns per bond): its columns, where the
+  // kind has any (none for bars and beams, whose checkpoints hold no such array)
+  if (!s.bonds.lawState.empty()) a.array("bond law state", s.bonds.lawState, s.bonds.lawState.size());
   a.records("breaks", s.breaks, 4 + 8 * 7, Archive::kAnyCount, "", [=](auto& a, auto& b) {
     a.value("bond", b.bond);
     if constexpr (Archive::kLoading) {
@@ -289,6 +292,7 @@ void visitSystemConstants(Archive& a, const System& s) {
   a.array("bond rest chord direction", s.bonds.restChordDirection);
   a.array("bond reduced mass", s.bonds.reducedMass);
   a.value("contact thickness", s.contactLaw.thickness);
+  a.value("bond beam theory", static_cast<std::uint32_t>(s.bondLaw.beamTheory));  // in the shear parameters
   a.each("bodies", s.bodies, [](auto& a, const Body& w) {
     a.value("name", w.name);
     a.value("axis", w.axis);

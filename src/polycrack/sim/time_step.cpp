@@ -4,17 +4,15 @@
 #include <array>
 #include <cmath>
 
+#include "polycrack/force/bond_kinds.hpp"
 #include "polycrack/force/contact_law.hpp"
+#include "polycrack/force/element_matrix.hpp"
 #include "polycrack/model/system.hpp"
 #include "polycrack/geometry/common_edge.hpp"
 #include "polycrack/specimen/tolerances.hpp"
 
 namespace polycrack {
 namespace {
-
-// Generalised coordinates of a two-particle element: (x_i, y_i, s_i, x_j, y_j, s_j), s = rho phi.
-using ElementVector = std::array<double, 6>;
-using ElementMatrix = std::array<std::array<double, 6>, 6>;
 
 // Particle i's three rows of K (or of C): the 3 x 3 diagonal block, summed with signs (terms of
 // different elements cancel there as they do in K), and per row the sum of |K_rc| over the
@@ -29,13 +27,6 @@ double rowBound(const RowBlock& b, int r) {
   double sum = b.diagonal[r][r] + b.offDiagonal[r];
   for (int c = 0; c < 3; ++c) sum += c == r ? 0.0 : std::abs(b.diagonal[r][c]);
   return sum;
-}
-
-// K_e += k b b^T: a spring (or a damper) of stiffness k along the generalised direction b.
-void addRankOne(ElementMatrix* m, const ElementVector& b, double k) {
-  for (int r = 0; r < 6; ++r) {
-    for (int c = 0; c < 6; ++c) (*m)[r][c] += k * b[r] * b[c];
-  }
 }
 
 // Distributes a two-particle element over the row blocks: its diagonal blocks to i's and j's,
@@ -95,40 +86,27 @@ struct RowBlocks {
   RowBlock* dampingOf(const System& s, std::uint32_t i) { return s.inverseMass[i] > 0.0 ? &damping[i] : nullptr; }
 };
 
-// Bonds: bar axial E A / L0 (and the axial damper m_red c); beams also the frame element in the
-// end rotations th_i = phi_i - psi, th_j = phi_j - psi, psi = n . (u_j - u_i) / L0 (n = perp(e)):
-//   K_beam = B^T C B,  B = [[n/L0, 1/rho_i, -n/L0, 0], [n/L0, 0, -n/L0, 1/rho_j]] (columns x, s)
-//   C = b [[4 + Phi, 2 - Phi], [2 - Phi, 4 + Phi]],  b = E I / (L0 (1 + Phi))   (force/bond_forces.cpp)
-// which holds 12 b / L0^2 in translation across the bond, 6 b / L0 between translation and
-// rotation and (4 + Phi) b, (2 - Phi) b in rotation.
-void addBonds(const System& s, const std::vector<double>& rho, RowBlocks* rows) {
+// Bonds: each kind's stiffness rows (K::addStiffness, force/bond_kind.hpp: the bar's axial
+// spring; the beams' frame element, force/frame_bond.hpp) and the axial damper m_red c of every
+// kind, in the reference configuration (the current positions).
+template <class K>
+void addBondsOf(const System& s, const std::vector<double>& rho, RowBlocks* rows) {
   const BondArrays& b = s.bonds;
-  const bool beams = s.bondLaw.model == BondModel::Beam;
   for (std::size_t k = 0; k < b.size(); ++k) {
     if (b.broken[k]) continue;
     const std::uint32_t i = b.first[k], j = b.second[k];
-    const Vec2 e = normalized(s.position[j] - s.position[i]);
-    const Vec2 n = perp(e);
-    const ElementVector axial{-e.x, -e.y, 0.0, e.x, e.y, 0.0};
+    const BondFrame frame{normalized(s.position[j] - s.position[i]), rho[i], rho[j]};
     ElementMatrix stiffness{};
-    addRankOne(&stiffness, axial, b.axialStiffness[k]);
-    if (beams) {
-      const double L = b.restLength[k], phi = b.shearParameter[k];
-      const ElementVector rotationI{n.x / L, n.y / L, 1.0 / rho[i], -n.x / L, -n.y / L, 0.0};
-      const ElementVector rotationJ{n.x / L, n.y / L, 0.0, -n.x / L, -n.y / L, 1.0 / rho[j]};
-      const double direct = b.bendingStiffness[k] * (4.0 + phi), carryOver = b.bendingStiffness[k] * (2.0 - phi);
-      for (int r = 0; r < 6; ++r) {
-        for (int c = 0; c < 6; ++c) {
-          stiffness[r][c] += direct * (rotationI[r] * rotationI[c] + rotationJ[r] * rotationJ[c]) +
-                             carryOver * (rotationI[r] * rotationJ[c] + rotationJ[r] * rotationI[c]);
-        }
-      }
-    }
+    K::addStiffness(b, k, frame, &stiffness);
     addElement(stiffness, rows->stiffnessOf(s, i), rows->stiffnessOf(s, j));
     ElementMatrix damping{};
-    addRankOne(&damping, axial, b.reducedMass[k] * s.bondLaw.damping);
+    addBondDamping(s.bondLaw, b, k, frame, &damping);
     addElement(damping, rows->dampingOf(s, i), rows->dampingOf(s, j));
   }
+}
+
+void addBonds(const System& s, const std::vector<double>& rho, RowBlocks* rows) {
+  withBondKind(bondKindOf(s.bondLaw), [&](auto kind) { addBondsOf<decltype(kind)>(s, rho, rows); });
 }
 
 // A contact along the normal n at `point` between the sides sideI (n) and sideJ, stiffness
