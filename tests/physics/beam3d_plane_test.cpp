@@ -13,6 +13,7 @@
 
 #include "polycrack/core/rng.hpp"
 #include "polycrack/force/bond_forces.hpp"
+#include "polycrack/force/bond_kinds.hpp"
 #include "polycrack/force3d/bond_laws3d.hpp"
 #include "polycrack/sim/system_builder.hpp"
 #include "support/scenes.hpp"
@@ -72,7 +73,7 @@ TEST(Beam3DPlane, TimoshenkoReducesToThePlaneBeam) {
           ends[p].orientation =
               quaternionFromAxisAngle({0.0, 0.0, 1.0}, s.angle[static_cast<std::size_t>(p)]);
         }
-        ASSERT_FALSE(evaluateBond(s, 0));
+        ASSERT_FALSE(withBondKind(bondKindOf(s.bondLaw), [&](auto kind) { return evaluateBond<decltype(kind)>(s, 0); }));
         BondForces3D f;
         BondDeformation3D g;
         evaluateBond3D(rest, 0.0, ends[0], ends[1], &f, &g);
