@@ -9,6 +9,7 @@
 #include "polycrack/core/quaternion.hpp"
 #include "polycrack/force3d/bond_laws3d.hpp"
 #include "polycrack/integrate/rigid_rotation.hpp"
+#include "polycrack/sim3d/system3d.hpp"
 #include "polycrack/specimen3d/specimen.hpp"
 
 namespace polycrack::testing {
@@ -50,10 +51,7 @@ inline SpecimenParameters boxSpecimen3D(double width, double height, double dept
   return p;
 }
 
-inline BondFace3D bondFace(const FaceBonds& b, std::size_t k) {
-  return {b.area[k],      b.centroid[k], b.normal[k], b.secondMomentMinor[k], b.secondMomentMajor[k],
-          b.minorAxis[k], b.majorAxis[k]};
-}
+inline BondFace3D bondFace(const FaceBonds& b, std::size_t k) { return bondFace3D(b, k); }
 
 // The specimen's cells as bodies of density rho [kg/m^3], every bond of the given kind.
 inline BondedSpecimen3D bondedSpecimen3D(const Specimen3D& s, double density, BondLaw3DKind kind,

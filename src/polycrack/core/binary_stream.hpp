@@ -15,7 +15,9 @@
 #include <type_traits>
 #include <vector>
 
+#include "polycrack/core/quaternion.hpp"
 #include "polycrack/core/vec2.hpp"
+#include "polycrack/core/vec3.hpp"
 
 namespace polycrack {
 
@@ -50,6 +52,8 @@ class BinaryWriter {
   void i64(std::int64_t v) { little(static_cast<std::uint64_t>(v), 8); }
   void f64(double v) { little(std::bit_cast<std::uint64_t>(v), 8); }
   void vec2(Vec2 v) { f64(v.x); f64(v.y); }
+  void vec3(Vec3 v) { f64(v.x); f64(v.y); f64(v.z); }
+  void quaternion(const Quaternion& q) { f64(q.w); f64(q.x); f64(q.y); f64(q.z); }
   void boolean(bool v) { u8(v ? 1 : 0); }
   void size(std::size_t v) { u64(static_cast<std::uint64_t>(v)); }
   void string(std::string_view s) {
@@ -57,7 +61,7 @@ class BinaryWriter {
     out_->append(s);
   }
 
-  // A vector of doubles, Vec2, uint8, uint32 or int64: the count, then the items.
+  // A vector of doubles, Vec2, Vec3, Quaternion, uint8, uint32 or int64: the count, then the items.
   template <class T>
   void array(const std::vector<T>& v) {
     size(v.size());
@@ -90,6 +94,8 @@ class BinaryWriter {
   }
   void item(double v) { f64(v); }
   void item(Vec2 v) { vec2(v); }
+  void item(Vec3 v) { vec3(v); }
+  void item(const Quaternion& v) { quaternion(v); }
   void item(std::uint8_t v) { u8(v); }
   void item(std::uint32_t v) { u32(v); }
   void item(std::int64_t v) { i64(v); }
@@ -110,6 +116,17 @@ class BinaryReader {
   Vec2 vec2() {
     const double x = f64();
     return {x, f64()};
+  }
+  Vec3 vec3() {
+    const double x = f64();
+    const double y = f64();
+    return {x, y, f64()};
+  }
+  Quaternion quaternion() {
+    const double w = f64();
+    const double x = f64();
+    const double y = f64();
+    return {w, x, y, f64()};
   }
   bool boolean() {
     const std::uint8_t v = u8();
@@ -176,6 +193,8 @@ class BinaryReader {
   template <class T>
   static constexpr std::size_t itemBytes() {
     if constexpr (std::is_same_v<T, Vec2>) return 16;
+    else if constexpr (std::is_same_v<T, Vec3>) return 24;
+    else if constexpr (std::is_same_v<T, Quaternion>) return 32;
     else return sizeof(T);
   }
   // n items (their count checked against the remaining bytes) into v, resized to n.
@@ -193,6 +212,8 @@ class BinaryReader {
   T item() {
     if constexpr (std::is_same_v<T, double>) return f64();
     else if constexpr (std::is_same_v<T, Vec2>) return vec2();
+    else if constexpr (std::is_same_v<T, Vec3>) return vec3();
+    else if constexpr (std::is_same_v<T, Quaternion>) return quaternion();
     else if constexpr (std::is_same_v<T, std::uint8_t>) return u8();
     else if constexpr (std::is_same_v<T, std::uint32_t>) return u32();
     else return i64();

@@ -39,7 +39,7 @@ class SaveArchive {
   enum class Purpose { Save, Fingerprint };
   explicit SaveArchive(BinaryWriter* out, Purpose purpose = Purpose::Save) : out_(out), purpose_(purpose) {}
 
-  // A scalar: double, Vec2, int64, uint32, uint64 (counts), bool or string.
+  // A scalar: double, Vec2, Vec3, Quaternion, int64, uint32, uint64 (counts), bool or string.
   template <class T>
   void value(std::string_view name, const T& v) {
     const std::size_t begin = out_->bytesWritten();
@@ -112,6 +112,8 @@ class SaveArchive {
  private:
   void write(double v) { out_->f64(v); }
   void write(Vec2 v) { out_->vec2(v); }
+  void write(Vec3 v) { out_->vec3(v); }
+  void write(const Quaternion& v) { out_->quaternion(v); }
   void write(std::int64_t v) { out_->i64(v); }
   void write(std::uint32_t v) { out_->u32(v); }
   void write(std::uint64_t v) { out_->u64(v); }
@@ -185,12 +187,14 @@ class LoadArchive {
   T read() {
     if constexpr (std::is_same_v<T, double>) return in_->f64();
     else if constexpr (std::is_same_v<T, Vec2>) return in_->vec2();
+    else if constexpr (std::is_same_v<T, Vec3>) return in_->vec3();
+    else if constexpr (std::is_same_v<T, Quaternion>) return in_->quaternion();
     else if constexpr (std::is_same_v<T, std::int64_t>) return in_->i64();
     else if constexpr (std::is_same_v<T, std::uint32_t>) return in_->u32();
     else if constexpr (std::is_same_v<T, std::uint64_t>) return in_->u64();
     else if constexpr (std::is_same_v<T, bool>) return in_->boolean();
     else {
-      static_assert(std::is_same_v<T, std::string>, "an archive reads double, Vec2, int64, uint32, uint64, bool, string");
+      static_assert(std::is_same_v<T, std::string>, "an archive reads double, Vec2, Vec3, Quaternion, int64, uint32, uint64, bool, string");
       return in_->string();
     }
   }
