@@ -151,7 +151,7 @@ void computeForces3D(System3D& s) {
   Step3DWorkspace& w = s.workspace;
   const System3DConstants& c = s.constants;
   const long n = itemCount(s.particleCount());
-  const long heavy = parallelMinimumHeavyItems();
+  [[maybe_unused]] const long heavy = parallelMinimumHeavyItems();
   const int threads = s.threadCount;
 #pragma omp parallel for schedule(static) if (n >= heavy) num_threads(threads)
   for (long i = 0; i < n; ++i) placeParticle(s, static_cast<std::size_t>(i));
@@ -214,8 +214,8 @@ void step3D(System3D& s) {
   const double dt = x.timeStep;
   const Vec3 gravity = s.constants.parameters.gravity;
   const long n = itemCount(s.particleCount());
-  const long light = parallelMinimumItems();
-  const int threads = s.threadCount;
+  [[maybe_unused]] const long light = parallelMinimumItems();
+  [[maybe_unused]] const int threads = s.threadCount;
 #pragma omp parallel for schedule(static) if (n >= light) num_threads(threads)
   for (long i = 0; i < n; ++i) {
     rigidHalfKickAndDrift(arrays, static_cast<std::size_t>(i), static_cast<std::size_t>(i) + 1, dt, gravity);
