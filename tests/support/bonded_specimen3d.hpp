@@ -38,15 +38,17 @@ struct BondedSpecimen3D {
   }
 };
 
+// A 3D box specimen, width x height x depth [m], particle size a [m], disorder [-] (1: the
+// fully random lattice), random stream `seed`.
 inline SpecimenParameters boxSpecimen3D(double width, double height, double depth, double a,
-                                        std::uint64_t seed) {
+                                        std::uint64_t seed, double disorder = 1.0) {
   SpecimenParameters p;
   p.dimensions = 3;
   p.width = width;
   p.height = height;
   p.depth = depth;
   p.particleSize = a;
-  p.disorder = 1.0;
+  p.disorder = disorder;
   p.seed = seed;
   return p;
 }

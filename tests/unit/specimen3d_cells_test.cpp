@@ -15,22 +15,10 @@
 #include "polycrack/geometry3d/face_section.hpp"
 #include "polycrack/specimen3d/lattice.hpp"
 #include "polycrack/specimen3d/specimen.hpp"
+#include "support/bonded_specimen3d.hpp"
 
 namespace polycrack {
 namespace {
-
-SpecimenParameters boxParameters(double width, double height, double depth, double a, double disorder,
-                                 std::uint64_t seed) {
-  SpecimenParameters p;
-  p.dimensions = 3;
-  p.width = width;
-  p.height = height;
-  p.depth = depth;
-  p.particleSize = a;
-  p.disorder = disorder;
-  p.seed = seed;
-  return p;
-}
 
 SpecimenParameters cylinderParameters(double diameter, double height, double a, std::uint64_t seed) {
   SpecimenParameters p;
@@ -174,7 +162,7 @@ TEST(specimen3dLattice, PointsFollowTheDocumentedDrawOrder) {
 TEST(specimen3dCells, CellsTileTheBoxAndShareWeldedFaces) {
   // 8 x 12 x 9 cells, the last layer partial (0.0215 / 0.0025 = 8.6).
   for (const double disorder : {1.0, 0.5}) {
-    const Specimen3D s = generateSpecimen3D(boxParameters(0.02, 0.03, 0.0215, 0.0025, disorder, 7));
+    const Specimen3D s = generateSpecimen3D(testing::boxSpecimen3D(0.02, 0.03, 0.0215, 0.0025, 7, disorder));
     const double box = 0.02 * 0.03 * 0.0215;
     EXPECT_NEAR(totalVolume(s) / box - 1.0, 0.0, 1e-12) << "disorder " << disorder;
     for (double v : s.volume) EXPECT_GT(v, 0.0);
@@ -202,7 +190,7 @@ TEST(specimen3dCells, CellsTileTheFacetedCylinder) {
 }
 
 TEST(specimen3dCells, TheSameSeedGivesTheSameCellsBitForBit) {
-  const SpecimenParameters p = boxParameters(0.02, 0.02, 0.02, 0.0025, 1.0, 11);
+  const SpecimenParameters p = testing::boxSpecimen3D(0.02, 0.02, 0.02, 0.0025, 11);
   const Specimen3D first = generateSpecimen3D(p);
   const Specimen3D second = generateSpecimen3D(p);
   ASSERT_EQ(first.cells.vertices.size(), second.cells.vertices.size());
@@ -219,7 +207,7 @@ TEST(specimen3dCells, TheSameSeedGivesTheSameCellsBitForBit) {
 // Faces per cell of the cells that touch no outline face, at full disorder: near the Poisson-
 // Voronoi mean 15.54 (Meijering 1953), which the perturbed lattice at xi = 1 approaches.
 TEST(specimen3dCells, InteriorCellsHaveAboutFifteenAndAHalfFacesAtFullDisorder) {
-  const Specimen3D s = generateSpecimen3D(boxParameters(0.05, 0.05, 0.05, 0.0025, 1.0, 5));
+  const Specimen3D s = generateSpecimen3D(testing::boxSpecimen3D(0.05, 0.05, 0.05, 0.0025, 5));
   std::vector<int> histogram(64, 0);
   long faces = 0, interior = 0;
   for (int c = 0; c < s.cellCount(); ++c) {
