@@ -63,6 +63,9 @@ target_compile_options(polycrack_options INTERFACE
 if(POLYCRACK_WERROR)
   target_compile_options(polycrack_options INTERFACE -Werror)
 endif()
+# Debug builds (the sanitizer build of .ci/run among them) run the costly validations
+# (core/assert.hpp: POLYCRACK_VALIDATE, kDebugValidation), e.g. the gather's written-slot check.
+target_compile_definitions(polycrack_options INTERFACE $<$<CONFIG:Debug>:POLYCRACK_DEBUG_VALIDATE>)
 if(NOT POLYCRACK_OPENMP)
   # Without OpenMP the `#pragma omp` lines are ignored on purpose (core/parallel.hpp); GCC has no
   # finer switch than -Wunknown-pragmas for them.

@@ -1,5 +1,6 @@
 // The gather's check that every slot it reads was written by this force evaluation
-// (sim/particle_sweep, an assertion active unless NDEBUG): a sweep whose rows do not evaluate a
+// (sim/particle_sweep, a validation of Debug builds: core/assert.hpp's kDebugValidation; the
+// sanitizer build of .ci/run is one): a sweep whose rows do not evaluate a
 // slot before the gather that reads it (here: an incidence that names a slot under another
 // particle's row than the one it is read after) stops the program instead of summing the last
 // evaluation's force.
@@ -49,9 +50,7 @@ TEST(simWrittenSlotsDeathTest, EveryEvaluationWritesWhatItsGatherReads) {
 }
 
 TEST(simWrittenSlotsDeathTest, ABondReadBeforeItsRowIsCaught) {
-#ifdef NDEBUG
-  GTEST_SKIP() << "the check is an assertion, off with NDEBUG";
-#endif
+  if (!kDebugValidation) GTEST_SKIP() << "the check is a validation of Debug builds";
   System s = evaluatedForADeathTest();
   // Bond 0 moved from particle 0's row to particle 1's: the gather of particle 0, right after its
   // row, would read bond 0's force of the last evaluation.
@@ -60,9 +59,7 @@ TEST(simWrittenSlotsDeathTest, ABondReadBeforeItsRowIsCaught) {
 }
 
 TEST(simWrittenSlotsDeathTest, APairReadBeforeItsRowIsCaught) {
-#ifdef NDEBUG
-  GTEST_SKIP() << "the check is an assertion, off with NDEBUG";
-#endif
+  if (!kDebugValidation) GTEST_SKIP() << "the check is a validation of Debug builds";
   System s = evaluatedForADeathTest();
   NeighbourList& list = s.neighbours;
   ASSERT_EQ(list.secondStart[1], 0u) << "particle 0 is no pair's second";

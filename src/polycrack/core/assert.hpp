@@ -1,7 +1,9 @@
 #pragma once
 // Two assertion levels (docs/style.md):
 //  POLYCRACK_ASSERT    cheap invariant, active unless NDEBUG (on in RelWithDebInfo builds);
-//  POLYCRACK_VALIDATE  costly validation, active only in Debug builds (POLYCRACK_DEBUG_VALIDATE).
+//  POLYCRACK_VALIDATE  costly validation, active only in Debug builds (the build defines
+//                      POLYCRACK_DEBUG_VALIDATE there); kDebugValidation tells code that keeps
+//                      data for a validation (e.g. the gather's written-slot stamps) to keep it.
 // A failed assertion is a bug in polycrack, never a user error: user input is validated at the
 // boundary (config/config) with messages that name the key.
 #include <cstdio>
@@ -25,6 +27,13 @@ namespace polycrack::detail {
 #if defined(POLYCRACK_DEBUG_VALIDATE)
 #define POLYCRACK_VALIDATE(cond, msg) \
   ((cond) ? (void)0 : ::polycrack::detail::assertFailed(#cond, __FILE__, __LINE__, msg))
+namespace polycrack {
+inline constexpr bool kDebugValidation = true;
+}
 #else
-#define POLYCRACK_VALIDATE(cond, msg) ((void)0)
+// Unevaluated, so that variables used only in validations stay "used".
+#define POLYCRACK_VALIDATE(cond, msg) ((void)sizeof((cond) ? 1 : 0))
+namespace polycrack {
+inline constexpr bool kDebugValidation = false;
+}
 #endif

@@ -30,7 +30,7 @@ inline void detectSlot(System& s, std::size_t k, SweepCounts* counts) {
   const PairOutcome outcome = detectPair(s.worldPolygon, s.position, s.boundingRadius, s.travel.travel, p, q,
                                            &s.pairMemory[k], &g);
   countOutcome(outcome, &counts->narrowPhase);
-  c.written = s.sweepRanges.evaluation;
+  if constexpr (kDebugValidation) c.written = s.sweepRanges.evaluation;
   c.active = isContact(outcome);
   if (!c.active) return;
   c.area = g.area;
@@ -67,7 +67,7 @@ inline void evaluateRow(System& s, std::uint32_t i, SweepCounts* counts) {
   for (std::uint32_t e = inc.firstStart[i]; e < inc.firstStart[i + 1]; ++e) {
     const std::size_t k = inc.asFirst[e];
     if (s.bonds.broken[k]) continue;
-    inc.written[k] = s.sweepRanges.evaluation;
+    if constexpr (kDebugValidation) inc.written[k] = s.sweepRanges.evaluation;
     if (evaluateBond<K>(s, k)) ++counts->newBreaks;
   }
 }
@@ -114,8 +114,8 @@ inline double either(bool pickA, double a, double b) {
   return std::bit_cast<double>((std::bit_cast<std::uint64_t>(a) & m) | (std::bit_cast<std::uint64_t>(b) & ~m));
 }
 
-// The gather's check (an assertion, active unless NDEBUG) that every slot it reads was written
-// by this force evaluation: a kind whose slots the sweep does not evaluate, or an incidence that
+// The gather's check (a validation of Debug builds, core/assert.hpp: the stamps are written only
+// there, off the optimised step's path) that every slot it reads was written by this force evaluation: a kind whose slots the sweep does not evaluate, or an incidence that
 // does not match its slots, fails it instead of summing the last evaluation's forces.
 constexpr const char* kUnwrittenSlot = "the gather reads a slot not written in this force evaluation";
 
@@ -129,13 +129,13 @@ void gatherParticle(System& s, std::uint32_t i, std::size_t* bodyCursor, SweepCo
   double torque = 0.0;
   for (std::uint32_t a = list.secondStart[i]; a < list.secondStart[i + 1]; ++a) {
     const ContactSlot& c = pairs[list.asSecond[a]];
-    POLYCRACK_ASSERT(c.written == evaluation, kUnwrittenSlot);
+    POLYCRACK_VALIDATE(c.written == evaluation, kUnwrittenSlot);
     force += termOrIdentity(c.active, c.force);
     torque += termOrIdentity(c.active, c.torqueSecond);
   }
   for (std::uint32_t k = list.firstStart[i]; k < list.firstStart[i + 1]; ++k) {
     const ContactSlot& c = pairs[k];
-    POLYCRACK_ASSERT(c.written == evaluation, kUnwrittenSlot);
+    POLYCRACK_VALIDATE(c.written == evaluation, kUnwrittenSlot);
     counts->activePairs += c.active;  // each active pair counted once, at its first particle
     force += termOrIdentity(c.active, -c.force);  // a + (-b) == a - b exactly
     torque += termOrIdentity(c.active, c.torqueFirst);
@@ -146,7 +146,7 @@ void gatherParticle(System& s, std::uint32_t i, std::size_t* bodyCursor, SweepCo
   while (w < order.size() && bodyParticle[order[w]] < i) ++w;
   for (; w < order.size() && bodyParticle[order[w]] == i; ++w) {
     const ContactSlot& c = s.contacts.bodyPairs[order[w]];
-    POLYCRACK_ASSERT(c.written == evaluation, kUnwrittenSlot);
+    POLYCRACK_VALIDATE(c.written == evaluation, kUnwrittenSlot);
     if (!c.active) continue;
     force += c.force;
     torque += c.torqueSecond;
@@ -157,7 +157,7 @@ void gatherParticle(System& s, std::uint32_t i, std::size_t* bodyCursor, SweepCo
   for (std::uint32_t e = inc.start[i]; e < inc.start[i + 1]; ++e) {
     const std::uint32_t k = inc.entries[e] >> 1;
     if (b.broken[k]) continue;
-    POLYCRACK_ASSERT(inc.written[k] == evaluation, kUnwrittenSlot);
+    POLYCRACK_VALIDATE(inc.written[k] == evaluation, kUnwrittenSlot);
     const bool second = (inc.entries[e] & 1u) != 0;
     force += negatedIf(second, b.forceOnFirst[k]);
     torque += either(second, b.torqueSecond[k], b.torqueFirst[k]);

@@ -129,7 +129,7 @@ void evaluateBodyContacts(System& s) {
     const std::uint32_t q = candidates.particle[k];
     ContactSlot& c = slots[k];
     ContactGeometry g;
-    c.written = evaluation;
+    if constexpr (kDebugValidation) c.written = evaluation;
     c.active = intersectConvex(body.polygon, world[q], &g);
     if (!c.active) continue;
     c.area = g.area;
