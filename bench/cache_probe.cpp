@@ -83,42 +83,44 @@ int main(int argc, char** argv) {
   System& s = test.system();
   for (int k = 0; k < warm; ++k) step(s);
   const double n = s.particleCount();
-  std::printf("particles %.0f  pairs %zu  bonds %zu  world vertices %zu\n", n, s.candidates.size(), s.bonds.size(),
+  std::printf("particles %.0f  pairs %zu  bonds %zu  world vertices %zu\n", n, s.workspace().candidates.size(), s.bonds.size(),
               s.worldPolygon.vertexCount());
   std::printf("sizeof: ParticleShape %zu  ContactSlot %zu  PairMemory %zu\n", sizeof(ParticleShape), sizeof(ContactSlot),
               sizeof(PairMemory));
 #define POLYCRACK_BYTES(x) std::printf("  %-28s %7.1f B/particle\n", #x, bytes(s.x) / n)
+#define POLYCRACK_WORKSPACE_BYTES(x) std::printf("  %-28s %7.1f B/particle\n", #x, bytes(s.workspace().x) / n)
   std::printf("  %-28s %7.1f B/particle\n", "worldPolygon + localPolygon",
               2.0 * (16.0 * static_cast<double>(s.worldPolygon.vertexCount()) + 20.0 * n) / n);
   POLYCRACK_BYTES(shape);
-  POLYCRACK_BYTES(contacts.particlePairs);
-  POLYCRACK_BYTES(pairMemory);
-  POLYCRACK_BYTES(candidates.first);
-  POLYCRACK_BYTES(neighbours.asSecond);
-  POLYCRACK_BYTES(neighbours.previousMemory);
+  POLYCRACK_WORKSPACE_BYTES(contacts.particlePairs);
+  POLYCRACK_WORKSPACE_BYTES(pairMemory);
+  POLYCRACK_WORKSPACE_BYTES(candidates.first);
+  POLYCRACK_WORKSPACE_BYTES(neighbours.asSecond);
+  POLYCRACK_WORKSPACE_BYTES(neighbours.previousMemory);
   POLYCRACK_BYTES(bonds.restLength);
   POLYCRACK_BYTES(bonds.forceOnFirst);
-  POLYCRACK_BYTES(bondIncidence.entries);
+  POLYCRACK_WORKSPACE_BYTES(bondIncidence.entries);
 #undef POLYCRACK_BYTES
+#undef POLYCRACK_WORKSPACE_BYTES
   const double c0 = cpuSeconds();
   CALLGRIND_START_INSTRUMENTATION;
   for (int k = 0; k < measured; ++k) step(s);
   CALLGRIND_STOP_INSTRUMENTATION;
   const double c1 = cpuSeconds();
   std::printf("CPU ns per particle-step %.1f  (active contacts %zu)\n", 1e9 * (c1 - c0) / (n * measured),
-              s.contacts.activeCount);
-  const NarrowPhaseStatistics& np = s.narrowPhaseStatistics;
+              s.workspace().contacts.activeCount);
+  const NarrowPhaseStatistics& np = s.workspace().narrowPhaseStatistics;
   std::printf("last step's pairs: clearance %zu  circle %zu  separating vector %zu  axis %zu  overlap computed %zu (from the"
               " remembered crossings %zu)\n",
               np.separatedByClearance, np.separatedByCircle, np.separatedByVector, np.separatedByAxis, np.clipped, np.rememberedCrossings);
   // The overlapping pairs whose chain depth holds (contact/pair_memory): the next step checks their
   // remembered crossings without the chain vertices' inside tests.
   std::size_t deepChains = 0, overlapped = 0;
-  for (std::size_t k = 0; k < s.candidates.size(); ++k) {
-    const PairMemory& m = s.pairMemory[k];
+  for (std::size_t k = 0; k < s.workspace().candidates.size(); ++k) {
+    const PairMemory& m = s.workspace().pairMemory[k];
     if (!m.overlapped()) continue;
     ++overlapped;
-    deepChains += s.travel.travel[s.candidates.first[k]] + s.travel.travel[s.candidates.second[k]] < m.clearance;
+    deepChains += s.workspace().travel.travel[s.workspace().candidates.first[k]] + s.workspace().travel.travel[s.workspace().candidates.second[k]] < m.clearance;
   }
   std::printf("overlapping pairs whose chain depth holds for the next step: %zu of %zu\n", deepChains, overlapped);
   std::printf("check: x_0 = %.17g, upper platen reaction = %.17g\n", s.position[0].x, s.bodies[1].reaction.y);

@@ -27,7 +27,7 @@ void BM_StepScaling(benchmark::State& state) {
   for (auto _ : state) step(s);
   const double particles = s.particleCount();
   state.counters["particles"] = particles;
-  state.counters["contacts"] = static_cast<double>(s.contacts.activeCount);
+  state.counters["contacts"] = static_cast<double>(s.workspace().contacts.activeCount);
   // CPU seconds per iteration / particles, in ns: kIsRate divides by the CPU time, kInvert flips it.
   state.counters["ns_per_particle_step"] = benchmark::Counter(
       1e-9 * particles * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);

@@ -17,7 +17,7 @@ void BM_CompressionStep(benchmark::State& state) {
   for (auto _ : state) step(s);
   const double particles = s.particleCount();
   state.counters["particles"] = particles;
-  state.counters["contacts"] = static_cast<double>(s.contacts.activeCount);
+  state.counters["contacts"] = static_cast<double>(s.workspace().contacts.activeCount);
   state.counters["particle_steps_per_s"] =
       benchmark::Counter(particles * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }

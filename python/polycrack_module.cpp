@@ -533,7 +533,7 @@ PYBIND11_MODULE(polycrack, m) {
       .def_property_readonly("threads", reading([](const Test& t) { return t.lab().system().threadCount; }),
                              "the threads of this test's parallel loops: threads=, else run.threads, else OpenMP's "
                              "default (1 in a build without OpenMP)")
-      .def_property_readonly("sweep_threads", reading([](const Test& t) { return t.lab().system().sweepRanges.team; }),
+      .def_property_readonly("sweep_threads", reading([](const Test& t) { return t.lab().system().workspace().sweepRanges.team; }),
                              "the threads that ran the particle sweep of the last step, as OpenMP formed its team (1 "
                              "when the sweep ran serially: below the parallel threshold, core/parallel.hpp)")
       .def_property_readonly("series", &Test::series, "the series as {channel: numpy array}, one value per row (a copy)")

@@ -13,6 +13,7 @@
 #include "polycrack/experiments/lab_test.hpp"
 #include "polycrack/sim/step.hpp"
 #include "polycrack/specimen/generator.hpp"
+#include "polycrack/sim/step_workspace.hpp"
 
 namespace polycrack {
 namespace {
@@ -90,8 +91,8 @@ TEST(Determinism, AnySplitOfTheSweepGivesTheSameBits) {
     // A random boundary, one step in eight at an end (a thread with an empty range).
     const double u = rng.uniform(0.0, 1.0);
     const std::uint32_t boundary = u < 0.0625 ? 0u : (u < 0.125 ? n : static_cast<std::uint32_t>(rng.uniform(0.0, n)));
-    split.sweepRanges.start = {0u, boundary, n};
-    split.sweepRanges.seconds = {0.0, 0.0};
+    stepWorkspace(split).sweepRanges.start = {0u, boundary, n};
+    stepWorkspace(split).sweepRanges.seconds = {0.0, 0.0};
     step(split);
   }
   EXPECT_EQ(stateHash(one), stateHash(split));
@@ -100,7 +101,7 @@ TEST(Determinism, AnySplitOfTheSweepGivesTheSameBits) {
   System balanced = start;
   for (int k = 0; k < kSteps; ++k) {
     step(balanced);
-    const std::vector<std::uint32_t>& r = balanced.sweepRanges.start;
+    const std::vector<std::uint32_t>& r = stepWorkspace(balanced).sweepRanges.start;
     ASSERT_EQ(r.size(), 3u);
     ASSERT_EQ(r.front(), 0u);
     ASSERT_EQ(r.back(), n);
@@ -125,9 +126,9 @@ TEST(Determinism, TwoTestsInOneProcessRunWithTheirOwnThreadCounts) {
   int rows = 0;
   while (running) {
     const bool oneRuns = one.advance();
-    EXPECT_EQ(one.system().sweepRanges.team, 1) << "row " << rows;
+    EXPECT_EQ(one.system().workspace().sweepRanges.team, 1) << "row " << rows;
     const bool twoRuns = two.advance();
-    EXPECT_EQ(two.system().sweepRanges.team, 2) << "row " << rows;
+    EXPECT_EQ(two.system().workspace().sweepRanges.team, 2) << "row " << rows;
     ASSERT_EQ(oneRuns, twoRuns);
     running = oneRuns;
     ++rows;

@@ -47,7 +47,7 @@ void collide(System& s) {
   for (int n = 0; n < 1000000; ++n) {
     step(s);
     const bool separating = s.velocity[1].x - s.velocity[0].x > 0.0;
-    if (separating && s.contacts.activeCount == 0 && s.stepCount > 10) return;
+    if (separating && s.workspace().contacts.activeCount == 0 && s.stepCount > 10) return;
   }
   FAIL() << "no separation";
 }
@@ -107,7 +107,7 @@ TEST(Collision, ObliqueSpinningCollisionConservesMomentum) {
   std::size_t contactSteps = 0;
   for (int n = 0; n < 20000; ++n) {
     step(s);
-    contactSteps += s.contacts.activeCount;
+    contactSteps += s.workspace().contacts.activeCount;
   }
   ASSERT_GT(contactSteps, 10u) << "the particles must actually collide";
   EXPECT_NEAR(linearMomentum(s).x, p0.x, 1e-12 * pScale);

@@ -34,13 +34,13 @@ TEST(RecordedContacts, EveryOverlapOfACompressionTestIsTheClips) {
   while (rows < 2000 && rowsSinceFirstBreak < 30 && test.advance()) {
     ++rows;
     const System& s = test.system();
-    remembered += s.narrowPhaseStatistics.rememberedCrossings;
-    computed += s.narrowPhaseStatistics.clipped;
-    for (std::size_t k = 0; k < s.candidates.size(); ++k) {
-      const std::uint32_t i = s.candidates.first[k], j = s.candidates.second[k];
+    remembered += s.workspace().narrowPhaseStatistics.rememberedCrossings;
+    computed += s.workspace().narrowPhaseStatistics.clipped;
+    for (std::size_t k = 0; k < s.workspace().candidates.size(); ++k) {
+      const std::uint32_t i = s.workspace().candidates.first[k], j = s.workspace().candidates.second[k];
       ContactGeometry clip;
       const bool hit = intersectConvex(s.worldPolygon[i], s.worldPolygon[j], &clip);
-      const ContactSlot& slot = s.contacts.particlePairs[k];
+      const ContactSlot& slot = s.workspace().contacts.particlePairs[k];
       if (!slot.active) {
         // Missed only within the rounding: a clip area below the roundoff of a sliver's area.
         const double x = std::max(std::abs(s.position[i].x), std::abs(s.position[i].y)) + 0.05;

@@ -12,6 +12,7 @@
 #include "polycrack/force/bond_forces.hpp"
 #include "polycrack/sim/system_builder.hpp"
 #include "polycrack/specimen/generator.hpp"
+#include "polycrack/sim/step_workspace.hpp"
 #include "support/scenes.hpp"
 
 namespace polycrack {
@@ -182,13 +183,13 @@ struct BlockScene {
   static std::uint32_t at(int column, int row) { return static_cast<std::uint32_t>((row + 2) * 5 + column + 2); }
   // A particle contact slot between i < j with the force on j at `point`.
   void contact(std::uint32_t i, std::uint32_t j, Vec2 point, Vec2 forceOnSecond) {
-    system.candidates.first.push_back(i);
-    system.candidates.second.push_back(j);
+    stepWorkspace(system).candidates.first.push_back(i);
+    stepWorkspace(system).candidates.second.push_back(j);
     ContactSlot slot;
     slot.active = true;
     slot.point = point;
     slot.force = forceOnSecond;
-    system.contacts.particlePairs.push_back(slot);
+    stepWorkspace(system).contacts.particlePairs.push_back(slot);
   }
 };
 
@@ -212,13 +213,13 @@ TEST(RveStress, BoundarySumOverOutsideForcesWithSymmetrisationOnAHandBuiltScene)
   addBond(s, BlockScene::at(0, 1), BlockScene::at(0, 2), cell, 3.0e10);
   s.bonds.forceOnFirst.back() = {0.0, -500.0};
   s.bodies.push_back(testing::wall(testing::rectangle({0.0, -0.1}, 0.2, 0.1), 0.0));
-  s.contacts.bodyCandidates.body.push_back(0);
-  s.contacts.bodyCandidates.particle.push_back(BlockScene::at(-1, -1));
+  stepWorkspace(s).contacts.bodyCandidates.body.push_back(0);
+  stepWorkspace(s).contacts.bodyCandidates.particle.push_back(BlockScene::at(-1, -1));
   ContactSlot platen;
   platen.active = true;
   platen.point = {-1.0 * cell, -1.5 * cell};
   platen.force = {0.0, 200.0};
-  s.contacts.bodyPairs.push_back(platen);
+  stepWorkspace(s).contacts.bodyPairs.push_back(platen);
 
   RveAnalysis rve(s, scene.outline, BlockScene::kRadius);
   RveFields fields;
@@ -242,7 +243,7 @@ TEST(RveStress, BrokenBarsAndInactiveContactsCarryNothing) {
   System& s = scene.system;
   const double cell = BlockScene::kCell;
   scene.contact(BlockScene::at(1, 0), BlockScene::at(2, 0), {1.5 * cell, 0.0}, {300.0, 0.0});
-  s.contacts.particlePairs.back().active = false;
+  stepWorkspace(s).contacts.particlePairs.back().active = false;
   addBond(s, BlockScene::at(0, 1), BlockScene::at(0, 2), cell, 3.0e10);
   s.bonds.forceOnFirst.back() = {0.0, -500.0};
   s.bonds.broken.back() = 1;

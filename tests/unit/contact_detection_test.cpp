@@ -27,9 +27,9 @@ PairSet bruteForceOverlaps(const System& s) {
 
 PairSet detectedOverlaps(const System& s) {
   PairSet pairs;
-  const auto& slots = s.contacts.particlePairs;
+  const auto& slots = s.workspace().contacts.particlePairs;
   for (std::size_t k = 0; k < slots.size(); ++k) {
-    if (slots[k].active) pairs.insert({s.candidates.first[k], s.candidates.second[k]});
+    if (slots[k].active) pairs.insert({s.workspace().candidates.first[k], s.workspace().candidates.second[k]});
   }
   return pairs;
 }
@@ -75,7 +75,7 @@ TEST(ContactDetection, SameOverlappingPairsAfterMotion) {
     for (int n = 0; n < 100; ++n) step(s);
     EXPECT_EQ(detectedOverlaps(s), bruteForceOverlaps(s)) << "after " << s.stepCount << " steps";
   }
-  const NarrowPhaseStatistics& stats = s.narrowPhaseStatistics;
+  const NarrowPhaseStatistics& stats = s.workspace().narrowPhaseStatistics;
   EXPECT_GT(stats.separatedByVector, 0u);
 }
 

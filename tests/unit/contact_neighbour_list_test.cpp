@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "polycrack/sim/step.hpp"
+#include "polycrack/sim/step_workspace.hpp"
 #include "support/scenes.hpp"
 
 namespace polycrack {
@@ -43,7 +44,7 @@ TEST(NeighbourList, ListsEveryPairWithinReachSortedAfterMotion) {
   System s = movingPacking();
   computeForces(s);
   for (int n = 0; n < 600; ++n) step(s);
-  const CandidatePairs& c = s.candidates;
+  const CandidatePairs& c = stepWorkspace(s).candidates;
   std::set<std::pair<std::uint32_t, std::uint32_t>> listed;
   for (std::size_t k = 0; k < c.size(); ++k) {
     listed.insert({c.first[k], c.second[k]});
@@ -64,8 +65,8 @@ TEST(NeighbourList, ListsEveryPairWithinReachSortedAfterMotion) {
   EXPECT_GT(withinReach, 1000u) << "the packing must be dense enough to test anything";
   // Over 600 steps a particle moves up to 2.4e-4 m, several half skins (0.05 R ~ 3e-5 m):
   // rebuilt more than once, but far less often than every step.
-  EXPECT_GT(s.neighbours.builds, 1);
-  EXPECT_LT(s.neighbours.builds, 300);
+  EXPECT_GT(stepWorkspace(s).neighbours.builds, 1);
+  EXPECT_LT(stepWorkspace(s).neighbours.builds, 300);
 }
 
 TEST(NeighbourList, ForcesDoNotDependOnWhenTheListWasRebuilt) {
@@ -75,16 +76,16 @@ TEST(NeighbourList, ForcesDoNotDependOnWhenTheListWasRebuilt) {
   computeForces(rebuilt);
   for (int n = 0; n < 300; ++n) {
     step(kept);
-    rebuilt.neighbours.valid = false;  // rebuild at every step
+    stepWorkspace(rebuilt).neighbours.valid = false;  // rebuild at every step
     step(rebuilt);
   }
-  ASSERT_LT(kept.neighbours.builds, rebuilt.neighbours.builds);
+  ASSERT_LT(stepWorkspace(kept).neighbours.builds, stepWorkspace(rebuilt).neighbours.builds);
   for (std::uint32_t i = 0; i < kept.particleCount(); ++i) {
     ASSERT_EQ(kept.position[i], rebuilt.position[i]) << "particle " << i;
     ASSERT_EQ(kept.force[i], rebuilt.force[i]) << "particle " << i;
     ASSERT_EQ(kept.torque[i], rebuilt.torque[i]) << "particle " << i;
   }
-  EXPECT_GT(kept.contacts.activeCount, 500u);
+  EXPECT_GT(stepWorkspace(kept).contacts.activeCount, 500u);
 }
 
 // The clearances (contact/pair_memory) only skip pairs that are apart, and inside checks of
@@ -99,29 +100,29 @@ TEST(NeighbourList, ForcesDoNotDependOnTheClearances) {
   std::size_t skipped = 0, separated = 0;
   for (int n = 0; n < 300; ++n) {
     step(skipping);
-    for (PairMemory& m : testing.pairMemory) m.clearance = 0.0;
+    for (PairMemory& m : stepWorkspace(testing).pairMemory) m.clearance = 0.0;
     step(testing);
-    const NarrowPhaseStatistics& a = skipping.narrowPhaseStatistics;
+    const NarrowPhaseStatistics& a = stepWorkspace(skipping).narrowPhaseStatistics;
     skipped += a.separatedByClearance;
     separated += a.separatedByClearance + a.separatedByCircle + a.separatedByVector + a.separatedByAxis;
-    ASSERT_EQ(testing.narrowPhaseStatistics.separatedByClearance, 0u);
+    ASSERT_EQ(stepWorkspace(testing).narrowPhaseStatistics.separatedByClearance, 0u);
   }
   for (std::uint32_t i = 0; i < skipping.particleCount(); ++i) {
     ASSERT_EQ(skipping.position[i], testing.position[i]) << "particle " << i;
     ASSERT_EQ(skipping.force[i], testing.force[i]) << "particle " << i;
     ASSERT_EQ(skipping.torque[i], testing.torque[i]) << "particle " << i;
   }
-  EXPECT_GT(skipping.contacts.activeCount, 500u);
+  EXPECT_GT(stepWorkspace(skipping).contacts.activeCount, 500u);
   // Overlapping pairs whose chain depth holds: their next step checks the remembered crossings
   // without the chain vertices' inside tests.
   std::size_t deepChains = 0;
-  for (std::size_t k = 0; k < skipping.candidates.size(); ++k) {
-    const PairMemory& m = skipping.pairMemory[k];
-    const double travelled = skipping.travel.travel[skipping.candidates.first[k]] +
-                             skipping.travel.travel[skipping.candidates.second[k]];
+  for (std::size_t k = 0; k < stepWorkspace(skipping).candidates.size(); ++k) {
+    const PairMemory& m = stepWorkspace(skipping).pairMemory[k];
+    const double travelled = stepWorkspace(skipping).travel.travel[stepWorkspace(skipping).candidates.first[k]] +
+                             stepWorkspace(skipping).travel.travel[stepWorkspace(skipping).candidates.second[k]];
     deepChains += m.overlapped() && travelled < m.clearance;
   }
-  EXPECT_GT(deepChains, skipping.contacts.activeCount / 4);
+  EXPECT_GT(deepChains, stepWorkspace(skipping).contacts.activeCount / 4);
   // At up to 2 m/s and 1000 rad/s a particle travels up to about 6e-7 m per step against gaps of
   // up to a few 1e-4 m: most separated pairs wait hundreds of steps between two tests.
   EXPECT_GT(static_cast<double>(skipped), 0.5 * static_cast<double>(separated));

@@ -128,6 +128,10 @@ std::vector<std::string> mapProblems(const LayerMap& map) {
   return problems;
 }
 
+// Headers that only their own folder includes: sim/'s write access to the step's workspace
+// (everyone else reads it through System::workspace(), model/system.hpp).
+const std::set<std::string> kFolderPrivateHeaders = {"polycrack/sim/step_workspace.hpp"};
+
 // The includes of one file of folder `folder` that the map does not allow; `name` is the file in
 // the messages.
 std::vector<std::string> includeProblems(const LayerMap& map, const std::string& folder, const std::string& name,
@@ -147,6 +151,10 @@ std::vector<std::string> includeProblems(const LayerMap& map, const std::string&
       continue;
     }
     const std::string& target = *folderOfPath;
+    if (target != folder && kFolderPrivateHeaders.count(path) > 0) {
+      problems.push_back(at + folder + "/ includes " + path + ", which only " + target + "/ includes");
+      continue;
+    }
     if (target == folder || allowed.count(target) > 0) continue;
     std::string below;
     for (const std::string& b : allowed) below += (below.empty() ? "" : ", ") + b;
@@ -203,6 +211,31 @@ TEST(Layers, EveryIncludeOfTheLibraryPointsDownTheMap) {
   EXPECT_EQ(joined(problems), "");
 }
 
+// The program, the Python module and the benchmarks stand above the library: they read the step's
+// workspace, never write it (no folder-private header of the library).
+TEST(Layers, TheProgramModuleAndBenchmarksIncludeNoFolderPrivateHeader) {
+  std::vector<std::string> problems;
+  std::size_t files = 0;
+  for (const char* top : {"apps", "python", "bench"}) {
+    for (const auto& entry : fs::recursive_directory_iterator(kSourceDir / top)) {
+      const std::string extension = entry.path().extension().string();
+      if (!entry.is_regular_file() || (extension != ".hpp" && extension != ".cpp")) continue;
+      std::ifstream source(entry.path());
+      std::string line;
+      for (int number = 1; std::getline(source, line); ++number) {
+        const std::optional<std::string> included = quotedInclude(line);
+        if (included && kFolderPrivateHeaders.count(*included) > 0) {
+          problems.push_back(fs::relative(entry.path(), kSourceDir).generic_string() + ":" + std::to_string(number) +
+                             ": includes " + *included);
+        }
+      }
+      ++files;
+    }
+  }
+  EXPECT_GT(files, 10u);
+  EXPECT_EQ(joined(problems), "");
+}
+
 // The checker itself: on a small map, an include down (directly and through a layer) passes, an
 // include up or sideways and one outside "polycrack/<folder>/" are reported, and a cycle is found.
 TEST(Layers, TheCheckReportsAnUpwardOrSidewaysIncludeAndACycle) {
@@ -232,6 +265,18 @@ TEST(Layers, TheCheckReportsAnUpwardOrSidewaysIncludeAndACycle) {
   EXPECT_NE(problems[2].find("model/system.hpp:5: \"bonds.hpp\" is not of the form"), std::string::npos);
   std::istringstream sideways("#include \"polycrack/contact/x.hpp\"\n");
   EXPECT_EQ(includeProblems(map, "force", "force/a.cpp", sideways).size(), 1u);
+  // a folder-private header: its own folder includes it, a folder above does not
+  std::istringstream privateOwn("#include \"polycrack/sim/step_workspace.hpp\"\n");
+  std::istringstream privateAbove("#include \"polycrack/sim/step_workspace.hpp\"\n");
+  LayerMap withSim = map;
+  withSim.restsOn["sim"] = {"force", "contact"};
+  withSim.restsOn["experiments"] = {"sim"};
+  EXPECT_EQ(includeProblems(withSim, "sim", "sim/step.cpp", privateOwn).size(), 0u);
+  const std::vector<std::string> privateProblems =
+      includeProblems(withSim, "experiments", "experiments/lab_test.cpp", privateAbove);
+  ASSERT_EQ(privateProblems.size(), 1u);
+  EXPECT_EQ(privateProblems[0], "experiments/lab_test.cpp:1: experiments/ includes polycrack/sim/step_workspace.hpp, "
+                                "which only sim/ includes");
 
   std::istringstream cyclic("| folder | rests on | holds |\n|---|---|---|\n| `a/` | `b/` | |\n| `b/` | `c/` | |\n"
                             "| `c/` | `a/` | |\n| `d/` | `e/` | |\n");

@@ -9,6 +9,7 @@
 #include "polycrack/force/bond_forces.hpp"
 #include "polycrack/model/system.hpp"
 #include "polycrack/sim/step.hpp"
+#include "polycrack/sim/step_workspace.hpp"
 #include "support/scenes.hpp"
 
 namespace polycrack {
@@ -54,14 +55,14 @@ TEST(simWrittenSlotsDeathTest, ABondReadBeforeItsRowIsCaught) {
   System s = evaluatedForADeathTest();
   // Bond 0 moved from particle 0's row to particle 1's: the gather of particle 0, right after its
   // row, would read bond 0's force of the last evaluation.
-  s.bondIncidence.firstStart[1] = s.bondIncidence.firstStart[0];
+  stepWorkspace(s).bondIncidence.firstStart[1] = stepWorkspace(s).bondIncidence.firstStart[0];
   EXPECT_DEATH(computeForces(s), "not written in this force evaluation");
 }
 
 TEST(simWrittenSlotsDeathTest, APairReadBeforeItsRowIsCaught) {
   if (!kDebugValidation) GTEST_SKIP() << "the check is a validation of Debug builds";
   System s = evaluatedForADeathTest();
-  NeighbourList& list = s.neighbours;
+  NeighbourList& list = stepWorkspace(s).neighbours;
   ASSERT_EQ(list.secondStart[1], 0u) << "particle 0 is no pair's second";
   ASSERT_GT(list.firstStart[2], list.firstStart[1]) << "particle 1 must be the first of a pair (1, 2)";
   // Particle 0's gather told that it is the second of the pair (1, 2), which particle 1's row

@@ -17,6 +17,7 @@
 #include "polycrack/config/config.hpp"
 #include "polycrack/sim/system_state.hpp"
 #include "polycrack/specimen/generator.hpp"
+#include "polycrack/sim/step_workspace.hpp"
 
 namespace polycrack {
 namespace {
@@ -112,10 +113,10 @@ void expectEachNamed(const System& base, const std::vector<Perturbation>& pertur
 TEST_F(SystemVisit, BaseHasEveryKindOfData) {
   const System& s = base();
   EXPECT_FALSE(s.breaks.empty());
-  EXPECT_TRUE(s.neighbours.valid);
-  EXPECT_EQ(s.travel.travel.size(), s.particleCount());
-  EXPECT_EQ(s.pairMemory.size(), s.candidates.size());
-  EXPECT_GT(s.contacts.bodyCandidates.size(), 0u);
+  EXPECT_TRUE(stepWorkspace(s).neighbours.valid);
+  EXPECT_EQ(stepWorkspace(s).travel.travel.size(), s.particleCount());
+  EXPECT_EQ(stepWorkspace(s).pairMemory.size(), stepWorkspace(s).candidates.size());
+  EXPECT_GT(stepWorkspace(s).contacts.bodyCandidates.size(), 0u);
   EXPECT_GE(s.bodies.size(), 2u);
 }
 
@@ -175,45 +176,45 @@ TEST_F(SystemVisit, CompareNamesEachStateField) {
 
 TEST_F(SystemVisit, CompareNamesEachWorkspaceField) {
   const System& s = base();
-  const std::int64_t c = static_cast<std::int64_t>(s.candidates.size() / 2);
+  const std::int64_t c = static_cast<std::int64_t>(stepWorkspace(s).candidates.size() / 2);
   const std::int64_t n = static_cast<std::int64_t>(s.particleCount() / 2);
-  const std::size_t slot = activeSlot(s.contacts.particlePairs);
-  const std::size_t bodySlot = activeSlot(s.contacts.bodyPairs);
+  const std::size_t slot = activeSlot(stepWorkspace(s).contacts.particlePairs);
+  const std::size_t bodySlot = activeSlot(stepWorkspace(s).contacts.bodyPairs);
   std::size_t separated = 0;
-  while (separated < s.pairMemory.size() && s.pairMemory[separated].overlapped()) ++separated;
-  ASSERT_LT(separated, s.pairMemory.size());
+  while (separated < stepWorkspace(s).pairMemory.size() && stepWorkspace(s).pairMemory[separated].overlapped()) ++separated;
+  ASSERT_LT(separated, stepWorkspace(s).pairMemory.size());
   const std::string slotName = "particle contacts[" + std::to_string(slot) + "].";
   const std::string bodySlotName = "body contacts[" + std::to_string(bodySlot) + "].";
   const std::string memoryName = "pair memory[" + std::to_string(separated) + "].";
   const std::vector<Perturbation> perturbations = {
-      {"candidate first", c, [](System& s) { nudgeMiddle(s.candidates.first); }},
-      {"candidate pairs", c, [](System& s) { nudgeMiddle(s.candidates.second); }},
-      {slotName + "active", -1, [slot](System& s) { s.contacts.particlePairs[slot].active = false; }},
-      {slotName + "area", -1, [slot](System& s) { nudge(s.contacts.particlePairs[slot].area); }},
-      {slotName + "normal", -1, [slot](System& s) { nudge(s.contacts.particlePairs[slot].normal); }},
-      {slotName + "point", -1, [slot](System& s) { nudge(s.contacts.particlePairs[slot].point); }},
-      {slotName + "force", -1, [slot](System& s) { nudge(s.contacts.particlePairs[slot].force); }},
-      {slotName + "torque first", -1, [slot](System& s) { nudge(s.contacts.particlePairs[slot].torqueFirst); }},
-      {slotName + "torque second", -1, [slot](System& s) { nudge(s.contacts.particlePairs[slot].torqueSecond); }},
-      {"body candidate body", 0, [](System& s) { nudge(s.contacts.bodyCandidates.body[0]); }},
-      {"body candidates", 0, [](System& s) { nudge(s.contacts.bodyCandidates.particle[0]); }},
-      {bodySlotName + "force", -1, [bodySlot](System& s) { nudge(s.contacts.bodyPairs[bodySlot].force); }},
-      {"active contacts", -1, [](System& s) { nudge(s.contacts.activeCount); }},
-      {"pair memory aligned", -1, [](System& s) { s.pairMemory.pop_back(); }},
-      {memoryName + "overlapped", -1, [separated](System& s) { s.pairMemory[separated].markOverlapped(); }},
-      {memoryName + "direction", -1, [separated](System& s) { nudge(s.pairMemory[separated].direction); }},
-      {memoryName + "clearance", -1, [separated](System& s) { nudge(s.pairMemory[separated].clearance); }},
-      {"neighbour list valid", -1, [](System& s) { s.neighbours.valid = false; }},
-      {"neighbour list positions", n, [](System& s) { nudgeMiddle(s.neighbours.referencePosition); }},
-      {"neighbour list builds", -1, [](System& s) { nudge(s.neighbours.builds); }},
-      {"travel known", -1, [](System& s) { s.travel.travel.clear(); }},
-      {"particle travel", n, [](System& s) { nudgeMiddle(s.travel.travel); }},
-      {"separated by clearance", -1, [](System& s) { nudge(s.narrowPhaseStatistics.separatedByClearance); }},
-      {"separated by circle", -1, [](System& s) { nudge(s.narrowPhaseStatistics.separatedByCircle); }},
-      {"separated by vector", -1, [](System& s) { nudge(s.narrowPhaseStatistics.separatedByVector); }},
-      {"separated by axis", -1, [](System& s) { nudge(s.narrowPhaseStatistics.separatedByAxis); }},
-      {"clipped", -1, [](System& s) { nudge(s.narrowPhaseStatistics.clipped); }},
-      {"remembered crossings", -1, [](System& s) { nudge(s.narrowPhaseStatistics.rememberedCrossings); }},
+      {"candidate first", c, [](System& s) { nudgeMiddle(stepWorkspace(s).candidates.first); }},
+      {"candidate pairs", c, [](System& s) { nudgeMiddle(stepWorkspace(s).candidates.second); }},
+      {slotName + "active", -1, [slot](System& s) { stepWorkspace(s).contacts.particlePairs[slot].active = false; }},
+      {slotName + "area", -1, [slot](System& s) { nudge(stepWorkspace(s).contacts.particlePairs[slot].area); }},
+      {slotName + "normal", -1, [slot](System& s) { nudge(stepWorkspace(s).contacts.particlePairs[slot].normal); }},
+      {slotName + "point", -1, [slot](System& s) { nudge(stepWorkspace(s).contacts.particlePairs[slot].point); }},
+      {slotName + "force", -1, [slot](System& s) { nudge(stepWorkspace(s).contacts.particlePairs[slot].force); }},
+      {slotName + "torque first", -1, [slot](System& s) { nudge(stepWorkspace(s).contacts.particlePairs[slot].torqueFirst); }},
+      {slotName + "torque second", -1, [slot](System& s) { nudge(stepWorkspace(s).contacts.particlePairs[slot].torqueSecond); }},
+      {"body candidate body", 0, [](System& s) { nudge(stepWorkspace(s).contacts.bodyCandidates.body[0]); }},
+      {"body candidates", 0, [](System& s) { nudge(stepWorkspace(s).contacts.bodyCandidates.particle[0]); }},
+      {bodySlotName + "force", -1, [bodySlot](System& s) { nudge(stepWorkspace(s).contacts.bodyPairs[bodySlot].force); }},
+      {"active contacts", -1, [](System& s) { nudge(stepWorkspace(s).contacts.activeCount); }},
+      {"pair memory aligned", -1, [](System& s) { stepWorkspace(s).pairMemory.pop_back(); }},
+      {memoryName + "overlapped", -1, [separated](System& s) { stepWorkspace(s).pairMemory[separated].markOverlapped(); }},
+      {memoryName + "direction", -1, [separated](System& s) { nudge(stepWorkspace(s).pairMemory[separated].direction); }},
+      {memoryName + "clearance", -1, [separated](System& s) { nudge(stepWorkspace(s).pairMemory[separated].clearance); }},
+      {"neighbour list valid", -1, [](System& s) { stepWorkspace(s).neighbours.valid = false; }},
+      {"neighbour list positions", n, [](System& s) { nudgeMiddle(stepWorkspace(s).neighbours.referencePosition); }},
+      {"neighbour list builds", -1, [](System& s) { nudge(stepWorkspace(s).neighbours.builds); }},
+      {"travel known", -1, [](System& s) { stepWorkspace(s).travel.travel.clear(); }},
+      {"particle travel", n, [](System& s) { nudgeMiddle(stepWorkspace(s).travel.travel); }},
+      {"separated by clearance", -1, [](System& s) { nudge(stepWorkspace(s).narrowPhaseStatistics.separatedByClearance); }},
+      {"separated by circle", -1, [](System& s) { nudge(stepWorkspace(s).narrowPhaseStatistics.separatedByCircle); }},
+      {"separated by vector", -1, [](System& s) { nudge(stepWorkspace(s).narrowPhaseStatistics.separatedByVector); }},
+      {"separated by axis", -1, [](System& s) { nudge(stepWorkspace(s).narrowPhaseStatistics.separatedByAxis); }},
+      {"clipped", -1, [](System& s) { nudge(stepWorkspace(s).narrowPhaseStatistics.clipped); }},
+      {"remembered crossings", -1, [](System& s) { nudge(stepWorkspace(s).narrowPhaseStatistics.rememberedCrossings); }},
   };
   expectEachNamed(s, perturbations, firstWorkspaceDifference);
 }
@@ -299,10 +300,10 @@ std::vector<const void*> bufferAddresses(const System& s) {
       s.force.data(), s.torque.data(), s.bonds.broken.data(), s.bonds.justBroken.data(), s.bonds.breakEnergy.data(),
       s.bonds.breakForce.data(), s.bonds.strain.data(),
       s.bonds.forceOnFirst.data(), s.bonds.torqueFirst.data(), s.bonds.torqueSecond.data(), s.breaks.data(),
-      s.candidates.first.data(), s.candidates.second.data(), s.contacts.particlePairs.data(),
-      s.contacts.bodyCandidates.body.data(), s.contacts.bodyCandidates.particle.data(), s.contacts.bodyPairs.data(),
-      s.pairMemory.data(), s.neighbours.referencePosition.data(), s.travel.travel.data(),
-      s.travel.lastPosition.data(), s.travel.lastAngle.data(), s.worldPolygon.vertices()};
+      stepWorkspace(s).candidates.first.data(), stepWorkspace(s).candidates.second.data(), stepWorkspace(s).contacts.particlePairs.data(),
+      stepWorkspace(s).contacts.bodyCandidates.body.data(), stepWorkspace(s).contacts.bodyCandidates.particle.data(), stepWorkspace(s).contacts.bodyPairs.data(),
+      stepWorkspace(s).pairMemory.data(), stepWorkspace(s).neighbours.referencePosition.data(), stepWorkspace(s).travel.travel.data(),
+      stepWorkspace(s).travel.lastPosition.data(), stepWorkspace(s).travel.lastAngle.data(), s.worldPolygon.vertices()};
   for (const Body& w : s.bodies) a.push_back(w.shearHistory.data());
   return a;
 }
@@ -320,8 +321,8 @@ TEST_F(SystemVisit, LoadRestoresBitForBitIntoTheExistingStorage) {
   for (double& x : target.angle) nudge(x);
   for (double& x : target.bonds.strain) x = 0.0;
   for (std::uint8_t& x : target.bonds.broken) x = 0;
-  for (double& x : target.travel.travel) x = 0.0;
-  for (PairMemory& m : target.pairMemory) m = PairMemory{};
+  for (double& x : stepWorkspace(target).travel.travel) x = 0.0;
+  for (PairMemory& m : stepWorkspace(target).pairMemory) m = PairMemory{};
   target.time = 0.0;
   target.stepCount = 0;
   target.breaks.assign(s.breaks.size(), BondBreak{});

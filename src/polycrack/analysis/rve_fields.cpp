@@ -157,19 +157,19 @@ void RveAnalysis::buildGrid(const System& s) {
 // in slot order, platen contacts in slot order, intact bonds in bond order.
 void RveAnalysis::buildInteractions(const System& s) {
   const std::uint32_t n = s.particleCount();
-  const std::vector<ContactSlot>& pairs = s.contacts.particlePairs;
-  const std::vector<ContactSlot>& bodyPairs = s.contacts.bodyPairs;
+  const std::vector<ContactSlot>& pairs = s.workspace().contacts.particlePairs;
+  const std::vector<ContactSlot>& bodyPairs = s.workspace().contacts.bodyPairs;
   const BondArrays& b = s.bonds;
-  POLYCRACK_ASSERT(pairs.size() == s.candidates.size() && bodyPairs.size() == s.contacts.bodyCandidates.size(),
+  POLYCRACK_ASSERT(pairs.size() == s.workspace().candidates.size() && bodyPairs.size() == s.workspace().contacts.bodyCandidates.size(),
                    "contact slots must belong to the current candidates");
   interactionStart_.assign(n + 1, 0);
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     if (!pairs[k].active) continue;
-    ++interactionStart_[s.candidates.first[k] + 1];
-    ++interactionStart_[s.candidates.second[k] + 1];
+    ++interactionStart_[s.workspace().candidates.first[k] + 1];
+    ++interactionStart_[s.workspace().candidates.second[k] + 1];
   }
   for (std::size_t k = 0; k < bodyPairs.size(); ++k) {
-    if (bodyPairs[k].active) ++interactionStart_[s.contacts.bodyCandidates.particle[k] + 1];
+    if (bodyPairs[k].active) ++interactionStart_[s.workspace().contacts.bodyCandidates.particle[k] + 1];
   }
   for (std::size_t k = 0; k < b.size(); ++k) {
     if (b.broken[k]) continue;
@@ -182,14 +182,14 @@ void RveAnalysis::buildInteractions(const System& s) {
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     const ContactSlot& c = pairs[k];
     if (!c.active) continue;
-    const std::uint32_t i = s.candidates.first[k], j = s.candidates.second[k];
+    const std::uint32_t i = s.workspace().candidates.first[k], j = s.workspace().candidates.second[k];
     interactions_[fillCursor_[j]++] = {c.point, c.force, i};
     interactions_[fillCursor_[i]++] = {c.point, -c.force, j};
   }
   for (std::size_t k = 0; k < bodyPairs.size(); ++k) {
     const ContactSlot& c = bodyPairs[k];
     if (!c.active) continue;
-    const std::uint32_t i = s.contacts.bodyCandidates.particle[k];
+    const std::uint32_t i = s.workspace().contacts.bodyCandidates.particle[k];
     interactions_[fillCursor_[i]++] = {c.point, c.force, kRigBody};
   }
   for (std::size_t k = 0; k < b.size(); ++k) {

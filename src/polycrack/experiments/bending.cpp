@@ -139,7 +139,7 @@ void BendingExperiment::measure(const System& s, const MeasurementContext&, std:
                            crackMouthOpening(s),
                            static_cast<double>(s.breaks.size()),
                            kineticEnergy(s),
-                           static_cast<double>(s.contacts.activeCount),
+                           static_cast<double>(s.workspace().contacts.activeCount),
                            static_cast<double>(s.stepCount),
                            loadNose,
                            loadSupports};

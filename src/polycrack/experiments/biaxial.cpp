@@ -118,7 +118,7 @@ void BiaxialExperiment::measure(const System& s, const MeasurementContext&, std:
                            g.lateral,
                            static_cast<double>(s.breaks.size()),
                            kineticEnergy(s),
-                           static_cast<double>(s.contacts.activeCount),
+                           static_cast<double>(s.workspace().contacts.activeCount),
                            static_cast<double>(s.stepCount),
                            intervalMeans[0],
                            intervalMeans[1],

@@ -74,7 +74,7 @@ void BrazilianExperiment::measure(const System& s, const MeasurementContext& con
                            2.0 * load / (std::numbers::pi * diameter * s.thickness),
                            static_cast<double>(s.breaks.size()),
                            kineticEnergy(s),
-                           static_cast<double>(s.contacts.activeCount),
+                           static_cast<double>(s.workspace().contacts.activeCount),
                            static_cast<double>(s.stepCount),
                            loadUpper,
                            loadLower,

@@ -87,7 +87,7 @@ void CompressionExperiment::measure(const System& s, const MeasurementContext& c
                            g.ratio,
                            static_cast<double>(s.breaks.size()),
                            kineticEnergy(s),
-                           static_cast<double>(s.contacts.activeCount),
+                           static_cast<double>(s.workspace().contacts.activeCount),
                            static_cast<double>(s.stepCount),
                            loadLower,
                            -displacement / initialHeight_,

@@ -169,17 +169,17 @@ bool LabTest::checkStability() {
     instability_ = {s.stepCount, i, buffer};
     return true;
   };
-  const auto& pairs = s.contacts.particlePairs;
+  const auto& pairs = s.workspace().contacts.particlePairs;
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     if (!pairs[k].active) continue;
-    const std::uint32_t i = s.candidates.first[k], j = s.candidates.second[k];
+    const std::uint32_t i = s.workspace().candidates.first[k], j = s.workspace().candidates.second[k];
     const std::uint32_t smaller = s.shape[i].area < s.shape[j].area ? i : j;
     if (tooDeep(pairs[k].area, smaller, s.shape[smaller].area)) return false;
   }
-  const auto& bodyPairs = s.contacts.bodyPairs;
+  const auto& bodyPairs = s.workspace().contacts.bodyPairs;
   for (std::size_t k = 0; k < bodyPairs.size(); ++k) {
     if (!bodyPairs[k].active) continue;
-    const std::uint32_t i = s.contacts.bodyCandidates.particle[k];
+    const std::uint32_t i = s.workspace().contacts.bodyCandidates.particle[k];
     if (tooDeep(bodyPairs[k].area, i, s.shape[i].area)) return false;
   }
   return true;

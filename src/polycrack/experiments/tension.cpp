@@ -96,7 +96,7 @@ void TensionExperiment::measure(const System& s, const MeasurementContext&, std:
                            travel / freeLength_,
                            static_cast<double>(s.breaks.size()),
                            kineticEnergy(s),
-                           static_cast<double>(s.contacts.activeCount),
+                           static_cast<double>(s.workspace().contacts.activeCount),
                            static_cast<double>(s.stepCount),
                            loadUpper,
                            loadLower};

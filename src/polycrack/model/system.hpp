@@ -121,10 +121,19 @@ struct StepWorkspace {
   SweepRanges sweepRanges;            // the sweep's particle range per thread, balanced by its timing
 };
 
-struct System : SystemState, SystemConstants, StepWorkspace {
+struct System : SystemState, SystemConstants {
   // --- run settings (not model data: not fingerprinted, not in checkpoints, no result depends on them) ---
   int threadCount = 1;                // [threads] >= 1: the team of every parallel loop of the step and its
                                       // analysis (num_threads; core/parallel.hpp); buildSystem sets run.threads
+
+  // The step's workspace, read-only: what experiments, analysis and reports see of it. Only sim/
+  // writes it, through stepWorkspace (sim/step_workspace.hpp, which unit.Layers lets no other
+  // folder include).
+  const StepWorkspace& workspace() const { return workspace_; }
+
+ private:
+  friend StepWorkspace& stepWorkspace(System& system);
+  StepWorkspace workspace_;
 };
 
 // Appends a particle with the given world polygon (convex, CCW) and density rho [kg/m^3];

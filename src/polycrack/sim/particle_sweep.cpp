@@ -12,6 +12,7 @@
 #include "polycrack/force/contact_law.hpp"
 #include "polycrack/integrate/verlet.hpp"
 #include "polycrack/model/system.hpp"
+#include "polycrack/sim/step_workspace.hpp"
 
 namespace polycrack {
 namespace {
@@ -24,13 +25,13 @@ struct SweepCounts {
 
 // Step 1a for candidate k = (p, q): slot k gets the outcome and, for a contact, its geometry.
 inline void detectSlot(System& s, std::size_t k, SweepCounts* counts) {
-  const std::uint32_t p = s.candidates.first[k], q = s.candidates.second[k];
-  ContactSlot& c = s.contacts.particlePairs[k];
+  const std::uint32_t p = stepWorkspace(s).candidates.first[k], q = stepWorkspace(s).candidates.second[k];
+  ContactSlot& c = stepWorkspace(s).contacts.particlePairs[k];
   ContactGeometry g;
-  const PairOutcome outcome = detectPair(s.worldPolygon, s.position, s.boundingRadius, s.travel.travel, p, q,
-                                           &s.pairMemory[k], &g);
+  const PairOutcome outcome = detectPair(s.worldPolygon, s.position, s.boundingRadius, stepWorkspace(s).travel.travel, p, q,
+                                           &stepWorkspace(s).pairMemory[k], &g);
   countOutcome(outcome, &counts->narrowPhase);
-  if constexpr (kDebugValidation) c.written = s.sweepRanges.evaluation;
+  if constexpr (kDebugValidation) c.written = stepWorkspace(s).sweepRanges.evaluation;
   c.active = isContact(outcome);
   if (!c.active) return;
   c.area = g.area;
@@ -41,8 +42,8 @@ inline void detectSlot(System& s, std::size_t k, SweepCounts* counts) {
 // Step 1b for an active slot k: the law's force on q (p gets -force) and the torques about both
 // centroids.
 inline void applyContactLaw(System& s, std::size_t k) {
-  const std::uint32_t p = s.candidates.first[k], q = s.candidates.second[k];
-  ContactSlot& c = s.contacts.particlePairs[k];
+  const std::uint32_t p = stepWorkspace(s).candidates.first[k], q = stepWorkspace(s).candidates.second[k];
+  ContactSlot& c = stepWorkspace(s).contacts.particlePairs[k];
   const double reducedMass = s.mass[p] * s.mass[q] / (s.mass[p] + s.mass[q]);
   const Vec2 relativeVelocity = pointVelocity(s, q, c.point) - pointVelocity(s, p, c.point);
   const double l = characteristicLength(s.equivalentRadius[p], s.equivalentRadius[q]);
@@ -54,20 +55,20 @@ inline void applyContactLaw(System& s, std::size_t k) {
 // Steps 1 and 2 for particle i: its pairs and its intact bonds (of kind K) as the first particle.
 template <class K>
 inline void evaluateRow(System& s, std::uint32_t i, SweepCounts* counts) {
-  const NeighbourList& list = s.neighbours;
+  const NeighbourList& list = stepWorkspace(s).neighbours;
   // The geometry of the row's pairs first, then their laws: each pair's geometry ends in a square
   // root and a division that its law waits for, and the next pair's geometry, independent of
   // them, runs meanwhile (the same arithmetic in the same order per slot: the same bits).
   const std::uint32_t begin = list.firstStart[i], end = list.firstStart[i + 1];
   for (std::uint32_t k = begin; k < end; ++k) detectSlot(s, k, counts);
   for (std::uint32_t k = begin; k < end; ++k) {
-    if (s.contacts.particlePairs[k].active) applyContactLaw(s, k);
+    if (stepWorkspace(s).contacts.particlePairs[k].active) applyContactLaw(s, k);
   }
-  BondIncidence& inc = s.bondIncidence;
+  BondIncidence& inc = stepWorkspace(s).bondIncidence;
   for (std::uint32_t e = inc.firstStart[i]; e < inc.firstStart[i + 1]; ++e) {
     const std::size_t k = inc.asFirst[e];
     if (s.bonds.broken[k]) continue;
-    if constexpr (kDebugValidation) inc.written[k] = s.sweepRanges.evaluation;
+    if constexpr (kDebugValidation) inc.written[k] = stepWorkspace(s).sweepRanges.evaluation;
     if (evaluateBond<K>(s, k)) ++counts->newBreaks;
   }
 }
@@ -76,13 +77,13 @@ inline void evaluateRow(System& s, std::uint32_t i, SweepCounts* counts) {
 // a sweep that started at a has evaluated them before reaching i (the lowest such first of each
 // particle is kept by the neighbour list and the bond incidence).
 inline bool partnersFrom(const System& s, std::uint32_t i, std::uint32_t a) {
-  return s.neighbours.lowestFirst[i] >= a && s.bondIncidence.lowestFirst[i] >= a;
+  return stepWorkspace(s).neighbours.lowestFirst[i] >= a && stepWorkspace(s).bondIncidence.lowestFirst[i] >= a;
 }
 
 // First entry of the body slots' particle order with particle >= i.
 std::size_t firstBodySlotFrom(const System& s, std::uint32_t i) {
-  const std::vector<std::uint32_t>& order = s.contacts.bodySlotsByParticle;
-  const std::vector<std::uint32_t>& particle = s.contacts.bodyCandidates.particle;
+  const std::vector<std::uint32_t>& order = stepWorkspace(s).contacts.bodySlotsByParticle;
+  const std::vector<std::uint32_t>& particle = stepWorkspace(s).contacts.bodyCandidates.particle;
   return static_cast<std::size_t>(
       std::partition_point(order.begin(), order.end(), [&](std::uint32_t k) { return particle[k] < i; }) -
       order.begin());
@@ -122,9 +123,9 @@ constexpr const char* kUnwrittenSlot = "the gather reads a slot not written in t
 // Step 3 for particle i. `bodyCursor` is an entry of the body slots' particle order at or before
 // i's first; it returns past i's last.
 void gatherParticle(System& s, std::uint32_t i, std::size_t* bodyCursor, SweepCounts* counts) {
-  const std::vector<ContactSlot>& pairs = s.contacts.particlePairs;
-  const NeighbourList& list = s.neighbours;
-  [[maybe_unused]] const std::uint32_t evaluation = s.sweepRanges.evaluation;
+  const std::vector<ContactSlot>& pairs = stepWorkspace(s).contacts.particlePairs;
+  const NeighbourList& list = stepWorkspace(s).neighbours;
+  [[maybe_unused]] const std::uint32_t evaluation = stepWorkspace(s).sweepRanges.evaluation;
   Vec2 force = s.externalForce[i];
   double torque = 0.0;
   for (std::uint32_t a = list.secondStart[i]; a < list.secondStart[i + 1]; ++a) {
@@ -140,12 +141,12 @@ void gatherParticle(System& s, std::uint32_t i, std::size_t* bodyCursor, SweepCo
     force += termOrIdentity(c.active, -c.force);  // a + (-b) == a - b exactly
     torque += termOrIdentity(c.active, c.torqueFirst);
   }
-  const std::vector<std::uint32_t>& order = s.contacts.bodySlotsByParticle;
-  const std::vector<std::uint32_t>& bodyParticle = s.contacts.bodyCandidates.particle;
+  const std::vector<std::uint32_t>& order = stepWorkspace(s).contacts.bodySlotsByParticle;
+  const std::vector<std::uint32_t>& bodyParticle = stepWorkspace(s).contacts.bodyCandidates.particle;
   std::size_t w = *bodyCursor;
   while (w < order.size() && bodyParticle[order[w]] < i) ++w;
   for (; w < order.size() && bodyParticle[order[w]] == i; ++w) {
-    const ContactSlot& c = s.contacts.bodyPairs[order[w]];
+    const ContactSlot& c = stepWorkspace(s).contacts.bodyPairs[order[w]];
     POLYCRACK_VALIDATE(c.written == evaluation, kUnwrittenSlot);
     if (!c.active) continue;
     force += c.force;
@@ -153,7 +154,7 @@ void gatherParticle(System& s, std::uint32_t i, std::size_t* bodyCursor, SweepCo
   }
   *bodyCursor = w;
   const BondArrays& b = s.bonds;
-  const BondIncidence& inc = s.bondIncidence;
+  const BondIncidence& inc = stepWorkspace(s).bondIncidence;
   for (std::uint32_t e = inc.start[i]; e < inc.start[i + 1]; ++e) {
     const std::uint32_t k = inc.entries[e] >> 1;
     if (b.broken[k]) continue;
@@ -211,9 +212,9 @@ void balanceRanges(SweepRanges* r) {
 template <class K>
 void sweepWith(System& s, std::optional<double> closingKick) {
   const std::size_t n = s.particleCount();
-  POLYCRACK_ASSERT(s.pairMemory.size() == s.candidates.size(), "pair memory not aligned with the candidates");
+  POLYCRACK_ASSERT(stepWorkspace(s).pairMemory.size() == stepWorkspace(s).candidates.size(), "pair memory not aligned with the candidates");
   POLYCRACK_ASSERT(s.threadCount >= 1, "a System's thread count is at least 1");
-  s.contacts.particlePairs.resize(s.candidates.size());
+  stepWorkspace(s).contacts.particlePairs.resize(stepWorkspace(s).candidates.size());
   std::size_t byClearance = 0, byCircle = 0, byVector = 0, byAxis = 0, clipped = 0, remembered = 0, activePairs = 0;
   int newBreaks = 0;
   int threads = 1;
@@ -227,10 +228,10 @@ void sweepWith(System& s, std::optional<double> closingKick) {
 #pragma omp single
     {
       threads = team;
-      prepareRanges(&s.sweepRanges, n, team);
+      prepareRanges(&stepWorkspace(s).sweepRanges, n, team);
     }
-    const std::uint32_t a = s.sweepRanges.start[static_cast<std::size_t>(t)];
-    const std::uint32_t b = s.sweepRanges.start[static_cast<std::size_t>(t) + 1];
+    const std::uint32_t a = stepWorkspace(s).sweepRanges.start[static_cast<std::size_t>(t)];
+    const std::uint32_t b = stepWorkspace(s).sweepRanges.start[static_cast<std::size_t>(t) + 1];
     const double began = wallTime();
     SweepCounts counts;
     std::size_t bodyCursor = firstBodySlotFrom(s, a);
@@ -244,8 +245,8 @@ void sweepWith(System& s, std::optional<double> closingKick) {
         deferredEnd = i + 1;
       }
     }
-    s.sweepRanges.deferredEnd[static_cast<std::size_t>(t)] = deferredEnd;
-    s.sweepRanges.seconds[static_cast<std::size_t>(t)] = wallTime() - began;
+    stepWorkspace(s).sweepRanges.deferredEnd[static_cast<std::size_t>(t)] = deferredEnd;
+    stepWorkspace(s).sweepRanges.seconds[static_cast<std::size_t>(t)] = wallTime() - began;
     byClearance += counts.narrowPhase.separatedByClearance;
     byCircle += counts.narrowPhase.separatedByCircle;
     byVector += counts.narrowPhase.separatedByVector;
@@ -258,25 +259,25 @@ void sweepWith(System& s, std::optional<double> closingKick) {
   // The particles left for after the loop: every pair and bond is evaluated now.
   SweepCounts late;
   for (int t = 1; t < threads; ++t) {
-    const std::uint32_t a = s.sweepRanges.start[static_cast<std::size_t>(t)];
+    const std::uint32_t a = stepWorkspace(s).sweepRanges.start[static_cast<std::size_t>(t)];
     std::size_t bodyCursor = firstBodySlotFrom(s, a);
-    for (std::uint32_t i = a; i < s.sweepRanges.deferredEnd[static_cast<std::size_t>(t)]; ++i) {
+    for (std::uint32_t i = a; i < stepWorkspace(s).sweepRanges.deferredEnd[static_cast<std::size_t>(t)]; ++i) {
       if (partnersFrom(s, i, a)) continue;
       gatherParticle(s, i, &bodyCursor, &late);
       if (kick) kickParticle(s, i, h);
     }
   }
-  s.sweepRanges.team = threads;
-  s.narrowPhaseStatistics = {byClearance, byCircle, byVector, byAxis, clipped, remembered};
-  s.contacts.activeCount = activePairs + late.activePairs;  // the bodies' active slots are added by the caller
+  stepWorkspace(s).sweepRanges.team = threads;
+  stepWorkspace(s).narrowPhaseStatistics = {byClearance, byCircle, byVector, byAxis, clipped, remembered};
+  stepWorkspace(s).contacts.activeCount = activePairs + late.activePairs;  // the bodies' active slots are added by the caller
   if (newBreaks > 0) recordBreaks(s);
-  balanceRanges(&s.sweepRanges);
+  balanceRanges(&stepWorkspace(s).sweepRanges);
 }
 
 }  // namespace
 
 void sweepParticles(System& s, std::optional<double> closingKick) {
-  POLYCRACK_ASSERT(s.bondIncidence.written.size() == s.bonds.size(), "bond incidence not built for these bonds");
+  POLYCRACK_ASSERT(stepWorkspace(s).bondIncidence.written.size() == s.bonds.size(), "bond incidence not built for these bonds");
   withBondKind(bondKindOf(s.bondLaw), [&](auto kind) { sweepWith<decltype(kind)>(s, closingKick); });
 }
 

@@ -11,6 +11,7 @@
 #include "polycrack/sim/particle_sweep.hpp"
 #include "polycrack/model/system.hpp"
 #include "polycrack/core/parallel.hpp"
+#include "polycrack/sim/step_workspace.hpp"
 
 namespace polycrack {
 
@@ -50,9 +51,9 @@ struct Placement {
 template <bool kickAndDrift>
 Placement placeParticles(System& s) {
   const std::size_t n = s.particleCount();
-  const bool travelling = travelStarted(s.travel, n);
-  if (!travelling) startParticleTravel(&s.travel, n);  // allocates, once
-  const bool listHolds = neighbourListHolds(s.neighbours, n);
+  const bool travelling = travelStarted(stepWorkspace(s).travel, n);
+  if (!travelling) startParticleTravel(&stepWorkspace(s).travel, n);  // allocates, once
+  const bool listHolds = neighbourListHolds(stepWorkspace(s).neighbours, n);
   const double h = 0.5 * s.timeStep;
   const double dt = s.timeStep;
   const std::int64_t count = static_cast<std::int64_t>(n);
@@ -67,31 +68,31 @@ Placement placeParticles(System& s) {
     }
     placeParticle(s, i);
     if (travelling) {
-      addParticleTravel(&s.travel, i, s.position[i], s.angle[i], s.boundingRadius[i]);
+      addParticleTravel(&stepWorkspace(s).travel, i, s.position[i], s.angle[i], s.boundingRadius[i]);
     } else {
-      restartParticleTravel(&s.travel, i, s.position[i], s.angle[i]);
+      restartParticleTravel(&stepWorkspace(s).travel, i, s.position[i], s.angle[i]);
     }
-    if (listHolds) largestSquaredMove = std::max(largestSquaredMove, squaredMoveSinceBuild(s.neighbours, i, s.position[i]));
+    if (listHolds) largestSquaredMove = std::max(largestSquaredMove, squaredMoveSinceBuild(stepWorkspace(s).neighbours, i, s.position[i]));
   }
   if constexpr (kickAndDrift) moveBodies(s);
-  return {!listHolds || exceedsHalfSkin(s.neighbours, largestSquaredMove)};
+  return {!listHolds || exceedsHalfSkin(stepWorkspace(s).neighbours, largestSquaredMove)};
 }
 
 // Stage "neighbour list": a rebuild (linked cells, sorted pairs, memory carried over) only when
 // the placement found it stale.
 void updateNeighbourList(System& s, Placement placement) {
   if (!placement.listStale) return;
-  buildNeighbourList(s.position, s.boundingRadius, neighbourSkin(s.boundingRadius), &s.neighbours, &s.candidates,
-                     &s.pairMemory);
+  buildNeighbourList(s.position, s.boundingRadius, neighbourSkin(s.boundingRadius), &stepWorkspace(s).neighbours, &stepWorkspace(s).candidates,
+                     &stepWorkspace(s).pairMemory);
 }
 
 // Stage "bodies": candidates by bounding box, clipping, the same contact law with the particle's
 // mass and the body's friction (with the body's tangential springs if it has them). Writes the
 // body slots and the springs' history.
 void evaluateBodyContacts(System& s) {
-  BodyCandidates& candidates = s.contacts.bodyCandidates;
+  BodyCandidates& candidates = stepWorkspace(s).contacts.bodyCandidates;
   candidates.clear();
-  if (s.bodyReach.size() != s.bodies.size()) s.bodyReach.resize(s.bodies.size());  // allocates when bodies are added
+  if (stepWorkspace(s).bodyReach.size() != s.bodies.size()) stepWorkspace(s).bodyReach.resize(s.bodies.size());  // allocates when bodies are added
   for (std::uint32_t w = 0; w < s.bodies.size(); ++w) {
     const ConvexPolygon& poly = s.bodies[w].polygon;
     if (poly.count == 0) continue;  // a grip without a jaw: no contacts
@@ -102,8 +103,8 @@ void evaluateBodyContacts(System& s) {
     }
     // The particles that can reach the box while the list holds, in increasing index
     // (contact/body_reach): the same candidates as a test of every particle.
-    BodyReach& reach = s.bodyReach[w];
-    updateBodyReach(s.neighbours, s.boundingRadius, lo, hi, &reach);
+    BodyReach& reach = stepWorkspace(s).bodyReach[w];
+    updateBodyReach(stepWorkspace(s).neighbours, s.boundingRadius, lo, hi, &reach);
     for (const std::uint32_t i : reach.particles) {
       const Vec2 x = s.position[i];
       const double r = s.boundingRadius[i];
@@ -112,9 +113,9 @@ void evaluateBodyContacts(System& s) {
       candidates.particle.push_back(i);
     }
   }
-  std::vector<ContactSlot>& slots = s.contacts.bodyPairs;
+  std::vector<ContactSlot>& slots = stepWorkspace(s).contacts.bodyPairs;
   slots.resize(candidates.size());
-  const std::uint32_t evaluation = s.sweepRanges.evaluation;
+  const std::uint32_t evaluation = stepWorkspace(s).sweepRanges.evaluation;
   const PolygonArray& world = s.worldPolygon;
   const std::int64_t n = static_cast<std::int64_t>(candidates.size());
   for (Body& body : s.bodies) {
@@ -152,7 +153,7 @@ void evaluateBodyContacts(System& s) {
   }
   // The slots in the order of the gather by particle: by (particle, slot), so that a particle's
   // body slots are summed in increasing slot index as a sweep over the slots would.
-  std::vector<std::uint32_t>& order = s.contacts.bodySlotsByParticle;
+  std::vector<std::uint32_t>& order = stepWorkspace(s).contacts.bodySlotsByParticle;
   order.resize(candidates.size());
   for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<std::uint32_t>(k);
   std::sort(order.begin(), order.end(), [&](std::uint32_t x, std::uint32_t y) {
@@ -163,13 +164,13 @@ void evaluateBodyContacts(System& s) {
 // The bodies' reactions, summed in slot order; returns the number of active body slots.
 std::size_t sumBodyReactions(System& s) {
   for (Body& w : s.bodies) w.reaction = {};
-  const std::vector<ContactSlot>& bodyPairs = s.contacts.bodyPairs;
+  const std::vector<ContactSlot>& bodyPairs = stepWorkspace(s).contacts.bodyPairs;
   std::size_t active = 0;
   for (std::size_t k = 0; k < bodyPairs.size(); ++k) {
     const ContactSlot& c = bodyPairs[k];
     if (!c.active) continue;
     ++active;
-    s.bodies[s.contacts.bodyCandidates.body[k]].reaction -= c.force;
+    s.bodies[stepWorkspace(s).contacts.bodyCandidates.body[k]].reaction -= c.force;
   }
   return active;
 }
@@ -178,7 +179,7 @@ std::size_t sumBodyReactions(System& s) {
 // entry = 2 k + (0: the particle is the bond's first, 1: its second). Rebuilt when the bonds
 // change in number (they only ever break, which the gather checks per bond).
 void updateBondIncidence(System& s) {
-  BondIncidence& inc = s.bondIncidence;
+  BondIncidence& inc = stepWorkspace(s).bondIncidence;
   const std::size_t n = s.particleCount();
   if (inc.bondCount == s.bonds.size() && inc.start.size() == n + 1) return;
   inc.start.assign(n + 1, 0);
@@ -220,14 +221,14 @@ namespace {
 // The force pipeline after the placement; with a closing kick h [s], the sweep also kicks each
 // particle after its gather (sim/particle_sweep).
 void computeForcesAfter(System& s, Placement placement, std::optional<double> closingKick) {
-  ++s.sweepRanges.evaluation;  // the stamp of every slot this evaluation writes
+  ++stepWorkspace(s).sweepRanges.evaluation;  // the stamp of every slot this evaluation writes
   updateNeighbourList(s, placement);
   updateBondIncidence(s);
   evaluateBodyContacts(s);    // before the sweep, whose gather adds the body slots
   const std::size_t activeBodyContacts = sumBodyReactions(s);
   sweepParticles(s, closingKick);  // pairs, bonds and the gather (sim/particle_sweep)
   addGripReactions(s);        // what the specimen pulls on the gripped particles (sim/body_control)
-  s.contacts.activeCount += activeBodyContacts;
+  stepWorkspace(s).contacts.activeCount += activeBodyContacts;
 }
 
 }  // namespace

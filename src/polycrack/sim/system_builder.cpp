@@ -4,6 +4,7 @@
 #include "polycrack/force/bond_forces.hpp"
 #include "polycrack/force/strength_scatter.hpp"
 #include "polycrack/sim/time_step.hpp"
+#include "polycrack/sim/step_workspace.hpp"
 
 namespace polycrack {
 
@@ -45,9 +46,9 @@ System buildSystem(const Specimen& specimen, const SimulationParameters& paramet
   // The few particles that would set the step of the whole specimen (slivers) get more mass.
   scaleLightParticles(s, parameters.run.massScaling);
   // Scratch sized once: a dense packing has about 3-4 candidate pairs per particle.
-  s.candidates.reserve(8 * n);
-  s.contacts.particlePairs.reserve(8 * n);
-  s.pairMemory.reserve(8 * n);
+  stepWorkspace(s).candidates.reserve(8 * n);
+  stepWorkspace(s).contacts.particlePairs.reserve(8 * n);
+  stepWorkspace(s).pairMemory.reserve(8 * n);
   return s;
 }
 

@@ -9,6 +9,7 @@
 #include "polycrack/core/state_archive.hpp"
 #include "polycrack/geometry/polygon_visit.hpp"
 #include "polycrack/sim/step.hpp"
+#include "polycrack/sim/step_workspace.hpp"
 
 namespace polycrack {
 namespace {
@@ -123,31 +124,31 @@ template <class Archive, class S>
 void visitStepWorkspace(Archive& a, S& s) {
   const std::size_t n = s.particleCount(), bodies = s.bodies.size();
   // the last force evaluation: candidates and contact slots (read by analysis between steps)
-  a.array("candidate first", s.candidates.first);
-  a.array("candidate pairs", s.candidates.second, s.candidates.first.size());
+  a.array("candidate first", stepWorkspace(s).candidates.first);
+  a.array("candidate pairs", stepWorkspace(s).candidates.second, stepWorkspace(s).candidates.first.size());
   if constexpr (Archive::kLoading) {
-    checkIndices(a, s.candidates.first, n, "candidate pairs");
-    checkIndices(a, s.candidates.second, n, "candidate pairs");
+    checkIndices(a, stepWorkspace(s).candidates.first, n, "candidate pairs");
+    checkIndices(a, stepWorkspace(s).candidates.second, n, "candidate pairs");
   }
-  a.records("particle contacts", s.contacts.particlePairs, 1, s.candidates.size(),
+  a.records("particle contacts", stepWorkspace(s).contacts.particlePairs, 1, stepWorkspace(s).candidates.size(),
             "particle contacts: slot count differs from the candidate count", [](auto& a, auto& c) { visitSlot(a, c); });
-  a.array("body candidate body", s.contacts.bodyCandidates.body);
-  a.array("body candidates", s.contacts.bodyCandidates.particle, s.contacts.bodyCandidates.body.size());
+  a.array("body candidate body", stepWorkspace(s).contacts.bodyCandidates.body);
+  a.array("body candidates", stepWorkspace(s).contacts.bodyCandidates.particle, stepWorkspace(s).contacts.bodyCandidates.body.size());
   if constexpr (Archive::kLoading) {
-    checkIndices(a, s.contacts.bodyCandidates.body, bodies, "body candidates");
-    checkIndices(a, s.contacts.bodyCandidates.particle, n, "body candidates");
+    checkIndices(a, stepWorkspace(s).contacts.bodyCandidates.body, bodies, "body candidates");
+    checkIndices(a, stepWorkspace(s).contacts.bodyCandidates.particle, n, "body candidates");
   }
-  a.records("body contacts", s.contacts.bodyPairs, 1, s.contacts.bodyCandidates.size(),
+  a.records("body contacts", stepWorkspace(s).contacts.bodyPairs, 1, stepWorkspace(s).contacts.bodyCandidates.size(),
             "body contacts: slot count differs from the candidate count", [](auto& a, auto& c) { visitSlot(a, c); });
-  a.value("active contacts", s.contacts.activeCount);
+  a.value("active contacts", stepWorkspace(s).contacts.activeCount);
   // pair memory, one record per candidate: the separating direction, or for a pair that
   // overlapped its packed crossing edges (-1: none known), and the clearance, which decide how
   // the next step computes its overlap and which pairs or checks it skips.
-  bool memoryAligned = s.pairMemory.size() == s.candidates.size();
-  if constexpr (Archive::kLoading) s.pairMemory.assign(s.candidates.size(), PairMemory{});
+  bool memoryAligned = stepWorkspace(s).pairMemory.size() == stepWorkspace(s).candidates.size();
+  if constexpr (Archive::kLoading) stepWorkspace(s).pairMemory.assign(stepWorkspace(s).candidates.size(), PairMemory{});
   a.value("pair memory aligned", memoryAligned);
   if (memoryAligned) {
-    a.each("pair memory", s.pairMemory, [](auto& a, auto& m) {
+    a.each("pair memory", stepWorkspace(s).pairMemory, [](auto& a, auto& m) {
       bool overlapped = m.overlapped();
       a.value("overlapped", overlapped);
       if (overlapped) {
@@ -174,15 +175,15 @@ void visitStepWorkspace(Archive& a, S& s) {
   // holds the same pairs and goes stale at the same step as in the run without interruption
   // (the forces do not depend on it; the saved candidates and slots do). A load reads them
   // aside and rebuilds the list from them at once (checked against the candidates read).
-  bool listValid = s.neighbours.valid;
+  bool listValid = stepWorkspace(s).neighbours.valid;
   a.value("neighbour list valid", listValid);
   if (listValid) {
     std::vector<Vec2> loadedPosition;
     auto& referencePosition = [&]() -> auto& {
       if constexpr (Archive::kLoading) return loadedPosition;
-      else return s.neighbours.referencePosition;
+      else return stepWorkspace(s).neighbours.referencePosition;
     }();
-    std::int64_t builds = s.neighbours.builds;
+    std::int64_t builds = stepWorkspace(s).neighbours.builds;
     a.array("neighbour list positions", referencePosition, n);
     a.value("neighbour list builds", builds);
     if constexpr (Archive::kLoading) {
@@ -191,55 +192,55 @@ void visitStepWorkspace(Archive& a, S& s) {
       }
       // The list was valid at the last evaluation: no particle is more than skin / 2 from its
       // build position (step.cpp's staleness rule).
-      NeighbourList& list = s.neighbours;
+      NeighbourList& list = stepWorkspace(s).neighbours;
       list.skin = neighbourSkin(s.boundingRadius);
       list.referencePosition = referencePosition;
       list.valid = true;
       if (neighbourListIsStale(list, s.position, s.threadCount)) a.fail("the neighbour list's build positions are stale");
       list.valid = false;
-      const CandidatePairs saved = s.candidates;
-      buildNeighbourList(referencePosition, s.boundingRadius, list.skin, &list, &s.candidates, &s.pairMemory);
-      if (s.candidates.first != saved.first || s.candidates.second != saved.second) {
+      const CandidatePairs saved = stepWorkspace(s).candidates;
+      buildNeighbourList(referencePosition, s.boundingRadius, list.skin, &list, &stepWorkspace(s).candidates, &stepWorkspace(s).pairMemory);
+      if (stepWorkspace(s).candidates.first != saved.first || stepWorkspace(s).candidates.second != saved.second) {
         a.fail("the candidate pairs are not those of the neighbour list's build positions");
       }
       // The build sorts into the other of its two buffers (contact/neighbour_list): both now hold
       // the same pairs and memory, and the loaded ones go back to the buffers they were read into.
-      std::swap(list.previous.first, s.candidates.first);
-      std::swap(list.previous.second, s.candidates.second);
-      std::swap(list.previousMemory, s.pairMemory);
+      std::swap(list.previous.first, stepWorkspace(s).candidates.first);
+      std::swap(list.previous.second, stepWorkspace(s).candidates.second);
+      std::swap(list.previousMemory, stepWorkspace(s).pairMemory);
       list.builds = builds;
     }
   } else if constexpr (Archive::kLoading) {
-    s.neighbours.valid = false;  // rebuilt at the first force evaluation
+    stepWorkspace(s).neighbours.valid = false;  // rebuilt at the first force evaluation
   }
   // the particles' travel, against which the clearances hold (the positions and angles of its
   // last update are those of the last evaluation: the state's own)
-  bool travelKnown = s.travel.travel.size() == n;
+  bool travelKnown = stepWorkspace(s).travel.travel.size() == n;
   a.value("travel known", travelKnown);
   if constexpr (Archive::kLoading) {
     // emptied in place (the buffers stay); body reach is derived from the list's build
     // positions: selected afresh (contact/body_reach)
-    s.travel.travel.clear();
-    s.travel.lastPosition.clear();
-    s.travel.lastAngle.clear();
-    s.bodyReach.clear();
+    stepWorkspace(s).travel.travel.clear();
+    stepWorkspace(s).travel.lastPosition.clear();
+    stepWorkspace(s).travel.lastAngle.clear();
+    stepWorkspace(s).bodyReach.clear();
   }
   if (travelKnown) {
-    a.array("particle travel", s.travel.travel, n);
+    a.array("particle travel", stepWorkspace(s).travel.travel, n);
     if constexpr (Archive::kLoading) {
-      for (double t : s.travel.travel) {
+      for (double t : stepWorkspace(s).travel.travel) {
         if (!(t >= 0.0 && t <= std::numeric_limits<double>::max())) a.fail("a particle's travel is not finite");
       }
-      s.travel.lastPosition = s.position;
-      s.travel.lastAngle = s.angle;
+      stepWorkspace(s).travel.lastPosition = s.position;
+      stepWorkspace(s).travel.lastAngle = s.angle;
     }
   }
-  a.value("separated by clearance", s.narrowPhaseStatistics.separatedByClearance);
-  a.value("separated by circle", s.narrowPhaseStatistics.separatedByCircle);
-  a.value("separated by vector", s.narrowPhaseStatistics.separatedByVector);
-  a.value("separated by axis", s.narrowPhaseStatistics.separatedByAxis);
-  a.value("clipped", s.narrowPhaseStatistics.clipped);
-  a.value("remembered crossings", s.narrowPhaseStatistics.rememberedCrossings);
+  a.value("separated by clearance", stepWorkspace(s).narrowPhaseStatistics.separatedByClearance);
+  a.value("separated by circle", stepWorkspace(s).narrowPhaseStatistics.separatedByCircle);
+  a.value("separated by vector", stepWorkspace(s).narrowPhaseStatistics.separatedByVector);
+  a.value("separated by axis", stepWorkspace(s).narrowPhaseStatistics.separatedByAxis);
+  a.value("clipped", stepWorkspace(s).narrowPhaseStatistics.clipped);
+  a.value("remembered crossings", stepWorkspace(s).narrowPhaseStatistics.rememberedCrossings);
 }
 
 template <class Archive>
