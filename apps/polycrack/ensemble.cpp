@@ -53,7 +53,9 @@ void printForesight(const EnsembleOptions& o, const EnsemblePlan& plan, const En
     } lines[] = {{f.lateralAny, "eps_xx predicting a broken bar"},
                  {f.principalAny, "eps_1 predicting a broken bar"},
                  {f.lateralMacro, "eps_xx predicting the macro-crack"},
-                 {f.principalMacro, "eps_1 predicting the macro-crack"}};
+                 {f.principalMacro, "eps_1 predicting the macro-crack"},
+                 {f.emissionAny, "the AE density predicting a broken bar"},
+                 {f.emissionMacro, "the AE density predicting the macro-crack"}};
     for (const auto& line : lines) {
       std::printf("foresight%s%s: AUC of %s at the end from %.2f x peak, over %zu realisations: mean %.3f, std "
                   "%.3f, min %.3f, max %.3f (0.5 = no foresight, 1 = perfect)\n",

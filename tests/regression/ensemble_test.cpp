@@ -251,12 +251,13 @@ TEST_F(EnsembleTest, FailingRealisationIsRecordedAndCrackMapOfOneIsItsBreakMap) 
   ASSERT_EQ(foresight.size(), 2u);
   EXPECT_EQ(foresight[0], (std::vector<std::string>{"seed", "run.max_displacement", "load_fraction", "step", "load_N",
                                                     "particles", "positives", "positives_macro", "auc_eps_xx",
-                                                    "auc_eps_1", "auc_eps_xx_macro", "auc_eps_1_macro", "run"}));
+                                                    "auc_eps_1", "auc_eps_xx_macro", "auc_eps_1_macro",
+                                                    "auc_ae_density", "auc_ae_density_macro", "run"}));
   EXPECT_EQ(foresight[1][2], "0.7");
   const nlohmann::json summary = nlohmann::json::parse(readTextFile(run / "summary.json"));
   EXPECT_GE(std::abs(std::stod(foresight[1][4])), 0.7 * std::abs(summary["peak_load_N"].get<double>()));
   EXPECT_LE(std::stoll(foresight[1][3]), summary["steps"].get<long long>());
-  for (std::size_t column = 8; column <= 11; ++column) {
+  for (std::size_t column = 8; column <= 13; ++column) {
     const double auc = std::stod(foresight[1][column]);
     EXPECT_TRUE(auc >= 0.0 && auc <= 1.0) << foresight[0][column] << " = " << auc;
   }

@@ -134,8 +134,43 @@ TEST(MomentTensor, ScalarMomentMagnitudeAndSourceType) {
   EXPECT_EQ(sourceType(breakMomentTensor({1.0, 0.0}, {1.0, 0.0})), SourceType::Tensile);
   EXPECT_EQ(sourceType(breakMomentTensor({std::cos(1.22), std::sin(1.22)}, {1.0, 0.0})), SourceType::Mixed);  // X 0.49
   EXPECT_EQ(sourceType(breakMomentTensor({0.0, 1.0}, {1.0, 0.0})), SourceType::Shear);
-  EXPECT_EQ(sourceType(breakMomentTensor({-1.0, 0.0}, {1.0, 0.0})), SourceType::Shear);  // a closing dipole, X = 3
+  EXPECT_EQ(sourceType(breakMomentTensor({-1.0, 0.0}, {1.0, 0.0})), SourceType::Shear);  // a closing dipole, X = 2
   EXPECT_STREQ(sourceTypeName(SourceType::Mixed), "mixed");
+}
+
+TEST(MomentTensor, PureDipolesDoubleCouplesAndClosingSources) {
+  // A pure tensile dipole m e e^T (any direction e): R = 1/2, X = 0, tensile; a pure double couple
+  // diag(+m, -m) turned by any angle: R = 0, X = 1, shear; a closing dipole -m e e^T: R = -1/2,
+  // X = 2, counted as shear.
+  for (double thetaDeg : {0.0, 17.0, 45.0, 90.0, 133.0}) {
+    const double t = thetaDeg * std::numbers::pi / 180.0, c = std::cos(t), s = std::sin(t), m = 3.7;
+    const MomentTensor2 dipole{m * c * c, m * s * s, m * c * s};
+    EXPECT_NEAR(shearRatio(dipole), 0.0, 1e-12) << thetaDeg;
+    EXPECT_EQ(sourceType(dipole), SourceType::Tensile) << thetaDeg;
+    const MomentTensor2 couple{m * (c * c - s * s), m * (s * s - c * c), 2.0 * m * c * s};
+    EXPECT_NEAR(shearRatio(couple), 1.0, 1e-12) << thetaDeg;
+    EXPECT_EQ(sourceType(couple), SourceType::Shear) << thetaDeg;
+    const MomentTensor2 closing{-dipole.xx, -dipole.yy, -dipole.xy};
+    EXPECT_NEAR(shearRatio(closing), 2.0, 1e-12) << thetaDeg;
+    EXPECT_EQ(sourceType(closing), SourceType::Shear) << thetaDeg;
+  }
+  // A break whose force on the first particle makes phi > 90 deg with its chord (the bond pushed
+  // its particles apart when it broke): X = (1 - 3 cos phi) / (1 - cos phi), in (1, 2].
+  for (double phiDeg : {100.0, 120.0, 150.0, 180.0}) {
+    const double phi = phiDeg * std::numbers::pi / 180.0;
+    const MomentTensor2 m = breakMomentTensor({std::cos(phi), std::sin(phi)}, {1.0, 0.0});
+    EXPECT_NEAR(shearRatio(m), (1.0 - 3.0 * std::cos(phi)) / (1.0 - std::cos(phi)), 1e-12) << phiDeg;
+    EXPECT_EQ(sourceType(m), SourceType::Shear) << phiDeg;
+  }
+  // The limits: X = 0.4 at phi = 2 atan(sqrt(0.4)) = 64.62 deg, 0.6 at 75.52 deg.
+  const auto at = [](double phiDeg) {
+    const double phi = phiDeg * std::numbers::pi / 180.0;
+    return sourceType(breakMomentTensor({std::cos(phi), std::sin(phi)}, {1.0, 0.0}));
+  };
+  EXPECT_EQ(at(64.6), SourceType::Tensile);
+  EXPECT_EQ(at(64.65), SourceType::Mixed);
+  EXPECT_EQ(at(75.5), SourceType::Mixed);
+  EXPECT_EQ(at(75.55), SourceType::Shear);
 }
 
 // Gutenberg-Richter above M_min: M - M_min exponential of rate beta = b ln 10; binned to dM with

@@ -6,7 +6,10 @@
 // (the script's functions imported): a face along y is at 0 degrees, one turned 30 degrees
 // counter-clockwise at +30 (either direction), one along x at 90; faces at 1 and 179 degrees
 // have the axial mean 0 with coherence cos 1 deg; the length broken by each row is the sum of
-// the reference lengths born at or before it (a face without a birth time never counts).
+// the reference lengths born at or before it (a face without a birth time never counts). The
+// acoustic-emission pictures of a synthetic catalogue against those of a blank one: the events'
+// points on the map, the b-value's curve, the magnitude-frequency markers and Aki's line are drawn
+// (counted as pixels of their colours), and none of them without events.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -17,6 +20,8 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "polycrack/formats/csv_writer.hpp"
 #include "support/process.hpp"
@@ -196,6 +201,90 @@ TEST(ioPlot, MissingInputIsAOneLineError) {
   EXPECT_EQ(plotRun(dir, &errors), 2);
   EXPECT_NE(errors.find("missing column(s) displacement_m"), std::string::npos) << errors;
   EXPECT_FALSE(fs::exists(dir / "pictures"));
+}
+
+// The acoustic-emission channels and events.csv of a synthetic run (docs/emission.md): `count`
+// events with Gutenberg-Richter magnitudes of b = 1 above -5.5 (quantiles M = -5.5 - log10(u),
+// u = (k + 1/2) / count), spread in time over the series and along a band at 30 degrees, the
+// source types in turn; ae_events counts them by row, b_value is 1 from the middle of the series
+// on. With count 0: events.csv of the header alone and b_value NaN throughout (a blank catalogue).
+void writeSyntheticEmission(const fs::path& dir, int count) {
+  const CsvTable series = readCsvTable(dir / "series.csv");
+  std::vector<std::string> columns = series.columns();
+  columns.push_back("ae_events");
+  columns.push_back("b_value");
+  CsvTable withEmission(columns);
+  const std::size_t rows = series.rowCount();
+  for (std::size_t r = 0; r < rows; ++r) {
+    std::vector<double> row;
+    for (std::size_t c = 0; c < series.columnCount(); ++c) row.push_back(series.value(r, c));
+    row.push_back(std::floor(static_cast<double>(count) * static_cast<double>(r) / static_cast<double>(rows - 1)));
+    row.push_back(count > 0 && 2 * r >= rows ? 1.0 : NAN);
+    withEmission.addRow(row);
+  }
+  withEmission.writeAtomically(dir / "series.csv");
+  const double endTime = series.value(rows - 1, series.columnIndex("time_s"));
+  std::ofstream events(dir / "events.csv");
+  events << "id,time_s,x_m,y_m,breaks,energy_J,moment_Nm,magnitude,source_type,load_N\n";
+  const char* const types[] = {"tensile", "mixed", "shear"};
+  for (int k = 0; k < count; ++k) {
+    const double u = (k + 0.5) / count, magnitude = -5.5 - std::log10(u), along = 0.08 * k / count;
+    events << k << "," << endTime * (k + 1) / (count + 1) << "," << 0.01 + along * std::sin(M_PI / 6) << ","
+           << 0.01 + along * std::cos(M_PI / 6) << ",1,1e-4," << std::pow(10.0, 1.5 * (magnitude + 6.0)) << ","
+           << magnitude << "," << types[k % 3] << ",-1e5\n";
+  }
+}
+
+// Pixels of `png` within 0.02 (of 1) of the colour `hex` in every channel ("sat" for the
+// saturated ones in the left three quarters of the picture, where a map's axes are and its colour
+// bar is not: max - min of R, G, B above 0.3, what no grey or white pixel is).
+long colourPixels(const fs::path& png, const std::string& hex) {
+  const char* code =
+      "import sys, numpy as n, matplotlib.image as m\n"
+      "a = m.imread(sys.argv[1])[..., :3]\n"
+      "if sys.argv[2] == 'sat':\n"
+      "    a = a[:, : 3 * a.shape[1] // 4]\n"
+      "    print(int((a.max(axis=2) - a.min(axis=2) > 0.3).sum()))\n"
+      "else:\n"
+      "    c = n.array([int(sys.argv[2][i:i + 2], 16) / 255.0 for i in (0, 2, 4)])\n"
+      "    print(int((n.abs(a - c).max(axis=2) < 0.02).sum()))\n";
+  const testing::ProcessResult r =
+      testing::runExecutable({"/usr/bin/python3", "-c", code, png.string(), hex}, png.parent_path());
+  EXPECT_EQ(r.status, 0) << r.err;
+  return r.status == 0 ? std::stol(r.out) : -1;
+}
+
+TEST(ioPlot, EmissionPicturesDrawTheirData) {
+  // The three AE pictures of a catalogue of 300 events against those of a blank one (no events,
+  // no b-value), from the same series: each must show what only the data can put there.
+  if (!pythonHasMatplotlib()) GTEST_SKIP() << "/usr/bin/python3 cannot import matplotlib";
+  const TempDir full("emission"), blank("emission_blank");
+  for (const auto& [dir, count] : {std::pair{full.path(), 300}, std::pair{blank.path(), 0}}) {
+    writeSyntheticRun(dir, false);
+    writeSyntheticEmission(dir, count);
+    std::string errors;
+    ASSERT_EQ(plotRun(dir, &errors), 0) << errors;
+    for (const char* name : {"ae_events_map.png", "ae_load.png", "magnitude_frequency.png"}) {
+      expectPng(dir / "pictures" / name);
+    }
+  }
+  const auto pixels = [](const fs::path& dir, const char* picture, const char* colour) {
+    return colourPixels(dir / "pictures" / picture, colour);
+  };
+  // The events' points over the map (coloured by time).
+  EXPECT_GT(pixels(full.path(), "ae_events_map.png", "sat"), 1000) << "the events' points";
+  EXPECT_EQ(pixels(blank.path(), "ae_events_map.png", "sat"), 0);
+  // The b-value's curve (tab:green, no legend entry) only where there is a b-value.
+  const long bFull = pixels(full.path(), "ae_load.png", "2ca02c");
+  EXPECT_GT(bFull, 300) << "b-value curve";
+  EXPECT_EQ(pixels(blank.path(), "ae_load.png", "2ca02c"), 0);
+  // The Gutenberg-Richter markers (tab:blue) and Aki's line (tab:red) of the distribution.
+  const long markers = pixels(full.path(), "magnitude_frequency.png", "1f77b4");
+  const long line = pixels(full.path(), "magnitude_frequency.png", "d62728");
+  EXPECT_GT(markers, 300) << "magnitude-frequency markers";
+  EXPECT_GT(line, 300) << "Aki's line";
+  EXPECT_EQ(pixels(blank.path(), "magnitude_frequency.png", "1f77b4"), 0);
+  EXPECT_EQ(pixels(blank.path(), "magnitude_frequency.png", "d62728"), 0);
 }
 
 }  // namespace

@@ -122,6 +122,21 @@ void EventCatalogue::update(std::span<const BondBreak> breaks) {
   }
 }
 
+void eventDensity(std::span<const EmissionEvent> events, std::span<const Vec2> points, double radius,
+                  std::span<double> density) {
+  POLYCRACK_ASSERT(radius > 0.0 && density.size() == points.size(), "an AE density needs a radius and a slot per point");
+  const double r2 = radius * radius;
+  const double area = std::numbers::pi * r2;
+  for (std::size_t p = 0; p < points.size(); ++p) {
+    std::size_t count = 0;
+    for (const EmissionEvent& e : events) {
+      const Vec2 gap = e.location() - points[p];
+      if (dot(gap, gap) <= r2) ++count;
+    }
+    density[p] = static_cast<double>(count) / area;
+  }
+}
+
 double EventCatalogue::bValue(double time, std::size_t count) const {
   magnitudes_.clear();
   for (std::size_t e = events_.size(); e-- > 0 && magnitudes_.size() < count;) {

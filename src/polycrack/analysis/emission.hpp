@@ -105,6 +105,13 @@ class EventCatalogue {
   mutable std::vector<double> magnitudes_;  // scratch of bValue
 };
 
+// The AE density at each point [events / m^2] (the foresight study's third score, docs/ensembles.md):
+//   density(p) = #{events e : |x_e - p| <= r} / (pi r^2),
+// the count of the events located (EmissionEvent::location) within `radius` r > 0 [m] of p over the
+// circle's area; every event counts 1, whatever its energy. `density` has one entry per point.
+void eventDensity(std::span<const EmissionEvent> events, std::span<const Vec2> points, double radius,
+                  std::span<double> density);
+
 // The magnitudes are binned to kMagnitudeBin (dM) for the b-value, as catalogues report them.
 inline constexpr double kMagnitudeBin = 0.1;
 // The completeness magnitude by maximum curvature (Wiemer and Wyss 2000): the centre of the most

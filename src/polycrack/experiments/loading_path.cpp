@@ -1,5 +1,6 @@
 #include "polycrack/experiments/loading_path.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -68,7 +69,8 @@ double pathDirection(std::span<const double> path, std::size_t segment) {
   return path[segment] >= path[segment - 1] ? 1.0 : -1.0;
 }
 
-std::vector<PathCycle> pathCycles(const Series& series, std::span<const double> path) {
+std::vector<PathCycle> pathCycles(const Series& series, std::span<const double> path,
+                                  std::span<const EmissionEvent> events) {
   std::vector<PathCycle> cycles;
   if (!series.hasChannel(channel::kPathSegment)) return cycles;
   const std::size_t segmentChannel = series.channel(channel::kPathSegment);
@@ -82,6 +84,8 @@ std::vector<PathCycle> pathCycles(const Series& series, std::span<const double> 
     // The turn: the last row before the unloading.
     const std::size_t turn = rows.first - 1;
     cycle.peakLoad = series.at(turn, load);
+    cycle.previousMaxLoad = series.at(0, load);
+    for (std::size_t r = 1; r <= turn; ++r) cycle.previousMaxLoad = std::max(cycle.previousMaxLoad, series.at(r, load));
     const LinearFit unloading = branchFit(series, rows, cycle.peakLoad, false);
     cycle.unloadingStiffness = slopeOf(unloading);
     cycle.residualDisplacement =
@@ -95,10 +99,23 @@ std::vector<PathCycle> pathCycles(const Series& series, std::span<const double> 
       }
     }
     cycle.reloadingStiffness = kNaN;
+    cycle.emissionOnsetLoad = kNaN;
+    cycle.felicityRatio = kNaN;
     for (std::size_t j = k + 1; j <= path.size(); ++j) {
       if (pathDirection(path, j) < 0.0) continue;
-      cycle.reloadingStiffness =
-          slopeOf(branchFit(series, segmentRows(series, segmentChannel, j), cycle.peakLoad, true));
+      const RowRange reloading = segmentRows(series, segmentChannel, j);
+      cycle.reloadingStiffness = slopeOf(branchFit(series, reloading, cycle.peakLoad, true));
+      if (!reloading.empty()) {
+        const std::size_t time = series.channel(channel::kTime);
+        const double start = series.at(reloading.first - 1, time), end = series.at(reloading.end - 1, time);
+        for (const EmissionEvent& e : events) {
+          if (e.time > end) break;
+          if (e.time <= start) continue;
+          cycle.emissionOnsetLoad = e.load;
+          cycle.felicityRatio = e.load / cycle.previousMaxLoad;
+          break;
+        }
+      }
       break;
     }
     cycles.push_back(cycle);

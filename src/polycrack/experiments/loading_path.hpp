@@ -28,10 +28,22 @@
 //   kFitHighFraction of the peak load.
 // A fit of fewer than kFitMinimumRows rows is NaN. The virgin stiffness is the reloading fit on
 // segment 0, against the load of its last row.
+//
+// The Kaiser effect on each reloading (docs/emission.md), from the acoustic-emission events:
+// - previous maximum load P_max: the largest load of the rows up to the turn;
+// - the reloading branch: the time interval (t_a, t_b] from the last row before the next segment
+//   that travels up (the end of the unloading) to that segment's last row (the end of the series
+//   for the loading after the last target); resolved to the rows, as the segments are;
+// - the AE onset: the first event whose first break lies on the branch, and its load P_AE (the
+//   test's instantaneous load at that break, EmissionEvent::load);
+// - the Felicity ratio FR = P_AE / P_max: 1 or more where the specimen stays silent until it passes
+//   its previous maximum (the Kaiser effect), below 1 where emission resumes under it. NaN without
+//   an event on the branch (and without events).
 #include <cstddef>
 #include <span>
 #include <vector>
 
+#include "polycrack/analysis/emission.hpp"
 #include "polycrack/model/series.hpp"
 
 namespace polycrack {
@@ -56,14 +68,19 @@ struct PathCycle {
   double unloadingStiffness = 0.0;    // [N/m]; NaN when the window has too few rows
   double residualDisplacement = 0.0;  // [m] the travel at zero load (NaN without a fit)
   double reloadingStiffness = 0.0;    // [N/m]; NaN when the window has too few rows
+  double previousMaxLoad = 0.0;       // [N] P_max, the largest load up to the turn
+  double emissionOnsetLoad = 0.0;     // [N] P_AE, the load at the reloading's first event; NaN without one
+  double felicityRatio = 0.0;         // [-] P_AE / P_max; NaN without an event on the reloading
 };
 
 inline constexpr double kFitLowFraction = 0.1;   // of the cycle's peak load
 inline constexpr double kFitHighFraction = 0.5;  // of the cycle's peak load
 inline constexpr std::size_t kFitMinimumRows = 3;
 
-// From a series with the channels displacement_m, load_N and path_segment.
-std::vector<PathCycle> pathCycles(const Series& series, std::span<const double> path);
+// From a series with the channels time_s, displacement_m, load_N and path_segment, and the events
+// of the run in the order of their first break (empty: every Felicity ratio NaN).
+std::vector<PathCycle> pathCycles(const Series& series, std::span<const double> path,
+                                  std::span<const EmissionEvent> events = {});
 // The fit on segment 0 against its last row's load [N/m]; NaN when too few rows.
 double virginStiffness(const Series& series, std::span<const double> path);
 

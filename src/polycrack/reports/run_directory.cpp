@@ -58,19 +58,25 @@ namespace {
 
 nlohmann::json finiteOrNull(double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr); }
 
-// With a loading path: the virgin stiffness and one entry per unloading (experiments/loading_path.hpp).
+// With a loading path: the virgin stiffness, one entry per unloading and its Felicity ratio
+// (experiments/loading_path.hpp).
 void addPathSummary(const LabTest& test, nlohmann::json* summary) {
   const std::vector<double>& path = test.parameters().loading.displacementPath;
   if (path.empty()) return;
   nlohmann::json& j = *summary;
   j["virgin_stiffness_N_per_m"] = finiteOrNull(virginStiffness(test.series(), path));
   j["cycles"] = nlohmann::json::array();
-  for (const PathCycle& cycle : pathCycles(test.series(), path)) {
+  j["felicity_ratios"] = nlohmann::json::array();
+  for (const PathCycle& cycle : pathCycles(test.series(), path, test.emission().events())) {
     j["cycles"].push_back({{"segment", cycle.segment},
                            {"peak_load_N", finiteOrNull(cycle.peakLoad)},
                            {"unloading_stiffness_N_per_m", finiteOrNull(cycle.unloadingStiffness)},
                            {"residual_displacement_m", finiteOrNull(cycle.residualDisplacement)},
-                           {"reloading_stiffness_N_per_m", finiteOrNull(cycle.reloadingStiffness)}});
+                           {"reloading_stiffness_N_per_m", finiteOrNull(cycle.reloadingStiffness)},
+                           {"previous_max_load_N", finiteOrNull(cycle.previousMaxLoad)},
+                           {"ae_onset_load_N", finiteOrNull(cycle.emissionOnsetLoad)},
+                           {"felicity_ratio", finiteOrNull(cycle.felicityRatio)}});
+    j["felicity_ratios"].push_back(finiteOrNull(cycle.felicityRatio));
   }
 }
 

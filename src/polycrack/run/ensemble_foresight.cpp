@@ -27,7 +27,7 @@ std::string ensureForesight(const fs::path& dir, double loadFraction, int thread
     if (existing) {
       const nlohmann::json j = nlohmann::json::parse(existing, nullptr, false);
       // A study of this load fraction with every score and label of this version is kept.
-      if (j.is_object() && j.value("load_fraction", -1.0) == loadFraction && j.contains("auc_eps_1_macro")) return {};
+      if (j.is_object() && j.value("load_fraction", -1.0) == loadFraction && j.contains("auc_ae_density_macro")) return {};
     }
     // The run's own config.toml: the replay has the run's parameters and specimen, bit for bit.
     SimulationParameters parameters = loadConfig(dir / "config.toml", {});
@@ -68,6 +68,8 @@ std::string ensureForesight(const fs::path& dir, double loadFraction, int thread
     j["auc_eps_1"] = orNull(f.aucPrincipal);
     j["auc_eps_xx_macro"] = orNull(f.aucMacro);
     j["auc_eps_1_macro"] = orNull(f.aucPrincipalMacro);
+    j["auc_ae_density"] = orNull(f.aucEmission);
+    j["auc_ae_density_macro"] = orNull(f.aucEmissionMacro);
     writeFileAtomically(dir / "foresight.json", j.dump(2) + "\n");
     return {};
   } catch (const std::exception& e) {
@@ -77,15 +79,17 @@ std::string ensureForesight(const fs::path& dir, double loadFraction, int thread
 
 std::vector<ForesightStatistics> writeForesightTables(const fs::path& dir, const EnsemblePlan& plan,
                                                       std::span<const RealisationRecord> finished) {
-  // The four AUCs of foresight.json: eps_xx and eps_1 predicting any broken bar and the macro-crack.
-  static const char* const kAucs[] = {"auc_eps_xx", "auc_eps_1", "auc_eps_xx_macro", "auc_eps_1_macro"};
+  // The six AUCs of foresight.json: eps_xx, eps_1 and the AE density predicting any broken bar and
+  // the macro-crack.
+  static const char* const kAucs[] = {"auc_eps_xx",      "auc_eps_1",      "auc_eps_xx_macro",
+                                      "auc_eps_1_macro", "auc_ae_density", "auc_ae_density_macro"};
   const std::string key = plan.sweepKey.empty() ? "" : plan.sweepKey + ",";
   std::string rows = "seed," + key + "load_fraction,step,load_N,particles,positives,positives_macro";
   for (const char* auc : kAucs) rows.append(",").append(auc);
   rows += ",run\n";
   // auc_* of eps_xx and any broken bar, as before the macro label; then each of the others.
   std::string stats = key + "realisations,auc_mean,auc_std,auc_min,auc_max";
-  for (const char* auc : {"auc_eps_1", "auc_eps_xx_macro", "auc_eps_1_macro"}) {
+  for (const char* auc : {"auc_eps_1", "auc_eps_xx_macro", "auc_eps_1_macro", "auc_ae_density", "auc_ae_density_macro"}) {
     for (const char* s : {"_count", "_mean", "_std", "_min", "_max"}) stats.append(",").append(auc).append(s);
   }
   stats += '\n';
@@ -117,10 +121,11 @@ std::vector<ForesightStatistics> writeForesightTables(const fs::path& dir, const
       rows += r.runName + "\n";
     }
     const ForesightStatistics f{sampleStatistics(aucs[0]), sampleStatistics(aucs[1]), sampleStatistics(aucs[2]),
-                                sampleStatistics(aucs[3])};
+                                sampleStatistics(aucs[3]), sampleStatistics(aucs[4]), sampleStatistics(aucs[5])};
     stats += (plan.sweepKey.empty() ? "" : value + ",") + std::to_string(f.lateralAny.count);
     appendStatistics(stats, f.lateralAny);
-    for (const SampleStatistics* other : {&f.principalAny, &f.lateralMacro, &f.principalMacro}) {
+    for (const SampleStatistics* other :
+         {&f.principalAny, &f.lateralMacro, &f.principalMacro, &f.emissionAny, &f.emissionMacro}) {
       stats += "," + std::to_string(other->count);
       appendStatistics(stats, *other);
     }

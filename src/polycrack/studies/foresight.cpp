@@ -3,7 +3,9 @@
 #include <cmath>
 #include <vector>
 
+#include "polycrack/analysis/emission.hpp"
 #include "polycrack/analysis/roc.hpp"
+#include "polycrack/analysis/rve_fields.hpp"
 #include "polycrack/experiments/lab_test.hpp"
 
 namespace polycrack {
@@ -57,9 +59,11 @@ ForesightResult foresightStudy(const SimulationParameters& parameters, const Spe
   }
   const RveFields& fields = test.fields();
   std::vector<double> lateral, principal;
+  std::vector<Vec2> centroids;
   std::vector<std::uint8_t> labels, macroLabels;
   for (std::uint32_t p = 0; p < fields.size(); ++p) {
     if (!fields.hasValue(p) || !std::isfinite(fields.strainXx[p]) || crackedAlready[p] != 0) continue;
+    centroids.push_back(system.position[p]);
     lateral.push_back(fields.strainXx[p]);
     principal.push_back(largestPrincipalStrain(fields.strainXx[p], fields.strainYy[p], fields.strainXy[p]));
     labels.push_back(nextToCrack[p]);
@@ -67,12 +71,16 @@ ForesightResult foresightStudy(const SimulationParameters& parameters, const Spe
     result.positives += nextToCrack[p];
     result.positivesMacro += onMacroCrack[p];
   }
+  std::vector<double> emissionDensity(centroids.size());
+  eventDensity(test.emission().events(), centroids, rveRadius(parameters), emissionDensity);
   result.particles = lateral.size();
   result.auc = rocAuc(lateral, labels);
   result.aucPrincipal = rocAuc(principal, labels);
+  result.aucEmission = rocAuc(emissionDensity, labels);
   if (!macroCrackBonds.empty()) {
     result.aucMacro = rocAuc(lateral, macroLabels);
     result.aucPrincipalMacro = rocAuc(principal, macroLabels);
+    result.aucEmissionMacro = rocAuc(emissionDensity, macroLabels);
   }
   return result;
 }

@@ -5,13 +5,17 @@
 //
 //   replay the run (the same parameters and specimen give the same states, bit for bit) up to the
 //     first series row whose load reaches F x the run's peak load (F < 1: before the peak);
-//   two scores of particle p there (analysis/rve_fields; particles without an RVE value, and
+//   scores of particle p there (analysis/rve_fields; particles without an RVE value, and
 //     those with a bar broken already at that row, are left out: the question is about breakage
 //     still to come):
 //       eps_xx  its RVE strain across the load (lateral extension, positive);
 //       eps_1   its largest principal RVE strain (eps_xx + eps_yy) / 2
 //               + sqrt(((eps_xx - eps_yy) / 2)^2 + eps_xy^2), the tensile strain whatever its
 //               direction (eps_xy the tensor component, docs/model.md section 7);
+//   and a third, what a laboratory hears rather than sees:
+//       ae_density  the AE density at p's centroid: the events of the breaks up to that row
+//                   (analysis/emission, the test's own catalogue) located within the RVE radius r
+//                   of p, over pi r^2 [events / m^2] (eventDensity);
 //   two labels of p:
 //       any     one of p's bars is among the bars broken at the end of the run;
 //       macro   one of p's bars is a face of the largest crack at the end (the macro-crack,
@@ -40,6 +44,8 @@ struct ForesightResult {
   double aucPrincipal = std::numeric_limits<double>::quiet_NaN();       // eps_1, label any
   double aucMacro = std::numeric_limits<double>::quiet_NaN();           // eps_xx, label macro
   double aucPrincipalMacro = std::numeric_limits<double>::quiet_NaN();  // eps_1, label macro
+  double aucEmission = std::numeric_limits<double>::quiet_NaN();        // ae_density, label any
+  double aucEmissionMacro = std::numeric_limits<double>::quiet_NaN();   // ae_density, label macro
 };
 
 // The largest principal strain eps_1 of a symmetric 2D strain tensor [-] (the formula above).
