@@ -184,8 +184,9 @@ TEST(LoadingPath, ElasticUnloadingReturnsToZeroLoadAtZeroTravel) {
   std::size_t back = 0;  // the first row after the unloading (segment 2): the travel is 0 there
   while (back < s.rowCount() && s.at(back, channel::kPathSegment) < 2.0) ++back;
   ASSERT_LT(back, s.rowCount());
-  const std::vector<PathCycle> cycles = pathCycles(s, p.loading.displacementPath);
+  const std::vector<PathCycle> cycles = pathCycles(s, p.loading.displacementPath, test.emission().events());
   ASSERT_EQ(cycles.size(), 1u);
+  EXPECT_TRUE(std::isnan(cycles[0].felicityRatio)) << "no break, no event, no onset";
   const double peakLoad = cycles[0].peakLoad;
   ASSERT_GT(peakLoad, 0.0);
   // The row at the end of the unloading: at most one output interval of travel past zero.
@@ -212,7 +213,7 @@ TEST(LoadingPath, DamagedSpecimenReloadsSofterThanTheVirginOne) {
   LabTest test(p, generateSpecimen(p.specimen));
   runToEnd(test);
   const Series& s = test.series();
-  const std::vector<PathCycle> cycles = pathCycles(s, p.loading.displacementPath);
+  const std::vector<PathCycle> cycles = pathCycles(s, p.loading.displacementPath, test.emission().events());
   ASSERT_EQ(cycles.size(), 1u);
   const double virgin = virginStiffness(s, p.loading.displacementPath);
   std::printf(
@@ -225,6 +226,13 @@ TEST(LoadingPath, DamagedSpecimenReloadsSofterThanTheVirginOne) {
   ASSERT_TRUE(std::isfinite(virgin) && std::isfinite(cycles[0].reloadingStiffness));
   EXPECT_LT(cycles[0].reloadingStiffness, 0.9 * virgin);
   EXPECT_LT(cycles[0].unloadingStiffness, 0.9 * virgin);
+  // The damaged specimen emits on reloading below its previous maximum, the peak (the Felicity
+  // ratio below 1): it collapses on the reloading at a load under the peak's.
+  std::printf("Felicity ratio %.4g (onset %.4g N, previous maximum %.4g N)\n", cycles[0].felicityRatio,
+              cycles[0].emissionOnsetLoad, cycles[0].previousMaxLoad);
+  EXPECT_EQ(cycles[0].previousMaxLoad, test.atPeak(channel::kLoad));
+  EXPECT_GT(cycles[0].felicityRatio, 0.0);
+  EXPECT_LT(cycles[0].felicityRatio, 1.0);
   // The run went on after the path to its collapse, beyond the path's largest target.
   EXPECT_EQ(test.endReason(), EndReason::Collapse);
   EXPECT_GT(test.series().last(channel::kDisplacement), 2.45e-4);
