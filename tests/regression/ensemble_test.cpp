@@ -249,10 +249,10 @@ TEST_F(EnsembleTest, FailingRealisationIsRecordedAndCrackMapOfOneIsItsBreakMap) 
   // The foresight study of the good realisation: the first row at 0.7 x peak, an AUC in [0, 1].
   const auto foresight = readCells(work_ / "ens" / "foresight.csv");
   ASSERT_EQ(foresight.size(), 2u);
-  EXPECT_EQ(foresight[0], (std::vector<std::string>{"seed", "run.max_displacement", "load_fraction", "step", "load_N",
-                                                    "particles", "positives", "positives_macro", "auc_eps_xx",
-                                                    "auc_eps_1", "auc_eps_xx_macro", "auc_eps_1_macro",
-                                                    "auc_ae_density", "auc_ae_density_macro", "run"}));
+  EXPECT_EQ(foresight[0], (std::vector<std::string>{
+                              "seed", "run.max_displacement", "load_fraction", "step", "load_N", "particles",
+                              "positives", "positives_macro", "auc_eps_xx", "auc_eps_1", "auc_eps_xx_macro",
+                              "auc_eps_1_macro", "auc_ae_density", "auc_ae_density_macro", "run"}));
   EXPECT_EQ(foresight[1][2], "0.7");
   const nlohmann::json summary = nlohmann::json::parse(readTextFile(run / "summary.json"));
   EXPECT_GE(std::abs(std::stod(foresight[1][4])), 0.7 * std::abs(summary["peak_load_N"].get<double>()));

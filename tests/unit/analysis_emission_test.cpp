@@ -134,7 +134,8 @@ TEST(MomentTensor, ScalarMomentMagnitudeAndSourceType) {
   EXPECT_EQ(sourceType(breakMomentTensor({1.0, 0.0}, {1.0, 0.0})), SourceType::Tensile);
   EXPECT_EQ(sourceType(breakMomentTensor({std::cos(1.22), std::sin(1.22)}, {1.0, 0.0})), SourceType::Mixed);  // X 0.49
   EXPECT_EQ(sourceType(breakMomentTensor({0.0, 1.0}, {1.0, 0.0})), SourceType::Shear);
-  EXPECT_EQ(sourceType(breakMomentTensor({-1.0, 0.0}, {1.0, 0.0})), SourceType::Shear);  // a closing dipole, X = 2
+  EXPECT_EQ(sourceType(breakMomentTensor({-1.0, 0.0}, {1.0, 0.0})),
+            SourceType::Shear);  // a closing dipole, X = 2
   EXPECT_STREQ(sourceTypeName(SourceType::Mixed), "mixed");
 }
 

@@ -218,7 +218,8 @@ void writeSyntheticEmission(const fs::path& dir, int count) {
   for (std::size_t r = 0; r < rows; ++r) {
     std::vector<double> row;
     for (std::size_t c = 0; c < series.columnCount(); ++c) row.push_back(series.value(r, c));
-    row.push_back(std::floor(static_cast<double>(count) * static_cast<double>(r) / static_cast<double>(rows - 1)));
+    row.push_back(
+        std::floor(static_cast<double>(count) * static_cast<double>(r) / static_cast<double>(rows - 1)));
     row.push_back(count > 0 && 2 * r >= rows ? 1.0 : NAN);
     withEmission.addRow(row);
   }
@@ -230,8 +231,8 @@ void writeSyntheticEmission(const fs::path& dir, int count) {
   for (int k = 0; k < count; ++k) {
     const double u = (k + 0.5) / count, magnitude = -5.5 - std::log10(u), along = 0.08 * k / count;
     events << k << "," << endTime * (k + 1) / (count + 1) << "," << 0.01 + along * std::sin(M_PI / 6) << ","
-           << 0.01 + along * std::cos(M_PI / 6) << ",1,1e-4," << std::pow(10.0, 1.5 * (magnitude + 6.0)) << ","
-           << magnitude << "," << types[k % 3] << ",-1e5\n";
+           << 0.01 + along * std::cos(M_PI / 6) << ",1,1e-4," << std::pow(10.0, 1.5 * (magnitude + 6.0))
+           << "," << magnitude << "," << types[k % 3] << ",-1e5\n";
   }
 }
 

@@ -44,11 +44,12 @@ EmissionEvent eventAt(double time, double load) {
 // and the loading after the path (rows 20-27).
 std::vector<Row> twoCycles() {
   std::vector<Row> rows;
-  for (int k = 0; k <= 4; ++k) rows.push_back({0.5e-3 * k, 25.0 * k, 0});             // rows 0-4
+  for (int k = 0; k <= 4; ++k) rows.push_back({0.5e-3 * k, 25.0 * k, 0});                 // rows 0-4
   for (int k = 1; k <= 4; ++k) rows.push_back({2e-3 - 0.5e-3 * k, 100.0 - 25.0 * k, 1});  // rows 5-8
-  for (double f : {25.0, 50.0, 75.0, 100.0, 150.0, 130.0, 120.0}) rows.push_back({f * 1e-5, f, 2});  // rows 9-15
+  for (double f : {25.0, 50.0, 75.0, 100.0, 150.0, 130.0, 120.0})
+    rows.push_back({f * 1e-5, f, 2});                                                      // rows 9-15
   for (int k = 1; k <= 4; ++k) rows.push_back({3e-3 - 0.75e-3 * k, 120.0 - 30.0 * k, 3});  // rows 16-19
-  for (int k = 1; k <= 8; ++k) rows.push_back({0.5e-3 * k, 15.0 * k, 4});                // rows 20-27
+  for (int k = 1; k <= 8; ++k) rows.push_back({0.5e-3 * k, 15.0 * k, 4});                  // rows 20-27
   return rows;
 }
 
@@ -58,8 +59,9 @@ TEST(FelicityRatio, OnsetOnEachReloadingOverTheLargestLoadBefore) {
   // Events: on the first loading (row 3), on the first unloading (row 6: not a reloading), on the
   // first reloading at row 12 (t = 12 ms) with 105 N, and at 13 ms; on the second unloading
   // (17 ms), on the last loading at 24 ms with 60 N.
-  const std::vector<EmissionEvent> events = {eventAt(3e-3, 75.0),  eventAt(6e-3, 50.0),   eventAt(12e-3, 105.0),
-                                             eventAt(13e-3, 150.0), eventAt(17e-3, 90.0), eventAt(24e-3, 60.0)};
+  const std::vector<EmissionEvent> events = {eventAt(3e-3, 75.0),   eventAt(6e-3, 50.0),
+                                             eventAt(12e-3, 105.0), eventAt(13e-3, 150.0),
+                                             eventAt(17e-3, 90.0),  eventAt(24e-3, 60.0)};
   const std::vector<PathCycle> cycles = pathCycles(s, path, events);
   ASSERT_EQ(cycles.size(), 2u);
   EXPECT_EQ(cycles[0].segment, 1u);

@@ -124,7 +124,8 @@ void EventCatalogue::update(std::span<const BondBreak> breaks) {
 
 void eventDensity(std::span<const EmissionEvent> events, std::span<const Vec2> points, double radius,
                   std::span<double> density) {
-  POLYCRACK_ASSERT(radius > 0.0 && density.size() == points.size(), "an AE density needs a radius and a slot per point");
+  POLYCRACK_ASSERT(radius > 0.0 && density.size() == points.size(),
+                   "an AE density needs a radius and a slot per point");
   const double r2 = radius * radius;
   const double area = std::numbers::pi * r2;
   for (std::size_t p = 0; p < points.size(); ++p) {

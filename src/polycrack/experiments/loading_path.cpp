@@ -85,7 +85,8 @@ std::vector<PathCycle> pathCycles(const Series& series, std::span<const double> 
     const std::size_t turn = rows.first - 1;
     cycle.peakLoad = series.at(turn, load);
     cycle.previousMaxLoad = series.at(0, load);
-    for (std::size_t r = 1; r <= turn; ++r) cycle.previousMaxLoad = std::max(cycle.previousMaxLoad, series.at(r, load));
+    for (std::size_t r = 1; r <= turn; ++r)
+      cycle.previousMaxLoad = std::max(cycle.previousMaxLoad, series.at(r, load));
     const LinearFit unloading = branchFit(series, rows, cycle.peakLoad, false);
     cycle.unloadingStiffness = slopeOf(unloading);
     cycle.residualDisplacement =

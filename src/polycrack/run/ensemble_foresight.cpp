@@ -27,7 +27,9 @@ std::string ensureForesight(const fs::path& dir, double loadFraction, int thread
     if (existing) {
       const nlohmann::json j = nlohmann::json::parse(existing, nullptr, false);
       // A study of this load fraction with every score and label of this version is kept.
-      if (j.is_object() && j.value("load_fraction", -1.0) == loadFraction && j.contains("auc_ae_density_macro")) return {};
+      if (j.is_object() && j.value("load_fraction", -1.0) == loadFraction &&
+          j.contains("auc_ae_density_macro"))
+        return {};
     }
     // The run's own config.toml: the replay has the run's parameters and specimen, bit for bit.
     SimulationParameters parameters = loadConfig(dir / "config.toml", {});
@@ -89,7 +91,8 @@ std::vector<ForesightStatistics> writeForesightTables(const fs::path& dir, const
   rows += ",run\n";
   // auc_* of eps_xx and any broken bar, as before the macro label; then each of the others.
   std::string stats = key + "realisations,auc_mean,auc_std,auc_min,auc_max";
-  for (const char* auc : {"auc_eps_1", "auc_eps_xx_macro", "auc_eps_1_macro", "auc_ae_density", "auc_ae_density_macro"}) {
+  for (const char* auc :
+       {"auc_eps_1", "auc_eps_xx_macro", "auc_eps_1_macro", "auc_ae_density", "auc_ae_density_macro"}) {
     for (const char* s : {"_count", "_mean", "_std", "_min", "_max"}) stats.append(",").append(auc).append(s);
   }
   stats += '\n';
@@ -120,8 +123,9 @@ std::vector<ForesightStatistics> writeForesightTables(const fs::path& dir, const
       }
       rows += r.runName + "\n";
     }
-    const ForesightStatistics f{sampleStatistics(aucs[0]), sampleStatistics(aucs[1]), sampleStatistics(aucs[2]),
-                                sampleStatistics(aucs[3]), sampleStatistics(aucs[4]), sampleStatistics(aucs[5])};
+    const ForesightStatistics f{sampleStatistics(aucs[0]), sampleStatistics(aucs[1]),
+                                sampleStatistics(aucs[2]), sampleStatistics(aucs[3]),
+                                sampleStatistics(aucs[4]), sampleStatistics(aucs[5])};
     stats += (plan.sweepKey.empty() ? "" : value + ",") + std::to_string(f.lateralAny.count);
     appendStatistics(stats, f.lateralAny);
     for (const SampleStatistics* other :
