@@ -151,7 +151,7 @@ py::dict runConfigFile(const py::object& config, const fs::path& out, const std:
   RunHooks hooks;
   hooks.control.stop = &gStop;
   hooks.control.plots = plots;
-  hooks.control.onRow = [&interrupted](const LabTest&) {
+  hooks.control.onRow = [&interrupted](const TestRun&) {
     py::gil_scoped_acquire gil;
     if (!interrupted && PyErr_CheckSignals() != 0) {
       interrupted = true;  // the KeyboardInterrupt stays set until the run has written its checkpoint

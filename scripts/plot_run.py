@@ -4,7 +4,7 @@
 Reads RUN_DIR/series.csv (the channels of the run's test: every test has time_s, displacement_m,
 load_N, stress_Pa, broken_bars, kinetic_energy_J, contacts; the compression test also
 strain_long, strain_lat, strain_ratio, optional strain_ratio_rve) and RUN_DIR/breaks.csv
-(time_s, x_m, y_m, angle_rad, load_N), and writes into RUN_DIR/pictures/:
+(time_s, x_m, y_m, load_N; the plane run adds angle_rad, the 3D run z_m), and writes into RUN_DIR/pictures/:
 
   stress_strain.png      compression: stress [MPa] against longitudinal strain [per mille], peak marked
   strain_ratio.png       compression: lateral / longitudinal strain ratio against load / peak load
@@ -55,7 +55,7 @@ SERIES_COLUMNS = ["time_s", "displacement_m", "load_N", "stress_Pa", "broken_bar
 COMPRESSION_COLUMNS = ["strain_long", "strain_lat", "strain_ratio"]
 TEST_TITLES = {"compression": "compression", "brazilian": "Brazilian splitting", "bending": "three-point bending",
                "tension": "direct tension", "biaxial": "biaxial compression"}
-BREAKS_COLUMNS = ["time_s", "x_m", "y_m", "angle_rad", "load_N"]
+BREAKS_COLUMNS = ["time_s", "x_m", "y_m", "load_N"]  # angle_rad (2D) or z_m (3D) beside them
 FACE_COLUMNS = ["crack", "x0_m", "y0_m", "x1_m", "y1_m", "length_m", "opening_m", "birth_time_s"]
 EVENT_COLUMNS = ["id", "time_s", "x_m", "y_m", "breaks", "energy_J", "moment_Nm", "magnitude", "source_type",
                  "load_N"]

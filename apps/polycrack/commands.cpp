@@ -8,11 +8,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 #include "polycrack/checkpoint/checkpoint.hpp"
 #include "polycrack/config/config.hpp"
+#include "polycrack/config/config_keys.hpp"
 #include "polycrack/reports/run_directory.hpp"
 #include "polycrack/reports/run_visuals.hpp"
+#include "polycrack/run/run3d.hpp"
 #include "polycrack/run/run_request.hpp"
 #include "polycrack/experiments/lab_test.hpp"
 #include "polycrack/sim/system_builder.hpp"
@@ -79,6 +82,11 @@ int applyThreads(SimulationParameters& parameters, int threadsOption) {
 
 namespace {
 
+void printSpecimen3D(const TestCounts& counts, const SimulationParameters& parameters) {
+  std::printf("specimen: %zu particles (polyhedra), %zu bonds on shared faces (%s)\n", counts.particles, counts.bonds,
+              std::string(valueName(parameters.bonds.model3d)).c_str());
+}
+
 void printSpecimen(const Specimen& specimen, BondModel model) {
   const char* bonds = model == BondModel::Bar ? "bars" : (model == BondModel::Beam ? "beams" : "bond sites (no bonds)");
   std::printf("specimen: %zu particles (%zu sub-particles of split cells), %zu %s\n", specimen.particles.size(),
@@ -111,39 +119,51 @@ RunHooks terminalHooks(Terminal& t, const fs::path& dir, bool plots) {
   RunHooks hooks;
   hooks.control.stop = &gInterrupted;
   hooks.control.plots = plots;
-  hooks.control.onRow = [&t](const LabTest& test) {
+  hooks.control.onRow = [&t](const TestRun& test) {
     t.progress.update(progressOf(test));
   };
-  hooks.onEnd = [&t, dir](const LabTest& test, const RunOutcome& outcome) {
+  hooks.onEnd = [&t, dir](const TestRun& test, const RunOutcome& outcome) {
     t.progress.finish();
     const RunFigures& figures = outcome.figures;
     const fs::path checkpointFile = dir / kCheckpointFileName;
-    const long long steps = static_cast<long long>(test.system().stepCount);
-    if (outcome.status == kExitUnstable) {
+    const TestCounts counts = test.counts();
+    const long long steps = static_cast<long long>(counts.steps);
+    if (outcome.status == kExitUnstable && test.dimensions() == 3) {
+      std::fprintf(stderr, "polycrack: unstable simulation: %s (the last good state, step %lld, is in %s/)\n",
+                   figures.message.c_str(), steps, dir.c_str());
+    } else if (outcome.status == kExitUnstable) {
       std::fprintf(stderr, "polycrack: unstable simulation: %s (the last good state, step %lld, is in %s/ and in %s)\n",
                    figures.message.c_str(), steps, dir.c_str(), checkpointFile.c_str());
     }
-    if (outcome.status == kExitInterrupted && !t.quiet) {
+    if (outcome.status == kExitInterrupted && !t.quiet && test.dimensions() == 3) {
+      std::fprintf(stderr, "polycrack: stopped at step %lld; outputs in %s/ (a 3D run has no checkpoint yet)\n", steps,
+                   dir.c_str());
+    } else if (outcome.status == kExitInterrupted && !t.quiet) {
       std::fprintf(stderr, "polycrack: stopped at step %lld; checkpoint %s; continue with: polycrack resume %s\n", steps,
                    checkpointFile.c_str(), dir.c_str());
     }
     if (t.quiet) return;
     std::printf("end: %s after %lld steps, %.1f s (%.3g particle-steps/s)\n", figures.endReason.c_str(), steps,
-                figures.wallSeconds, static_cast<double>(steps) * test.system().particleCount() / figures.wallSeconds);
+                figures.wallSeconds, static_cast<double>(steps) * counts.particles / figures.wallSeconds);
     if (test.hasPeak()) {
       if (test.series().hasChannel(channel::kStrainLong)) {
         std::printf("peak: %.1f kN = %.2f MPa at longitudinal strain %.3g per mille; broken bars %zu at peak, %zu at end\n",
                     test.atPeak(channel::kLoad) * 1e-3, test.atPeak(channel::kStress) * 1e-6,
                     -1e3 * test.atPeak(channel::kStrainLong), static_cast<std::size_t>(test.atPeak(channel::kBrokenBars)),
-                    test.system().breaks.size());
+                    counts.breaks);
       } else {
         std::printf("peak: %.1f kN, %s strength %.3g MPa at %.3g mm; broken bars %zu at peak, %zu at end\n",
-                    test.atPeak(channel::kLoad) * 1e-3, test.experiment().kind(), test.atPeak(channel::kStress) * 1e-6,
+                    test.atPeak(channel::kLoad) * 1e-3, test.kind(), test.atPeak(channel::kStress) * 1e-6,
                     test.atPeak(channel::kDisplacement) * 1e3,
-                    static_cast<std::size_t>(test.atPeak(channel::kBrokenBars)), test.system().breaks.size());
+                    static_cast<std::size_t>(test.atPeak(channel::kBrokenBars)), counts.breaks);
       }
     }
-    std::printf("outputs: %s/{summary.json,series.csv,breaks.csv,cracks.csv,crack_faces.csv,vtk/,pictures/}\n", dir.c_str());
+    if (test.dimensions() == 3) {
+      std::printf("outputs: %s/{summary.json,series.csv,breaks.csv,vtk/,pictures/}\n", dir.c_str());
+    } else {
+      std::printf("outputs: %s/{summary.json,series.csv,breaks.csv,cracks.csv,crack_faces.csv,vtk/,pictures/}\n",
+                  dir.c_str());
+    }
   };
   return hooks;
 }
@@ -161,8 +181,8 @@ RunHooks quietRunHooks(const fs::path& dir, bool plots) {
   const auto terminal = std::make_shared<Terminal>(true);
   RunHooks hooks = terminalHooks(*terminal, dir, plots);
   // onStart owns the Terminal that onRow and onEnd refer to: it lives as long as the hooks.
-  hooks.onStart = [terminal](const LabTest& test, const Specimen&, int) {
-    terminal->progress.setBaseline(test.progress(), test.system().stepCount);
+  hooks.onStart = [terminal](const TestRun& test, const Specimen*, int) {
+    terminal->progress.setBaseline(test.progress(), test.counts().steps);
   };
   return hooks;
 }
@@ -174,6 +194,18 @@ int checkConfig(const RunOptions& o) {
   RunRequest request;
   request.config = o.config;
   request.overrides = o.overrides;
+  if (loadRunParameters(request, &parameters, &error) && parameters.specimen.dimensions == 3) {
+    Specimen3D specimen3d;
+    std::optional<Compression3DTest> test;
+    if (!checkRunInput3D(request, parameters, &specimen3d, &test, &error)) {
+      std::fprintf(stderr, "polycrack: %s\n", error.c_str());
+      return kExitBadInput;
+    }
+    std::printf("%s: valid\n", o.config.c_str());
+    printSpecimen3D(test->counts(), parameters);
+    std::printf("%s", describeParameters(parameters).c_str());
+    return kExitDone;
+  }
   if (!checkRunInput(request, &parameters, &specimen, &error)) {
     std::fprintf(stderr, "polycrack: %s\n", error.c_str());
     return kExitBadInput;
@@ -255,11 +287,15 @@ int runLabTest(const RunOptions& o) {
   const fs::path dir = outputDirectory(o);
   Terminal terminal(o.quiet);
   RunHooks hooks = terminalHooks(terminal, dir, !o.noPlots);
-  hooks.onStart = [&o, &dir, &terminal](const LabTest& test, const Specimen& specimen, int threads) {
-    terminal.progress.setBaseline(test.progress(), test.system().stepCount);
+  hooks.onStart = [&o, &dir, &terminal](const TestRun& test, const Specimen* specimen, int threads) {
+    terminal.progress.setBaseline(test.progress(), test.counts().steps);
     if (o.quiet) return;
-    printSpecimen(specimen, test.system().bondLaw.model);
-    std::printf("time step dt = %.4g s (safety factor %.3g), %d thread%s, output in %s/\n", test.system().timeStep,
+    if (specimen != nullptr) {
+      printSpecimen(*specimen, test.parameters().bonds.model);
+    } else {
+      printSpecimen3D(test.counts(), test.parameters());
+    }
+    std::printf("time step dt = %.4g s (safety factor %.3g), %d thread%s, output in %s/\n", test.counts().timeStep,
                 test.parameters().run.timeStepSafety, threads, threads == 1 ? "" : "s", dir.c_str());
   };
   return reportOf(runConfig({o.config, dir, o.overrides, o.threads, o.force, {}}, hooks));
@@ -270,12 +306,13 @@ int resumeLabTest(const RunOptions& o) {
   const fs::path dir = o.out;
   Terminal terminal(o.quiet);
   RunHooks hooks = terminalHooks(terminal, dir, !o.noPlots);
-  hooks.onStart = [&o, &dir, &terminal](const LabTest& test, const Specimen&, int threads) {
-    terminal.progress.setBaseline(test.progress(), test.system().stepCount);
+  hooks.onStart = [&o, &dir, &terminal](const TestRun& test, const Specimen*, int threads) {
+    const TestCounts counts = test.counts();
+    terminal.progress.setBaseline(test.progress(), counts.steps);
     if (o.quiet) return;
     std::printf("resuming %s at step %lld (t = %.6g s, %zu series rows, %zu broken bars), %d thread%s\n", dir.c_str(),
-                static_cast<long long>(test.system().stepCount), test.system().time, test.series().rowCount(),
-                test.system().breaks.size(), threads, threads == 1 ? "" : "s");
+                static_cast<long long>(counts.steps), counts.time, test.series().rowCount(), counts.breaks, threads,
+                threads == 1 ? "" : "s");
     std::fflush(stdout);
   };
   return reportOf(resumeRun(dir, o.threads, hooks));

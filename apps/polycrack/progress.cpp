@@ -9,14 +9,14 @@
 
 namespace polycrack::app {
 
-ProgressSample progressOf(const LabTest& test) {
+ProgressSample progressOf(const TestRun& test) {
   const Series& series = test.series();
   return {test.progress(),
           series.last(channel::kDisplacement),
           series.last(channel::kLoad),
           static_cast<std::size_t>(series.last(channel::kBrokenBars)),
           static_cast<std::int64_t>(series.last(channel::kStep)),
-          test.system().particleCount()};
+          test.counts().particles};
 }
 
 ProgressReporter::ProgressReporter(Mode mode)

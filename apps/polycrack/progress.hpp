@@ -7,7 +7,7 @@
 #include <cstdio>
 
 namespace polycrack {
-class LabTest;
+class TestRun;
 }
 
 namespace polycrack::app {
@@ -22,7 +22,7 @@ struct ProgressSample {
 };
 
 // The sample of a test's last series row (channels displacement_m, load_N, broken_bars, step).
-ProgressSample progressOf(const LabTest& test);
+ProgressSample progressOf(const TestRun& test);
 
 class ProgressReporter {
  public:

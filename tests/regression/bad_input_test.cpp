@@ -151,7 +151,7 @@ const BadInput kCases[] = {
     {"CheckGripHoldsNothing", kBareGrip, Args{"check", "bad.toml"}, "loading.grip_length: 1e-06 m holds no particle at the lower end"},
     {"RunGripHoldsNothing", kBareGrip, {}, "loading.grip_length: 1e-06 m holds no particle at the lower end"},
     // the 3D specimen: keys of the other dimension or shape refused by name; a valid 3D config is
-    // refused by run and check alike (no 3D engine yet), and generate writes nothing for a bad one
+    // refused by run and check alike, and generate writes nothing for a bad one
     {"ThicknessIn3D", k3DBox + "thickness = 0.1\n", {}, "bad.toml:7: specimen.thickness has no meaning for specimen.dimensions = 3"},
     {"CheckThicknessIn3D", k3DBox + "thickness = 0.1\n", Args{"check", "bad.toml"}, "specimen.thickness has no meaning for specimen.dimensions = 3"},
     {"GenerateThicknessIn3D", k3DBox + "thickness = 0.1\n", Args{"generate", "bad.toml", "--out", "out"}, "specimen.thickness has no meaning for specimen.dimensions = 3"},
@@ -169,10 +169,17 @@ const BadInput kCases[] = {
     {"FourDimensions", "[specimen]\ndimensions = 4\n", {}, "specimen.dimensions = 4: must be <= 3"},
     {"BrazilianIn3D", "[test]\nkind = \"brazilian\"\n" + k3DBox, {}, "test.kind = \"brazilian\": must be \"compression\" for specimen.dimensions = 3"},
     {"Coarse3DParticles", k3DBox, Args{"run", "bad.toml", "--out", "out", "--set", "specimen.particle_size=0.06"}, "specimen.particle_size = 0.06 m: must be <= 0.05 m, the smallest extent"},
-    {"Run3D", k3DBox, {}, "specimen.dimensions = 3: the 3D engine is not available yet"},
     {"GenerateNearlyRegular3D", k3DBox + "disorder = 1e-7\n", Args{"generate", "bad.toml", "--out", "out"}, "disagree on their shared face: nearly co-spherical points"},
-    {"Check3D", k3DCylinder, Args{"check", "bad.toml"}, "specimen.dimensions = 3: the 3D engine is not available yet"},
-    {"Run3DSet", "[specimen]\nparticle_size = 0.01\n", Args{"run", "bad.toml", "--out", "out", "--set", "specimen.dimensions=3"}, "specimen.dimensions = 3: the 3D engine is not available yet"},
+    // what the 3D compression does not run yet, refused by run and check alike with the key named
+    {"PathIn3D", k3DBox + "[loading]\ndisplacement_path = [0.0001]\n", {}, "bad.toml:8: loading.displacement_path has no meaning for specimen.dimensions = 3"},
+    {"CheckPathIn3D", k3DCylinder + "[loading]\ndisplacement_path = [0.0001]\n", Args{"check", "bad.toml"}, "loading.displacement_path has no meaning for specimen.dimensions = 3"},
+    {"CheckpointIn3D", k3DBox + "[output]\ncheckpoint_every = 10\n", {}, "output.checkpoint_every is not supported for specimen.dimensions = 3 yet"},
+    {"CheckCheckpointIn3D", k3DBox, Args{"check", "bad.toml", "--set", "output.checkpoint_every=5"}, "--set output.checkpoint_every=5: output.checkpoint_every is not supported for specimen.dimensions = 3 yet"},
+    {"MassScalingIn3D", k3DBox + "[run]\nmass_scaling = 0.5\n", {}, "run.mass_scaling is not supported for specimen.dimensions = 3 yet"},
+    {"RveIn3D", k3DBox + "[analysis]\nrve_radius = 0.01\n", {}, "analysis.rve_radius has no meaning for specimen.dimensions = 3"},
+    {"EmissionIn3D", k3DBox + "[emission]\nb_window = 20\n", Args{"check", "bad.toml"}, "emission.b_window has no meaning for specimen.dimensions = 3"},
+    {"BarsIn3D", k3DBox + "[bonds]\nmodel = \"bar\"\n", {}, "bonds.model has no meaning for specimen.dimensions = 3"},
+    {"Bond3DIn2D", "[bonds]\nmodel_3d = \"timoshenko\"\n", {}, "bonds.model_3d has no meaning for specimen.dimensions = 2"},
 };
 
 class BadInputTest : public ::testing::TestWithParam<BadInput> {};

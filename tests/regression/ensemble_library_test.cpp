@@ -66,7 +66,7 @@ void runInOrder(const EnsembleRequest& request, EnsemblePlan& plan, InOrder& run
     RunHooks h;
     h.control.plots = false;
     h.control.stop = &run.stop;
-    if (run.stopAfterFirstRow) h.control.onRow = [&run](const LabTest&) { run.stop = 1; };
+    if (run.stopAfterFirstRow) h.control.onRow = [&run](const TestRun&) { run.stop = 1; };
     return h;
   };
   for (std::size_t i = 0; i < plan.realisations.size(); ++i) {

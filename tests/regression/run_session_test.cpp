@@ -56,7 +56,7 @@ TEST(RunSession, StopFlagInterruptsAndTheResumedRunEqualsTheUninterruptedOne) {
   volatile std::sig_atomic_t stop = 0;
   RunControl stopping = control;
   stopping.stop = &stop;
-  stopping.onRow = [&stop](const LabTest& test) {
+  stopping.onRow = [&stop](const TestRun& test) {
     if (test.series().rowCount() == 7) stop = 1;
   };
   LabTest first(p, specimen);
@@ -98,7 +98,7 @@ TEST(RunSession, UnstableRunRollsBackToTheLastGoodRow) {
   std::size_t rowsSeen = 0;
   RunControl control;
   control.plots = false;
-  control.onRow = [&rowsSeen](const LabTest& t) { rowsSeen = t.series().rowCount(); };
+  control.onRow = [&rowsSeen](const TestRun& t) { rowsSeen = t.series().rowCount(); };
   prepareOutputDirectory(work.path(), false);
   const RunOutcome outcome = runIn(work.path(), p, test, specimen, control);
   ASSERT_EQ(outcome.status, kRunUnstable);
@@ -127,12 +127,13 @@ TEST(RunSession, RunConfigWritesWhatTheProgramWrites) {
   RunHooks hooks;
   hooks.control.plots = false;
   int started = 0, ended = 0;
-  hooks.onStart = [&started](const LabTest&, const Specimen& specimen, int threads) {
+  hooks.onStart = [&started](const TestRun&, const Specimen* specimen, int threads) {
     ++started;
-    EXPECT_EQ(specimen.particles.size(), 64u);
+    ASSERT_NE(specimen, nullptr);
+    EXPECT_EQ(specimen->particles.size(), 64u);
     EXPECT_GE(threads, 1);
   };
-  hooks.onEnd = [&ended](const LabTest& test, const RunOutcome& outcome) {
+  hooks.onEnd = [&ended](const TestRun& test, const RunOutcome& outcome) {
     ++ended;
     EXPECT_EQ(outcome.status, kRunDone);
     EXPECT_EQ(test.endReason(), EndReason::Collapse);

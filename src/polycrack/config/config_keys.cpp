@@ -101,7 +101,11 @@ const ConfigKey kKeys[] = {
      [](P& p) -> ConfigField { return &p.material.friction; }},
     // [bonds]
     {"bonds.model", "-", {}, "", "cohesion between neighbours: bar lattice, beams, or none",
-     [](P& p) -> ConfigField { return &p.bonds.model; }},
+     [](P& p) -> ConfigField { return &p.bonds.model; }, kEveryKind, kPlane},
+    {"bonds.model_3d", "-", {}, "",
+     "3D: the bond on a shared face, the rigid-body-spring facet (E = E_b (2 + 3 alpha) / (4 + alpha), alpha = 0.25) "
+     "or the 12-dof Timoshenko beam with the face as its section",
+     [](P& p) -> ConfigField { return &p.bonds.model3d; }, kEveryKind, kSpace},
     {"bonds.stiffness", "Pa", positive(kMaxModulus), "",
      "bond modulus E_b: axial stiffness E_b A_b / L0, beams also bending E_b I_b / L0",
      [](P& p) -> ConfigField { return &p.bonds.stiffness; }},

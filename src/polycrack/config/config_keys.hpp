@@ -19,7 +19,7 @@ namespace polycrack {
 // double* a number (integer or float), the integer types an integer, an enum (BondModel*,
 // BeamTheory*, TestKind*, StrengthDistribution*, SpecimenShape*) one of its names (kBondModelNames, ...), Vec2* an
 // array [x, y], std::vector<Vec2>* an array of [x, y] arrays, std::vector<double>* an array of numbers.
-using ConfigField = std::variant<double*, std::int64_t*, std::uint64_t*, int*, BondModel*, BeamTheory*, TestKind*,
+using ConfigField = std::variant<double*, std::int64_t*, std::uint64_t*, int*, BondModel*, BondModel3D*, BeamTheory*, TestKind*,
                                  StrengthDistribution*, SpecimenShape*, Vec2*, std::vector<Vec2>*,
                                  std::vector<double>*>;
 
@@ -104,6 +104,9 @@ inline constexpr NamedValue<TestKind> kTestKindNames[] = {
     {TestKind::Tension, "tension"},
     {TestKind::Biaxial, "biaxial"}};
 inline std::span<const NamedValue<BondModel>> namedValues(const BondModel*) { return kBondModelNames; }
+inline constexpr NamedValue<BondModel3D> kBondModel3DNames[] = {{BondModel3D::RigidBodySpring, "rigid_body_spring"},
+                                                                {BondModel3D::Timoshenko, "timoshenko"}};
+inline std::span<const NamedValue<BondModel3D>> namedValues(const BondModel3D*) { return kBondModel3DNames; }
 inline std::span<const NamedValue<TestKind>> namedValues(const TestKind*) { return kTestKindNames; }
 inline std::span<const NamedValue<BeamTheory>> namedValues(const BeamTheory*) { return kBeamTheoryNames; }
 inline constexpr NamedValue<StrengthDistribution> kStrengthDistributionNames[] = {

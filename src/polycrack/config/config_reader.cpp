@@ -451,6 +451,20 @@ void checkRules3D(SimulationParameters& p, const Provenance& from) {
            "(docs/config.md lists the keys of each test)");
     }
   }
+  // What the 3D compression does not run yet (docs/config.md, "The dimension"): refused with one
+  // line that names the key, by run and check alike.
+  const auto notYet = [&](const char* name, bool refused, const char* what) {
+    const ConfigKey& key = keyNamed(name);
+    if (from.given(&key) && refused) {
+      fail(from.origin(&key) + ": " + std::string(key.name) + " is not supported for specimen.dimensions = 3 yet (" +
+           what + ")");
+    }
+  };
+  // Their 3D defaults are off, so that the config.toml a 3D run writes runs again.
+  if (!from.given(&keyNamed("output.checkpoint_every"))) p.output.checkpointEvery = 0;
+  if (!from.given(&keyNamed("run.mass_scaling"))) p.run.massScaling = 0.0;
+  notYet("output.checkpoint_every", p.output.checkpointEvery > 0, "a 3D run writes no checkpoint: set 0 or leave it out");
+  notYet("run.mass_scaling", p.run.massScaling > 0.0, "the 3D time step scales no mass: set 0 or leave it out");
   const SpecimenParameters& s = p.specimen;
   const bool cylinder = s.shape == SpecimenShape::Cylinder;
   const Vec3 box = cylinder ? Vec3{s.diameter, s.height, s.diameter} : Vec3{s.width, s.height, s.depth};

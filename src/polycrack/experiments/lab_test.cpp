@@ -16,19 +16,6 @@
 
 namespace polycrack {
 
-const char* endReasonName(EndReason reason) {
-  switch (reason) {
-    case EndReason::Running: return "running";
-    case EndReason::Collapse: return "collapse";
-    case EndReason::MaxDisplacement: return "max_displacement";
-    case EndReason::MaxSteps: return "max_steps";
-    case EndReason::Unstable: return "unstable";
-    case EndReason::Separated: return "separated";
-    case EndReason::NoPeakByMaxStrain: return "no_peak_by_max_strain";
-  }
-  return "unknown";
-}
-
 namespace {
 
 // The experiment's channels, with a loading path its segment and direction, and, last, those every
@@ -202,21 +189,17 @@ void LabTest::steerAlongPath() {
   prescribeBodyVelocity(system_, moving_.body, next.speed * moving_.direction);
 }
 
-double LabTest::progress() const {
-  if (series_.empty()) return 0.0;
-  double p = std::max(series_.last(channel::kDisplacement) / parameters_.run.maxDisplacement,
-                      series_.last(channel::kStep) / static_cast<double>(parameters_.run.maxSteps));
-  if (maxStrain() > 0.0 && !peaked()) {
-    p = std::max(p, series_.last(channel::kDisplacement) / (maxStrain() * specimenHeight_));
-  }
-  const double peakLoad = atPeak(channel::kLoad);
-  if (peakLoad > 0.0 && peakRow_ + 1 < series_.rowCount()) {
-    // Past the peak: the load falls from the peak towards end_load_fraction of it.
-    const double fall = (peakLoad - series_.last(channel::kLoad)) / ((1.0 - parameters_.run.endLoadFraction) * peakLoad);
-    p = std::max(p, std::clamp(fall, 0.0, 1.0));
-  }
-  return std::clamp(p, 0.0, 1.0);
+EndLimits LabTest::endLimits() const {
+  const RunParameters& run = parameters_.run;
+  return {run.endLoadFraction, maxStrain(), specimenHeight_, run.maxDisplacement, run.maxSteps};
 }
+
+TestCounts LabTest::counts() const {
+  return {system_.particleCount(), system_.bonds.size(), system_.breaks.size(), system_.stepCount, system_.timeStep,
+          system_.time};
+}
+
+double LabTest::progress() const { return runProgress(series_, watch_.peakRow, watch_.peaked, endLimits()); }
 
 bool LabTest::advance() {
   if (endReason_ != EndReason::Running) return false;
@@ -262,42 +245,26 @@ bool LabTest::advance() {
   row_[row_.size() - 2] = static_cast<double>(emission_.events().size());
   row_[row_.size() - 1] = emission_.bValue(system_.time, static_cast<std::size_t>(parameters_.emission.bWindow));
   series_.append(row_);
-  const std::size_t rowIndex = series_.rowCount() - 1;
-  const std::size_t loadChannel = series_.channel(channel::kLoad);
-  const double load = series_.at(rowIndex, loadChannel);
-  if (rowIndex == 0 || load > series_.at(peakRow_, loadChannel)) {
-    peakRow_ = rowIndex;
+  if (watch_.notePeak(series_)) {
     peakSnapshot_ = snapshot("peak");
     postPeakSnapshot_ = {};
   }
   experiment_->afterRow(system_, series_);
-  const double peakLoad = series_.at(peakRow_, loadChannel);
-  const double travel = series_.at(rowIndex, channel::kDisplacement);
+  const double travel = series_.last(channel::kDisplacement);
   // While a loading path runs, an unloading is no failure: the post-peak state, the collapse and
   // the strain limit wait until the loading after the last target has passed the path's largest
   // target (the travel beyond anything the path reached: the test as without a path).
   const std::vector<double>& path = parameters_.loading.displacementPath;
-  const bool pathDone =
-      path.empty() || (pathSegment_ >= path.size() && travel > *std::max_element(path.begin(), path.end()));
-  const bool pastPeak = pathDone && rowIndex > peakRow_ && peakLoad > 0.0;
-  if (pastPeak && !postPeakSnapshot_.valid() && load < kPostPeakFraction * peakLoad) {
+  RowFacts facts;
+  facts.pathDone = path.empty() || (pathSegment_ >= path.size() && travel > *std::max_element(path.begin(), path.end()));
+  // Damaged: a load dip from a stress wave before any bond has broken is no peak and no collapse.
+  facts.damaged = system_.bonds.size() == 0 || !system_.breaks.empty();
+  facts.steps = system_.stepCount;
+  const RowVerdict verdict = watch_.judgeRow(series_, facts, endLimits(), [&] { return experiment_->separated(system_); });
+  if (verdict.pastPeak && !postPeakSnapshot_.valid() && verdict.load < kPostPeakFraction * verdict.peakLoad) {
     postPeakSnapshot_ = snapshot("post-peak");
   }
-  // Peaked and collapse: past the peak, below kPostPeakFraction or end_load_fraction of it, and
-  // damaged (a load dip from a stress wave before any bond has broken is neither).
-  const bool damaged = system_.bonds.size() == 0 || !system_.breaks.empty();
-  if (pastPeak && damaged && load < kPostPeakFraction * peakLoad) peaked_ = true;
-  if (pastPeak && damaged && load < run.endLoadFraction * peakLoad) {
-    endReason_ = EndReason::Collapse;
-  } else if (experiment_->separated(system_)) {
-    endReason_ = EndReason::Separated;
-  } else if (pathDone && maxStrain() > 0.0 && !peaked() && travel >= maxStrain() * specimenHeight_) {
-    endReason_ = EndReason::NoPeakByMaxStrain;
-  } else if (travel >= run.maxDisplacement) {
-    endReason_ = EndReason::MaxDisplacement;
-  } else if (system_.stepCount >= run.maxSteps) {
-    endReason_ = EndReason::MaxSteps;
-  }
+  endReason_ = verdict.end;
   return endReason_ == EndReason::Running;
 }
 

@@ -18,6 +18,7 @@
 #include "polycrack/analysis/rve_fields.hpp"
 #include "polycrack/experiments/channels.hpp"
 #include "polycrack/experiments/experiment.hpp"
+#include "polycrack/experiments/test_run.hpp"
 #include "polycrack/model/parameters.hpp"
 #include "polycrack/model/series.hpp"
 #include "polycrack/model/system.hpp"
@@ -27,12 +28,6 @@ namespace polycrack {
 
 class BinaryWriter;
 class BinaryReader;
-
-// NoPeakByMaxStrain: the travel reached the strain limit (LabTest::maxStrain) before the load
-// had peaked (LabTest::peaked); the run ends with status 0 and its summary says that no peak was
-// reached.
-enum class EndReason { Running, Collapse, MaxDisplacement, MaxSteps, Unstable, Separated, NoPeakByMaxStrain };
-const char* endReasonName(EndReason reason);
 
 // Positions and damage at one moment, enough to draw the crack pattern.
 struct StateSnapshot {
@@ -50,14 +45,8 @@ struct StateSnapshot {
   bool valid() const { return !position.empty(); }
 };
 
-// Why a run became unstable, with the hint printed to the user.
-struct InstabilityReport {
-  std::int64_t step = 0;
-  std::uint32_t particle = 0;
-  std::string message;
-};
-
-class LabTest {
+// The plane test on the rig as the run layer drives it (experiments/test_run.hpp).
+class LabTest final : public TestRun {
  public:
   static constexpr double kMaxOverlapFraction = 0.25;  // of the smaller particle's area
   static constexpr double kSliverReferenceArea = 0.1;  // [a^2]: the least area the fraction is taken of
@@ -68,26 +57,26 @@ class LabTest {
 
   // Runs output.every steps (fewer at max_steps), then records a series row and checks the
   // end criteria and the stability guards. Returns false once the run has ended.
-  bool advance();
+  bool advance() override;
 
-  const SimulationParameters& parameters() const { return parameters_; }
+  const SimulationParameters& parameters() const override { return parameters_; }
+  const char* kind() const override { return experiment_->kind(); }
+  int dimensions() const override { return 2; }
+  TestCounts counts() const override;
   const Experiment& experiment() const { return *experiment_; }
   const System& system() const { return system_; }
   System& system() { return system_; }
-  EndReason endReason() const { return endReason_; }
+  EndReason endReason() const override { return endReason_; }
   // The measurements, one row per output interval (the experiment's channels).
-  const Series& series() const { return series_; }
-  std::size_t peakRow() const { return peakRow_; }
-  bool hasPeak() const { return !series_.empty(); }
-  // A channel's value at the peak row (the row of the largest load_N; hasPeak() must hold).
-  double atPeak(std::string_view channelName) const { return series_.at(peakRow_, channelName); }
-  double progress() const;  // 0..1 of the nearest end criterion (for the progress bar)
+  const Series& series() const override { return series_; }
+  std::size_t peakRow() const override { return watch_.peakRow; }
+  double progress() const override;  // 0..1 of the nearest end criterion (for the progress bar)
 
   // Whether the load has peaked: some row's load fell below kPostPeakFraction of the largest load
   // of the rows before it, with a bond broken (a maximum the load has fallen 30 % below; a dip of
   // the loading wave before any damage is none; a run stays peaked when its load climbs again).
   // A run that has not peaked ends at the strain limit.
-  bool peaked() const { return peaked_; }
+  bool peaked() const override { return watch_.peaked; }
   // The strain limit [-]: run.max_strain, or the experiment's defaultMaxStrain() where that is 0;
   // 0 = none. The nominal strain is the moving body's travel over the specimen's height (its
   // extent along y, the loading direction of every test).
@@ -97,7 +86,7 @@ class LabTest {
   // The segment of loading.displacement_path the moving body is on: k < n travels to target k,
   // n (the path's length) loads as without a path (experiments/loading_path.hpp).
   std::size_t pathSegment() const { return pathSegment_; }
-  const InstabilityReport& instability() const { return instability_; }
+  const InstabilityReport& instability() const override { return instability_; }
   // The acoustic-emission events of the breaks so far (analysis/emission), updated at every row
   // and rebuilt from the breaks by loadState; the series' ae_events and b_value read it.
   const EventCatalogue& emission() const { return emission_; }
@@ -115,7 +104,7 @@ class LabTest {
   // before an instability is kept by the app as a checkpoint payload.)
   // A snapshot carries the RVE fields of the last series row (of the current state whenever no
   // step has run since; the System is not to be changed by hand in between).
-  static constexpr double kPostPeakFraction = 0.7;
+  static constexpr double kPostPeakFraction = PeakWatch::kPostPeakFraction;
   const StateSnapshot& peakSnapshot() const { return peakSnapshot_; }
   const StateSnapshot& postPeakSnapshot() const { return postPeakSnapshot_; }
   StateSnapshot snapshot(const std::string& label) const;
@@ -142,6 +131,7 @@ class LabTest {
  private:
   bool checkStability();
   void steerAlongPath();
+  EndLimits endLimits() const;
 
   SimulationParameters parameters_;
   std::unique_ptr<Experiment> experiment_;
@@ -151,7 +141,7 @@ class LabTest {
   std::vector<std::uint32_t> rveGauge_;   // central gauge region of strainRatioRve
   Series series_;
   EventCatalogue emission_;
-  std::size_t peakRow_ = 0;
+  PeakWatch watch_;  // state: the peak row and whether the run has peaked
   EndReason endReason_ = EndReason::Running;
   InstabilityReport instability_;
   StateSnapshot peakSnapshot_, postPeakSnapshot_;
@@ -159,7 +149,6 @@ class LabTest {
   double specimenHeight_ = 0.0;  // [m]: the outline's extent along y
   MovingBody moving_;            // the experiment's moving body (the path steers it)
   std::size_t pathSegment_ = 0;  // state: the segment of loading.displacement_path
-  bool peaked_ = false;          // state: see peaked()
   // Scratch of advance(), sized once: per body, and the experiment's interval quantities.
   std::vector<Vec2> reactionBefore_, displacementBefore_;
   std::vector<double> intervalSample_, intervalSum_, row_;

@@ -113,9 +113,9 @@ void LabTest::saveState(BinaryWriter& out) const {
   const std::size_t section = out.beginSection(kTestTag);
   saveSystemState(out, system_);
   SaveArchive archive(&out);
-  const TestState<true> state{series_, peakRow_, endReason_, instability_.step, instability_.particle,
+  const TestState<true> state{series_, watch_.peakRow, endReason_, instability_.step, instability_.particle,
                               instability_.message, fields_, peakSnapshot_, postPeakSnapshot_, bodyWork_,
-                              pathSegment_, peaked_};
+                              pathSegment_, watch_.peaked};
   visitTestState(archive, state, system_.particleCount(), system_.bonds.size(),
                  parameters_.loading.displacementPath.size());
   out.endSection(section);
@@ -126,8 +126,8 @@ void LabTest::loadState(BinaryReader& outer) {
   loadSystemState(in, system_);
   LoadArchive archive(&in);
   TestState<false> state{
-      series_, peakRow_, endReason_, instability_.step, instability_.particle, instability_.message,
-      fields_, peakSnapshot_, postPeakSnapshot_, bodyWork_, pathSegment_, peaked_};
+      series_, watch_.peakRow, endReason_, instability_.step, instability_.particle, instability_.message,
+      fields_, peakSnapshot_, postPeakSnapshot_, bodyWork_, pathSegment_, watch_.peaked};
   visitTestState(archive, state, system_.particleCount(), system_.bonds.size(),
                  parameters_.loading.displacementPath.size());
   in.expectEnd();

@@ -94,6 +94,10 @@ enum class BondModel { None, Bar, Beam };
 // (Euler-Bernoulli, which is the Timoshenko element with Phi = 0).
 enum class BeamTheory { Timoshenko, EulerBernoulli };
 
+// The bond on a shared face of the 3D specimen (docs/model.md section 12, force3d/bond_laws3d):
+// the rigid-body-spring facet or the 12-dof Timoshenko beam with the face as its section.
+enum class BondModel3D { RigidBodySpring, Timoshenko };
+
 // [bonds]: docs/model.md section 3.
 struct BondParameters {
   BondModel model = BondModel::Beam;  // calibrated default (docs/model.md: calibration)
@@ -106,6 +110,7 @@ struct BondParameters {
                                       // calibrated: G_b = 5 E_b (docs/model.md: calibration)
   double shearFactor = 5.0 / 6.0;     // kappa [-] (0, 1]: shear area kappa A_b, 5/6 for the
                                       // rectangular section h x d (Timoshenko)
+  BondModel3D model3d = BondModel3D::RigidBodySpring;  // 3D: the bond on a shared face
 };
 
 // [loading]

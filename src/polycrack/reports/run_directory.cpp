@@ -81,25 +81,23 @@ nlohmann::json makeSummary(const LabTest& test, const RunFigures& figures, const
   return makeSummary(test, figures, config, subParticles, analyseCracks(test));
 }
 
-nlohmann::json makeSummary(const LabTest& test, const RunFigures& figures, const nlohmann::json& config,
-                           std::size_t subParticles, const CrackAnalysis& cracks) {
-  const System& s = test.system();
+nlohmann::json makeRunSummary(const TestRun& test, const RunFigures& figures, const nlohmann::json& config) {
+  const TestCounts c = test.counts();
   nlohmann::json j;
-  j["particles"] = s.particleCount();
-  j["sub_particles"] = subParticles;
-  j["bars"] = s.bonds.size();
-  j["steps"] = s.stepCount;
-  j["dt_s"] = s.timeStep;
+  j["particles"] = c.particles;
+  j["bars"] = c.bonds;
+  j["steps"] = c.steps;
+  j["dt_s"] = c.timeStep;
   j["wall_s"] = figures.wallSeconds;
   j["threads"] = figures.threads;
-  j["particle_steps_per_s"] = figures.wallSeconds > 0.0
-                                  ? static_cast<double>(s.stepCount) * s.particleCount() / figures.wallSeconds
-                                  : 0.0;
+  j["particle_steps_per_s"] =
+      figures.wallSeconds > 0.0 ? static_cast<double>(c.steps) * c.particles / figures.wallSeconds : 0.0;
   j["peak_memory_mib"] = figures.peakMemoryMib;
   const bool hasPeak = test.hasPeak();
   // Read by channel name: a test without a channel leaves its key out.
   const Series& series = test.series();
-  j["test"] = test.experiment().kind();
+  j["test"] = test.kind();
+  j["dimensions"] = test.dimensions();
   j["peak_reached"] = test.peaked();
   if (test.endReason() == EndReason::NoPeakByMaxStrain) {
     // No peak: the state at the end under names that cannot be read as a strength.
@@ -126,12 +124,23 @@ nlohmann::json makeSummary(const LabTest& test, const RunFigures& figures, const
       j["broken_bars_at_peak"] = hasPeak ? static_cast<std::size_t>(test.atPeak(channel::kBrokenBars)) : 0;
     }
   }
-  j["broken_bars_final"] = s.breaks.size();
+  j["broken_bars_final"] = c.breaks;
+  j["end_reason"] = figures.endReason;
+  if (!figures.message.empty()) j["message"] = figures.message;
+  j["config"] = config;
+  return j;
+}
+
+nlohmann::json makeSummary(const LabTest& test, const RunFigures& figures, const nlohmann::json& config,
+                           std::size_t subParticles, const CrackAnalysis& cracks) {
+  nlohmann::json j = makeRunSummary(test, figures, config);
+  j["sub_particles"] = subParticles;
+  const Series& series = test.series();
   // The acoustic emission (docs/emission.md): the events of the whole run and the b-value at the
   // peak row (null while fewer than emission.b_window events were closed).
   j["ae_events"] = test.emission().events().size();
   if (series.hasChannel(channel::kBValue)) {
-    const double b = hasPeak ? test.atPeak(channel::kBValue) : NAN;
+    const double b = test.hasPeak() ? test.atPeak(channel::kBValue) : NAN;
     j["b_value_at_peak"] = std::isfinite(b) ? nlohmann::json(b) : nlohmann::json(nullptr);
   }
   addCrackSummary(cracks, &j);
@@ -140,9 +149,6 @@ nlohmann::json makeSummary(const LabTest& test, const RunFigures& figures, const
   for (const SummaryFigure& figure : test.experiment().summaryFigures(series)) {
     j[figure.name] = finiteOrNull(figure.value);
   }
-  j["end_reason"] = figures.endReason;
-  if (!figures.message.empty()) j["message"] = figures.message;
-  j["config"] = config;
   return j;
 }
 

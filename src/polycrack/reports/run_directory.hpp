@@ -47,6 +47,12 @@ struct RunFigures {
   std::string endReason;
   std::string message;  // instability or interruption message, empty otherwise
 };
+// The keys every test has, whatever its dimension (reports/run_directory.cpp makeRunSummary):
+// the model's counts, the run's figures, `test`, `dimensions`, the peak (or, with no peak by the
+// strain limit, the state at the end) read by channel name, the breaks, `end_reason`, `config`.
+nlohmann::json makeRunSummary(const TestRun& test, const RunFigures& figures, const nlohmann::json& config);
+// The plane test's: makeRunSummary's keys, then sub_particles, the acoustic emission, the cracks,
+// the loading path's cycles and the experiment's own figures.
 nlohmann::json makeSummary(const LabTest& test, const RunFigures& figures, const nlohmann::json& config,
                            std::size_t subParticles, const CrackAnalysis& cracks);
 nlohmann::json makeSummary(const LabTest& test, const RunFigures& figures, const nlohmann::json& config,

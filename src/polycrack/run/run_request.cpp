@@ -7,6 +7,7 @@
 #include "polycrack/formats/atomic_file.hpp"
 #include "polycrack/checkpoint/checkpoint.hpp"
 #include "polycrack/config/config.hpp"
+#include "polycrack/run/run3d.hpp"
 #include "polycrack/specimen/generator.hpp"
 
 namespace polycrack {
@@ -20,13 +21,25 @@ bool loadRunInput(const fs::path& config, const std::vector<std::string>& overri
   return loadRunInput(request, parameters, specimen, error);
 }
 
+bool loadRunParameters(const RunRequest& request, SimulationParameters* parameters, std::string* error) {
+  try {
+    *parameters = request.configText.empty()
+                      ? loadConfig(request.config, request.overrides)
+                      : parseConfig(request.configText, request.config.string(), request.overrides);
+    return true;
+  } catch (const ConfigError& e) {
+    *error = e.what();
+  }
+  return false;
+}
+
 bool loadRunInput(const RunRequest& request, SimulationParameters* parameters, Specimen* specimen, std::string* error) {
   const fs::path& config = request.config;
   try {
     *parameters = request.configText.empty() ? loadConfig(config, request.overrides)
                                              : parseConfig(request.configText, config.string(), request.overrides);
     if (parameters->specimen.dimensions == 3) {
-      *error = config.string() + ": " + std::string(kNo3DEngineMessage);
+      *error = config.string() + ": " + std::string(kNo3DFrontEndMessage);
       return false;
     }
     if (specimen != nullptr) *specimen = generateSpecimen(parameters->specimen);
@@ -117,6 +130,8 @@ RunReport runConfig(const RunRequest& request, const RunHooks& hooks) {
   SimulationParameters parameters;
   Specimen specimen;
   std::string error;
+  if (!loadRunParameters(request, &parameters, &error)) return badInput(error);
+  if (parameters.specimen.dimensions == 3) return runConfig3D(request, parameters, hooks);
   if (!loadRunInput(request, &parameters, &specimen, &error)) return badInput(error);
   const int threads = applyThreads(parameters, request.threads);
   std::optional<LabTest> built;
@@ -124,7 +139,7 @@ RunReport runConfig(const RunRequest& request, const RunHooks& hooks) {
   LabTest& test = *built;
   const fs::path& dir = request.out;
   if (!prepareRunDirectory(dir, request.force, parameters, &error)) return badInput(error);
-  if (hooks.onStart) hooks.onStart(test, specimen, threads);
+  if (hooks.onStart) hooks.onStart(test, &specimen, threads);
   RunVisuals visuals(dir, specimen, parameters);
   visuals.writeSpecimen(test.system());
   RunControl control = hooks.control;
@@ -166,7 +181,7 @@ RunReport resumeRun(const fs::path& dir, int threadsOption, const RunHooks& hook
     fs::create_directories(d, ec);
     if (ec) return badInput("cannot create output directory '" + d.string() + "': " + ec.message());
   }
-  if (hooks.onStart) hooks.onStart(test, specimen, threads);
+  if (hooks.onStart) hooks.onStart(test, &specimen, threads);
   RunVisuals visuals(dir, specimen, parameters);
   visuals.restoreFrames(std::move(info.frames));
   RunControl control = hooks.control;

@@ -28,10 +28,11 @@ struct RunRequest {
 struct RunHooks {
   RunControl control;  // the stop flag, onRow and plots (threads and wallSecondsBefore are set here)
   // After the run directory is ready and the test is built, before the first step (the command
-  // line installs its signal handlers and prints the specimen and the time step). May be empty.
-  std::function<void(const LabTest&, const Specimen&, int threads)> onStart;
+  // line installs its signal handlers and prints the specimen and the time step); the plane
+  // specimen, or null for a 3D one. May be empty.
+  std::function<void(const TestRun&, const Specimen*, int threads)> onStart;
   // After the run has ended and its outputs are written (the command line prints its summary).
-  std::function<void(const LabTest&, const RunOutcome&)> onEnd;
+  std::function<void(const TestRun&, const RunOutcome&)> onEnd;
 };
 
 struct RunReport {
@@ -48,13 +49,19 @@ RunReport runConfig(const RunRequest& request, const RunHooks& hooks);
 // Continues the interrupted run in `dir` from its checkpoint, bit for bit.
 RunReport resumeRun(const std::filesystem::path& dir, int threads, const RunHooks& hooks);
 
-// What run, check and resume answer for a valid config of specimen.dimensions = 3 (status 2): the
-// 3D specimen is generated (polycrack generate), not yet run.
-inline constexpr std::string_view kNo3DEngineMessage =
-    "specimen.dimensions = 3: the 3D engine is not available yet (`polycrack generate` writes the 3D specimen)";
+// What the front ends that need a plane specimen answer for a valid config of specimen.dimensions
+// = 3 (status 2): `polycrack run` and `check` run the 3D compression (run/run3d); the Python
+// module and ensembles do not yet.
+inline constexpr std::string_view kNo3DFrontEndMessage =
+    "specimen.dimensions = 3: only `polycrack run` and `polycrack check` run a 3D config yet (not the Python module, "
+    "nor ensembles)";
+
+// The parameters of a config (a file, or request.configText) with overrides, of either dimension.
+// Returns false with *error set (the config's own message).
+bool loadRunParameters(const RunRequest& request, SimulationParameters* parameters, std::string* error);
 
 // The parameters and the specimen of a config (a file, or request.configText) with overrides. A 3D
-// config is refused with kNo3DEngineMessage.
+// config is refused with kNo3DFrontEndMessage.
 bool loadRunInput(const RunRequest& request, SimulationParameters* parameters, Specimen* specimen, std::string* error);
 
 // The parameters and the specimen of a config file with overrides. Returns false with *error set (the
@@ -68,9 +75,10 @@ bool loadRunInput(const std::filesystem::path& config, const std::vector<std::st
 bool buildLabTest(const std::filesystem::path& source, const SimulationParameters& parameters, const Specimen& specimen,
                   std::optional<LabTest>* test, std::string* error);
 
-// Everything `run` does with a request before it writes: reads and validates the config, generates
-// the specimen and builds the test. What `polycrack check` answers: a request it accepts runs
-// (status 0 or 3); one it refuses is refused by `run` with the same one line (status 2).
+// Everything `run` does with a request of a plane config before it writes: reads and validates the
+// config, generates the specimen and builds the test. What `polycrack check` answers (a 3D config:
+// run/run3d checkRunInput3D after loadRunParameters): a request it accepts runs (status 0 or 3);
+// one it refuses is refused by `run` with the same one line (status 2).
 bool checkRunInput(const RunRequest& request, SimulationParameters* parameters, Specimen* specimen,
                    std::string* error);
 

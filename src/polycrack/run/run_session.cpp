@@ -13,25 +13,65 @@ namespace polycrack {
 namespace fs = std::filesystem;
 namespace {
 
-// Writes every output of the run as it stands (also after an interruption or instability).
-void writeRunOutputs(const fs::path& dir, const LabTest& test, const SimulationParameters& parameters,
-                     const Specimen& specimen, const RunFigures& figures, RunVisuals& visuals, bool plots) {
-  writeSeries(dir / "series.csv", test.series());
-  writeBreaks(dir / "breaks.csv", test.system().breaks, test.system().bonds.phasePair);
-  const CrackAnalysis cracks = analyseCracks(test);
-  writeCracks(dir / "cracks.csv", cracks);
-  writeCrackFaces(dir / "crack_faces.csv", cracks);
-  writeEvents(dir / "events.csv", test.emission());
-  visuals.writeFrame(test.system(), test.emission(), test.system().time, "final");
-  visuals.writeCrackPictures(test);
-  writeJson(dir / "summary.json",
-            makeSummary(test, figures, parametersToJson(parameters), specimen.subParticleCount, cracks));
-  if (plots) visuals.writePlots();
-}
-
 bool stopRequested(const RunControl& control) { return control.stop != nullptr && *control.stop != 0; }
 
 }  // namespace
+
+// The plane test's artifacts: its state as a checkpoint payload (the last good one kept in
+// memory, sealed into DIR/checkpoint.bin), its VTK frames and pictures (reports/run_visuals), its
+// breaks, events, cracks and summary.
+class RunSession::PlaneArtifacts final : public RunArtifacts {
+ public:
+  PlaneArtifacts(fs::path dir, const SimulationParameters& parameters, const Specimen& specimen, LabTest& test,
+                 RunVisuals& visuals)
+      : dir_(std::move(dir)),
+        parameters_(parameters),
+        specimen_(specimen),
+        test_(test),
+        visuals_(visuals),
+        specimenFingerprint_(systemFingerprint(test.system())) {}
+
+  TestRun& test() override { return test_; }
+  void keepState(double wallSeconds) override { lastGood_ = payload(wallSeconds); }
+  void restoreKeptState() override { restoreCheckpointPayload(lastGood_, "the last good state", test_); }
+  bool writesCheckpoints() const override { return true; }
+  void writeCheckpoint() override { writeCheckpointFile(dir_ / kCheckpointFileName, sealCheckpoint(lastGood_)); }
+  void writeFrame() override {
+    visuals_.writeFrame(test_.system(), test_.emission(), test_.series().last(channel::kTime), "");
+  }
+  void writeRunningTables() override {
+    writeBreaks(dir_ / "breaks.csv", test_.system().breaks, test_.system().bonds.phasePair);
+    writeEvents(dir_ / "events.csv", test_.emission());
+  }
+  // Every output of the run as it stands (also after an interruption or instability).
+  void writeOutputs(const RunFigures& figures, bool plots) override {
+    writeBreaks(dir_ / "breaks.csv", test_.system().breaks, test_.system().bonds.phasePair);
+    const CrackAnalysis cracks = analyseCracks(test_);
+    writeCracks(dir_ / "cracks.csv", cracks);
+    writeCrackFaces(dir_ / "crack_faces.csv", cracks);
+    writeEvents(dir_ / "events.csv", test_.emission());
+    visuals_.writeFrame(test_.system(), test_.emission(), test_.system().time, "final");
+    visuals_.writeCrackPictures(test_);
+    writeJson(dir_ / "summary.json",
+              makeSummary(test_, figures, parametersToJson(parameters_), specimen_.subParticleCount, cracks));
+    if (plots) visuals_.writePlots();
+  }
+
+  std::string payload(double wallSeconds) const {
+    std::string bytes;
+    encodeCheckpointPayload(test_, parameters_, {wallSeconds, visuals_.frames()}, specimenFingerprint_, &bytes);
+    return bytes;
+  }
+
+ private:
+  fs::path dir_;
+  const SimulationParameters& parameters_;
+  const Specimen& specimen_;
+  LabTest& test_;
+  RunVisuals& visuals_;
+  std::uint64_t specimenFingerprint_;  // of the test's fixed data, for every encoding (computed once)
+  std::string lastGood_;  // the state after the last good output row, encoded (0.7 ms for the paper's cube)
+};
 
 double peakResidentMemoryMib() {
   struct rusage usage {};
@@ -43,51 +83,55 @@ RunSession::RunSession(fs::path dir, const SimulationParameters& parameters, con
                        RunVisuals& visuals, RunControl control)
     : dir_(std::move(dir)),
       parameters_(parameters),
-      specimen_(specimen),
+      plane_(std::make_unique<PlaneArtifacts>(dir_, parameters, specimen, test, visuals)),
+      artifacts_(*plane_),
       test_(test),
-      visuals_(visuals),
       control_(std::move(control)),
-      start_(std::chrono::steady_clock::now()),
-      specimenFingerprint_(systemFingerprint(test.system())) {
-  keepLastGood();
+      start_(std::chrono::steady_clock::now()) {
+  artifacts_.keepState(wallSeconds());
 }
+
+RunSession::RunSession(fs::path dir, const SimulationParameters& parameters, RunArtifacts& artifacts,
+                       RunControl control)
+    : dir_(std::move(dir)),
+      parameters_(parameters),
+      artifacts_(artifacts),
+      test_(artifacts.test()),
+      control_(std::move(control)),
+      start_(std::chrono::steady_clock::now()) {
+  artifacts_.keepState(wallSeconds());
+}
+
+RunSession::~RunSession() = default;
 
 double RunSession::wallSeconds() const {
   return control_.wallSecondsBefore + std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
 }
 
-void RunSession::keepLastGood() {
-  encodeCheckpointPayload(test_, parameters_, {wallSeconds(), visuals_.frames()}, specimenFingerprint_, &lastGood_);
-}
-
-std::string RunSession::checkpointPayload() const {
-  std::string payload;
-  encodeCheckpointPayload(test_, parameters_, {wallSeconds(), visuals_.frames()}, specimenFingerprint_, &payload);
-  return payload;
-}
+std::string RunSession::checkpointPayload() const { return plane_->payload(wallSeconds()); }
 
 bool RunSession::advanceRow() {
   if (!test_.advance()) return false;
   const std::size_t rows = test_.series().rowCount();
   const std::int64_t vtkEvery = parameters_.output.vtkEvery;
-  const std::int64_t checkpointEvery = parameters_.output.checkpointEvery;
+  const std::int64_t checkpointEvery = artifacts_.writesCheckpoints() ? parameters_.output.checkpointEvery : 0;
   if (control_.onRow) control_.onRow(test_);
   if (vtkEvery > 0 && rows % static_cast<std::size_t>(vtkEvery) == 0) {
-    visuals_.writeFrame(test_.system(), test_.emission(), test_.series().last(channel::kTime), "");
+    artifacts_.writeFrame();
     writeSeries(dir_ / "series.csv", test_.series());
   }
-  keepLastGood();
+  artifacts_.keepState(wallSeconds());
   if (checkpointEvery > 0 && rows % static_cast<std::size_t>(checkpointEvery) == 0) {
-    writeCheckpointFile(dir_ / kCheckpointFileName, sealCheckpoint(lastGood_));
+    artifacts_.writeCheckpoint();
     writeSeries(dir_ / "series.csv", test_.series());
-    writeBreaks(dir_ / "breaks.csv", test_.system().breaks, test_.system().bonds.phasePair);
-    writeEvents(dir_ / "events.csv", test_.emission());
+    artifacts_.writeRunningTables();
   }
   return true;
 }
 
 RunOutcome RunSession::finish() {
   const fs::path checkpointFile = dir_ / kCheckpointFileName;
+  const bool checkpoints = artifacts_.writesCheckpoints();
   RunOutcome outcome;
   RunFigures& figures = outcome.figures;
   figures.threads = control_.threads;
@@ -96,36 +140,50 @@ RunOutcome RunSession::finish() {
     figures.endReason = endReasonName(reason);
     figures.message = test_.instability().message;
     // Back to the last good state, exactly: its outputs are written and its checkpoint kept.
-    restoreCheckpointPayload(lastGood_, "the last good state", test_);
-    writeCheckpointFile(checkpointFile, sealCheckpoint(lastGood_));
+    artifacts_.restoreKeptState();
+    if (checkpoints) artifacts_.writeCheckpoint();
     outcome.status = kRunUnstable;
   } else if (reason != EndReason::Running) {
     figures.endReason = endReasonName(reason);
     // The run is complete: its final state replaces the last checkpoint (resume then has nothing
     // to do); with checkpoints off, an older checkpoint (of an interruption) is removed.
-    if (parameters_.output.checkpointEvery > 0) {
-      keepLastGood();
-      writeCheckpointFile(checkpointFile, sealCheckpoint(lastGood_));
+    if (checkpoints && parameters_.output.checkpointEvery > 0) {
+      artifacts_.keepState(wallSeconds());
+      artifacts_.writeCheckpoint();
     } else {
       std::error_code ignored;
       fs::remove(checkpointFile, ignored);
     }
   } else {
     figures.endReason = "interrupted";
-    figures.message = "interrupted by a signal; outputs hold the state at the interruption; continue with "
-                      "`polycrack resume " + dir_.string() + "`";
-    writeCheckpointFile(checkpointFile, sealCheckpoint(lastGood_));
+    if (checkpoints) {
+      figures.message = "interrupted by a signal; outputs hold the state at the interruption; continue with "
+                        "`polycrack resume " + dir_.string() + "`";
+      artifacts_.writeCheckpoint();
+    } else {
+      figures.message = "interrupted by a signal; outputs hold the state at the interruption (this test has no "
+                        "checkpoint to resume from yet)";
+    }
     outcome.status = kRunInterrupted;
   }
   figures.wallSeconds = wallSeconds();
   figures.peakMemoryMib = peakResidentMemoryMib();
-  writeRunOutputs(dir_, test_, parameters_, specimen_, figures, visuals_, control_.plots);
+  writeSeries(dir_ / "series.csv", test_.series());
+  artifacts_.writeOutputs(figures, control_.plots);
   return outcome;
 }
 
 RunOutcome runToEnd(const fs::path& dir, const SimulationParameters& parameters, const Specimen& specimen,
                     LabTest& test, RunVisuals& visuals, const RunControl& control) {
   RunSession session(dir, parameters, specimen, test, visuals, control);
+  while (!stopRequested(control) && session.advanceRow()) {
+  }
+  return session.finish();
+}
+
+RunOutcome runToEnd(const fs::path& dir, const SimulationParameters& parameters, RunArtifacts& artifacts,
+                    const RunControl& control) {
+  RunSession session(dir, parameters, artifacts, control);
   while (!stopRequested(control) && session.advanceRow()) {
   }
   return session.finish();

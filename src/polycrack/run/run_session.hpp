@@ -5,11 +5,15 @@
 // their cadence (output.vtk_every, output.checkpoint_every rows), stopping cleanly when the
 // front end raises its stop flag, and writing every output at the end (reports/run_directory,
 // reports/run_visuals). The front end parses, starts, shows progress (RunControl::onRow) and prints.
+// The policy drives a TestRun (experiments/test_run.hpp) through RunArtifacts, what each kind of
+// test keeps and writes: the plane test on the rig here (its checkpoints and frames), the 3D
+// compression in run/run3d.
 #include <chrono>
 #include <csignal>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <string>
 
 #include "polycrack/reports/emission_report.hpp"
@@ -27,7 +31,7 @@ struct RunControl {
   // the current output interval with kRunInterrupted and a checkpoint. May be null.
   const volatile std::sig_atomic_t* stop = nullptr;
   // Called after every series row (a progress bar). May be empty.
-  std::function<void(const LabTest&)> onRow;
+  std::function<void(const TestRun&)> onRow;
   bool plots = true;               // draw the matplotlib plots at the end
   int threads = 1;                 // reported in summary.json
   double wallSecondsBefore = 0.0;  // wall time of the runs before a resume [s]
@@ -38,6 +42,24 @@ struct RunOutcome {
   RunFigures figures;     // as written to summary.json
 };
 
+// What the run policy does with a test besides stepping it, for one kind of test (the seam
+// between the dimensions, docs/architecture.md section 6): keep the state after a good output row
+// and go back to it, the checkpoint of the kept state, a VTK frame of the current row, the tables
+// of the run so far beside series.csv (breaks, events), and every output but series.csv at the end.
+class RunArtifacts {
+ public:
+  virtual ~RunArtifacts() = default;
+  virtual TestRun& test() = 0;
+  virtual void keepState(double wallSeconds) = 0;
+  virtual void restoreKeptState() = 0;
+  // Whether the test has a checkpoint file (DIR/checkpoint.bin, `polycrack resume`).
+  virtual bool writesCheckpoints() const = 0;
+  virtual void writeCheckpoint() = 0;
+  virtual void writeFrame() = 0;
+  virtual void writeRunningTables() = 0;
+  virtual void writeOutputs(const RunFigures& figures, bool plots) = 0;
+};
+
 // The run policy one output row at a time, for a front end that steps the test itself (the
 // Python module's Test with a run directory); runToEnd is its loop. `dir` was made by
 // prepareOutputDirectory (or holds the interrupted run being resumed); every reference must
@@ -46,6 +68,10 @@ class RunSession {
  public:
   RunSession(std::filesystem::path dir, const SimulationParameters& parameters, const Specimen& specimen,
              LabTest& test, RunVisuals& visuals, RunControl control);
+  // The policy over a test's own artifacts (the 3D compression: run/run3d).
+  RunSession(std::filesystem::path dir, const SimulationParameters& parameters, RunArtifacts& artifacts,
+             RunControl control);
+  ~RunSession();
 
   // One output row of the test, then the VTK frame, the series and the checkpoint at their
   // cadence, and the state kept as the last good one. Returns whether the test still runs (false
@@ -57,24 +83,23 @@ class RunSession {
   // of the run as it stands (a test still running reads as interrupted). Call it once.
   RunOutcome finish();
 
-  // The test's state as a checkpoint file's payload (with the session's frames and wall time).
+  // The plane test's state as a checkpoint file's payload (with the session's frames and wall
+  // time); a session of the plane test only.
   std::string checkpointPayload() const;
 
   const std::filesystem::path& directory() const { return dir_; }
 
  private:
+  class PlaneArtifacts;
   double wallSeconds() const;
-  void keepLastGood();
 
   std::filesystem::path dir_;
   const SimulationParameters& parameters_;
-  const Specimen& specimen_;
-  LabTest& test_;
-  RunVisuals& visuals_;
+  std::unique_ptr<PlaneArtifacts> plane_;  // the plane test's artifacts, when constructed with a LabTest
+  RunArtifacts& artifacts_;
+  TestRun& test_;
   RunControl control_;
   std::chrono::steady_clock::time_point start_;
-  std::uint64_t specimenFingerprint_;  // of the test's fixed data, for every encoding (computed once)
-  std::string lastGood_;  // the state after the last good output row, encoded (0.7 ms for the paper's cube)
 };
 
 // Runs `test` (fresh, or restored from DIR/checkpoint.bin) to its end, an instability or the stop
@@ -83,6 +108,10 @@ class RunSession {
 // written. Throws what the writers throw (std::runtime_error: an output could not be written).
 RunOutcome runToEnd(const std::filesystem::path& dir, const SimulationParameters& parameters,
                     const Specimen& specimen, LabTest& test, RunVisuals& visuals, const RunControl& control);
+
+// The same for a test's own artifacts (the 3D compression: run/run3d).
+RunOutcome runToEnd(const std::filesystem::path& dir, const SimulationParameters& parameters, RunArtifacts& artifacts,
+                    const RunControl& control);
 
 // Peak resident memory of this process so far [MiB]: getrusage's ru_maxrss (KiB on Linux).
 double peakResidentMemoryMib();

@@ -129,7 +129,9 @@ ElasticFit fitElastic(const Series& series, double area, double peakStress, doub
   const std::size_t broken = series.channel(channel::kBrokenBars), load = series.channel(channel::kLoad);
   const std::size_t strainLong = series.channel(channel::kStrainLong), strainLat = series.channel(channel::kStrainLat);
   const std::size_t strainPlatenChannel = series.channel(channel::kStrainLongPlaten);
-  const std::size_t ratioRve = series.channel(channel::kStrainRatioRve);
+  // The RVE ratio where the series has it (the 3D compression test has no RVE fields).
+  const bool hasRve = series.hasChannel(channel::kStrainRatioRve);
+  const std::size_t ratioRve = hasRve ? series.channel(channel::kStrainRatioRve) : 0;
   for (std::size_t r = 0; r < series.rowCount() && series.at(r, broken) == 0.0; ++r) {
     const double sigma = series.at(r, load) / area;
     if (sigma < fit.stressLow || sigma > fit.stressHigh) continue;
@@ -137,7 +139,7 @@ ElasticFit fitElastic(const Series& series, double area, double peakStress, doub
     strain.push_back(-series.at(r, strainLong));  // compression positive
     strainPlaten.push_back(-series.at(r, strainPlatenChannel));
     strainLateral.push_back(series.at(r, strainLat));
-    if (std::isfinite(series.at(r, ratioRve))) {
+    if (hasRve && std::isfinite(series.at(r, ratioRve))) {
       ratioSum += series.at(r, ratioRve);
       ++ratioCount;
     }

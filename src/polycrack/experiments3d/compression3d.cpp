@@ -1,0 +1,296 @@
+#include "polycrack/experiments3d/compression3d.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "polycrack/core/binary_stream.hpp"
+#include "polycrack/experiments/channels.hpp"
+#include "polycrack/integrate/rigid_rotation.hpp"
+#include "polycrack/sim3d/step3d.hpp"
+
+namespace polycrack {
+namespace {
+
+constexpr std::size_t kLower = 0, kUpper = 1;
+
+// The extents of the specimen's vertices [m].
+void specimenBounds(const Specimen3D& s, Vec3* lo, Vec3* hi) {
+  const double inf = std::numeric_limits<double>::infinity();
+  *lo = {inf, inf, inf};
+  *hi = {-inf, -inf, -inf};
+  for (const Vec3& v : s.cells.vertices) {
+    lo->x = std::min(lo->x, v.x), lo->y = std::min(lo->y, v.y), lo->z = std::min(lo->z, v.z);
+    hi->x = std::max(hi->x, v.x), hi->y = std::max(hi->y, v.y), hi->z = std::max(hi->z, v.z);
+  }
+}
+
+double component(Vec3 v, int axis) { return axis == 0 ? v.x : (axis == 1 ? v.y : v.z); }
+
+double meanComponent(const std::vector<Vec3>& values, const std::vector<std::uint32_t>& set, int axis) {
+  double sum = 0.0;
+  for (std::uint32_t i : set) sum += component(values[i], axis);
+  return set.empty() ? 0.0 : sum / static_cast<double>(set.size());
+}
+
+}  // namespace
+
+System3DParameters system3DParameters(const SimulationParameters& parameters) {
+  const MaterialParameters& m = parameters.material;
+  const BondParameters& b = parameters.bonds;
+  System3DParameters p;
+  p.density = m.density;
+  p.bondKind = b.model3d == BondModel3D::Timoshenko ? BondLaw3DKind::Timoshenko : BondLaw3DKind::RigidBodySpring;
+  p.bondMaterial.modulus = b.stiffness;
+  p.bondMaterial.poissonRatio = b.poissonRatio;
+  p.bondMaterial.shearFactor = b.beamTheory == BeamTheory::EulerBernoulli ? 0.0 : b.shearFactor;
+  p.bondDamping = b.damping;
+  p.bondStrainLimit = b.maxStrain;
+  p.bondRotationLimit = b.maxRotation;
+  p.bondTwistLimit = b.maxRotation;
+  p.contact = {m.contactStiffness, m.normalDamping, m.tangentialDamping, 0.0};
+  p.friction = m.friction;
+  p.timeStepSafety = parameters.run.timeStepSafety;
+  p.threads = parameters.run.threads;
+  return p;
+}
+
+std::vector<RigBody3DSpec> compressionPlatens3D(const SimulationParameters& parameters, const Specimen3D& specimen) {
+  Vec3 lo, hi;
+  specimenBounds(specimen, &lo, &hi);
+  const Vec3 centre = 0.5 * (lo + hi);
+  const double width = std::max(hi.x - lo.x, hi.z - lo.z), height = hi.y - lo.y;
+  const MaterialParameters& m = parameters.material;
+  RigBody3DSpec lower;
+  lower.name = "lower_platen";
+  lower.lo = {centre.x - 1.5 * width, lo.y - 0.5 * height, centre.z - 1.5 * width};
+  lower.hi = {centre.x + 1.5 * width, lo.y, centre.z + 1.5 * width};
+  lower.law = {m.contactStiffness, m.normalDamping, m.tangentialDamping,
+               parameters.loading.platenShearStiffness * parameters.specimen.particleSize};
+  lower.friction = parameters.loading.platenFriction;
+  RigBody3DSpec upper = lower;
+  upper.name = "upper_platen";
+  upper.lo.y = hi.y;
+  upper.hi.y = hi.y + 0.5 * height;
+  upper.velocity = {0.0, -parameters.loading.velocity, 0.0};
+  return {lower, upper};
+}
+
+std::vector<Channel> compression3DChannels() {
+  return {
+      {channel::kTime, "time [s]"},
+      {channel::kDisplacement, "upper platen travel, downwards positive [m]"},
+      {channel::kLoad, "(load_upper_N + load_lower_N) / 2, compression positive [N]"},
+      {channel::kStress, "load / the specimen's cross-section (outline volume / height), compression positive [Pa]"},
+      {channel::kStrainLong, "longitudinal band gauge (y), negative in compression [-]"},
+      {channel::kStrainLat, "(strain_lat_x + strain_lat_z) / 2, the lateral band gauges' mean [-]"},
+      {channel::kStrainRatio, "-strain_lat / strain_long [-]"},
+      {channel::kBrokenBars, "bonds broken since the start [count]"},
+      {channel::kKineticEnergy, "kinetic energy of the particles, translation and rotation [J]"},
+      {channel::kContacts, "active particle-particle and particle-platen contacts [count]"},
+      {channel::kStep, "time steps since the start [count]"},
+      {channel::kLoadLower, "interval mean of the particles' force on the lower platen, downwards [N]"},
+      {channel::kStrainLongPlaten, "-displacement / initial height [-]"},
+      {channel::kLoadUpper, "interval mean of the particles' force on the upper platen, upwards [N]"},
+      {channel::kStrainLatX, "lateral band gauge along x [-]"},
+      {channel::kStrainLatZ, "lateral band gauge along z [-]"},
+  };
+}
+
+Compression3DTest::Compression3DTest(const SimulationParameters& parameters, const Specimen3D& specimen)
+    : parameters_(parameters),
+      specimen_(specimen),
+      system_(buildSystem3D(specimen, system3DParameters(parameters), compressionPlatens3D(parameters, specimen))),
+      series_(compression3DChannels()) {
+  Vec3 lo, hi;
+  specimenBounds(specimen, &lo, &hi);
+  height_ = hi.y - lo.y;
+  area_ = specimen.outline.volume() / (specimen.outline.hi.y - specimen.outline.lo.y);
+  upperStart_ = system_.state.bodies[kUpper].position.y;
+  initialOrientation_ = system_.state.orientation;
+  // Gauge bands two particle sizes deep (at least 5 % of the smallest extent), as in the plane test.
+  const double band =
+      std::max(2.0 * parameters.specimen.particleSize, 0.05 * std::min({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z}));
+  const std::vector<Vec3>& x = system_.state.position;
+  for (std::uint32_t i = 0; i < x.size(); ++i) {
+    for (int axis = 0; axis < 3; ++axis) {
+      const double c = component(x[i], axis);
+      if (c < component(lo, axis) + band) bands_[2 * axis].push_back(i);
+      if (c > component(hi, axis) - band) bands_[2 * axis + 1].push_back(i);
+    }
+  }
+  gaugeLength_ = {meanComponent(x, bands_[1], 0) - meanComponent(x, bands_[0], 0),
+                  meanComponent(x, bands_[3], 1) - meanComponent(x, bands_[2], 1),
+                  meanComponent(x, bands_[5], 2) - meanComponent(x, bands_[4], 2)};
+  row_.resize(series_.channelCount());
+  breaks_.reserve(system_.constants.bondRest.size());
+  computeForces3D(system_);
+}
+
+TestCounts Compression3DTest::counts() const {
+  const System3DState& x = system_.state;
+  return {system_.particleCount(), system_.constants.bondRest.size(), x.breaks.size(), x.step, x.timeStep, x.time};
+}
+
+EndLimits Compression3DTest::endLimits() const {
+  const RunParameters& run = parameters_.run;
+  return {run.endLoadFraction, maxStrain(), height_, run.maxDisplacement, run.maxSteps};
+}
+
+double Compression3DTest::progress() const { return runProgress(series_, watch_.peakRow, watch_.peaked, endLimits()); }
+
+double Compression3DTest::kineticEnergy() const {
+  const System3DState& x = system_.state;
+  const System3DConstants& c = system_.constants;
+  double energy = 0.0;
+  for (std::size_t i = 0; i < x.position.size(); ++i) {
+    const Vec3 lb = bodyAngularMomentum(x.orientation[i], x.rotationMomentum[i]);
+    const Vec3 inv = c.inversePrincipalInertia[i];
+    energy += 0.5 * c.mass[i] * lengthSquared(x.velocity[i]) +
+              0.5 * (inv.x * lb.x * lb.x + inv.y * lb.y * lb.y + inv.z * lb.z * lb.z);
+  }
+  return energy;
+}
+
+bool Compression3DTest::checkStability() {
+  const System3DState& x = system_.state;
+  char buffer[400];
+  const auto finite = [](Vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); };
+  for (std::uint32_t i = 0; i < x.position.size(); ++i) {
+    if (finite(x.position[i]) && finite(x.velocity[i]) && std::isfinite(norm(x.rotationMomentum[i]))) continue;
+    std::snprintf(buffer, sizeof buffer,
+                  "particle %u has a non-finite position, velocity or spin at step %lld: reduce run.time_step_safety "
+                  "(now %g) or material.contact_stiffness / bonds.stiffness",
+                  i, static_cast<long long>(x.step), parameters_.run.timeStepSafety);
+    instability_ = {x.step, i, buffer};
+    return false;
+  }
+  // Runaway kinetic energy: far above the energy put in (the platens' work, with the floor of the
+  // whole specimen's kinetic energy at loading.velocity), as the plane rig's guard.
+  double mass = 0.0;
+  for (double m : system_.constants.mass) mass += m;
+  const double floor = 0.5 * mass * parameters_.loading.velocity * parameters_.loading.velocity;
+  const double kinetic = kineticEnergy();
+  if (!(kinetic <= kMaxKineticEnergyRatio * (std::max(bodyWork_, 0.0) + floor))) {
+    std::snprintf(buffer, sizeof buffer,
+                  "kinetic energy %.3g J exceeds %g x the energy put in (%.3g J) at step %lld: reduce "
+                  "run.time_step_safety (now %g), or raise material.normal_damping / bonds.damping",
+                  kinetic, kMaxKineticEnergyRatio, std::max(bodyWork_, 0.0) + floor, static_cast<long long>(x.step),
+                  parameters_.run.timeStepSafety);
+    instability_ = {x.step, 0, buffer};
+    return false;
+  }
+  return true;
+}
+
+bool Compression3DTest::advance() {
+  if (endReason_ != EndReason::Running) return false;
+  System3DState& x = system_.state;
+  const std::int64_t steps = std::min(parameters_.output.every, parameters_.run.maxSteps - x.step);
+  // The platens' loads summed over the interval (a load cell's average; docs/model.md section 7).
+  double upperSum = 0.0, lowerSum = 0.0;
+  for (std::int64_t n = 0; n < steps; ++n) {
+    const std::size_t breaksBefore = x.breaks.size();
+    Vec3 reactionBefore[2], positionBefore[2];
+    for (std::size_t b = 0; b < 2; ++b) {
+      reactionBefore[b] = x.bodies[b].reaction;
+      positionBefore[b] = x.bodies[b].position;
+    }
+    step3D(system_);
+    // the work of the platens on the particles (trapezoidal in the reaction): -R . dx
+    for (std::size_t b = 0; b < 2; ++b) {
+      bodyWork_ -= dot(0.5 * (reactionBefore[b] + x.bodies[b].reaction), x.bodies[b].position - positionBefore[b]);
+    }
+    const double upper = x.bodies[kUpper].reaction.y, lower = -x.bodies[kLower].reaction.y;
+    upperSum += upper;
+    lowerSum += lower;
+    for (std::size_t k = breaksBefore; k < x.breaks.size(); ++k) {
+      const BondBreak3D& b = x.breaks[k];
+      breaks_.push_back({b.bond, b.step, b.time, 0.5 * (upper + lower)});
+    }
+  }
+  if (!checkStability()) {
+    endReason_ = EndReason::Unstable;
+    return false;
+  }
+  const double loadUpper = upperSum / static_cast<double>(steps), loadLower = lowerSum / static_cast<double>(steps);
+  const double load = 0.5 * (loadUpper + loadLower);
+  const double displacement = upperStart_ - x.bodies[kUpper].position.y;
+  // The band gauges: the mean displacement of the far band less the near band's, over their
+  // initial distance (engineering strains, negative in compression).
+  const std::vector<Vec3>& x0 = specimen_.centroid;
+  double gauge[3];
+  for (int axis = 0; axis < 3; ++axis) {
+    const auto& nearBand = bands_[2 * axis];
+    const auto& farBand = bands_[2 * axis + 1];
+    const double moved = (meanComponent(x.position, farBand, axis) - meanComponent(x0, farBand, axis)) -
+                         (meanComponent(x.position, nearBand, axis) - meanComponent(x0, nearBand, axis));
+    gauge[axis] = moved / component(gaugeLength_, axis);
+  }
+  const double strainLong = gauge[1], strainLat = 0.5 * (gauge[0] + gauge[2]);
+  // In the order of compression3DChannels().
+  const double values[] = {x.time,
+                           displacement,
+                           load,
+                           load / area_,
+                           strainLong,
+                           strainLat,
+                           strainLong != 0.0 ? -strainLat / strainLong : 0.0,
+                           static_cast<double>(x.breaks.size()),
+                           kineticEnergy(),
+                           static_cast<double>(system_.workspace.activeContacts + system_.workspace.activeBodyContacts),
+                           static_cast<double>(x.step),
+                           loadLower,
+                           -displacement / height_,
+                           loadUpper,
+                           gauge[0],
+                           gauge[2]};
+  std::copy(std::begin(values), std::end(values), row_.begin());
+  series_.append(row_);
+  watch_.notePeak(series_);
+  RowFacts facts;
+  facts.damaged = system_.constants.bondRest.empty() || !x.breaks.empty();
+  facts.steps = x.step;
+  endReason_ = watch_.judgeRow(series_, facts, endLimits(), [] { return false; }).end;
+  return endReason_ == EndReason::Running;
+}
+
+std::string Compression3DTest::saveState() const {
+  std::string bytes;
+  BinaryWriter out(&bytes);
+  out.string(saveSystem3DState(system_));
+  series_.save(out);
+  out.size(watch_.peakRow);
+  out.boolean(watch_.peaked);
+  out.u32(static_cast<std::uint32_t>(endReason_));
+  out.size(breaks_.size());
+  for (const Break3DRecord& b : breaks_) {
+    out.u32(b.bond);
+    out.i64(b.step);
+    out.f64(b.time);
+    out.f64(b.load);
+  }
+  out.f64(bodyWork_);
+  return bytes;
+}
+
+void Compression3DTest::loadState(const std::string& bytes) {
+  BinaryReader in(bytes, "3D compression test state");
+  loadSystem3DState(in.string(), &system_);
+  series_.load(in);
+  watch_.peakRow = static_cast<std::size_t>(in.u64());
+  watch_.peaked = in.boolean();
+  endReason_ = static_cast<EndReason>(in.u32());
+  breaks_.resize(static_cast<std::size_t>(in.u64()));
+  for (Break3DRecord& b : breaks_) {
+    b.bond = in.u32();
+    b.step = in.i64();
+    b.time = in.f64();
+    b.load = in.f64();
+  }
+  bodyWork_ = in.f64();
+  in.expectEnd();
+}
+
+}  // namespace polycrack

@@ -1,0 +1,116 @@
+#pragma once
+// The compression test of a 3D specimen (docs/tests.md, docs/model.md section 12, "The compression
+// test in 3D"): the polyhedral box or cylinder (specimen3d/) between two platens, boxes of
+// infinite mass three specimen widths wide and half a height thick (sim3d/ RigBody3DSpec), the
+// lower one fixed, the upper one moving down at loading.velocity; run in output intervals by the
+// run policy every test shares (experiments/test_run.hpp: the peak, the collapse, the strain
+// limit, max_displacement, max_steps), with the stability guards of the plane rig (non-finite
+// state, runaway kinetic energy). Its channels are the plane compression test's where they mean
+// the same (experiments/channels.hpp), the lateral gauges along x and z beside their mean. No I/O:
+// the run layer writes what this records.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "polycrack/experiments/test_run.hpp"
+#include "polycrack/model/parameters.hpp"
+#include "polycrack/model/series.hpp"
+#include "polycrack/sim3d/system3d.hpp"
+#include "polycrack/specimen3d/specimen.hpp"
+
+namespace polycrack {
+
+namespace channel {
+// The 3D compression test: the lateral band gauges along x and z (strain_lat is their mean).
+inline constexpr const char* kStrainLatX = "strain_lat_x";
+inline constexpr const char* kStrainLatZ = "strain_lat_z";
+}  // namespace channel
+
+// The 3D model's parameters of a config (SI units): material.* for the contact law between
+// particles and against the platens, bonds.model_3d with bonds.stiffness (E0), the break limits
+// (bonds.max_strain; bonds.max_rotation for bending and twist), bonds.damping, the Timoshenko
+// beam's bonds.poisson_ratio and bonds.shear_factor (0 for bonds.beam_theory =
+// "euler_bernoulli"), run.time_step_safety, run.threads.
+System3DParameters system3DParameters(const SimulationParameters& parameters);
+
+// The two platens on the specimen's faces y = lo.y and y = hi.y, named lower_platen and
+// upper_platen: the contact law of material.* with the tangential spring k_s = 
+// loading.platen_shear_stiffness times the particle size a [N/m] (the plane law's k_s d with the
+// contact's depth d taken as a), loading.platen_friction.
+std::vector<RigBody3DSpec> compressionPlatens3D(const SimulationParameters& parameters, const Specimen3D& specimen);
+
+// The channels of the 3D compression test, in column order.
+std::vector<Channel> compression3DChannels();
+
+// A bond broken in the run, with the test's load at its step.
+struct Break3DRecord {
+  std::uint32_t bond = 0;
+  std::int64_t step = 0;
+  double time = 0.0;  // [s]
+  double load = 0.0;  // [N], the mean of the platens' forces at the end of the step
+};
+
+class Compression3DTest final : public TestRun {
+ public:
+  static constexpr double kMaxKineticEnergyRatio = 10.0;  // as the plane rig's guard
+
+  // The System of the specimen with its platens, dt from timeStep3D, the forces of the start.
+  // `specimen` must outlive the test.
+  Compression3DTest(const SimulationParameters& parameters, const Specimen3D& specimen);
+
+  bool advance() override;
+  const SimulationParameters& parameters() const override { return parameters_; }
+  const char* kind() const override { return "compression"; }
+  int dimensions() const override { return 3; }
+  TestCounts counts() const override;
+  EndReason endReason() const override { return endReason_; }
+  const InstabilityReport& instability() const override { return instability_; }
+  const Series& series() const override { return series_; }
+  std::size_t peakRow() const override { return watch_.peakRow; }
+  bool peaked() const override { return watch_.peaked; }
+  double progress() const override;
+
+  const System3D& system() const { return system_; }
+  const Specimen3D& specimen() const { return specimen_; }
+  const std::vector<Break3DRecord>& breaks() const { return breaks_; }
+  // Each particle's orientation at the start (principal frame to world), for the frames' rigid
+  // placement of the specimen's cells.
+  const std::vector<Quaternion>& initialOrientation() const { return initialOrientation_; }
+  double specimenHeight() const { return height_; }
+  double loadedArea() const { return area_; }  // the cross-section, outline volume / height [m^2]
+  // The strain limit [-]: run.max_strain; 0 = none.
+  double maxStrain() const { return parameters_.run.maxStrain; }
+
+  // Every member that changes during a run, encoded (the run policy's last good state, in memory;
+  // the checkpoint file of 3D is not written yet). loadState expects a test of the same
+  // parameters and specimen.
+  std::string saveState() const;
+  void loadState(const std::string& bytes);
+
+ private:
+  bool checkStability();
+  EndLimits endLimits() const;
+  double kineticEnergy() const;
+
+  SimulationParameters parameters_;
+  const Specimen3D& specimen_;
+  System3D system_;
+  Series series_;
+  double height_ = 0.0, area_ = 0.0;  // [m], [m^2]
+  double upperStart_ = 0.0;           // the upper platen's initial y [m]
+  // Band gauges (analysis/gauges in 3D): the particles whose initial centroid lies within `band`
+  // of each face of the bounding box, and the initial distances between the opposite bands' means.
+  std::vector<std::uint32_t> bands_[6];  // -x, +x, -y, +y, -z, +z
+  Vec3 gaugeLength_;                      // [m]
+  std::vector<Quaternion> initialOrientation_;
+  // state
+  PeakWatch watch_;
+  EndReason endReason_ = EndReason::Running;
+  InstabilityReport instability_;
+  std::vector<Break3DRecord> breaks_;
+  double bodyWork_ = 0.0;  // [J]
+  // scratch of advance()
+  std::vector<double> row_;
+};
+
+}  // namespace polycrack

@@ -1,0 +1,41 @@
+#pragma once
+// What the run directory of the 3D compression test (experiments3d/compression3d) holds besides
+// the series every test writes (reports/run_directory writeSeries):
+//   breaks.csv    every broken bond: time_s, x_m, y_m, z_m (the shared face's centroid in the
+//                 specimen as generated), load_N (the platens' mean force at its step), step, bond
+//   summary.json  makeRunSummary's keys of every test, with the elastic fit of the plane
+//                 calibration (studies/calibration fitElastic over 10-40 % of the strength before
+//                 the first break): youngs_modulus_Pa, youngs_modulus_platen_Pa,
+//                 elastic_strain_ratio, elastic_fit_rows; the specimen's cross-section
+//   vtk/          particles_NNNNNN.vtu (the polyhedra as placed, with displacement, velocity,
+//                 rotation angle and damage) collected in vtk/run.pvd
+// Every file is written to a temporary name and renamed (formats/atomic_file).
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "polycrack/experiments3d/compression3d.hpp"
+#include "polycrack/formats/pvd_collection.hpp"
+#include "polycrack/reports/run_directory.hpp"
+
+namespace polycrack {
+
+void writeBreaks3D(const std::filesystem::path& file, const Compression3DTest& test);
+
+nlohmann::json makeSummary3D(const Compression3DTest& test, const RunFigures& figures, const nlohmann::json& config);
+
+// The VTK frames of a 3D run: DIR/vtk/particles_NNNNNN.vtu, one per call, collected in DIR/vtk/run.pvd.
+class Frames3D {
+ public:
+  explicit Frames3D(std::filesystem::path dir) : dir_(std::move(dir)), pvd_(dir_ / "vtk" / "run.pvd") {}
+  void write(const Compression3DTest& test);
+  int frames() const { return frames_; }
+
+ private:
+  std::filesystem::path dir_;
+  PvdCollection pvd_;
+  int frames_ = 0;
+};
+
+}  // namespace polycrack

@@ -1,0 +1,50 @@
+#pragma once
+// `polycrack run` and `polycrack check` of a 3D config (specimen.dimensions = 3): the compression
+// test of experiments3d/compression3d through the run policy every test shares (run/run_session:
+// RunSession over this test's RunArtifacts) and the writers of reports/run_directory and
+// reports/compression3d_report. Not yet: the checkpoint file and `resume`, the Python module,
+// ensembles (they refuse a 3D config, kNo3DFrontEndMessage).
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "polycrack/experiments3d/compression3d.hpp"
+#include "polycrack/reports/compression3d_report.hpp"
+#include "polycrack/run/run_request.hpp"
+
+namespace polycrack {
+
+// The 3D compression's artifacts for the run policy: its last good state in memory (no checkpoint
+// file), its VTK frames, breaks.csv and summary.json; the pictures of series.csv by
+// scripts/plot_run.py.
+class Compression3DArtifacts final : public RunArtifacts {
+ public:
+  Compression3DArtifacts(std::filesystem::path dir, const SimulationParameters& parameters, Compression3DTest& test);
+  TestRun& test() override { return test_; }
+  void keepState(double) override { lastGood_ = test_.saveState(); }
+  void restoreKeptState() override { test_.loadState(lastGood_); }
+  bool writesCheckpoints() const override { return false; }
+  void writeCheckpoint() override {}
+  void writeFrame() override { frames_.write(test_); }
+  void writeRunningTables() override;
+  void writeOutputs(const RunFigures& figures, bool plots) override;
+
+ private:
+  std::filesystem::path dir_;
+  const SimulationParameters& parameters_;
+  Compression3DTest& test_;
+  Frames3D frames_;
+  std::string lastGood_;
+};
+
+// Everything `run` does with a 3D request before it writes: the config's parameters (already read
+// and checked by the config reader), the specimen generated and the test built. False with
+// *error set ("SOURCE: ...") when the specimen cannot be generated.
+bool checkRunInput3D(const RunRequest& request, const SimulationParameters& parameters, Specimen3D* specimen,
+                     std::optional<Compression3DTest>* test, std::string* error);
+
+// runConfig for specimen.dimensions = 3 (run/run_request.cpp dispatches to it).
+RunReport runConfig3D(const RunRequest& request, SimulationParameters parameters, const RunHooks& hooks);
+
+}  // namespace polycrack
