@@ -81,7 +81,7 @@ std::vector<std::string> randomOverrides(TestKind kind, Rng& rng) {
   set.push_back("output.every=1");
   const SimulationParameters defaults;
   for (const ConfigKey& key : configKeys()) {
-    if (setByTheCase(key.name) || !key.appliesTo(kind) || !chance(rng, 0.06)) continue;
+    if (setByTheCase(key.name) || !key.appliesTo(kind) || !key.appliesToDimensions(2) || !chance(rng, 0.06)) continue;
     SimulationParameters p = defaults;
     const ConfigField field = key.field(p);
     std::string value;

@@ -758,10 +758,12 @@ TEST(ioConfig, ReadsEveryKey) {
   const SimulationParameters confined = parseConfig(kConfinedKeys, "confined.toml", {});
   EXPECT_EQ(confined.loading.lateralPressure, 2e6);
   const SimulationParameters box3d =
-      parseConfig("[specimen]\ndimensions = 3\nwidth = 0.04\nheight = 0.05\ndepth = 0.03\n", "box3d.toml", {});
+      parseConfig("[specimen]\ndimensions = 3\nwidth = 0.04\nheight = 0.05\ndepth = 0.03\n[bonds]\nmodel_3d = \"timoshenko\"\n",
+                  "box3d.toml", {});
   EXPECT_EQ(box3d.specimen.dimensions, 3);
   EXPECT_EQ(box3d.specimen.shape, SpecimenShape::Box);
   EXPECT_EQ(box3d.specimen.depth, 0.03);
+  EXPECT_EQ(box3d.bonds.model3d, BondModel3D::Timoshenko);
   const SimulationParameters cylinder3d = parseConfig(
       "[specimen]\ndimensions = 3\nshape = \"cylinder\"\ndiameter = 0.05\nheight = 0.1\n", "cylinder3d.toml", {});
   EXPECT_EQ(cylinder3d.specimen.shape, SpecimenShape::Cylinder);
