@@ -180,6 +180,7 @@ const BadInput kCases[] = {
     {"EmissionIn3D", k3DBox + "[emission]\nb_window = 20\n", Args{"check", "bad.toml"}, "emission.b_window has no meaning for specimen.dimensions = 3"},
     {"BarsIn3D", k3DBox + "[bonds]\nmodel = \"bar\"\n", {}, "bonds.model has no meaning for specimen.dimensions = 3"},
     {"Bond3DIn2D", "[bonds]\nmodel_3d = \"timoshenko\"\n", {}, "bonds.model_3d has no meaning for specimen.dimensions = 2"},
+    {"Ensemble3D", k3DBox, Args{"ensemble", "bad.toml", "--seeds", "1-2", "--out", "out"}, "polycrack.Test and ensembles do not run a 3D config yet"},
 };
 
 class BadInputTest : public ::testing::TestWithParam<BadInput> {};

@@ -14,7 +14,10 @@ namespace fs = std::filesystem;
 
 bool prepareEnsemble(const EnsembleRequest& request, std::string* error) {
   try {
-    loadConfig(request.config, request.overrides);
+    if (loadConfig(request.config, request.overrides).specimen.dimensions == 3) {
+      *error = request.config.string() + ": " + std::string(kNo3DFrontEndMessage);
+      return false;
+    }
   } catch (const ConfigError& e) {
     *error = e.what();
     return false;

@@ -2,7 +2,7 @@
 // `polycrack run` and `polycrack check` of a 3D config (specimen.dimensions = 3): the compression
 // test of experiments3d/compression3d through the run policy every test shares (run/run_session:
 // RunSession over this test's RunArtifacts) and the writers of reports/run_directory and
-// reports/compression3d_report. Not yet: the checkpoint file and `resume`, the Python module,
+// reports/compression3d_report. Not yet: the checkpoint file and `resume`, Python's polycrack.Test,
 // ensembles (they refuse a 3D config, kNo3DFrontEndMessage).
 #include <filesystem>
 #include <memory>

@@ -50,11 +50,11 @@ RunReport runConfig(const RunRequest& request, const RunHooks& hooks);
 RunReport resumeRun(const std::filesystem::path& dir, int threads, const RunHooks& hooks);
 
 // What the front ends that need a plane specimen answer for a valid config of specimen.dimensions
-// = 3 (status 2): `polycrack run` and `check` run the 3D compression (run/run3d); the Python
-// module and ensembles do not yet.
+// = 3 (status 2): runConfig (`polycrack run`, Python's polycrack.run) and `polycrack check` run the
+// 3D compression (run/run3d); Python's polycrack.Test and ensembles do not yet.
 inline constexpr std::string_view kNo3DFrontEndMessage =
-    "specimen.dimensions = 3: only `polycrack run` and `polycrack check` run a 3D config yet (not the Python module, "
-    "nor ensembles)";
+    "specimen.dimensions = 3: polycrack.Test and ensembles do not run a 3D config yet (`polycrack run`, "
+    "`polycrack check` and polycrack.run do)";
 
 // The parameters of a config (a file, or request.configText) with overrides, of either dimension.
 // Returns false with *error set (the config's own message).
