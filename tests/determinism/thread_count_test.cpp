@@ -49,8 +49,28 @@ SimulationParameters fastParameters() {
 #define POLYCRACK_SKIP_WITHOUT_THREADS()                                                         \
   if (!parallelThreadsAvailable()) GTEST_SKIP() << "built without OpenMP (POLYCRACK_OPENMP=OFF): one thread only"
 
-std::uint64_t runWithThreads(int threads) {
+// The beams with the failure surface (force/surface_bond.hpp), weak enough that 200 steps soften
+// and break bonds: f_t 0.1 MPa at E_b 17.5 GPa is a peak strain of 5.7e-6, and G_F 0.01 N/m gives
+// l_ch = 2 E_b G_F / f_t^2 = 35 mm, bonds of m about 5-10 that soften over tens of peak strains.
+SimulationParameters surfaceParameters() {
   SimulationParameters p = fastParameters();
+  p.bonds.model = BondModel::Beam;
+  p.bonds.failure = BondFailure::Surface;
+  p.bonds.surface.tensileStrength = 0.1e6;
+  p.bonds.surface.shearStrength = 0.27e6;
+  p.bonds.surface.compressiveStrength = 5.0e6;
+  p.bonds.surface.fractureEnergy = 0.01;
+  return p;
+}
+
+std::uint64_t lawStateHash(const System& s) {
+  std::uint64_t h = 1469598103934665603ull;
+  const auto* p = reinterpret_cast<const unsigned char*>(s.bonds.lawState.data());
+  for (std::size_t i = 0; i < s.bonds.lawState.size() * sizeof(double); ++i) h = (h ^ p[i]) * 1099511628211ull;
+  return h;
+}
+
+std::uint64_t runWithThreads(int threads, SimulationParameters p = fastParameters()) {
   p.run.threads = threads;
   LabTest test(p, generateSpecimen(p.specimen));
   EXPECT_EQ(test.system().threadCount, threads);
@@ -65,6 +85,31 @@ TEST(Determinism, BitIdenticalForOneAndTwoThreads) {
   const std::uint64_t one = runWithThreads(1);
   const std::uint64_t two = runWithThreads(2);
   EXPECT_EQ(one, two);
+}
+
+// The surface kind's state (d, lambda_max per bond) and the breaks it decides: 1 and 2 threads
+// bit for bit, with bonds softened (0 < d) and broken.
+TEST(Determinism, SurfaceBondsBitIdenticalForOneAndTwoThreads) {
+  POLYCRACK_SKIP_WITHOUT_THREADS();
+  SimulationParameters p = surfaceParameters();
+  const Specimen specimen = generateSpecimen(p.specimen);
+  std::uint64_t hashes[2] = {}, stateHashes[2] = {};
+  std::size_t softened = 0;
+  for (int threads : {1, 2}) {
+    p.run.threads = threads;
+    LabTest test(p, specimen);
+    while (test.advance()) {
+    }
+    const System& s = test.system();
+    EXPECT_GT(s.breaks.size(), 0u) << "the test must exercise breaking";
+    softened = 0;
+    for (std::size_t k = 0; k < s.bonds.size(); ++k) softened += !s.bonds.broken[k] && s.bonds.lawState[2 * k] > 0.0;
+    hashes[threads - 1] = stateHash(s);
+    stateHashes[threads - 1] = lawStateHash(s);
+  }
+  EXPECT_GT(softened, 0u) << "the test must exercise softening";
+  EXPECT_EQ(hashes[0], hashes[1]);
+  EXPECT_EQ(stateHashes[0], stateHashes[1]);
 }
 
 constexpr int kSteps = 200;

@@ -186,6 +186,21 @@ TEST(CheckpointsOfTheRig, RestoredProportionalBiaxialTestContinuesBitForBit) {
   expectRestoredTestsContinueBitForBit(p, generateSpecimen(p.specimen));
 }
 
+// The beams with the failure surface: their state (d, lambda_max per bond, "bond law state") is
+// in the checkpoint, and a run resumed before, while and after its bonds soften and break
+// continues bit for bit. Strengths that soften bonds before the peak and break them after it:
+// f_t 5 MPa (2.9e-4 at E_b 17.5 GPa), G_F 5 N/m (l_ch 7 mm, m about 0.2 for the 5 mm bonds).
+TEST_F(Checkpoints, RestoredSurfaceTestContinuesBitForBit) {
+  SimulationParameters p = parameters();
+  p.bonds.model = BondModel::Beam;
+  p.bonds.failure = BondFailure::Surface;
+  p.bonds.surface.tensileStrength = 5.0e6;
+  p.bonds.surface.shearStrength = 13.5e6;
+  p.bonds.surface.compressiveStrength = 50.0e6;
+  p.bonds.surface.fractureEnergy = 5.0;
+  expectRestoredTestsContinueBitForBit(p, specimen());
+}
+
 TEST_F(Checkpoints, RestoredTestWithPlatenSpringsContinuesBitForBit) {
   // The platens' tangential springs are history: xi of every platen contact is in the checkpoint.
   SimulationParameters p = parameters();

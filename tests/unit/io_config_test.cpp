@@ -666,6 +666,15 @@ kind = "tension"
 width = 0.04
 height = 0.08
 particle_size = 0.004
+[bonds]
+failure = "surface"
+tensile_strength = 4e6
+shear_strength = 1.1e7
+friction_slope = 0.3
+compressive_strength = 2e8
+fracture_energy = 120.0
+stiffness_ratio = 0.3
+broken_residual = 0.02
 [loading]
 grip_length = 0.01
 )";
@@ -745,6 +754,15 @@ TEST(ioConfig, ReadsEveryKey) {
   const SimulationParameters tension = parseConfig(kTensionKeys, "tension.toml", {});
   EXPECT_EQ(tension.test.kind, TestKind::Tension);
   EXPECT_EQ(tension.loading.gripLength, 0.01);
+  EXPECT_EQ(tension.bonds.failure, BondFailure::Surface);
+  const BondFailureParameters& surface = tension.bonds.surface;
+  EXPECT_EQ(surface.tensileStrength, 4e6);
+  EXPECT_EQ(surface.shearStrength, 1.1e7);
+  EXPECT_EQ(surface.frictionSlope, 0.3);
+  EXPECT_EQ(surface.compressiveStrength, 2e8);
+  EXPECT_EQ(surface.fractureEnergy, 120.0);
+  EXPECT_EQ(surface.stiffnessRatio, 0.3);
+  EXPECT_EQ(surface.brokenResidual, 0.02);
   EXPECT_FALSE(tension.specimen.disc);
   const SimulationParameters biaxial = parseConfig(kBiaxialKeys, "biaxial.toml", {});
   EXPECT_EQ(biaxial.test.kind, TestKind::Biaxial);

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "polycrack/experiments/lab_test.hpp"
+#include "polycrack/force/bond_failure_surface.hpp"
 #include "polycrack/config/config.hpp"
 #include "polycrack/sim/system_state.hpp"
 #include "polycrack/specimen/generator.hpp"
@@ -23,11 +24,11 @@ namespace {
 
 // A field added to one of these structs must be added to its visit (sim/system_state.cpp) and
 // to the perturbations below; these sizes say that one was (g++ 12, x86-64).
-static_assert(sizeof(SystemState) == 792, "SystemState changed: visit the new field and perturb it below");
-static_assert(sizeof(SystemConstants) == 368, "SystemConstants changed: visit the new field and perturb it below");
+static_assert(sizeof(SystemState) == 816, "SystemState changed: visit the new field and perturb it below");
+static_assert(sizeof(SystemConstants) == 432, "SystemConstants changed: visit the new field and perturb it below");
 static_assert(sizeof(StepWorkspace) == 1040, "StepWorkspace changed: visit the new field and perturb it below");
 static_assert(sizeof(Body) == 512, "Body changed: visit the new field and perturb it below");
-static_assert(sizeof(BondArrays) == 480, "BondArrays changed: visit the new field and perturb it below");
+static_assert(sizeof(BondArrays) == 504, "BondArrays changed: visit the new field and perturb it below");
 static_assert(sizeof(BondBreak) == 104, "BondBreak changed: visit the new field and perturb it below");
 static_assert(sizeof(ContactList) == 128, "ContactList changed: visit the new field and perturb it below");
 static_assert(sizeof(ContactSlot) == 80, "ContactSlot changed: visit the new field and perturb it below");
@@ -250,6 +251,7 @@ TEST_F(SystemVisit, FingerprintCoversEachConstantThatDeterminesTheSpecimen) {
       {"bond max strain", -1, [](System& s) { nudge(s.bondLaw.maxStrain); }},
       {"bond max rotation", -1, [](System& s) { nudge(s.bondLaw.maxRotation); }},
       {"bond damping", -1, [](System& s) { nudge(s.bondLaw.damping); }},
+      {"bond failure", -1, [](System& s) { s.bondLaw.failure = BondFailure::Surface; }},
       {"bond strength factor", b, [](System& s) { nudgeMiddle(s.bonds.strengthFactor); }},
       {"phase", -1, [](System& s) { s.phase.assign(s.position.size(), 0); }},
   };
@@ -263,6 +265,7 @@ TEST_F(SystemVisit, FingerprintCoversEachConstantThatDeterminesTheSpecimen) {
       {"bond shared edge length", b, [](System& s) { nudgeMiddle(s.bonds.sharedEdgeLength); }},
       {"bond rest chord direction", b, [](System& s) { nudgeMiddle(s.bonds.restChordDirection); }},
       {"bond reduced mass", b, [](System& s) { nudgeMiddle(s.bonds.reducedMass); }},
+      {"bond law constants", -1, [](System& s) { s.bonds.lawConstants.push_back(1.0); }},
       {"bond phase pair", -1, [](System& s) { s.bonds.phasePair.assign(s.bonds.size(), 0); }},
       {"contact thickness", -1, [](System& s) { nudge(s.contactLaw.thickness); }},
       {"bond beam theory", -1, [](System& s) { s.bondLaw.beamTheory = BeamTheory::EulerBernoulli; }},
@@ -290,6 +293,38 @@ TEST_F(SystemVisit, FingerprintCoversEachConstantThatDeterminesTheSpecimen) {
     p.change(changed);
     EXPECT_EQ(systemFingerprint(changed), fingerprint) << p.field;
   }
+}
+
+// The failure surface's constants (BondLaw::surface) are fingerprinted where the surface is
+// selected and named by the compare mode; with the paper's rule they leave the fingerprint as it
+// was (the paper's rule has the fingerprint of a law without them).
+TEST_F(SystemVisit, FingerprintCoversTheFailureSurfacesConstantsWhereSelected) {
+  System paper = base();
+  paper.bondLaw.surface = bondFailureConstants(BondFailureParameters{});
+  System surface = paper;
+  surface.bondLaw.failure = BondFailure::Surface;
+  const std::vector<Perturbation> constants = {
+      {"bond surface tensile strength", -1, [](System& s) { nudge(s.bondLaw.surface.tensileStrength); }},
+      {"bond surface fracture energy", -1, [](System& s) { nudge(s.bondLaw.surface.fractureEnergy); }},
+      {"bond surface friction slope", -1, [](System& s) { nudge(s.bondLaw.surface.frictionSlope); }},
+      {"bond surface stiffness ratio", -1, [](System& s) { nudge(s.bondLaw.surface.stiffnessRatio); }},
+      {"bond surface broken residual", -1, [](System& s) { nudge(s.bondLaw.surface.brokenResidual); }},
+      {"bond surface inverse tensile strength", -1, [](System& s) { nudge(s.bondLaw.surface.inverseTensileStrength); }},
+      {"bond surface inverse shear strength", -1, [](System& s) { nudge(s.bondLaw.surface.inverseShearStrength); }},
+      {"bond surface inverse compressive strength", -1,
+       [](System& s) { nudge(s.bondLaw.surface.inverseCompressiveStrength); }},
+  };
+  expectEachNamed(surface, constants, firstConstantDifference);
+  expectEachNamed(paper, constants, firstConstantDifference);
+  for (const Perturbation& p : constants) {
+    System changed = surface;
+    p.change(changed);
+    EXPECT_NE(systemFingerprint(changed), systemFingerprint(surface)) << p.field;
+    changed = paper;
+    p.change(changed);
+    EXPECT_EQ(systemFingerprint(changed), systemFingerprint(paper)) << p.field;
+  }
+  EXPECT_EQ(systemFingerprint(paper), systemFingerprint(base())) << "the paper's rule ignores the surface's constants";
 }
 
 // The data() of every array a load writes.

@@ -121,6 +121,33 @@ const ConfigKey kKeys[] = {
      "shear correction kappa of Timoshenko beams, shear area kappa A_b (5/6: rectangular section); "
      "Phi = 12 E_b I_b / (kappa G_b A_b L0^2)",
      [](P& p) -> ConfigField { return &p.bonds.shearFactor; }},
+    {"bonds.failure", "-", {}, "\"surface\": bonds.model = \"beam\"",
+     "how a beam fails: the paper's rule (breaks at once at max_strain, max_rotation), or the failure surface "
+     "(the keys below; softens with its fracture energy, docs/model.md section 3)",
+     [](P& p) -> ConfigField { return &p.bonds.failure; }, kEveryKind, kPlane},
+    {"bonds.tensile_strength", "Pa", positive(kMaxModulus), "",
+     "surface: the bonds' tensile strength f_t, normal traction at failure in pure tension",
+     [](P& p) -> ConfigField { return &p.bonds.surface.tensileStrength; }, kEveryKind, kPlane},
+    {"bonds.shear_strength", "Pa", positive(kMaxModulus), "",
+     "surface: cohesion s, the shear traction at failure without normal traction",
+     [](P& p) -> ConfigField { return &p.bonds.surface.shearStrength; }, kEveryKind, kPlane},
+    {"bonds.friction_slope", "-", nonNegative(kMaxFriction), "",
+     "surface: Mohr-Coulomb slope mu, the rise of the shear strength per unit compression (tan of the friction "
+     "angle)",
+     [](P& p) -> ConfigField { return &p.bonds.surface.frictionSlope; }, kEveryKind, kPlane},
+    {"bonds.compressive_strength", "Pa", positive(kMaxModulus), "",
+     "surface: the cap sigma_c on the normal compression across a bond",
+     [](P& p) -> ConfigField { return &p.bonds.surface.compressiveStrength; }, kEveryKind, kPlane},
+    {"bonds.fracture_energy", "N/m", positive(kMaxModulus), "",
+     "surface: fracture energy G_F, energy per face area of full separation in pure tension (crack band by L0)",
+     [](P& p) -> ConfigField { return &p.bonds.surface.fractureEnergy; }, kEveryKind, kPlane},
+    {"bonds.stiffness_ratio", "-", positive(kMaxScale), "",
+     "surface: shear-to-normal stiffness ratio alpha of the tractions, t_T = alpha E_b eps_T",
+     [](P& p) -> ConfigField { return &p.bonds.surface.stiffnessRatio; }, kEveryKind, kPlane},
+    {"bonds.broken_residual", "-", {0.0, false, 1.0, false}, "",
+     "surface: a softening bond breaks (and counts as broken) once it carries at most this fraction of its "
+     "peak, (1 - d) lambda_max",
+     [](P& p) -> ConfigField { return &p.bonds.surface.brokenResidual; }, kEveryKind, kPlane},
     // [mesostructure] (docs/model.md, "Mesostructure"); area_fraction = 0 is the homogeneous lattice
     {"mesostructure.area_fraction", "-", between(0.0, kMaxAggregateFraction),
      "the take-and-place must place it (about 0.6 at min_gap = 0.1 min_size, 0.35 at 0.5; docs/model.md)",

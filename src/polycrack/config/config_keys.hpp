@@ -17,9 +17,9 @@ namespace polycrack {
 
 // The field of SimulationParameters a key reads and writes; its type fixes the TOML type:
 // double* a number (integer or float), the integer types an integer, an enum (BondModel*,
-// BeamTheory*, TestKind*, StrengthDistribution*, SpecimenShape*) one of its names (kBondModelNames, ...), Vec2* an
+// BeamTheory*, BondFailure*, TestKind*, StrengthDistribution*, SpecimenShape*) one of its names (kBondModelNames, ...), Vec2* an
 // array [x, y], std::vector<Vec2>* an array of [x, y] arrays, std::vector<double>* an array of numbers.
-using ConfigField = std::variant<double*, std::int64_t*, std::uint64_t*, int*, BondModel*, BeamTheory*, TestKind*,
+using ConfigField = std::variant<double*, std::int64_t*, std::uint64_t*, int*, BondModel*, BeamTheory*, BondFailure*, TestKind*,
                                  StrengthDistribution*, SpecimenShape*, Vec2*, std::vector<Vec2>*,
                                  std::vector<double>*>;
 
@@ -106,6 +106,9 @@ inline constexpr NamedValue<TestKind> kTestKindNames[] = {
 inline std::span<const NamedValue<BondModel>> namedValues(const BondModel*) { return kBondModelNames; }
 inline std::span<const NamedValue<TestKind>> namedValues(const TestKind*) { return kTestKindNames; }
 inline std::span<const NamedValue<BeamTheory>> namedValues(const BeamTheory*) { return kBeamTheoryNames; }
+inline constexpr NamedValue<BondFailure> kBondFailureNames[] = {
+    {BondFailure::Paper, "paper"}, {BondFailure::Surface, "surface"}};
+inline std::span<const NamedValue<BondFailure>> namedValues(const BondFailure*) { return kBondFailureNames; }
 inline constexpr NamedValue<StrengthDistribution> kStrengthDistributionNames[] = {
     {StrengthDistribution::Weibull, "weibull"}, {StrengthDistribution::Gaussian, "gaussian"}};
 inline std::span<const NamedValue<StrengthDistribution>> namedValues(const StrengthDistribution*) {

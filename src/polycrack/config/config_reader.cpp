@@ -608,6 +608,16 @@ void checkRules(SimulationParameters& p, const Provenance& from) {
     }
   }
 
+  // The failure surface: a law of the beams' end rotations, on parameters its law accepts.
+  if (p.bonds.failure == BondFailure::Surface) {
+    if (p.bonds.model != BondModel::Beam) {
+      failKey(keyNamed("bonds.failure"), "needs bonds.model = \"beam\" (the surface reads a beam's end rotations)");
+    }
+    if (const std::optional<BondFailureParameterError> error = checkBondFailureParameters(p.bonds.surface)) {
+      failKey(keyNamed("bonds." + error->name), error->allowed);
+    }
+  }
+
   // A representative volume element must fit inside the specimen.
   if (p.analysis.rveRadius > 0.0 && !(p.analysis.rveRadius < 0.5 * smallerSide)) {
     failKey(rveKey,

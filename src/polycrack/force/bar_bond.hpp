@@ -11,6 +11,7 @@ namespace polycrack {
 struct BarBond {
   static constexpr bool kEndRotations = false;
   static constexpr std::size_t kStateColumns = 0;
+  static constexpr std::size_t kConstantColumns = 0;
 
   static bool evaluate(const BondLaw& law, const BondArrays& b, std::size_t k, const BondDeformation& d,
                        double* /*state*/, BondLoads* loads) {

@@ -1,6 +1,7 @@
 #include "polycrack/force/bond_forces.hpp"
 
 #include <cmath>
+#include <iterator>
 
 #include "polycrack/core/assert.hpp"
 
@@ -11,7 +12,7 @@ double beamShearFlexibility(const BondParameters& p) {
 }
 
 std::uint32_t addBond(System& s, std::uint32_t i, std::uint32_t j, double h, double bondModulus,
-                      double shearFlexibility) {
+                      double shearFlexibility, double strengthFactor) {
   POLYCRACK_ASSERT(i != j && i < s.particleCount() && j < s.particleCount(), "bond ends must be two particles");
   if (i > j) std::swap(i, j);
   BondArrays& b = s.bonds;
@@ -31,18 +32,27 @@ std::uint32_t addBond(System& s, std::uint32_t i, std::uint32_t j, double h, dou
   b.shearParameter.push_back(phi);
   b.restChordDirection.push_back((1.0 / restLength) * d);
   b.reducedMass.push_back(s.mass[i] * s.mass[j] / (s.mass[i] + s.mass[j]));
-  b.strengthFactor.push_back(1.0);
+  b.strengthFactor.push_back(strengthFactor);
   b.broken.push_back(0);
   b.justBroken.push_back(0);
   b.breakEnergy.push_back(0.0);
   b.breakForce.push_back({});
   b.strain.push_back(0.0);
-  const std::size_t stateColumns = withBondKind(bondKindOf(s.bondLaw), [](auto kind) { return decltype(kind)::kStateColumns; });
-  b.lawState.resize(b.lawState.size() + stateColumns, 0.0);
   b.forceOnFirst.push_back({});
   b.torqueFirst.push_back(0.0);
   b.torqueSecond.push_back(0.0);
-  return static_cast<std::uint32_t>(b.size() - 1);
+  const std::size_t k = b.size() - 1;
+  withBondKind(bondKindOf(s.bondLaw), [&](auto kind) {
+    using K = decltype(kind);
+    if constexpr (K::kStateColumns > 0) {
+      b.lawState.insert(b.lawState.end(), std::begin(K::kInitialState), std::end(K::kInitialState));
+    }
+    if constexpr (K::kConstantColumns > 0) {
+      b.lawConstants.resize(b.lawConstants.size() + K::kConstantColumns);
+      K::setConstants(s.bondLaw, b, k, bondModulus, &b.lawConstants[k * K::kConstantColumns]);
+    }
+  });
+  return static_cast<std::uint32_t>(k);
 }
 
 BondBreak breakRecord(const System& s, std::size_t k) {

@@ -20,10 +20,12 @@ double beamShearFlexibility(const BondParameters& parameters);
 // Adds a bond between particles i and j that share an edge of length h [m]; E_b [Pa] the bond
 // modulus, shearFlexibility E_b / (kappa G_b) [-] (beamShearFlexibility; 0: Euler-Bernoulli).
 // Rest length = current centroid distance, A_b = h d, I_b = d h^3 / 12,
-// Phi = shearFlexibility (h / L0)^2; the kind's state (kStateColumns of the System's bond law,
-// which must be set before) starts at 0. Returns its index.
+// Phi = shearFlexibility (h / L0)^2, strength factor s_k [-] > 0 (BondArrays::strengthFactor);
+// the kind's state (kStateColumns of the System's bond law, which must be set before) starts at
+// its kInitialState (0 for kinds without one), its per-bond constants (kConstantColumns) are
+// its setConstants of these. Returns its index.
 std::uint32_t addBond(System& system, std::uint32_t i, std::uint32_t j, double sharedEdgeLength,
-                      double bondModulus, double shearFlexibility = 0.0);
+                      double bondModulus, double shearFlexibility = 0.0, double strengthFactor = 1.0);
 
 // The break branch of every kind, the one place where a bond breaks: bond k is flagged broken
 // (for the rest of the run) and justBroken (recordBreaks makes its record after the sweep), what

@@ -11,6 +11,12 @@
 //   K::kStateColumns     doubles of per-bond state in BondArrays::lawState (k-th bond at
 //                        [k kStateColumns, (k + 1) kStateColumns)); saved, loaded and compared
 //                        with the state (sim/system_state "bond law state")
+//   K::kInitialState     (kinds with kStateColumns > 0) a new bond's state columns
+//   K::kConstantColumns  doubles of per-bond constants in BondArrays::lawConstants (k-th bond at
+//                        [k kConstantColumns, (k + 1) kConstantColumns)), built once by addBond
+//   K::setConstants(law, bonds, k, modulus, constants)
+//                        (kinds with kConstantColumns > 0) bond k's constants from its columns
+//                        (set before) and its modulus E_b [Pa]
 //   K::evaluate(law, bonds, k, deformation, state, &loads) -> bool
 //                        its break decision (true: the bond breaks now and carries no load from
 //                        now on; loads are not read) and otherwise its loads; may update its state

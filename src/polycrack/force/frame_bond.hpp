@@ -56,6 +56,7 @@ template <BeamTheory theory>
 struct FrameBond {
   static constexpr bool kEndRotations = true;
   static constexpr std::size_t kStateColumns = 0;
+  static constexpr std::size_t kConstantColumns = 0;
 
   // Phi of bond k: its column for Timoshenko, 0 for Euler-Bernoulli.
   static double shearParameter(const BondArrays& b, std::size_t k) {
@@ -75,6 +76,14 @@ struct FrameBond {
                              strength * law.maxRotation)) {
       return true;
     }
+    elasticLoads(law, b, k, d, loads);
+    return false;
+  }
+
+  // The intact element's loads in deformation d: the axial spring and damper, the end moments
+  // and their shear pair.
+  static void elasticLoads(const BondLaw& law, const BondArrays& b, std::size_t k, const BondDeformation& d,
+                           BondLoads* loads) {
     // the end moments (FrameEndStiffness) and the shear pair -f y on i, +f y on j, y = perp(e),
     // f = -(tau_i + tau_j) / L = 6 b (th_i + th_j) / L. The shear pair's lever arm is the current
     // length L, so f L cancels the two end moments and the element exerts no net torque (angular
@@ -89,7 +98,6 @@ struct FrameBond {
     loads->forceOnFirst = onFirst;
     loads->torqueFirst = torqueI;
     loads->torqueSecond = torqueJ;
-    return false;
   }
 
   // The axial spring's energy plus the frame element's bending energy of the end rotations,

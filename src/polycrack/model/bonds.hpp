@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "polycrack/core/vec2.hpp"
+#include "polycrack/model/bond_failure_parameters.hpp"
 #include "polycrack/model/parameters.hpp"
 
 namespace polycrack {
@@ -19,6 +20,9 @@ struct BondLaw {
   double maxRotation = BondParameters{}.maxRotation;  // th_max [rad] (beams)
   double damping = BondParameters{}.damping;          // axial damping rate c [1/s]: F_d = m_red c dL/dt
   BeamTheory beamTheory = BondParameters{}.beamTheory;  // beams: Timoshenko or Euler-Bernoulli
+  BondFailure failure = BondParameters{}.failure;  // beams: the paper's rule or the failure surface
+  BondFailureConstants surface{};     // the surface's constants (force/bond_failure_surface
+                                      // bondFailureConstants), set where failure = Surface
 };
 
 // Flat arrays, one entry per bond (docs/style.md). Index k is stable for the whole run.
@@ -47,6 +51,9 @@ struct BondArrays {
   std::vector<double> strain;              // (L - L0) / L0 of the last evaluation [-]
   std::vector<double> lawState;            // the bond kind's own state, kStateColumns per bond
                                            // (force/bond_kind.hpp); empty for bars and beams
+  std::vector<double> lawConstants;        // the bond kind's own per-bond constants,
+                                           // kConstantColumns per bond, set by addBond and
+                                           // setBondStrengthFactor; empty for bars and beams
   // Force slots of the last evaluation (gathered in bond order).
   std::vector<Vec2> forceOnFirst;          // [N]; the second particle gets the opposite
   std::vector<double> torqueFirst;         // [N m] (beams)

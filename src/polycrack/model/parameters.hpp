@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "polycrack/core/vec2.hpp"
+#include "polycrack/model/bond_failure_parameters.hpp"
 
 namespace polycrack {
 
@@ -94,6 +95,11 @@ enum class BondModel { None, Bar, Beam };
 // (Euler-Bernoulli, which is the Timoshenko element with Phi = 0).
 enum class BeamTheory { Timoshenko, EulerBernoulli };
 
+// How a beam fails (docs/model.md section 3): the paper's rule, a critical strain or end rotation
+// (Herrmann, Hansen & Roux 1989, breaking at once), or the bond failure surface with its softening
+// (force/bond_failure_surface, the bond kind force/surface_bond.hpp).
+enum class BondFailure { Paper, Surface };
+
 // [bonds]: docs/model.md section 3.
 struct BondParameters {
   BondModel model = BondModel::Beam;  // calibrated default (docs/model.md: calibration)
@@ -106,6 +112,9 @@ struct BondParameters {
                                       // calibrated: G_b = 5 E_b (docs/model.md: calibration)
   double shearFactor = 5.0 / 6.0;     // kappa [-] (0, 1]: shear area kappa A_b, 5/6 for the
                                       // rectangular section h x d (Timoshenko)
+  BondFailure failure = BondFailure::Paper;  // beams: the paper's rule (max_strain, max_rotation) or
+                                             // the surface ([bonds.surface])
+  BondFailureParameters surface;      // [bonds.surface]: the surface's strengths and fracture energy
 };
 
 // [loading]

@@ -213,6 +213,9 @@ void sweepWith(System& s, std::optional<double> closingKick) {
   const std::size_t n = s.particleCount();
   POLYCRACK_ASSERT(s.pairMemory.size() == s.candidates.size(), "pair memory not aligned with the candidates");
   POLYCRACK_ASSERT(s.threadCount >= 1, "a System's thread count is at least 1");
+  POLYCRACK_ASSERT(s.bonds.lawState.size() == K::kStateColumns * s.bonds.size() &&
+                       s.bonds.lawConstants.size() == K::kConstantColumns * s.bonds.size(),
+                   "the bonds' state and constants are those of the bond law's kind (addBond)");
   s.contacts.particlePairs.resize(s.candidates.size());
   std::size_t byClearance = 0, byCircle = 0, byVector = 0, byAxis = 0, clipped = 0, remembered = 0, activePairs = 0;
   int newBreaks = 0;

@@ -1,6 +1,7 @@
 #include "polycrack/sim/system_builder.hpp"
 
 #include "polycrack/core/parallel.hpp"
+#include "polycrack/force/bond_failure_surface.hpp"
 #include "polycrack/force/bond_forces.hpp"
 #include "polycrack/force/strength_scatter.hpp"
 #include "polycrack/sim/time_step.hpp"
@@ -16,7 +17,8 @@ System buildSystem(const Specimen& specimen, const SimulationParameters& paramet
   s.contactLaw = {material.contactStiffness, s.thickness, material.normalDamping, material.tangentialDamping,
                   material.friction};
   s.bondLaw = {parameters.bonds.model, parameters.bonds.maxStrain, parameters.bonds.maxRotation,
-               parameters.bonds.damping, parameters.bonds.beamTheory};
+               parameters.bonds.damping, parameters.bonds.beamTheory, parameters.bonds.failure};
+  if (s.bondLaw.failure == BondFailure::Surface) s.bondLaw.surface = bondFailureConstants(parameters.bonds.surface);
   const std::size_t n = specimen.particles.size();
   for (const ConvexPolygon& polygon : specimen.particles) addParticle(s, polygon, material.density);
   const MesostructureParameters& meso = parameters.specimen.mesostructure;
@@ -36,9 +38,9 @@ System buildSystem(const Specimen& specimen, const SimulationParameters& paramet
     for (const BondSite& site : specimen.bonds) {
       const PhasePair pair = phased ? phasePairOf(specimen.phase[site.i], specimen.phase[site.j]) : PhasePair::MortarMortar;
       const PhaseBondScales& scale = *scales[static_cast<int>(pair)];
-      const std::uint32_t k = addBond(s, site.i, site.j, site.sharedEdgeLength, scale.stiffness * parameters.bonds.stiffness,
-                                      scale.shearFlexibility * shearFlexibility);
-      s.bonds.strengthFactor[k] = scale.strength * scatter.draw();
+      const double strengthFactor = scale.strength * scatter.draw();
+      addBond(s, site.i, site.j, site.sharedEdgeLength, scale.stiffness * parameters.bonds.stiffness,
+              scale.shearFlexibility * shearFlexibility, strengthFactor);
       if (phased) s.bonds.phasePair.push_back(static_cast<std::uint8_t>(pair));
     }
   }

@@ -270,6 +270,20 @@ void visitSystemConstants(Archive& a, const System& s) {
   a.value("bond max strain", s.bondLaw.maxStrain);
   a.value("bond max rotation", s.bondLaw.maxRotation);
   a.value("bond damping", s.bondLaw.damping);
+  // The failure surface's constants, only where it is selected, so that the paper's rule has the
+  // fingerprint of a law without them.
+  if (s.bondLaw.failure != BondFailure::Paper || !a.fingerprinting()) {
+    const BondFailureConstants& c = s.bondLaw.surface;
+    a.value("bond failure", static_cast<std::uint32_t>(s.bondLaw.failure));
+    a.value("bond surface tensile strength", c.tensileStrength);
+    a.value("bond surface fracture energy", c.fractureEnergy);
+    a.value("bond surface friction slope", c.frictionSlope);
+    a.value("bond surface stiffness ratio", c.stiffnessRatio);
+    a.value("bond surface broken residual", c.brokenResidual);
+    a.value("bond surface inverse tensile strength", c.inverseTensileStrength);
+    a.value("bond surface inverse shear strength", c.inverseShearStrength);
+    a.value("bond surface inverse compressive strength", c.inverseCompressiveStrength);
+  }
   // The mesostructure's per-bond strengths and phases, only where they are not the uniform
   // lattice's, so that a homogeneous specimen has the fingerprint of one without them.
   const bool uniformStrength = std::all_of(s.bonds.strengthFactor.begin(), s.bonds.strengthFactor.end(),
@@ -296,6 +310,7 @@ void visitSystemConstants(Archive& a, const System& s) {
   a.array("bond shared edge length", s.bonds.sharedEdgeLength);
   a.array("bond rest chord direction", s.bonds.restChordDirection);
   a.array("bond reduced mass", s.bonds.reducedMass);
+  a.array("bond law constants", s.bonds.lawConstants);  // the kind's own (empty for bars and beams)
   a.value("contact thickness", s.contactLaw.thickness);
   a.value("bond beam theory", static_cast<std::uint32_t>(s.bondLaw.beamTheory));  // in the shear parameters
   a.each("bodies", s.bodies, [](auto& a, const Body& w) {
