@@ -14,12 +14,22 @@ inline void preload(LabTest& test) {
   while (test.series().empty() || test.series().last(channel::kDisplacement) < target) test.advance();
 }
 
-inline LabTest preloadedCube(double particleSize, BondModel model = BondModel::Bar) {
+// The beams' failure: the paper's rule, or the failure surface with the strengths of
+// examples/surface.toml (f_t 20 MPa, s 54 MPa, mu 0.2, sigma_c 300 MPa, G_F 100 N/m).
+inline LabTest preloadedCube(double particleSize, BondModel model = BondModel::Bar,
+                             BondFailure failure = BondFailure::Paper) {
   SimulationParameters p;
   p.specimen.particleSize = particleSize;
   p.material.normalDamping = 1.0e5;
   p.material.tangentialDamping = 1.0e5;
   p.bonds.model = model;
+  p.bonds.failure = failure;
+  if (failure == BondFailure::Surface) {
+    p.bonds.surface.tensileStrength = 2.0e7;
+    p.bonds.surface.shearStrength = 5.4e7;
+    p.bonds.surface.compressiveStrength = 3.0e8;
+    p.bonds.surface.fractureEnergy = 100.0;
+  }
   p.bonds.damping = 1.0e5;
   p.output.every = 100;
   LabTest test(p, generateSpecimen(p.specimen));

@@ -103,6 +103,15 @@ const BadInput kCases[] = {
     {"ParticleLargerThanSpecimen", "[specimen]\nwidth = 0.05\nheight = 0.05\nparticle_size = 0.06\n", {}, "specimen.particle_size = 0.06 m: must be <= 0.05 m, the smaller side of the specimen"},
     {"NoParticleInsideSliver", "[specimen]\nparticle_size = 0.01\noutline = [[0,0],[0.1,0.1],[0.0999,0.1]]\n", {}, "leaves no lattice point inside the outline"},
     {"RveLargerThanSpecimen", "[analysis]\nrve_radius = 0.06\n", {}, "analysis.rve_radius = 0.06 m: must be < 0.05 m"},
+    // the bonds' failure surface (bonds.failure = "surface"): through run and check alike
+    {"UnknownBondFailure", "[bonds]\nfailure = \"ldpm\"\n", {}, "bonds.failure = \"ldpm\": must be one of \"paper\" | \"surface\""},
+    {"SurfaceOfBars", "[bonds]\nmodel = \"bar\"\nfailure = \"surface\"\n", {}, "bad.toml:3: bonds.failure = \"surface\": needs bonds.model = \"beam\""},
+    {"CheckSurfaceOfBars", "[bonds]\nmodel = \"bar\"\nfailure = \"surface\"\n", Args{"check", "bad.toml"}, "bonds.failure = \"surface\": needs bonds.model = \"beam\""},
+    {"NegativeTensileStrength", "[bonds]\nfailure = \"surface\"\ntensile_strength = -3e6\n", {}, "bonds.tensile_strength = -3e6 Pa: must be > 0"},
+    {"CheckZeroFractureEnergy", "[bonds]\nfailure = \"surface\"\nfracture_energy = 0\n", Args{"check", "bad.toml"}, "bonds.fracture_energy = 0 N/m: must be > 0"},
+    {"CheckNegativeFrictionSlope", "[bonds]\nfriction_slope = -0.1\n", Args{"check", "bad.toml"}, "bonds.friction_slope = -0.1: must be >= 0"},
+    {"BrokenResidualOne", "[bonds]\nfailure = \"surface\"\nbroken_residual = 1.0\n", {}, "bonds.broken_residual = 1.0: must be < 1"},
+    {"SurfaceIn3D", "[specimen]\ndimensions = 3\n[bonds]\nfailure = \"surface\"\n", {}, "bonds.failure has no meaning for specimen.dimensions = 3"},
     // the acoustic-emission clustering (docs/emission.md)
     {"ZeroClusterDistance", "[emission]\ncluster_distance = 0\n", {}, "emission.cluster_distance = 0 particle sizes: must be > 0"},
     {"CrackFasterThanShearWave", "[emission]\ncrack_speed_fraction = 1.5\n", {}, "emission.crack_speed_fraction = 1.5: must be <= 1"},
