@@ -107,7 +107,7 @@ const BadInput kCases[] = {
     {"UnknownBondFailure", "[bonds]\nfailure = \"ldpm\"\n", {}, "bonds.failure = \"ldpm\": must be one of \"paper\" | \"surface\""},
     {"SurfaceOfBars", "[bonds]\nmodel = \"bar\"\nfailure = \"surface\"\n", {}, "bad.toml:3: bonds.failure = \"surface\": needs bonds.model = \"beam\""},
     {"CheckSurfaceOfBars", "[bonds]\nmodel = \"bar\"\nfailure = \"surface\"\n", Args{"check", "bad.toml"}, "bonds.failure = \"surface\": needs bonds.model = \"beam\""},
-    {"NegativeTensileStrength", "[bonds]\nfailure = \"surface\"\ntensile_strength = -3e6\n", {}, "bonds.tensile_strength = -3e6 Pa: must be > 0"},
+    {"NegativeTensileStrength", "[bonds]\nfailure = \"surface\"\ntensile_strength = -3e6\n", {}, "bad.toml:3: bonds.tensile_strength = -3e+06 Pa: must be > 0"},
     {"CheckZeroFractureEnergy", "[bonds]\nfailure = \"surface\"\nfracture_energy = 0\n", Args{"check", "bad.toml"}, "bonds.fracture_energy = 0 N/m: must be > 0"},
     {"CheckNegativeFrictionSlope", "[bonds]\nfriction_slope = -0.1\n", Args{"check", "bad.toml"}, "bonds.friction_slope = -0.1: must be >= 0"},
     {"BrokenResidualOne", "[bonds]\nfailure = \"surface\"\nbroken_residual = 1.0\n", {}, "bonds.broken_residual = 1.0: must be < 1"},
