@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "polycrack/core/vec2.hpp"
+#include "polycrack/model/bond_failure_parameters.hpp"
 
 namespace polycrack {
 
@@ -97,6 +98,10 @@ enum class BeamTheory { Timoshenko, EulerBernoulli };
 // The bond on a shared face of the 3D specimen (docs/model.md section 12, force3d/bond_laws3d):
 // the rigid-body-spring facet or the 12-dof Timoshenko beam with the face as its section.
 enum class BondModel3D { RigidBodySpring, Timoshenko };
+// How a beam fails (docs/model.md section 3): the paper's rule, a critical strain or end rotation
+// (Herrmann, Hansen & Roux 1989, breaking at once), or the bond failure surface with its softening
+// (force/bond_failure_surface, the bond kind force/surface_bond.hpp).
+enum class BondFailure { Paper, Surface };
 
 // [bonds]: docs/model.md section 3.
 struct BondParameters {
@@ -111,6 +116,9 @@ struct BondParameters {
   double shearFactor = 5.0 / 6.0;     // kappa [-] (0, 1]: shear area kappa A_b, 5/6 for the
                                       // rectangular section h x d (Timoshenko)
   BondModel3D model3d = BondModel3D::RigidBodySpring;  // 3D: the bond on a shared face
+  BondFailure failure = BondFailure::Paper;  // beams: the paper's rule (max_strain, max_rotation) or
+                                             // the surface ([bonds.surface])
+  BondFailureParameters surface;      // [bonds.surface]: the surface's strengths and fracture energy
 };
 
 // [loading]
