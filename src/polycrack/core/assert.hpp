@@ -31,8 +31,9 @@ namespace polycrack {
 inline constexpr bool kDebugValidation = true;
 }
 #else
-// Unevaluated, so that variables used only in validations stay "used".
-#define POLYCRACK_VALIDATE(cond, msg) ((void)sizeof((cond) ? 1 : 0))
+// Unevaluated, so that variables used only in validations (the condition's and the message's)
+// stay "used".
+#define POLYCRACK_VALIDATE(cond, msg) ((void)sizeof((cond) ? 1 : 0), (void)sizeof(msg))
 namespace polycrack {
 inline constexpr bool kDebugValidation = false;
 }
