@@ -182,8 +182,6 @@ const BadInput kCases[] = {
     // what the 3D compression does not run yet, refused by run and check alike with the key named
     {"PathIn3D", k3DBox + "[loading]\ndisplacement_path = [0.0001]\n", {}, "bad.toml:8: loading.displacement_path has no meaning for specimen.dimensions = 3"},
     {"CheckPathIn3D", k3DCylinder + "[loading]\ndisplacement_path = [0.0001]\n", Args{"check", "bad.toml"}, "loading.displacement_path has no meaning for specimen.dimensions = 3"},
-    {"CheckpointIn3D", k3DBox + "[output]\ncheckpoint_every = 10\n", {}, "output.checkpoint_every is not supported for specimen.dimensions = 3 yet"},
-    {"CheckCheckpointIn3D", k3DBox, Args{"check", "bad.toml", "--set", "output.checkpoint_every=5"}, "--set output.checkpoint_every=5: output.checkpoint_every is not supported for specimen.dimensions = 3 yet"},
     {"MassScalingIn3D", k3DBox + "[run]\nmass_scaling = 0.5\n", {}, "run.mass_scaling is not supported for specimen.dimensions = 3 yet"},
     {"RveIn3D", k3DBox + "[analysis]\nrve_radius = 0.01\n", {}, "analysis.rve_radius has no meaning for specimen.dimensions = 3"},
     {"EmissionIn3D", k3DBox + "[emission]\nb_window = 20\n", Args{"check", "bad.toml"}, "emission.b_window has no meaning for specimen.dimensions = 3"},

@@ -11,19 +11,31 @@
 //    alpha E0 / E_n); and the elastic strain ratio of the lateral gauges is its Poisson ratio
 //    (1 - alpha') / (4 + alpha');
 //  - the same bits on 1 and 2 threads: series.csv and breaks.csv of a 1-thread run stopped at step
-//    800 (after the first breaks) are the first rows of the 2-thread run's.
+//    800 (after the first breaks) are the first rows of the 2-thread run's;
+//  - the crack sections (reports/crack_sections3d): the five pictures, and each broken face's trace
+//    on the central section an edge of both its cells' sections;
+//  - checkpoints: a run interrupted after its first breaks (the front end's stop flag, status 130)
+//    and resumed from DIR/checkpoint.bin on another thread count (run/run_request resumeRun, as
+//    `polycrack resume`) writes the uninterrupted run's series.csv, breaks.csv and vtk/run.pvd
+//    byte for byte; a resume of the completed run has nothing to do; the plane-only front ends
+//    (Python's polycrack.Test) refuse the 3D checkpoint with one line.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <fstream>
+#include <limits>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "polycrack/checkpoint/checkpoint.hpp"
+#include "polycrack/reports/crack_sections3d.hpp"
 #include "polycrack/run/run_request.hpp"
 #include "support/temp_dir.hpp"
 
@@ -96,22 +108,62 @@ Table readTable(const fs::path& file) {
   return t;
 }
 
-RunReport run(const fs::path& out, int threads, std::vector<std::string> overrides = {}) {
+RunReport run(const fs::path& out, int threads, std::vector<std::string> overrides = {}, RunHooks hooks = {}) {
   RunRequest request;
   request.config = "cube3d_test.toml";
   request.configText = kConfig;
   request.out = out;
   request.threads = threads;
   request.overrides = std::move(overrides);
-  RunHooks hooks;
   hooks.control.plots = false;
   return runConfig(request, hooks);
+}
+
+std::string text(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// The distance [m] from p to the boundary of the convex polygon.
+double distanceToBoundary(const ConvexPolygon& polygon, Vec2 p) {
+  double best = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < polygon.count; ++k) {
+    const Vec2 a = polygon[k], b = polygon[(k + 1) % polygon.count];
+    const double t = std::clamp(dot(p - a, b - a) / dot(b - a, b - a), 0.0, 1.0);
+    const Vec2 q = a + t * (b - a);
+    best = std::min(best, std::hypot(p.x - q.x, p.y - q.y));
+  }
+  return best;
 }
 
 TEST(Compression3DRun, ReachesItsPeakWithTheLatticeModulusOnAnyThreadCount) {
   testing::TempDir work("compression3d", "run");
   const fs::path two = work.path() / "two";
-  const RunReport report = run(two, 2);
+  // The crack section through the centre at the end (reports/crack_sections3d): each broken
+  // face's trace is an edge of its first cell's section (the face moves with that cell: to
+  // rounding) and lies within the crack's opening of its second cell's (5 % of a particle size; the
+  // largest measured 53 um, 1 %).
+  std::size_t traces = 0;
+  RunHooks sections;
+  sections.onEnd = [&](const TestRun& run, const RunOutcome&) {
+    const auto& test = dynamic_cast<const Compression3DTest&>(run);
+    const CrackSection section = crackSection(test, {2, 0.015});
+    traces = section.traceBond.size();
+    const FaceBonds& bonds = test.specimen().bonds;
+    for (std::size_t t = 0; t < traces; ++t) {
+      const std::uint32_t k = section.traceBond[t];
+      for (const Vec2 end : {section.traces[2 * t], section.traces[2 * t + 1]}) {
+        double first = std::numeric_limits<double>::infinity(), second = first;
+        for (std::size_t p = 0; p < section.cells.size(); ++p) {
+          if (section.cellOf[p] == bonds.cellA[k]) first = std::min(first, distanceToBoundary(section.cells[p], end));
+          if (section.cellOf[p] == bonds.cellB[k]) second = std::min(second, distanceToBoundary(section.cells[p], end));
+        }
+        EXPECT_LT(first, 1e-12) << "bond " << k;
+        EXPECT_LT(second, 2.5e-4) << "bond " << k;
+      }
+    }
+  };
+  const RunReport report = run(two, 2, {}, sections);
   ASSERT_EQ(report.status, kRunDone) << report.error;
   EXPECT_EQ(report.figures.endReason, "max_displacement");
 
@@ -126,6 +178,12 @@ TEST(Compression3DRun, ReachesItsPeakWithTheLatticeModulusOnAnyThreadCount) {
   EXPECT_LT(summary["strain_at_peak"].get<double>(), 0.0);
   EXPECT_GT(summary["broken_bars_at_peak"].get<int>(), 0);
   EXPECT_TRUE(summary.contains("elastic_strain_ratio"));
+
+  EXPECT_GT(traces, 0u) << "broken faces cross the central section";
+  for (const char* picture : {"crack_section_xy.png", "crack_section_zy.png", "crack_section_xz.png",
+                              "crack_face_xy.png", "crack_face_zy.png"}) {
+    EXPECT_EQ(text(two / "pictures" / picture).substr(1, 3), "PNG") << picture;
+  }
 
   const Table series = readTable(two / "series.csv");
   for (const char* name : {"time_s", "displacement_m", "load_N", "stress_Pa", "strain_long", "strain_lat",
@@ -166,6 +224,56 @@ TEST(Compression3DRun, ReachesItsPeakWithTheLatticeModulusOnAnyThreadCount) {
   EXPECT_GT(breaksOne.size(), 1u) << "bonds broke before step 800";
   ASSERT_LE(breaksOne.size(), breaksTwo.size());
   for (std::size_t r = 0; r < breaksOne.size(); ++r) ASSERT_EQ(breaksOne[r], breaksTwo[r]) << "break " << r;
+}
+
+TEST(Compression3DRun, ResumesFromItsCheckpointBitForBitOnAnotherThreadCount) {
+  testing::TempDir work("compression3d", "resume");
+  const std::vector<std::string> outputs{"output.checkpoint_every=3", "output.vtk_every=8"};
+  const fs::path whole = work.path() / "whole", cut = work.path() / "cut";
+  ASSERT_EQ(run(whole, 2, outputs).status, kRunDone);
+  const std::vector<std::string> wholeBreaks = lines(whole / "breaks.csv");
+  const std::size_t rows = lines(whole / "series.csv").size() - 1;
+  ASSERT_GT(rows, 32u);
+
+  // Stopped after row 32 (step 800; bonds have broken by then: checked below), as SIGINT stops
+  // the command line: the stop flag raised, the run ends after that row with a checkpoint.
+  static volatile std::sig_atomic_t stop = 0;
+  stop = 0;
+  RunHooks stopping;
+  stopping.control.stop = &stop;
+  stopping.control.onRow = [](const TestRun& test) {
+    if (test.series().rowCount() == 32) stop = 1;
+  };
+  const RunReport interrupted = run(cut, 2, outputs, stopping);
+  ASSERT_EQ(interrupted.status, kRunInterrupted) << interrupted.error;
+  ASSERT_TRUE(fs::exists(cut / kCheckpointFileName));
+  EXPECT_EQ(lines(cut / "series.csv").size(), 33u);
+  ASSERT_GT(lines(cut / "breaks.csv").size(), 1u) << "the cut falls after the first breaks";
+  ASSERT_LT(lines(cut / "breaks.csv").size(), wholeBreaks.size()) << "and before the last";
+
+  // A plane-only front end refuses the 3D checkpoint with one line.
+  Checkpoint checkpoint;
+  SimulationParameters parameters;
+  Specimen specimen;
+  std::string error;
+  EXPECT_FALSE(loadCheckpointInput(cut / kCheckpointFileName, &checkpoint, &parameters, &specimen, &error));
+  EXPECT_NE(error.find("polycrack.Test and ensembles do not run a 3D config yet"), std::string::npos) << error;
+
+  RunHooks quiet;
+  quiet.control.plots = false;
+  const RunReport resumed = resumeRun(cut, 1, quiet);
+  ASSERT_EQ(resumed.status, kRunDone) << resumed.error;
+  EXPECT_EQ(resumed.figures.endReason, "max_displacement");
+  EXPECT_EQ(text(cut / "series.csv"), text(whole / "series.csv"));
+  EXPECT_EQ(lines(cut / "breaks.csv"), wholeBreaks);
+  EXPECT_EQ(text(cut / "vtk" / "run.pvd"), text(whole / "vtk" / "run.pvd"));
+  EXPECT_EQ(text(cut / "vtk" / "particles_000002.vtu"), text(whole / "vtk" / "particles_000002.vtu"))
+      << "a frame written after the resume";
+
+  // The completed run's checkpoint holds its end: nothing to resume.
+  const RunReport again = resumeRun(whole, 2, quiet);
+  EXPECT_EQ(again.status, kRunDone);
+  EXPECT_NE(again.notice.find("the run has already ended (max_displacement"), std::string::npos) << again.notice;
 }
 
 }  // namespace

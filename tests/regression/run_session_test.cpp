@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "polycrack/checkpoint/checkpoint.hpp"
+#include "polycrack/experiments/lab_test.hpp"
 #include "polycrack/run/run_request.hpp"
 #include "polycrack/run/run_session.hpp"
 #include "polycrack/specimen/generator.hpp"

@@ -10,6 +10,7 @@
 #include <random>
 
 #include "polycrack/checkpoint/checkpoint.hpp"
+#include "polycrack/experiments/lab_test.hpp"
 #include "polycrack/config/config.hpp"
 #include "polycrack/sim/system_state.hpp"
 #include "polycrack/specimen/generator.hpp"

@@ -7,7 +7,6 @@
 #include "polycrack/core/binary_stream.hpp"
 #include "polycrack/formats/atomic_file.hpp"
 #include "polycrack/config/config.hpp"
-#include "polycrack/sim/system_state.hpp"
 
 namespace polycrack {
 namespace {
@@ -31,20 +30,21 @@ std::uint64_t little(std::string_view data, std::size_t at, std::size_t bytes) {
 
 }  // namespace
 
-void encodeCheckpointPayload(const LabTest& test, const SimulationParameters& parameters,
+void encodeCheckpointPayload(const TestRun& test, const SimulationParameters& parameters,
                              const CheckpointRunInfo& info, std::string* out) {
-  encodeCheckpointPayload(test, parameters, info, systemFingerprint(test.system()), out);
+  encodeCheckpointPayload(test, parameters, info, test.modelFingerprint(), out);
 }
 
-void encodeCheckpointPayload(const LabTest& test, const SimulationParameters& parameters,
+void encodeCheckpointPayload(const TestRun& test, const SimulationParameters& parameters,
                              const CheckpointRunInfo& info, std::uint64_t specimenFingerprint, std::string* out) {
   out->clear();
   BinaryWriter w(out);
   w.string(kWriter);
   w.string(parametersToToml(parameters));
   const std::size_t specimen = w.beginSection(kSpecimenTag);
-  w.size(test.system().particleCount());
-  w.size(test.system().bonds.size());
+  const TestCounts counts = test.counts();
+  w.size(counts.particles);
+  w.size(counts.bonds);
   w.u64(specimenFingerprint);
   w.endSection(specimen);
   test.saveState(w);
@@ -147,7 +147,7 @@ Checkpoint readCheckpointFile(const std::filesystem::path& file) {
 }
 
 CheckpointRunInfo restoreCheckpointPayload(std::string_view payload, const std::string& source,
-                                           LabTest& test) {
+                                           TestRun& test) {
   CheckpointRunInfo info;
   try {
     BinaryReader r(payload, "checkpoint");
@@ -156,10 +156,10 @@ CheckpointRunInfo restoreCheckpointPayload(std::string_view payload, const std::
     BinaryReader specimen = r.section(kSpecimenTag, "SPEC");
     const std::uint64_t particles = specimen.u64(), bonds = specimen.u64(), fingerprint = specimen.u64();
     specimen.expectEnd();
-    const System& s = test.system();
-    if (particles != s.particleCount() || bonds != s.bonds.size() || fingerprint != systemFingerprint(s)) {
-      fail(source, "the specimen regenerated from the checkpoint's config (" + std::to_string(s.particleCount()) +
-                       " particles, " + std::to_string(s.bonds.size()) + " bars) differs from the one it was " +
+    const TestCounts counts = test.counts();
+    if (particles != counts.particles || bonds != counts.bonds || fingerprint != test.modelFingerprint()) {
+      fail(source, "the specimen regenerated from the checkpoint's config (" + std::to_string(counts.particles) +
+                       " particles, " + std::to_string(counts.bonds) + " bonds) differs from the one it was " +
                        "written from (" + std::to_string(particles) + " particles, " + std::to_string(bonds) +
                        " bars): written by another polycrack build? cannot resume");
     }
@@ -183,7 +183,7 @@ CheckpointRunInfo restoreCheckpointPayload(std::string_view payload, const std::
   return info;
 }
 
-CheckpointRunInfo restoreCheckpoint(const Checkpoint& checkpoint, LabTest& test) {
+CheckpointRunInfo restoreCheckpoint(const Checkpoint& checkpoint, TestRun& test) {
   return restoreCheckpointPayload(checkpoint.payload, checkpoint.source, test);
 }
 

@@ -1,6 +1,6 @@
 #pragma once
-// Checkpoints of a run of any test on the rig (DIR/checkpoint.bin, docs/reliability.md): everything
-// needed to continue the run bit for bit, in a versioned binary format with a checksum, written
+// Checkpoints of a run of any test, plane or 3D (DIR/checkpoint.bin, docs/reliability.md):
+// everything needed to continue the run bit for bit, in a versioned binary format with a checksum, written
 // to a temporary name and renamed.
 //
 // File layout, little-endian:
@@ -13,13 +13,15 @@
 //       32     P  payload:
 //                   string  writer ("polycrack 0.1.0")
 //                   string  config: the resolved parameters as TOML (parametersToToml)
-//                   section "SPEC": particle count, bond count, systemFingerprint
-//                   section "TEST": LabTest::saveState (the System inside, "SYST")
+//                   section "SPEC": particle count, bond count, TestRun::modelFingerprint
+//                   section "TEST" (a plane test: LabTest::saveState, the System inside,
+//                           "SYST") or "TS3D" (the 3D compression: Compression3DTest::saveState)
 //                   section "RUN ": wall seconds so far, the frames of vtk/run.pvd
 // A string is a u64 length and the bytes; a section a u32 tag, a u64 length and the content.
 //
-// Resuming: parse the config, regenerate the specimen (bit-reproducible), construct the
-// LabTest, then restoreCheckpoint() loads the state over it; the fingerprint proves that
+// Resuming: parse the config, regenerate the specimen (bit-reproducible; its dimension is the
+// config's specimen.dimensions), construct the test, then restoreCheckpoint() loads the state
+// over it; the fingerprint proves that
 // the regenerated specimen is the one the checkpoint was written from.
 #include <cstdint>
 #include <filesystem>
@@ -29,7 +31,7 @@
 #include <vector>
 
 #include "polycrack/formats/pvd_collection.hpp"
-#include "polycrack/experiments/lab_test.hpp"
+#include "polycrack/experiments/test_run.hpp"
 #include "polycrack/model/parameters.hpp"
 
 namespace polycrack {
@@ -62,13 +64,13 @@ struct CheckpointRunInfo {
 // The payload of a checkpoint of `test` (cheap enough to take at every output row: the command
 // line keeps the last good state this way and writes it when the run becomes unstable).
 // `out` is cleared first and its capacity reused.
-void encodeCheckpointPayload(const LabTest& test, const SimulationParameters& parameters,
+void encodeCheckpointPayload(const TestRun& test, const SimulationParameters& parameters,
                              const CheckpointRunInfo& info, std::string* out);
-// The same with the specimen's fingerprint (sim/system_state systemFingerprint of the test's
-// System) given: it covers only data fixed for a run and is about two thirds of an encoding's
+// The same with the specimen's fingerprint (TestRun::modelFingerprint) given: it covers only
+// data fixed for a run and is about two thirds of an encoding's
 // time (2 of 3 ms for the paper's cube), so a run that encodes its state at every row computes
 // it once.
-void encodeCheckpointPayload(const LabTest& test, const SimulationParameters& parameters,
+void encodeCheckpointPayload(const TestRun& test, const SimulationParameters& parameters,
                              const CheckpointRunInfo& info, std::uint64_t specimenFingerprint, std::string* out);
 // Header + payload: the bytes of checkpoint.bin.
 std::string sealCheckpoint(std::string_view payload);
@@ -94,9 +96,9 @@ Checkpoint readCheckpointFile(const std::filesystem::path& file);
 // Loads the state of `checkpoint` into `test`, which must have been constructed from the
 // parameters of checkpoint.configToml and the specimen they generate. Returns the run info.
 // Throws CheckpointError (the test is then partly overwritten and must be discarded).
-CheckpointRunInfo restoreCheckpoint(const Checkpoint& checkpoint, LabTest& test);
+CheckpointRunInfo restoreCheckpoint(const Checkpoint& checkpoint, TestRun& test);
 // The same from a payload of encodeCheckpointPayload.
 CheckpointRunInfo restoreCheckpointPayload(std::string_view payload, const std::string& source,
-                                           LabTest& test);
+                                           TestRun& test);
 
 }  // namespace polycrack

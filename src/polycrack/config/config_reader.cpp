@@ -460,10 +460,8 @@ void checkRules3D(SimulationParameters& p, const Provenance& from) {
            what + ")");
     }
   };
-  // Their 3D defaults are off, so that the config.toml a 3D run writes runs again.
-  if (!from.given(&keyNamed("output.checkpoint_every"))) p.output.checkpointEvery = 0;
+  // Its 3D default is off, so that the config.toml a 3D run writes runs again.
   if (!from.given(&keyNamed("run.mass_scaling"))) p.run.massScaling = 0.0;
-  notYet("output.checkpoint_every", p.output.checkpointEvery > 0, "a 3D run writes no checkpoint: set 0 or leave it out");
   notYet("run.mass_scaling", p.run.massScaling > 0.0, "the 3D time step scales no mass: set 0 or leave it out");
   const SpecimenParameters& s = p.specimen;
   const bool cylinder = s.shape == SpecimenShape::Cylinder;

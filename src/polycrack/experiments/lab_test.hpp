@@ -114,8 +114,9 @@ class LabTest final : public TestRun {
   // parameters and specimen; it throws BinaryFormatError on malformed or mismatching bytes (the
   // test is then partly overwritten and must be discarded). A new member that changes during a
   // run must be added to both.
-  void saveState(BinaryWriter& out) const;
-  void loadState(BinaryReader& in);
+  void saveState(BinaryWriter& out) const override;
+  void loadState(BinaryReader& in) override;
+  std::uint64_t modelFingerprint() const override;  // sim/system_state systemFingerprint
 
   // Kinetic-energy guard: the run is unstable when the kinetic energy exceeds this multiple of
   // the energy put in (work of the bodies and of gravity and point loads, plus the kinetic

@@ -109,6 +109,8 @@ void visitTestState(Archive& a, State& t, std::size_t particles, std::size_t bon
 
 }  // namespace
 
+std::uint64_t LabTest::modelFingerprint() const { return systemFingerprint(system_); }
+
 void LabTest::saveState(BinaryWriter& out) const {
   const std::size_t section = out.beginSection(kTestTag);
   saveSystemState(out, system_);

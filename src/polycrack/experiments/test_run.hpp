@@ -16,6 +16,9 @@
 
 namespace polycrack {
 
+class BinaryReader;
+class BinaryWriter;
+
 // NoPeakByMaxStrain: the travel reached the strain limit (TestRun::maxStrain) before the load
 // had peaked (TestRun::peaked); the run ends with status 0 and its summary says that no peak was
 // reached.
@@ -125,6 +128,16 @@ class TestRun {
   virtual std::size_t peakRow() const = 0;
   virtual bool peaked() const = 0;
   virtual double progress() const = 0;  // 0..1 of the nearest end criterion (for the progress bar)
+
+  // What a checkpoint holds of the test (checkpoint/checkpoint.hpp), the same for every test:
+  // a fingerprint of the data fixed for a run (it proves that the specimen regenerated from a
+  // checkpoint's config is the one the checkpoint was written from), and every member that
+  // changes during a run, saved and loaded into the storage of a test constructed from the same
+  // parameters and specimen. loadState throws BinaryFormatError on malformed or mismatching
+  // bytes (the test is then partly overwritten and must be discarded).
+  virtual std::uint64_t modelFingerprint() const = 0;
+  virtual void saveState(BinaryWriter& out) const = 0;
+  virtual void loadState(BinaryReader& in) = 0;
 
   bool hasPeak() const { return !series().empty(); }
   // A channel's value at the peak row (the row of the largest load_N; hasPeak() must hold).

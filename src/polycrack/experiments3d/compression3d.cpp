@@ -14,6 +14,7 @@ namespace polycrack {
 namespace {
 
 constexpr std::size_t kLower = 0, kUpper = 1;
+constexpr std::uint32_t kTest3DTag = sectionTag("TS3D");  // the checkpoint section of the test
 
 // The extents of the specimen's vertices [m].
 void specimenBounds(const Specimen3D& s, Vec3* lo, Vec3* hi) {
@@ -256,14 +257,18 @@ bool Compression3DTest::advance() {
   return endReason_ == EndReason::Running;
 }
 
-std::string Compression3DTest::saveState() const {
-  std::string bytes;
-  BinaryWriter out(&bytes);
+std::uint64_t Compression3DTest::modelFingerprint() const { return system3DFingerprint(system_); }
+
+void Compression3DTest::saveState(BinaryWriter& out) const {
+  const std::size_t section = out.beginSection(kTest3DTag);
   out.string(saveSystem3DState(system_));
   series_.save(out);
   out.size(watch_.peakRow);
   out.boolean(watch_.peaked);
   out.u32(static_cast<std::uint32_t>(endReason_));
+  out.i64(instability_.step);
+  out.u32(instability_.particle);
+  out.string(instability_.message);
   out.size(breaks_.size());
   for (const Break3DRecord& b : breaks_) {
     out.u32(b.bond);
@@ -272,19 +277,27 @@ std::string Compression3DTest::saveState() const {
     out.f64(b.load);
   }
   out.f64(bodyWork_);
-  return bytes;
+  out.endSection(section);
 }
 
-void Compression3DTest::loadState(const std::string& bytes) {
-  BinaryReader in(bytes, "3D compression test state");
+void Compression3DTest::loadState(BinaryReader& outer) {
+  BinaryReader in = outer.section(kTest3DTag, "TS3D");
   loadSystem3DState(in.string(), &system_);
   series_.load(in);
   watch_.peakRow = static_cast<std::size_t>(in.u64());
+  if (watch_.peakRow > 0 && watch_.peakRow >= series_.rowCount()) in.fail("the peak row lies beyond the series");
   watch_.peaked = in.boolean();
-  endReason_ = static_cast<EndReason>(in.u32());
-  breaks_.resize(static_cast<std::size_t>(in.u64()));
+  const std::uint32_t reason = in.u32();
+  if (reason > static_cast<std::uint32_t>(EndReason::NoPeakByMaxStrain)) in.fail("unknown end reason");
+  endReason_ = static_cast<EndReason>(reason);
+  instability_.step = in.i64();
+  instability_.particle = in.u32();
+  instability_.message = in.string();
+  const std::size_t bonds = system_.constants.bondRest.size();
+  breaks_.resize(in.count(4 + 8 + 8 + 8));
   for (Break3DRecord& b : breaks_) {
     b.bond = in.u32();
+    if (b.bond >= bonds) in.fail("a break names a bond beyond the specimen's");
     b.step = in.i64();
     b.time = in.f64();
     b.load = in.f64();

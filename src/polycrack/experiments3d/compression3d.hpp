@@ -81,11 +81,12 @@ class Compression3DTest final : public TestRun {
   // The strain limit [-]: run.max_strain; 0 = none.
   double maxStrain() const { return parameters_.run.maxStrain; }
 
-  // Every member that changes during a run, encoded (the run policy's last good state, in memory;
-  // the checkpoint file of 3D is not written yet). loadState expects a test of the same
-  // parameters and specimen.
-  std::string saveState() const;
-  void loadState(const std::string& bytes);
+  // Checkpoints (TestRun): the System's state and the step's workspace that a resume needs
+  // (sim3d/system3d saveSystem3DState), the series, the peak, the end, the instability, the
+  // breaks and the bodies' work, in one section "TS3D".
+  std::uint64_t modelFingerprint() const override;  // sim3d/system3d system3DFingerprint
+  void saveState(BinaryWriter& out) const override;
+  void loadState(BinaryReader& in) override;
 
  private:
   bool checkStability();

@@ -31,6 +31,13 @@ class Frames3D {
   explicit Frames3D(std::filesystem::path dir) : dir_(std::move(dir)), pvd_(dir_ / "vtk" / "run.pvd") {}
   void write(const Compression3DTest& test);
   int frames() const { return frames_; }
+  // The frames listed in vtk/run.pvd so far (a checkpoint keeps them); restore replaces them
+  // (a resume), rewrites run.pvd, and the next frame takes the next number.
+  const std::vector<PvdEntry>& entries() const { return pvd_.entries(); }
+  void restore(std::vector<PvdEntry> frames) {
+    frames_ = static_cast<int>(frames.size());
+    pvd_.reset(std::move(frames));
+  }
 
  private:
   std::filesystem::path dir_;

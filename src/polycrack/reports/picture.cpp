@@ -243,6 +243,7 @@ std::string renderPng(const PictureScene& scene) {
   if (scene.barSecond.size() != bars || scene.barBroken.size() != bars) {
     throw std::invalid_argument("picture: barFirst, barSecond and barBroken must have one entry per bar");
   }
+  if (scene.traces.size() % 2 != 0) throw std::invalid_argument("picture: traces come in pairs of end points");
   std::unique_ptr<cairo_surface_t, SurfaceDeleter> surface(
       cairo_image_surface_create(CAIRO_FORMAT_RGB24, scene.width_px, scene.height_px));
   std::unique_ptr<cairo_t, ContextDeleter> context(cairo_create(surface.get()));
@@ -305,6 +306,9 @@ std::string renderPng(const PictureScene& scene) {
       const Vec2 middle = 0.5 * (a + c), halfAcross = 0.5 * perp(c - a);
       line(cr, layout.toPixel(middle - halfAcross), layout.toPixel(middle + halfAcross));
     }
+  }
+  for (std::size_t k = 0; k + 1 < scene.traces.size(); k += 2) {
+    line(cr, layout.toPixel(scene.traces[k]), layout.toPixel(scene.traces[k + 1]));
   }
   cairo_stroke(cr);
 

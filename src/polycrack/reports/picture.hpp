@@ -54,6 +54,9 @@ struct PictureScene {
   std::span<const std::uint8_t> barBroken;  // 0 intact, 1 broken; one per bar
   bool drawIntactBars = true;
   BrokenBarMark brokenMark = BrokenBarMark::Across;
+  // Crack traces drawn as the broken bars' marks: the k-th from traces[2k] to traces[2k + 1]
+  // (world coordinates [m]; e.g. the broken faces of a 3D specimen cut by a plane).
+  std::span<const Vec2> traces;
 
   // The rig's bodies (platens, strips, supports, a nose, grips: world polygons [m], convex, CCW),
   // filled dark; with a window, only their parts inside it (geometry/box_clip), so that a long

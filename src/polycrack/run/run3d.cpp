@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "polycrack/config/config.hpp"
+#include "polycrack/reports/crack_sections3d.hpp"
 #include "polycrack/reports/plot_process.hpp"
 #include "polycrack/specimen/generator.hpp"
 
@@ -11,13 +12,30 @@ namespace fs = std::filesystem;
 
 Compression3DArtifacts::Compression3DArtifacts(fs::path dir, const SimulationParameters& parameters,
                                                Compression3DTest& test)
-    : dir_(std::move(dir)), parameters_(parameters), test_(test), frames_(dir_) {}
+    : dir_(std::move(dir)),
+      parameters_(parameters),
+      test_(test),
+      frames_(dir_),
+      modelFingerprint_(test.modelFingerprint()) {}
+
+void Compression3DArtifacts::keepState(double wallSeconds) {
+  encodeCheckpointPayload(test_, parameters_, {wallSeconds, frames_.entries()}, modelFingerprint_, &lastGood_);
+}
+
+void Compression3DArtifacts::restoreKeptState() {
+  restoreCheckpointPayload(lastGood_, "the last good state", test_);
+}
+
+void Compression3DArtifacts::writeCheckpoint() {
+  writeCheckpointFile(dir_ / kCheckpointFileName, sealCheckpoint(lastGood_));
+}
 
 void Compression3DArtifacts::writeRunningTables() { writeBreaks3D(dir_ / "breaks.csv", test_); }
 
 void Compression3DArtifacts::writeOutputs(const RunFigures& figures, bool plots) {
   writeBreaks3D(dir_ / "breaks.csv", test_);
   if (parameters_.output.vtkEvery > 0) frames_.write(test_);
+  writeCrackSections3D(dir_ / "pictures", test_);
   writeJson(dir_ / "summary.json", makeSummary3D(test_, figures, parametersToJson(parameters_)));
   if (!plots) return;
   // the pictures of series.csv and breaks.csv by the plane run's script (stress-strain, strain ratio, damage)
@@ -38,29 +56,74 @@ bool checkRunInput3D(const RunRequest& request, const SimulationParameters& para
   return false;
 }
 
-RunReport runConfig3D(const RunRequest& request, SimulationParameters parameters, const RunHooks& hooks) {
+namespace {
+
+// The run of a prepared test in `dir` to its end, with its artifacts (the frames of a resume).
+RunReport runPrepared3D(const fs::path& dir, const SimulationParameters& parameters, Compression3DTest& test, int threads,
+                        double wallSecondsBefore, std::vector<PvdEntry> frames, const RunHooks& hooks) {
+  if (hooks.onStart) hooks.onStart(test, nullptr, threads);
+  Compression3DArtifacts artifacts(dir, parameters, test);
+  artifacts.restoreFrames(std::move(frames));
+  RunControl control = hooks.control;
+  control.threads = threads;
+  control.wallSecondsBefore = wallSecondsBefore;
+  const RunOutcome outcome = runToEnd(dir, parameters, artifacts, control);
+  if (hooks.onEnd) hooks.onEnd(test, outcome);
   RunReport report;
+  report.status = outcome.status;
+  report.figures = outcome.figures;
+  return report;
+}
+
+RunReport badInput3D(std::string message) {
+  RunReport report;
+  report.status = kRunBadInput;
+  report.error = std::move(message);
+  return report;
+}
+
+}  // namespace
+
+RunReport runConfig3D(const RunRequest& request, SimulationParameters parameters, const RunHooks& hooks) {
   const int threads = applyThreads(parameters, request.threads);
   Specimen3D specimen;
   std::optional<Compression3DTest> built;
   std::string error;
   if (!checkRunInput3D(request, parameters, &specimen, &built, &error) ||
       !prepareRunDirectory(request.out, request.force, parameters, &error)) {
-    report.status = kRunBadInput;
-    report.error = error;
+    return badInput3D(error);
+  }
+  return runPrepared3D(request.out, parameters, *built, threads, 0.0, {}, hooks);
+}
+
+RunReport resumeRun3D(const fs::path& dir, const Checkpoint& checkpoint, SimulationParameters parameters, int threads,
+                      const RunHooks& hooks) {
+  const int team = applyThreads(parameters, threads);
+  Specimen3D specimen;
+  std::optional<Compression3DTest> built;
+  std::string error;
+  RunRequest request;
+  request.config = checkpoint.source;
+  if (!checkRunInput3D(request, parameters, &specimen, &built, &error)) return badInput3D(error);
+  Compression3DTest& test = *built;
+  CheckpointRunInfo info;
+  try {
+    info = restoreCheckpoint(checkpoint, test);
+  } catch (const CheckpointError& e) {
+    return badInput3D(e.what());
+  }
+  if (test.endReason() != EndReason::Running) {
+    RunReport report;
+    report.notice = dir.string() + ": the run has already ended (" + endReasonName(test.endReason()) + " at step " +
+                    std::to_string(test.counts().steps) + "); nothing to resume";
     return report;
   }
-  Compression3DTest& test = *built;
-  if (hooks.onStart) hooks.onStart(test, nullptr, threads);
-  Compression3DArtifacts artifacts(request.out, parameters, test);
-  RunControl control = hooks.control;
-  control.threads = threads;
-  control.wallSecondsBefore = 0.0;
-  const RunOutcome outcome = runToEnd(request.out, parameters, artifacts, control);
-  if (hooks.onEnd) hooks.onEnd(test, outcome);
-  report.status = outcome.status;
-  report.figures = outcome.figures;
-  return report;
+  for (const fs::path& d : {dir / "vtk", dir / "pictures"}) {
+    std::error_code ec;
+    fs::create_directories(d, ec);
+    if (ec) return badInput3D("cannot create output directory '" + d.string() + "': " + ec.message());
+  }
+  return runPrepared3D(dir, parameters, test, team, info.wallSeconds, std::move(info.frames), hooks);
 }
 
 }  // namespace polycrack

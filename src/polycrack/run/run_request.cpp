@@ -88,6 +88,11 @@ bool loadCheckpointInput(const fs::path& file, Checkpoint* checkpoint, Simulatio
   try {
     *checkpoint = readCheckpointFile(file);
     *parameters = parseConfig(checkpoint->configToml, file.string() + " (its config)", {});
+    if (specimen == nullptr) return true;
+    if (parameters->specimen.dimensions == 3) {
+      *error = file.string() + ": " + std::string(kNo3DFrontEndMessage);
+      return false;
+    }
     *specimen = generateSpecimen(parameters->specimen);
     return true;
   } catch (const CheckpointError& e) {
@@ -158,9 +163,15 @@ RunReport resumeRun(const fs::path& dir, int threadsOption, const RunHooks& hook
   }
   Checkpoint checkpoint;
   SimulationParameters parameters;
-  Specimen specimen;
   std::string error;
-  if (!loadCheckpointInput(file, &checkpoint, &parameters, &specimen, &error)) return badInput(error);
+  if (!loadCheckpointInput(file, &checkpoint, &parameters, nullptr, &error)) return badInput(error);
+  if (parameters.specimen.dimensions == 3) return resumeRun3D(dir, checkpoint, parameters, threadsOption, hooks);
+  Specimen specimen;
+  try {
+    specimen = generateSpecimen(parameters.specimen);
+  } catch (const SpecimenError& e) {
+    return badInput(file.string() + ": " + e.what());
+  }
   const int threads = applyThreads(parameters, threadsOption);
   std::optional<LabTest> built;
   if (!buildLabTest(file, parameters, specimen, &built, &error)) return badInput(error);

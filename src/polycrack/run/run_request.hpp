@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "polycrack/checkpoint/checkpoint.hpp"
+#include "polycrack/experiments/lab_test.hpp"
 #include "polycrack/run/run_session.hpp"
 
 namespace polycrack {
@@ -50,11 +51,12 @@ RunReport runConfig(const RunRequest& request, const RunHooks& hooks);
 RunReport resumeRun(const std::filesystem::path& dir, int threads, const RunHooks& hooks);
 
 // What the front ends that need a plane specimen answer for a valid config of specimen.dimensions
-// = 3 (status 2): runConfig (`polycrack run`, Python's polycrack.run) and `polycrack check` run the
-// 3D compression (run/run3d); Python's polycrack.Test and ensembles do not yet.
+// = 3 (status 2): runConfig (`polycrack run`, Python's polycrack.run), `polycrack check` and
+// resumeRun (`polycrack resume`) run the 3D compression (run/run3d); Python's polycrack.Test and
+// ensembles do not yet.
 inline constexpr std::string_view kNo3DFrontEndMessage =
     "specimen.dimensions = 3: polycrack.Test and ensembles do not run a 3D config yet (`polycrack run`, "
-    "`polycrack check` and polycrack.run do)";
+    "`polycrack check`, `polycrack resume` and polycrack.run do)";
 
 // The parameters of a config (a file, or request.configText) with overrides, of either dimension.
 // Returns false with *error set (the config's own message).
@@ -89,7 +91,9 @@ bool checkRunInput(const RunRequest& request, SimulationParameters* parameters, 
 bool prepareRunDirectory(const std::filesystem::path& dir, bool force, const SimulationParameters& parameters,
                          std::string* error);
 
-// Reads a checkpoint file, its config and the specimen it regenerates. Returns false with *error set.
+// Reads a checkpoint file, its config and (when `specimen` is not null) the plane specimen it
+// regenerates; a 3D checkpoint with a specimen asked for is refused (kNo3DFrontEndMessage: the
+// front ends of the plane test only). Returns false with *error set.
 bool loadCheckpointInput(const std::filesystem::path& file, Checkpoint* checkpoint, SimulationParameters* parameters,
                          Specimen* specimen, std::string* error);
 
