@@ -36,6 +36,10 @@ find_package(CGAL REQUIRED)
 # voro++ (Debian voro++-dev: no CMake or pkg-config file): the Voronoi cells of the 3D specimen.
 find_path(VORO_INCLUDE_DIR voro++.hh PATH_SUFFIXES voro++ REQUIRED)
 find_library(VORO_LIBRARY voro++ REQUIRED)
+# NLopt (Debian libnlopt-cxx-dev): the derivative-free optimiser of the calibration search
+# (studies/calibration_search.cpp).
+find_path(NLOPT_INCLUDE_DIR nlopt.hpp REQUIRED)
+find_library(NLOPT_LIBRARY nlopt REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 if(POLYCRACK_OPENMP)
@@ -95,7 +99,8 @@ endif()
 include(GNUInstallDirs)
 set(POLYCRACK_DATADIR ${CMAKE_INSTALL_DATADIR}/polycrack)
 file(RELATIVE_PATH POLYCRACK_SCRIPTS_RELATIVE_DIR ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR}/polycrack)
-set(POLYCRACK_PLOT_SCRIPTS ${PROJECT_SOURCE_DIR}/scripts/plot_run.py ${PROJECT_SOURCE_DIR}/scripts/plot_ensemble.py)
+set(POLYCRACK_PLOT_SCRIPTS ${PROJECT_SOURCE_DIR}/scripts/plot_run.py ${PROJECT_SOURCE_DIR}/scripts/plot_ensemble.py
+  ${PROJECT_SOURCE_DIR}/scripts/plot_calibration.py)
 foreach(script ${POLYCRACK_PLOT_SCRIPTS})
   get_filename_component(script_name ${script} NAME)
   configure_file(${script} ${PROJECT_BINARY_DIR}/${POLYCRACK_DATADIR}/${script_name} COPYONLY)

@@ -1,7 +1,10 @@
 // `polycrack calibrate CONFIG.toml [--out DIR] [--set k=v]... [--threads N] [--quiet]`: the
 // virtual laboratory tests of studies/calibration on the micro parameters of CONFIG, the table of the
 // macroscopic properties on stdout, calibration.json and the two test series in DIR
-// (docs/calibration.md).
+// (docs/calibration.md). With `--target name=value,...` or `--class C30/37`: the search for the
+// micro parameters that meet the targets (studies/calibration_search), calibration.json with its
+// history and calibrated.toml in DIR; a rerun into the same DIR continues from the evaluations
+// recorded there.
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -13,6 +16,8 @@
 #include "polycrack/reports/calibration_report.hpp"
 #include "polycrack/config/config.hpp"
 #include "polycrack/config/config_keys.hpp"
+#include "polycrack/reports/calibration_search_report.hpp"
+#include "polycrack/run/calibration_search_run.hpp"
 #include "polycrack/studies/calibration.hpp"
 #include "polycrack/specimen/generator.hpp"
 #include "progress.hpp"
@@ -50,9 +55,78 @@ class CalibrationProgress {
   std::optional<ProgressReporter> reporter_;
 };
 
+fs::path calibrationDirectory(const RunOptions& o) {
+  return o.out.empty() ? fs::path("out") / (fs::path(o.config).stem().string() + "-calibration") : fs::path(o.out);
+}
+
+// The search for the targets (run/calibration_search_run, docs/calibration.md "Calibration to a
+// target"): a line per evaluation, the table at the end, the targets not met on stderr.
+int calibrateToTarget(const RunOptions& o, const CalibrationTargetOptions& t) {
+  CalibrationSearchRequest request;
+  request.config.config = o.config;
+  request.config.overrides = o.overrides;
+  request.config.threads = o.threads;
+  request.config.out = calibrationDirectory(o);
+  request.targets = t.targets;
+  request.concreteClass = t.concreteClass;
+  request.options.tolerance = t.tolerance;
+  request.options.maxEvaluations = t.maxEvaluations;
+  request.options.seedCount = t.seeds;
+  request.options.tests.compressionSide = t.testSize;
+  request.options.tests.discDiameter = 1.5 * t.testSize;
+  request.plots = !o.noPlots;
+
+  CalibrationSearchHooks hooks;
+  hooks.onStart = [&](const CalibrationSearchPlan& plan, std::size_t recorded, int threads) {
+    if (o.quiet) return;
+    std::printf("calibrating %s to %s: %zu parameter%s, %zu seeds, tolerance %.3g, at most %d evaluations, %d thread%s",
+                o.config.c_str(), describeTargets(plan.targets).c_str(), plan.parameters.size(),
+                plan.parameters.size() == 1 ? "" : "s", plan.seeds.size(), t.tolerance, t.maxEvaluations, threads,
+                threads == 1 ? "" : "s");
+    if (recorded > 0) std::printf(", continuing from %zu recorded evaluations", recorded);
+    std::printf("\n");
+    std::fflush(stdout);
+  };
+  hooks.onEvaluation = [&](const CalibrationSearchPlan& plan, const std::vector<SearchEvaluation>& history) {
+    if (o.quiet) return;
+    const SearchEvaluation& e = history.back();
+    std::string line = "evaluation " + std::to_string(history.size()) + ":";
+    char item[160];
+    for (std::size_t i = 0; i < plan.parameters.size(); ++i) {
+      std::snprintf(item, sizeof item, " %s %.5g", plan.parameters[i].name.c_str(), e.values[i]);
+      line += item;
+    }
+    line += " ->";
+    const std::vector<double> misses = relativeMisses(plan.targets, e);
+    for (std::size_t k = 0; k < plan.targets.size(); ++k) {
+      std::snprintf(item, sizeof item, " %s %+.1f %%", targetQuantityInfo(plan.targets[k].quantity).name, 100.0 * misses[k]);
+      line += item;
+    }
+    std::printf("%s (%.1f s)\n", line.c_str(), e.wallSeconds);
+    std::fflush(stdout);
+  };
+  const CalibrationSearchReport report = runCalibrationSearch(request, hooks);
+  if (report.status != kExitDone) {
+    std::fprintf(stderr, "polycrack: %s\n", report.error.c_str());
+    return report.status;
+  }
+  for (const std::string& line : report.notes) std::fprintf(stderr, "polycrack: note: %s\n", line.c_str());
+  const CalibrationSearchResult& result = report.result;
+  if (!o.quiet) {
+    std::printf("%s after %zu evaluations (%zu from the record), best: evaluation %zu\n%s", result.stopReason.c_str(),
+                result.history.size(), result.replayed, result.best + 1, calibrationSearchTable(report.plan, result).c_str());
+    std::printf("outputs: %s/{calibration.json,calibrated.toml%s}\n", request.config.out.c_str(),
+                o.noPlots ? "" : ",pictures/calibration_convergence.png,pictures/calibration_achieved.png");
+    std::fflush(stdout);
+  }
+  for (const std::string& line : report.warnings) std::fprintf(stderr, "polycrack: warning: %s\n", line.c_str());
+  return kExitDone;
+}
+
 }  // namespace
 
-int calibrateMaterial(const RunOptions& o) {
+int calibrateMaterial(const RunOptions& o, const CalibrationTargetOptions& target) {
+  if (target.search()) return calibrateToTarget(o, target);
   SimulationParameters parameters;
   if (!loadInput(o, &parameters, nullptr)) return kExitBadInput;
   if (parameters.bonds.model == BondModel::None) {
@@ -60,8 +134,8 @@ int calibrateMaterial(const RunOptions& o) {
                  "a packing without bonds has no tensile strength to measure\n", o.config.c_str());
     return kExitBadInput;
   }
-  const int threads = applyThreads(parameters, o.threads);
-  const fs::path dir = o.out.empty() ? fs::path("out") / (fs::path(o.config).stem().string() + "-calibration") : fs::path(o.out);
+  const int threads = app::applyThreads(parameters, o.threads);
+  const fs::path dir = calibrationDirectory(o);
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) {

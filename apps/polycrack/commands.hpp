@@ -46,7 +46,18 @@ int generateSpecimenFiles(const RunOptions& options);
 int checkConfig(const RunOptions& options);
 // `polycrack resume DIR`: options.out is DIR; threads and quiet as for run.
 int resumeLabTest(const RunOptions& options);
-// `polycrack calibrate CONFIG`: the virtual laboratory tests (calibrate.cpp, docs/calibration.md).
-int calibrateMaterial(const RunOptions& options);
+// The options of `polycrack calibrate` that turn the measurement into a search for a target.
+struct CalibrationTargetOptions {
+  std::string targets;        // --target name=value,... (SI units); empty: none
+  std::string concreteClass;  // --class C30/37; empty: none
+  double tolerance = 0.05;    // --tolerance: relative miss allowed on every target [-]
+  int maxEvaluations = 40;    // --max-evaluations
+  int seeds = 3;              // --seeds: lattices per evaluation
+  int testSize = 20;          // --test-size: the compression square's side / a (the disc 1.5 times it)
+  bool search() const { return !targets.empty() || !concreteClass.empty(); }
+};
+// `polycrack calibrate CONFIG`: the virtual laboratory tests (calibrate.cpp, docs/calibration.md),
+// or with a target or class the search for the micro parameters that meet it.
+int calibrateMaterial(const RunOptions& options, const CalibrationTargetOptions& target);
 
 }  // namespace polycrack::app

@@ -4,6 +4,7 @@
 //   polycrack check CONFIG.toml [--set ...]
 //   polycrack resume DIR [--threads N] [--quiet] [--no-plots]
 //   polycrack calibrate CONFIG.toml [--out DIR] [--set ...] [--threads N] [--quiet]
+//                       [--target f_c=38e6,... | --class C30/37] [--tolerance T] [--max-evaluations N] [--seeds N] [--test-size N]
 //   [mpirun -n P] polycrack ensemble CONFIG.toml --seeds A-B [--sweep section.key=v1,v2,...] --out DIR [...]
 // Exit status: 0 done, 1 an output could not be written, 2 bad input (config, command line,
 // checkpoint), 3 unstable simulation, 130 interrupted (docs/reliability.md).
@@ -64,6 +65,21 @@ int main(int argc, char** argv) {
   calibrateCommand->add_option("--set", calibrate.overrides, "override a key: section.key=value (repeatable)");
   calibrateCommand->add_option("--threads", calibrate.threads, "OpenMP threads (default: all cores)")->check(CLI::Range(1, 1024));
   calibrateCommand->add_flag("--quiet", calibrate.quiet, "no progress output and no table");
+  calibrateCommand->add_flag("--no-plots", calibrate.noPlots,
+                              "search: skip the pictures (draw them later with /usr/bin/python3 plot_calibration.py DIR)");
+  CalibrationTargetOptions calibrationTarget;
+  calibrateCommand->add_option("--target", calibrationTarget.targets,
+                               "search the bond law for targets name=value,... (SI units; f_c, f_t, f_ct_sp, E, ratio, eps_c1)");
+  calibrateCommand->add_option("--class", calibrationTarget.concreteClass,
+                               "search for the mean values of a fib Model Code 2010 class, C12/15 .. C90/105");
+  calibrateCommand->add_option("--tolerance", calibrationTarget.tolerance, "relative miss allowed on every target (default 0.05)")
+      ->check(CLI::Range(1e-4, 0.5));
+  calibrateCommand->add_option("--max-evaluations", calibrationTarget.maxEvaluations, "most evaluations of the search (default 40)")
+      ->check(CLI::Range(1, 10000));
+  calibrateCommand->add_option("--seeds", calibrationTarget.seeds, "lattices per evaluation (default 3)")->check(CLI::Range(3, 100));
+  calibrateCommand->add_option("--test-size", calibrationTarget.testSize,
+                               "search: the compression square's side in particle sizes, the disc 1.5 times it (default 20)")
+      ->check(CLI::Range(8, 100));
 
   EnsembleOptions ensemble;
   CLI::App* ensembleCommand = addEnsembleCommand(app, ensemble);
@@ -100,7 +116,7 @@ int main(int argc, char** argv) {
     if (generateCommand->parsed()) return generateSpecimenFiles(generate);
     if (checkCommand->parsed()) return checkConfig(check);
     if (resumeCommand->parsed()) return resumeLabTest(resume);
-    if (calibrateCommand->parsed()) return calibrateMaterial(calibrate);
+    if (calibrateCommand->parsed()) return calibrateMaterial(calibrate, calibrationTarget);
     if (ensembleCommand->parsed()) return runEnsemble(ensemble);
   } catch (const std::exception& e) {
     // Input errors are handled in the commands; what reaches here is an output that could not be

@@ -14,12 +14,12 @@ target_include_directories(polycrack PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_D
                                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(polycrack PUBLIC cxx_std_20)
 # voro++ is used by specimen3d/cells.cpp only; its header is a system header (no warnings of ours).
-target_include_directories(polycrack SYSTEM PRIVATE ${VORO_INCLUDE_DIR})
+target_include_directories(polycrack SYSTEM PRIVATE ${VORO_INCLUDE_DIR} ${NLOPT_INCLUDE_DIR})
 # polycrack_options (warnings, -Werror, -ffp-contract=off, sanitizers) is for this project's own
 # targets only; an installed library does not impose them on its users (polycrackConfig.cmake.in).
 target_link_libraries(polycrack
   PUBLIC $<BUILD_INTERFACE:polycrack_options>
-  PRIVATE tomlplusplus::tomlplusplus PkgConfig::CAIRO $<LINK_ONLY:CGAL::CGAL> ${VORO_LIBRARY}
+  PRIVATE tomlplusplus::tomlplusplus PkgConfig::CAIRO $<LINK_ONLY:CGAL::CGAL> ${VORO_LIBRARY} ${NLOPT_LIBRARY}
   PUBLIC nlohmann_json::nlohmann_json)
 if(POLYCRACK_SANITIZE)
   # The instrumented objects need the sanitizer runtimes wherever they are linked.

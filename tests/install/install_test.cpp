@@ -52,7 +52,8 @@ TEST(Install, InstalledProgramDrawsEveryPictureFromAnywhere) {
   fs::rename(root / "installed", prefix);
   for (const fs::path& file :
        {fs::path(POLYCRACK_INSTALL_BINDIR) / "polycrack", fs::path(POLYCRACK_INSTALL_DATADIR) / "plot_run.py",
-        fs::path(POLYCRACK_INSTALL_DATADIR) / "plot_ensemble.py", fs::path(POLYCRACK_INSTALL_DOCDIR) / "README.md",
+        fs::path(POLYCRACK_INSTALL_DATADIR) / "plot_ensemble.py", fs::path(POLYCRACK_INSTALL_DATADIR) / "plot_calibration.py",
+        fs::path(POLYCRACK_INSTALL_DOCDIR) / "README.md",
         fs::path(POLYCRACK_INSTALL_DOCDIR) / "docs" / "model.md",
         fs::path(POLYCRACK_INSTALL_DOCDIR) / "examples" / "quick.toml",
         fs::path(POLYCRACK_INSTALL_INCLUDEDIR) / "polycrack" / "specimen" / "generator.hpp",

@@ -190,6 +190,19 @@ const BadInput kCases[] = {
     {"BarsIn3D", k3DBox + "[bonds]\nmodel = \"bar\"\n", {}, "bonds.model has no meaning for specimen.dimensions = 3"},
     {"Bond3DIn2D", "[bonds]\nmodel_3d = \"timoshenko\"\n", {}, "bonds.model_3d has no meaning for specimen.dimensions = 2"},
     {"Ensemble3D", k3DBox, Args{"ensemble", "bad.toml", "--seeds", "1-2", "--out", "out"}, "polycrack.Test and ensembles do not run a 3D config yet"},
+    // calibrate to a target: every refusal before anything runs or DIR is made
+    {"CalibrateUnknownTarget", "[specimen]\n", Args{"calibrate", "bad.toml", "--out", "out", "--target", "fc=38e6"}, "--target: unknown target 'fc' (the targets are f_c, f_t, f_ct_sp, E, G_F, ratio, eps_c1)"},
+    {"CalibrateTargetNotANumber", "[specimen]\n", Args{"calibrate", "bad.toml", "--out", "out", "--target", "f_c=38MPa"}, "--target f_c=38MPa: not a finite number (Pa)"},
+    {"CalibrateTargetOutOfRange", "[specimen]\n", Args{"calibrate", "bad.toml", "--out", "out", "--target", "E=33"}, "--target E=33 Pa: out of the range of a concrete, 5 GPa to 80 GPa"},
+    {"CalibrateTensionAboveCompression", "[specimen]\n", Args{"calibrate", "bad.toml", "--out", "out", "--target", "f_c=10e6,f_t=12e6"}, "f_t = 12 MPa >= f_c = 10 MPa"},
+    {"CalibrateRatioOfNoConcrete", "[specimen]\n", Args{"calibrate", "bad.toml", "--out", "out", "--target", "f_c=100e6,f_t=2e6"}, "f_t / f_c = 0.02: outside 0.03-0.2"},
+    {"CalibrateTargetTwice", "[specimen]\n", Args{"calibrate", "bad.toml", "--out", "out", "--target", "f_c=38e6,f_c=40e6"}, "--target: f_c is given twice"},
+    {"CalibrateFractureEnergy", "[specimen]\n", Args{"calibrate", "bad.toml", "--out", "out", "--target", "G_F=140"}, "--target G_F: calibrate does not measure the fracture energy yet"},
+    {"CalibrateRatioOfBars", "[bonds]\nmodel = \"bar\"\n", Args{"calibrate", "bad.toml", "--out", "out", "--target", "ratio=0.2"}, "bonds.model = \"bar\" has no parameter for the strain ratio"},
+    {"CalibrateUnknownClass", "[specimen]\n", Args{"calibrate", "bad.toml", "--out", "out", "--class", "C33/40"}, "--class C33/40: not a strength class of fib Model Code 2010"},
+    {"CalibrateTargetAndClass", "[specimen]\n", Args{"calibrate", "bad.toml", "--out", "out", "--class", "C30/37", "--target", "f_c=38e6"}, "--target and --class together"},
+    {"CalibrateTargetBadConfig", "[bonds]\nmax_strain = 0\n", Args{"calibrate", "bad.toml", "--out", "out", "--target", "f_c=38e6"}, "bonds.max_strain = 0: must be > 0"},
+    {"CalibrateTwoSeeds", "[specimen]\n", Args{"calibrate", "bad.toml", "--out", "out", "--target", "f_c=38e6", "--seeds", "2"}, "--seeds: Value 2 not in range 3 to 100"},
 };
 
 class BadInputTest : public ::testing::TestWithParam<BadInput> {};

@@ -13,28 +13,15 @@
 
 #include "polycrack/formats/csv_writer.hpp"
 #include "support/process.hpp"
+#include "support/run_outputs.hpp"
 #include "support/temp_dir.hpp"
 
 namespace polycrack {
 namespace {
 namespace fs = std::filesystem;
 
-// 5 mm particles (400 in the compression square, about 700 in the disc) at a strain rate of
-// 20 /s (the platen speed over the config's 0.1 m height): a few seconds for both tests, too
-// fast to be quasi-static (calibrate warns; the values are not calibration values).
-const char* kConfig = R"(
-[specimen]
-particle_size = 0.005
-seed = 2
-[loading]
-velocity = 2.0
-)";
-
-nlohmann::json readJson(const fs::path& file) {
-  std::ifstream in(file);
-  return nlohmann::json::parse(in);
-}
-
+// The config is testing::kFastCalibrationConfig (support/run_outputs.hpp): 400 particles in the
+// compression square, about 700 in the disc; a few seconds for both tests.
 void checkEveryOutputAndTheTable(const fs::path& dir, const testing::ProcessResult& result) {
   for (const char* name : {"calibration.json", "calibration_compression.csv", "calibration_brazilian.csv"}) {
     EXPECT_TRUE(fs::exists(dir / name)) << name;
@@ -46,7 +33,7 @@ void checkEveryOutputAndTheTable(const fs::path& dir, const testing::ProcessResu
 }
 
 void checkJsonKeysAndSeries(const fs::path& dir) {
-  const nlohmann::json j = readJson(dir / "calibration.json");
+  const nlohmann::json j = testing::readJsonFile(dir / "calibration.json");
   for (const char* key : {"youngs_modulus_Pa", "youngs_modulus_platen_Pa", "poisson_ratio", "strain_ratio_rve",
                           "compressive_strength_Pa", "compressive_peak_reached", "strain_at_peak",
                           "strain_at_peak_platen", "tensile_strength_Pa", "tensile_peak_reached", "strain_rate_per_s",
@@ -92,7 +79,7 @@ void checkJsonKeysAndSeries(const fs::path& dir) {
 // One run, several checks (ctest runs each TEST in its own process: one test, one simulation).
 TEST(CalibrateCommand, CoarseConfig) {
   testing::TempDir dir("regression", "calibrate");
-  std::ofstream(dir.path() / "coarse.toml") << kConfig;
+  std::ofstream(dir.path() / "coarse.toml") << testing::kFastCalibrationConfig;
   const testing::ProcessResult r =
       testing::runPolycrack({"calibrate", "coarse.toml", "--out", "cal", "--threads", "1"}, dir.path());
   ASSERT_EQ(r.status, 0) << r.err;

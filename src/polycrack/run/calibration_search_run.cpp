@@ -1,0 +1,114 @@
+#include "polycrack/run/calibration_search_run.hpp"
+
+#include <cstdio>
+#include <system_error>
+
+#include "polycrack/config/config.hpp"
+#include "polycrack/formats/atomic_file.hpp"
+#include "polycrack/reports/calibration_search_report.hpp"
+#include "polycrack/reports/plot_process.hpp"
+#include "polycrack/specimen/generator.hpp"
+
+namespace polycrack {
+namespace fs = std::filesystem;
+namespace {
+
+// The targets of the request; for a class also its values (`class`, `not_measured` of the record)
+// and the note on its G_F. Throws TargetError.
+std::vector<Target> requestedTargets(const CalibrationSearchRequest& request, nlohmann::json* extra,
+                                     std::vector<std::string>* notes) {
+  if (!request.targets.empty() && !request.concreteClass.empty()) {
+    throw TargetError("--target and --class together: give one (a class stands for its targets f_c, f_t, E, eps_c1)");
+  }
+  if (request.targets.empty() && request.concreteClass.empty()) throw TargetError("no --target and no --class: give one");
+  if (!request.targets.empty()) return parseTargets(request.targets);
+  const ConcreteClass c = concreteClass(request.concreteClass);
+  std::vector<Target> targets;
+  // G_F is the class's, not a target: an evaluation does not measure it yet.
+  for (const Target& target : concreteClassTargets(c)) {
+    if (target.quantity != TargetQuantity::FractureEnergy) targets.push_back(target);
+  }
+  (*extra)["class"] = {{"name", c.name},
+                       {"f_ck_Pa", c.characteristicStrength},
+                       {"f_cm_Pa", c.meanStrength},
+                       {"f_ctm_Pa", c.meanTensileStrength},
+                       {"E_ci_Pa", c.youngsModulus},
+                       {"G_F_N_per_m", c.fractureEnergy},
+                       {"eps_c1", c.strainAtPeak},
+                       {"source", "fib Model Code 2010, section 5.1 (mean values; E_ci for quartzite aggregate)"}};
+  (*extra)["not_measured"] = {"G_F"};
+  char line[200];
+  std::snprintf(line, sizeof line, "G_F = %.1f N/m of %s is not a target: calibrate does not measure the fracture energy yet",
+                c.fractureEnergy, c.name.c_str());
+  notes->emplace_back(line);
+  return targets;
+}
+
+}  // namespace
+
+CalibrationSearchReport runCalibrationSearch(const CalibrationSearchRequest& request, const CalibrationSearchHooks& hooks) {
+  CalibrationSearchReport report;
+  const auto refuse = [&report](std::string message) {
+    report.status = kRunBadInput;
+    report.error = std::move(message);
+    return report;
+  };
+  const std::string source = request.config.config.string();
+  nlohmann::json extra = nlohmann::json::object();
+  SimulationParameters config;
+  try {
+    const std::vector<Target> targets = requestedTargets(request, &extra, &report.notes);
+    std::string error;
+    if (!loadRunInput(request.config, &config, nullptr, &error)) return refuse(error);
+    if (config.bonds.model == BondModel::None) {
+      return refuse(source + ": bonds.model = \"none\": calibrate needs cohesive bonds (\"bar\" or \"beam\"); a packing "
+                    "without bonds has no tensile strength to measure");
+    }
+    report.plan = planCalibrationSearch(config, targets, request.options.seedCount);
+  } catch (const TargetError& e) {
+    return refuse(e.what());
+  }
+  const CalibrationSearchPlan& plan = report.plan;
+  const CalibrationSearchOptions& options = request.options;
+  const nlohmann::json input = calibrationSearchInput(plan, options, parametersToJson(config));
+  SimulationParameters parameters = config;  // the tests' threads; config (and calibrated.toml) keep the file's
+  const int threads = applyThreads(parameters, request.config.threads);
+
+  const fs::path& dir = request.config.out;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) return refuse("cannot create output directory '" + dir.string() + "': " + ec.message());
+  std::vector<SearchEvaluation> previous;
+  try {
+    previous = readCalibrationRecord(dir, plan, input);
+  } catch (const std::runtime_error& e) {
+    return refuse(e.what());
+  }
+  if (hooks.onStart) hooks.onStart(plan, previous.size(), threads);
+
+  const auto evaluate = [&](const std::vector<double>& values) {
+    return measureSearchPoint(parameters, plan, values, options.tests, nullptr);
+  };
+  const auto onEvaluation = [&](const std::vector<SearchEvaluation>& history) {
+    writeCalibrationRecord(dir, calibrationSearchToJson(plan, options, input, history, nullptr, extra));
+    if (hooks.onEvaluation) hooks.onEvaluation(plan, history);
+  };
+  try {
+    report.result = searchCalibration(plan, options, previous, evaluate, onEvaluation);
+  } catch (const SpecimenError& e) {
+    return refuse(source + ": a calibration specimen: " + e.what());
+  }
+  report.record = calibrationSearchToJson(plan, options, input, report.result.history, &report.result, extra);
+  writeCalibrationRecord(dir, report.record);
+  const SimulationParameters found = applySearchParameters(config, plan, report.result.history[report.result.best].values);
+  writeFileAtomically(dir / "calibrated.toml", parametersToToml(found));
+  for (const std::string& line : unmetTargets(plan, options, report.result)) report.warnings.push_back("not met: " + line);
+  if (request.plots) {
+    if (const std::optional<std::string> failure = runPlotScript("plot_calibration.py", dir)) {
+      report.warnings.push_back("the pictures were not drawn: " + *failure);
+    }
+  }
+  return report;
+}
+
+}  // namespace polycrack

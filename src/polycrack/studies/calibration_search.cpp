@@ -1,0 +1,286 @@
+#include "polycrack/studies/calibration_search.hpp"
+
+#include <nlopt.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <limits>
+
+#include "polycrack/core/assert.hpp"
+
+namespace polycrack {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// Bounds of a log-scaled parameter: a factor kSpan either side of the config's value.
+constexpr double kSpan = 10.0;
+
+SearchParameter logParameter(SearchParameterKind kind, const char* name, const char* unit, double initial,
+                             TargetQuantity target) {
+  return {kind, name, unit, initial, initial / kSpan, initial * kSpan, true, target};
+}
+
+// What the virtual tests measured of a quantity (NaN where they did not).
+double measured(const CalibrationResult& r, TargetQuantity quantity) {
+  switch (quantity) {
+    case TargetQuantity::CompressiveStrength: return r.compression.series.empty() ? kNaN : r.compressiveStrength;
+    case TargetQuantity::TensileStrength:
+    case TargetQuantity::SplittingStrength: return r.brazilian.series.empty() ? kNaN : r.tensileStrength;
+    case TargetQuantity::YoungsModulus: return r.elastic.youngsModulus;
+    case TargetQuantity::StrainRatio: return r.elastic.poissonRatio;
+    case TargetQuantity::StrainAtPeak: return r.compression.series.empty() ? kNaN : -r.strainAtPeak;
+    case TargetQuantity::FractureEnergy: return kNaN;
+  }
+  return kNaN;
+}
+
+// The scaled coordinate of a value and back.
+double toScaled(const SearchParameter& p, double value) {
+  return p.logScaled ? std::log(value / p.initial) : (value - p.initial) / kLinearScale;
+}
+double fromScaled(const SearchParameter& p, double x) {
+  const double value = p.logScaled ? p.initial * std::exp(x) : p.initial + kLinearScale * x;
+  return std::clamp(value, p.lowest, p.highest);
+}
+
+}  // namespace
+
+CalibrationSearchPlan planCalibrationSearch(const SimulationParameters& base, const std::vector<Target>& targets,
+                                            int seedCount) {
+  POLYCRACK_ASSERT(seedCount >= 1, "at least one seed");
+  CalibrationSearchPlan plan;
+  plan.targets = targets;
+  const BondParameters& bonds = base.bonds;
+  const bool beams = bonds.model == BondModel::Beam;
+  const bool surface = beams && bonds.failure == BondFailure::Surface;
+  const auto bondLaw = [&] {
+    return std::string("bonds.model = \"") + (beams ? "beam" : "bar") + "\"" +
+           (surface ? ", bonds.failure = \"surface\"" : "");
+  };
+  for (const Target& t : targets) {
+    const char* name = targetQuantityInfo(t.quantity).name;
+    switch (t.quantity) {
+      case TargetQuantity::YoungsModulus:
+        plan.parameters.push_back(logParameter(SearchParameterKind::BondStiffness, "bonds.stiffness", "Pa", bonds.stiffness, t.quantity));
+        break;
+      case TargetQuantity::StrainRatio:
+        if (!beams || bonds.beamTheory != BeamTheory::Timoshenko) {
+          throw TargetError("--target ratio: " + bondLaw() + " has no parameter for the strain ratio (calibrate moves "
+                            "bonds.poisson_ratio of Timoshenko beams)");
+        }
+        plan.parameters.push_back({SearchParameterKind::BondPoissonRatio, "bonds.poisson_ratio", "-", bonds.poissonRatio,
+                                   std::min(-0.95, bonds.poissonRatio), std::max(0.45, bonds.poissonRatio), false, t.quantity});
+        break;
+      case TargetQuantity::CompressiveStrength:
+        if (surface) {
+          plan.parameters.push_back(logParameter(SearchParameterKind::ShearStrength, "bonds.shear_strength", "Pa",
+                                                 bonds.surface.shearStrength, t.quantity));
+        } else if (beams) {
+          plan.parameters.push_back(logParameter(SearchParameterKind::MaxRotation, "bonds.max_rotation", "rad",
+                                                 bonds.maxRotation, t.quantity));
+        } else {
+          plan.parameters.push_back(logParameter(SearchParameterKind::MaxStrain, "bonds.max_strain", "-", bonds.maxStrain, t.quantity));
+        }
+        break;
+      case TargetQuantity::TensileStrength:
+      case TargetQuantity::SplittingStrength:
+        if (surface) {
+          plan.parameters.push_back(logParameter(SearchParameterKind::TensileStrength, "bonds.tensile_strength", "Pa",
+                                                 bonds.surface.tensileStrength, t.quantity));
+        } else {
+          plan.parameters.push_back(logParameter(SearchParameterKind::MaxStrain, "bonds.max_strain", "-", bonds.maxStrain, t.quantity));
+        }
+        break;
+      case TargetQuantity::FractureEnergy:
+        throw TargetError(std::string("--target ") + name + ": calibrate does not measure the fracture energy yet (no "
+                          "notched-bending test in an evaluation): leave G_F out");
+      case TargetQuantity::StrainAtPeak: break;  // follows from f_c and E
+    }
+  }
+  // Bars have one strength for both f_c and f_t: one parameter, moved for both.
+  for (std::size_t i = 0; i < plan.parameters.size(); ++i) {
+    for (std::size_t j = i + 1; j < plan.parameters.size();) {
+      if (plan.parameters[j].kind == plan.parameters[i].kind) {
+        plan.parameters.erase(plan.parameters.begin() + static_cast<std::ptrdiff_t>(j));
+      } else {
+        ++j;
+      }
+    }
+  }
+  if (plan.parameters.empty()) {
+    throw TargetError("--target: " + describeTargets(targets) + " moves no parameter (eps_c1 follows from f_c and E: give "
+                      "them too)");
+  }
+  for (int s = 0; s < seedCount; ++s) plan.seeds.push_back(base.specimen.seed + static_cast<std::uint64_t>(s));
+  return plan;
+}
+
+SimulationParameters applySearchParameters(const SimulationParameters& base, const CalibrationSearchPlan& plan,
+                                           const std::vector<double>& values) {
+  POLYCRACK_ASSERT(values.size() == plan.parameters.size(), "one value per parameter");
+  SimulationParameters p = base;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const double v = values[i];
+    switch (plan.parameters[i].kind) {
+      case SearchParameterKind::BondStiffness:
+        // k / E_b kept: E scales with both, the strain ratio depends on their ratio only.
+        p.material.contactStiffness = base.material.contactStiffness * (v / base.bonds.stiffness);
+        p.bonds.stiffness = v;
+        break;
+      case SearchParameterKind::BondPoissonRatio: p.bonds.poissonRatio = v; break;
+      case SearchParameterKind::MaxStrain: p.bonds.maxStrain = v; break;
+      case SearchParameterKind::MaxRotation: p.bonds.maxRotation = v; break;
+      case SearchParameterKind::TensileStrength: p.bonds.surface.tensileStrength = v; break;
+      case SearchParameterKind::ShearStrength: p.bonds.surface.shearStrength = v; break;
+    }
+  }
+  return p;
+}
+
+void summariseEvaluation(const std::vector<Target>& targets, SearchEvaluation* e) {
+  e->mean.assign(targets.size(), kNaN);
+  e->std.assign(targets.size(), kNaN);
+  e->objective = 0.0;
+  for (std::size_t t = 0; t < targets.size(); ++t) {
+    const std::vector<double>& v = e->perSeed[t];
+    bool allMeasured = !v.empty();
+    double sum = 0.0;
+    for (const double x : v) {
+      allMeasured = allMeasured && std::isfinite(x);
+      sum += x;
+    }
+    if (allMeasured) {
+      const double mean = sum / static_cast<double>(v.size());
+      double squares = 0.0;
+      for (const double x : v) squares += (x - mean) * (x - mean);
+      e->mean[t] = mean;
+      e->std[t] = v.size() > 1 ? std::sqrt(squares / static_cast<double>(v.size() - 1)) : 0.0;
+      const double miss = (mean - targets[t].value) / targets[t].value;
+      e->objective += miss * miss;
+    } else {
+      e->objective += kMissPenalty;
+    }
+  }
+}
+
+std::vector<double> relativeMisses(const std::vector<Target>& targets, const SearchEvaluation& e) {
+  std::vector<double> misses;
+  for (std::size_t t = 0; t < targets.size(); ++t) misses.push_back((e.mean[t] - targets[t].value) / targets[t].value);
+  return misses;
+}
+
+bool withinTolerance(const std::vector<Target>& targets, const SearchEvaluation& e, double tolerance) {
+  for (const double miss : relativeMisses(targets, e)) {
+    if (!(std::abs(miss) <= tolerance)) return false;  // NaN: not measured
+  }
+  return true;
+}
+
+SearchEvaluation measureSearchPoint(const SimulationParameters& base, const CalibrationSearchPlan& plan,
+                                    const std::vector<double>& values, const CalibrationOptions& tests,
+                                    const SearchObserver& observer) {
+  const auto start = std::chrono::steady_clock::now();
+  SearchEvaluation e;
+  e.values = values;
+  e.perSeed.assign(plan.targets.size(), {});
+  const SimulationParameters material = applySearchParameters(base, plan, values);
+  for (std::size_t s = 0; s < plan.seeds.size(); ++s) {
+    SimulationParameters p = material;
+    p.specimen.seed = plan.seeds[s];
+    const CalibrationResult r = calibrate(p, tests, [&](const char* name, const LabTest& test) {
+      if (observer) observer(s, name, test);
+    });
+    e.unstable = e.unstable || r.unstable();
+    for (std::size_t t = 0; t < plan.targets.size(); ++t) {
+      e.perSeed[t].push_back(r.unstable() ? kNaN : measured(r, plan.targets[t].quantity));
+    }
+  }
+  summariseEvaluation(plan.targets, &e);
+  e.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return e;
+}
+
+CalibrationSearchResult searchCalibration(const CalibrationSearchPlan& plan, const CalibrationSearchOptions& options,
+                                          const std::vector<SearchEvaluation>& previous, const SearchEvaluator& evaluate,
+                                          const EvaluationObserver& onEvaluation) {
+  const std::size_t n = plan.parameters.size();
+  CalibrationSearchResult result;
+  bool replaying = true;
+  std::vector<double> lower(n), upper(n), x(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    lower[i] = toScaled(plan.parameters[i], plan.parameters[i].lowest);
+    upper[i] = toScaled(plan.parameters[i], plan.parameters[i].highest);
+  }
+  struct Context {
+    const CalibrationSearchPlan* plan;
+    const CalibrationSearchOptions* options;
+    const std::vector<SearchEvaluation>* previous;
+    const SearchEvaluator* evaluate;
+    const EvaluationObserver* onEvaluation;
+    CalibrationSearchResult* result;
+    bool* replaying;
+    std::exception_ptr failure;  // what an evaluation threw (NLopt would turn it into a bare failure)
+  } context{&plan, &options, &previous, &evaluate, &onEvaluation, &result, &replaying, nullptr};
+
+  const auto objective = [](const std::vector<double>& scaled, std::vector<double>& /*gradient*/, void* data) -> double {
+    Context& c = *static_cast<Context*>(data);
+    CalibrationSearchResult& r = *c.result;
+    if (static_cast<int>(r.history.size()) >= c.options->maxEvaluations) throw nlopt::forced_stop();
+    std::vector<double> values;
+    for (std::size_t i = 0; i < scaled.size(); ++i) values.push_back(fromScaled(c.plan->parameters[i], scaled[i]));
+    const std::size_t k = r.history.size();
+    if (*c.replaying && k < c.previous->size() && (*c.previous)[k].values == values) {
+      r.history.push_back((*c.previous)[k]);
+      ++r.replayed;
+    } else {
+      *c.replaying = false;
+      try {
+        r.history.push_back((*c.evaluate)(values));
+      } catch (...) {
+        c.failure = std::current_exception();
+        throw nlopt::forced_stop();
+      }
+      if (*c.onEvaluation) (*c.onEvaluation)(r.history);
+    }
+    const SearchEvaluation& e = r.history.back();
+    if (e.objective < r.history[r.best].objective) r.best = k;
+    if (withinTolerance(c.plan->targets, e, c.options->tolerance)) throw nlopt::forced_stop();
+    return e.objective;
+  };
+
+  nlopt::opt optimiser(nlopt::LN_BOBYQA, static_cast<unsigned>(n));
+  optimiser.set_lower_bounds(lower);
+  optimiser.set_upper_bounds(upper);
+  optimiser.set_min_objective(objective, &context);
+  // The first steps: a factor 1.5 on a log-scaled parameter, 0.2 on the Poisson ratio.
+  std::vector<double> step(n);
+  for (std::size_t i = 0; i < n; ++i) step[i] = plan.parameters[i].logScaled ? std::log(1.5) : 0.2 / kLinearScale;
+  optimiser.set_initial_step(step);
+  optimiser.set_xtol_abs(1e-3);
+  optimiser.set_maxeval(options.maxEvaluations + 1);  // the objective stops at maxEvaluations itself
+  double value = 0.0;
+  nlopt::result status = nlopt::FAILURE;
+  try {
+    status = optimiser.optimize(x, value);
+  } catch (const nlopt::forced_stop&) {
+    status = nlopt::FORCED_STOP;
+  } catch (const nlopt::roundoff_limited&) {
+    status = nlopt::ROUNDOFF_LIMITED;
+  }
+  if (context.failure) std::rethrow_exception(context.failure);
+  POLYCRACK_ASSERT(!result.history.empty(), "the optimiser evaluated its start");
+  result.converged = withinTolerance(plan.targets, result.history[result.best], options.tolerance);
+  if (result.converged) {
+    result.stopReason = "converged";
+  } else if (static_cast<int>(result.history.size()) >= options.maxEvaluations || status == nlopt::MAXEVAL_REACHED) {
+    result.stopReason = "max_evaluations";
+  } else {
+    result.stopReason = "no_improvement";
+  }
+  return result;
+}
+
+}  // namespace polycrack

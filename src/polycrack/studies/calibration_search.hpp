@@ -1,0 +1,112 @@
+#pragma once
+// The inverse problem of calibration: micro parameters of the bond law that make the virtual
+// tests of studies/calibration reproduce the targets of a concrete (studies/calibration_targets,
+// docs/calibration.md "Calibration to a target").
+//   - The plan names the parameters that move, one per target, from the config's bond law:
+//     E -> bonds.stiffness (material.contact_stiffness scaled with it, k / E_b kept);
+//     ratio -> bonds.poisson_ratio (Timoshenko beams);
+//     f_c -> bonds.max_rotation (paper rule) or bonds.shear_strength (failure surface);
+//     f_t, f_ct_sp -> bonds.max_strain (paper rule, bars) or bonds.tensile_strength (surface);
+//     eps_c1 moves none of its own (it follows from f_c and E) and counts in the objective.
+//   - One evaluation runs both virtual tests on `seeds` lattices (specimen.seed = the config's
+//     seed, +1, +2, ...) and takes the mean and the sample standard deviation of every target.
+//   - The optimiser is NLopt's BOBYQA (Powell 2009) on the scaled parameters
+//     x = ln(p / p0) (p0 the config's value; bonds.poisson_ratio: x = (p - p0) / 0.5), objective
+//     sum over targets of ((mean - target) / target)^2. It stops when every target is within the
+//     tolerance, or when a step changes x by less than 1e-3, or after maxEvaluations.
+// No I/O: the caller keeps the record (reports/calibration_search_report) and hands back the
+// evaluations of an interrupted search, which are replayed in order instead of being rerun.
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "polycrack/model/parameters.hpp"
+#include "polycrack/studies/calibration.hpp"
+#include "polycrack/studies/calibration_targets.hpp"
+
+namespace polycrack {
+
+enum class SearchParameterKind { BondStiffness, BondPoissonRatio, MaxStrain, MaxRotation, TensileStrength, ShearStrength };
+
+struct SearchParameter {
+  SearchParameterKind kind;
+  std::string name;       // its config key, "bonds.max_rotation"
+  std::string unit;       // "Pa", "rad", "-"
+  double initial = 0.0;   // the config's value
+  double lowest = 0.0;    // bounds of the search
+  double highest = 0.0;
+  bool logScaled = true;  // x = ln(p / initial); else x = (p - initial) / kLinearScale
+  TargetQuantity target;  // the target it is moved for
+};
+inline constexpr double kLinearScale = 0.5;
+
+struct CalibrationSearchPlan {
+  std::vector<Target> targets;
+  std::vector<SearchParameter> parameters;
+  std::vector<std::uint64_t> seeds;
+};
+
+struct CalibrationSearchOptions {
+  double tolerance = 0.05;    // relative miss allowed on every target [-] (0, 1)
+  int maxEvaluations = 40;    // [-] >= 1
+  int seedCount = 3;          // lattices per evaluation [-] >= 3
+  CalibrationOptions tests;   // the virtual tests' specimens and windows
+};
+
+// The plan for `targets` on the config `base`. Throws TargetError (one line) for a target that
+// calibrate cannot measure yet (G_F), a target that the config's bond law has no parameter for,
+// or a set of targets that moves nothing.
+CalibrationSearchPlan planCalibrationSearch(const SimulationParameters& base, const std::vector<Target>& targets,
+                                            int seedCount);
+
+// `base` with the parameters at `values` (one per plan.parameters, in SI units).
+SimulationParameters applySearchParameters(const SimulationParameters& base, const CalibrationSearchPlan& plan,
+                                           const std::vector<double>& values);
+
+// One evaluation: the parameters' values, each target's value on every seed (NaN where the test
+// did not measure it), their mean and sample standard deviation, the objective.
+struct SearchEvaluation {
+  std::vector<double> values;                // per parameter
+  std::vector<std::vector<double>> perSeed;  // [target][seed]
+  std::vector<double> mean;                  // per target
+  std::vector<double> std;                   // per target
+  double objective = 0.0;
+  bool unstable = false;                     // a test became unstable (objective: kPenalty per target)
+  double wallSeconds = 0.0;
+};
+inline constexpr double kMissPenalty = 1.0e2;  // objective term of a target that was not measured
+
+// The mean, std and objective of an evaluation from its perSeed values.
+void summariseEvaluation(const std::vector<Target>& targets, SearchEvaluation* evaluation);
+// Relative miss (mean - target) / target of each target; NaN where not measured.
+std::vector<double> relativeMisses(const std::vector<Target>& targets, const SearchEvaluation& evaluation);
+bool withinTolerance(const std::vector<Target>& targets, const SearchEvaluation& evaluation, double tolerance);
+
+// Measures `values` with the virtual tests (both tests on every seed). `observer(seedIndex,
+// testName, test)` after every series row (may be empty).
+using SearchObserver = std::function<void(std::size_t seedIndex, const char* testName, const LabTest&)>;
+SearchEvaluation measureSearchPoint(const SimulationParameters& base, const CalibrationSearchPlan& plan,
+                                    const std::vector<double>& values, const CalibrationOptions& tests,
+                                    const SearchObserver& observer);
+
+struct CalibrationSearchResult {
+  std::vector<SearchEvaluation> history;  // every evaluation, in order (replayed ones included)
+  std::size_t best = 0;                   // index of the least objective
+  bool converged = false;                 // every target of the best within the tolerance
+  std::string stopReason;                 // "converged", "no_improvement", "max_evaluations"
+  std::size_t replayed = 0;               // evaluations taken from `previous`
+};
+
+// The search. `evaluate(values)` measures a point (measureSearchPoint, or a model in tests);
+// `previous` are the evaluations of an earlier run of the same plan, in order: as long as the
+// optimiser asks for their values (bit for bit) they are taken instead of evaluated, so a search
+// that continues gives the result of one that was never interrupted. `onEvaluation(history)` is
+// called after every new evaluation.
+using SearchEvaluator = std::function<SearchEvaluation(const std::vector<double>& values)>;
+using EvaluationObserver = std::function<void(const std::vector<SearchEvaluation>& history)>;
+CalibrationSearchResult searchCalibration(const CalibrationSearchPlan& plan, const CalibrationSearchOptions& options,
+                                          const std::vector<SearchEvaluation>& previous, const SearchEvaluator& evaluate,
+                                          const EvaluationObserver& onEvaluation);
+
+}  // namespace polycrack

@@ -1,0 +1,180 @@
+// The calibration search on a closed-form material model (no virtual tests): which parameters a
+// bond law moves, that the search meets reachable targets within the tolerance, that a search
+// continued from the evaluations of an interrupted one gives the same evaluations and result and
+// evaluates only what was missing, and the per-seed statistics.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "polycrack/studies/calibration_search.hpp"
+
+namespace polycrack {
+namespace {
+
+// The paper rule's scaling (docs/calibration.md "Matching a concrete"): E linear in E_b, f_c in
+// E_b th_max, f_t in E_b eps_max, with a seed-to-seed scatter of +-1 % (seeds 0, 1, 2).
+SearchEvaluation closedForm(const CalibrationSearchPlan& plan, const std::vector<double>& values) {
+  double eb = 17.5e9, th = 0.003, eps = 0.003;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    switch (plan.parameters[i].kind) {
+      case SearchParameterKind::BondStiffness: eb = values[i]; break;
+      case SearchParameterKind::MaxRotation: th = values[i]; break;
+      case SearchParameterKind::MaxStrain: eps = values[i]; break;
+      default: break;
+    }
+  }
+  SearchEvaluation e;
+  e.values = values;
+  for (const Target& t : plan.targets) {
+    double v = 0.0;
+    if (t.quantity == TargetQuantity::YoungsModulus) v = 1.02 * eb;
+    if (t.quantity == TargetQuantity::CompressiveStrength) v = 0.77 * eb * th;
+    if (t.quantity == TargetQuantity::TensileStrength) v = 0.09 * eb * std::sqrt(eps * th);
+    e.perSeed.push_back({0.99 * v, v, 1.01 * v});
+  }
+  summariseEvaluation(plan.targets, &e);
+  return e;
+}
+
+CalibrationSearchPlan paperPlan() {
+  const SimulationParameters base;  // beams, the paper's rule
+  return planCalibrationSearch(base, {{TargetQuantity::YoungsModulus, 30e9},
+                                      {TargetQuantity::CompressiveStrength, 38e6},
+                                      {TargetQuantity::TensileStrength, 2.9e6}},
+                               3);
+}
+
+TEST(CalibrationPlan, BondLawNamesTheParameters) {
+  const CalibrationSearchPlan paper = paperPlan();
+  ASSERT_EQ(paper.parameters.size(), 3u);
+  EXPECT_EQ(paper.parameters[0].name, "bonds.stiffness");
+  EXPECT_EQ(paper.parameters[1].name, "bonds.max_rotation");
+  EXPECT_EQ(paper.parameters[2].name, "bonds.max_strain");
+  EXPECT_EQ(paper.seeds, (std::vector<std::uint64_t>{1, 2, 3}));
+  EXPECT_DOUBLE_EQ(paper.parameters[1].lowest, 0.0003);
+  EXPECT_DOUBLE_EQ(paper.parameters[1].highest, 0.03);
+
+  SimulationParameters surface;
+  surface.bonds.failure = BondFailure::Surface;
+  const CalibrationSearchPlan s =
+      planCalibrationSearch(surface, {{TargetQuantity::CompressiveStrength, 38e6}, {TargetQuantity::SplittingStrength, 3e6},
+                                      {TargetQuantity::StrainRatio, 0.2}}, 3);
+  ASSERT_EQ(s.parameters.size(), 3u);
+  EXPECT_EQ(s.parameters[0].name, "bonds.shear_strength");
+  EXPECT_EQ(s.parameters[1].name, "bonds.tensile_strength");
+  EXPECT_EQ(s.parameters[2].name, "bonds.poisson_ratio");
+  EXPECT_FALSE(s.parameters[2].logScaled);
+
+  SimulationParameters bars;
+  bars.bonds.model = BondModel::Bar;
+  const CalibrationSearchPlan b =
+      planCalibrationSearch(bars, {{TargetQuantity::CompressiveStrength, 38e6}, {TargetQuantity::TensileStrength, 3e6}}, 3);
+  ASSERT_EQ(b.parameters.size(), 1u) << "bars: one break strain for both strengths";
+  EXPECT_EQ(b.parameters[0].name, "bonds.max_strain");
+}
+
+TEST(CalibrationPlan, RefusesWhatItCannotMove) {
+  SimulationParameters bars;
+  bars.bonds.model = BondModel::Bar;
+  const auto message = [](const SimulationParameters& p, std::vector<Target> t) -> std::string {
+    try {
+      planCalibrationSearch(p, t, 3);
+    } catch (const TargetError& e) {
+      return e.what();
+    }
+    return "(accepted)";
+  };
+  EXPECT_NE(message(bars, {{TargetQuantity::StrainRatio, 0.2}}).find("has no parameter for the strain ratio"), std::string::npos);
+  EXPECT_NE(message({}, {{TargetQuantity::FractureEnergy, 140}}).find("does not measure the fracture energy yet"), std::string::npos);
+  EXPECT_NE(message({}, {{TargetQuantity::StrainAtPeak, 0.0022}}).find("moves no parameter"), std::string::npos);
+}
+
+TEST(CalibrationPlan, StiffnessScalesTheContactsWithIt) {
+  const SimulationParameters base;
+  const CalibrationSearchPlan plan = paperPlan();
+  const SimulationParameters p = applySearchParameters(base, plan, {35e9, 0.004, 0.002});
+  EXPECT_DOUBLE_EQ(p.bonds.stiffness, 35e9);
+  EXPECT_DOUBLE_EQ(p.material.contactStiffness / p.bonds.stiffness, base.material.contactStiffness / base.bonds.stiffness);
+  EXPECT_DOUBLE_EQ(p.bonds.maxRotation, 0.004);
+  EXPECT_DOUBLE_EQ(p.bonds.maxStrain, 0.002);
+}
+
+TEST(CalibrationSearch, StatisticsPerTarget) {
+  const CalibrationSearchPlan plan = paperPlan();
+  SearchEvaluation e;
+  e.perSeed = {{29e9, 30e9, 31e9}, {38e6, 38e6, 38e6}, {2.9e6, std::nan(""), 2.9e6}};
+  summariseEvaluation(plan.targets, &e);
+  EXPECT_DOUBLE_EQ(e.mean[0], 30e9);
+  EXPECT_NEAR(e.std[0], 1e9, 1e-6);  // sample std of 29, 30, 31
+  EXPECT_DOUBLE_EQ(e.std[1], 0.0);
+  EXPECT_TRUE(std::isnan(e.mean[2])) << "a seed without a value leaves the target unmeasured";
+  EXPECT_DOUBLE_EQ(e.objective, kMissPenalty);
+  EXPECT_FALSE(withinTolerance(plan.targets, e, 0.05));
+}
+
+TEST(CalibrationSearch, MeetsReachableTargetsWithinTheTolerance) {
+  const CalibrationSearchPlan plan = paperPlan();
+  CalibrationSearchOptions options;
+  options.maxEvaluations = 60;
+  int calls = 0;
+  const CalibrationSearchResult r = searchCalibration(plan, options, {}, [&](const std::vector<double>& v) {
+    ++calls;
+    return closedForm(plan, v);
+  }, nullptr);
+  EXPECT_TRUE(r.converged) << r.stopReason;
+  EXPECT_EQ(r.stopReason, "converged");
+  EXPECT_EQ(calls, static_cast<int>(r.history.size()));
+  for (const double miss : relativeMisses(plan.targets, r.history[r.best])) EXPECT_LE(std::abs(miss), 0.05);
+  EXPECT_EQ(r.best, r.history.size() - 1) << "stops at the first point within the tolerance";
+}
+
+TEST(CalibrationSearch, StopsAtMaxEvaluations) {
+  const CalibrationSearchPlan plan = paperPlan();
+  CalibrationSearchOptions options;
+  options.maxEvaluations = 3;
+  const CalibrationSearchResult r =
+      searchCalibration(plan, options, {}, [&](const std::vector<double>& v) { return closedForm(plan, v); }, nullptr);
+  EXPECT_EQ(r.history.size(), 3u);
+  EXPECT_FALSE(r.converged);
+  EXPECT_EQ(r.stopReason, "max_evaluations");
+}
+
+TEST(CalibrationSearch, ContinuedSearchGivesTheSameResult) {
+  const CalibrationSearchPlan plan = paperPlan();
+  CalibrationSearchOptions options;
+  options.maxEvaluations = 60;
+  const auto model = [&](const std::vector<double>& v) { return closedForm(plan, v); };
+  const CalibrationSearchResult whole = searchCalibration(plan, options, {}, model, nullptr);
+  ASSERT_GT(whole.history.size(), 6u);
+
+  // Interrupted after 5 evaluations (what calibration.json would hold), then continued.
+  std::vector<SearchEvaluation> recorded;
+  CalibrationSearchOptions interrupted = options;
+  interrupted.maxEvaluations = 5;
+  searchCalibration(plan, interrupted, {}, model, [&](const std::vector<SearchEvaluation>& h) { recorded = h; });
+  ASSERT_EQ(recorded.size(), 5u);
+  int calls = 0;
+  const CalibrationSearchResult continued = searchCalibration(plan, options, recorded, [&](const std::vector<double>& v) {
+    ++calls;
+    return model(v);
+  }, nullptr);
+  EXPECT_EQ(continued.replayed, 5u);
+  EXPECT_EQ(calls, static_cast<int>(whole.history.size()) - 5);
+  ASSERT_EQ(continued.history.size(), whole.history.size());
+  for (std::size_t k = 0; k < whole.history.size(); ++k) {
+    EXPECT_EQ(continued.history[k].values, whole.history[k].values) << k;
+    EXPECT_EQ(continued.history[k].objective, whole.history[k].objective) << k;
+  }
+  EXPECT_EQ(continued.best, whole.best);
+  EXPECT_EQ(continued.converged, whole.converged);
+
+  // A record whose values the optimiser does not ask for is not taken.
+  std::vector<SearchEvaluation> foreign = recorded;
+  foreign[2].values[0] *= 1.001;
+  const CalibrationSearchResult fresh = searchCalibration(plan, options, foreign, model, nullptr);
+  EXPECT_EQ(fresh.replayed, 2u);
+  EXPECT_EQ(fresh.history.size(), whole.history.size());
+}
+
+}  // namespace
+}  // namespace polycrack
