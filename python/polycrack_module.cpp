@@ -31,6 +31,7 @@
 #include "polycrack/config/config.hpp"
 #include "polycrack/reports/plot_process.hpp"
 #include "polycrack/reports/run_directory.hpp"
+#include "polycrack/run/calibration_search_run.hpp"
 #include "polycrack/run/run_request.hpp"
 #include "polycrack/specimen/generator.hpp"
 
@@ -168,6 +169,50 @@ py::dict runConfigFile(const py::object& config, const fs::path& out, const std:
   if (report.status == kRunBadInput) throw InputError(report.error);
   if (report.status == kRunOutputError) throw std::runtime_error(report.error);
   return readSummary(out);
+}
+
+// polycrack.calibrate: runCalibrationSearch; calibration.json as a dict. `targets` is
+// {name: value} in SI units, given to the search as "name=value,..." (floats by repr, which reads
+// back to the same double; a value that is no number is passed as its text and refused by name).
+py::dict calibrateConfig(const py::object& config, const py::object& targets, const std::string& concreteClass,
+                         const fs::path& out, const std::vector<std::string>& overrides, int threads, double tolerance,
+                         int maxEvaluations, int seeds, int testSize, bool plots) {
+  const ConfigSource source = configSource(config);
+  CalibrationSearchRequest request;
+  request.config = RunRequest{source.file, out, overrides, threads, false, source.text};
+  if (!targets.is_none()) {
+    for (const auto& [name, value] : targets.cast<py::dict>()) {
+      std::string text;
+      try {
+        text = py::repr(py::float_(py::reinterpret_borrow<py::object>(value))).cast<std::string>();
+      } catch (const py::error_already_set&) {
+        text = py::str(value).cast<std::string>();
+      }
+      request.targets += (request.targets.empty() ? "" : ",") + py::str(name).cast<std::string>() + "=" + text;
+    }
+    if (request.targets.empty()) throw InputError("targets: an empty dict (give {name: value}, e.g. {\"f_c\": 38e6})");
+  }
+  request.concreteClass = concreteClass;
+  if (seeds < 3) throw InputError("seeds = " + std::to_string(seeds) + ": at least 3");
+  if (testSize < 8) throw InputError("test_size = " + std::to_string(testSize) + ": at least 8 particle sizes");
+  if (!(tolerance > 0.0 && tolerance < 1.0)) throw InputError("tolerance = " + std::to_string(tolerance) + ": must be in (0, 1)");
+  if (maxEvaluations < 1) throw InputError("max_evaluations = " + std::to_string(maxEvaluations) + ": at least 1");
+  request.options.tolerance = tolerance;
+  request.options.maxEvaluations = maxEvaluations;
+  request.options.seedCount = seeds;
+  request.options.tests.compressionSide = testSize;
+  request.options.tests.discDiameter = 1.5 * testSize;
+  request.plots = plots;
+  CalibrationSearchReport report;
+  {
+    py::gil_scoped_release release;
+    report = runCalibrationSearch(request, {});
+  }
+  if (report.status == kRunBadInput) throw InputError(report.error);
+  py::object file = py::module_::import("builtins").attr("open")((out / "calibration.json").string());
+  py::dict record = py::module_::import("json").attr("load")(file);
+  file.attr("close")();
+  return record;
 }
 
 // The RVE fields as {name: numpy array (N,)}: stresses [Pa], strains [-], the set area [m^2], the status.
@@ -478,6 +523,16 @@ PYBIND11_MODULE(polycrack, m) {
         "as a dict. `set` holds overrides as --set takes them ('section.key=value'); threads 0 = run.threads of the\n"
         "config. Bad input raises ConfigError with the program's message; Ctrl-C stops after the current row with\n"
         "a checkpoint (continue with `polycrack resume OUT` or Test.resume(OUT)) and raises KeyboardInterrupt.");
+
+  m.def("calibrate", &calibrateConfig, py::arg("config"), py::kw_only(), py::arg("targets") = py::none(),
+        py::arg("concrete_class") = "", py::arg("out"), py::arg("set") = std::vector<std::string>{}, py::arg("threads") = 0,
+        py::arg("tolerance") = 0.05, py::arg("max_evaluations") = 40, py::arg("seeds") = 3, py::arg("test_size") = 20,
+        py::arg("plots") = true,
+        "Searches the bond law's parameters of a config (a TOML file's path, or a dict of sections) that meet\n"
+        "`targets` ({name: value}, SI units: f_c, f_t, f_ct_sp, E, ratio, eps_c1) or the mean values of\n"
+        "`concrete_class` (fib Model Code 2010, 'C12/15' .. 'C90/105'), like `polycrack calibrate CONFIG --target ...\n"
+        "--out OUT`: the same outputs in OUT (calibration.json, calibrated.toml, pictures/), a rerun into OUT\n"
+        "continues; returns calibration.json as a dict. Bad input raises ConfigError with the program's message.");
 
   const auto none = py::none();
   py::class_<Test>(m, "Test", "A laboratory test on the rig (docs/tests.md), stepped from Python.")

@@ -390,3 +390,50 @@ def test_a_second_thread_on_a_running_test_raises():
     assert "error" not in outcome, outcome.get("error")
     assert outcome["running"] is True and test.step == 3 * every
     assert test.advance(1) is True and test.step == 4 * every, "free again once the first call returned"
+
+
+# A coarse material loaded at 20 /s on tiny specimens (test_size 8): about 2 s an evaluation.
+CALIBRATION = {"specimen": {"particle_size": 0.005, "seed": 2}, "loading": {"velocity": 2.0}}
+
+
+def without_wall_times(record):
+    for evaluation in record["history"]:
+        evaluation.pop("wall_s")
+    return record["history"]
+
+
+def test_calibrate_returns_what_the_program_writes(tmp_path):
+    """polycrack.calibrate of a dict config and a targets dict: calibration.json as a dict, the same
+    evaluations as `polycrack calibrate --target` of the same config as a file."""
+    record = polycrack.calibrate(CALIBRATION, targets={"E": 23e9, "f_c": 50e6}, out=tmp_path / "py", threads=1,
+                                 max_evaluations=2, test_size=8, plots=False)
+    with open(tmp_path / "py" / "calibration.json") as f:
+        assert record == json.load(f)
+    assert record["evaluations"] == 2
+    assert record["stop_reason"] == "max_evaluations"
+    assert [p["name"] for p in record["parameters"]] == ["bonds.stiffness", "bonds.max_rotation"]
+    assert (tmp_path / "py" / "calibrated.toml").exists()
+    config = tmp_path / "cal.toml"
+    config.write_text("[specimen]\nparticle_size = 0.005\nseed = 2\n[loading]\nvelocity = 2.0\n")
+    done = subprocess.run([BINARY, "calibrate", str(config), "--out", str(tmp_path / "cli"), "--quiet", "--no-plots",
+                           "--threads", "1", "--target", "E=23e9,f_c=50e6", "--max-evaluations", "2",
+                           "--test-size", "8"], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    with open(tmp_path / "cli" / "calibration.json") as f:
+        program = json.load(f)
+    assert without_wall_times(program) == without_wall_times(record)
+
+
+def test_calibrate_bad_targets_raise_the_programs_message(tmp_path):
+    with pytest.raises(polycrack.ConfigError, match="unknown target 'fc'"):
+        polycrack.calibrate(CALIBRATION, targets={"fc": 38e6}, out=tmp_path / "a")
+    with pytest.raises(polycrack.ConfigError, match="f_c=abc: not a finite number"):
+        polycrack.calibrate(CALIBRATION, targets={"f_c": "abc"}, out=tmp_path / "b")
+    with pytest.raises(polycrack.ConfigError, match="not a strength class of fib Model Code 2010"):
+        polycrack.calibrate(CALIBRATION, concrete_class="C33/40", out=tmp_path / "c")
+    with pytest.raises(polycrack.ConfigError, match="--target and --class together"):
+        polycrack.calibrate(CALIBRATION, targets={"f_c": 38e6}, concrete_class="C30/37", out=tmp_path / "d")
+    with pytest.raises(polycrack.ConfigError, match="no --target and no --class"):
+        polycrack.calibrate(CALIBRATION, out=tmp_path / "e")
+    for name in "abcde":
+        assert not (tmp_path / name).exists()
