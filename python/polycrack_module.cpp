@@ -193,10 +193,6 @@ py::dict calibrateConfig(const py::object& config, const py::object& targets, co
     if (request.targets.empty()) throw InputError("targets: an empty dict (give {name: value}, e.g. {\"f_c\": 38e6})");
   }
   request.concreteClass = concreteClass;
-  if (seeds < 3) throw InputError("seeds = " + std::to_string(seeds) + ": at least 3");
-  if (testSize < 8) throw InputError("test_size = " + std::to_string(testSize) + ": at least 8 particle sizes");
-  if (!(tolerance > 0.0 && tolerance < 1.0)) throw InputError("tolerance = " + std::to_string(tolerance) + ": must be in (0, 1)");
-  if (maxEvaluations < 1) throw InputError("max_evaluations = " + std::to_string(maxEvaluations) + ": at least 1");
   request.options.tolerance = tolerance;
   request.options.maxEvaluations = maxEvaluations;
   request.options.seedCount = seeds;

@@ -435,5 +435,7 @@ def test_calibrate_bad_targets_raise_the_programs_message(tmp_path):
         polycrack.calibrate(CALIBRATION, targets={"f_c": 38e6}, concrete_class="C30/37", out=tmp_path / "d")
     with pytest.raises(polycrack.ConfigError, match="no --target and no --class"):
         polycrack.calibrate(CALIBRATION, out=tmp_path / "e")
-    for name in "abcde":
+    with pytest.raises(polycrack.ConfigError, match="--seeds 2: must be >= 3"):
+        polycrack.calibrate(CALIBRATION, targets={"f_c": 38e6}, seeds=2, out=tmp_path / "f")
+    for name in "abcdef":
         assert not (tmp_path / name).exists()

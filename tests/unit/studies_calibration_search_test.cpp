@@ -89,6 +89,30 @@ TEST(CalibrationPlan, RefusesWhatItCannotMove) {
   EXPECT_NE(message({}, {{TargetQuantity::StrainAtPeak, 0.0022}}).find("moves no parameter"), std::string::npos);
 }
 
+TEST(CalibrationSearch, OptionsOutOfRangeAreRefusedByName) {
+  const auto message = [](CalibrationSearchOptions o) -> std::string {
+    try {
+      checkSearchOptions(o);
+    } catch (const TargetError& e) {
+      return e.what();
+    }
+    return "(accepted)";
+  };
+  EXPECT_EQ(message({}), "(accepted)");
+  CalibrationSearchOptions o;
+  o.tolerance = 0.0;
+  EXPECT_EQ(message(o), "--tolerance 0: must be in [0.0001, 0.5]");
+  o = {};
+  o.maxEvaluations = 0;
+  EXPECT_EQ(message(o), "--max-evaluations 0: must be >= 1");
+  o = {};
+  o.seedCount = 2;
+  EXPECT_EQ(message(o), "--seeds 2: must be >= 3 (a mean and a scatter)");
+  o = {};
+  o.tests.compressionSide = 6;
+  EXPECT_EQ(message(o), "--test-size 6: must be >= 8 particle sizes");
+}
+
 TEST(CalibrationPlan, StiffnessScalesTheContactsWithIt) {
   const SimulationParameters base;
   const CalibrationSearchPlan plan = paperPlan();

@@ -34,7 +34,7 @@ nlohmann::json evaluationToJson(const CalibrationSearchPlan& plan, const SearchE
   }
   return {{"evaluation", index},     {"values", values},           {"per_seed", perSeed},
           {"achieved", byTarget(plan, e.mean)}, {"std", byTarget(plan, e.std)}, {"objective", e.objective},
-          {"unstable", e.unstable},  {"wall_s", e.wallSeconds}};
+          {"unstable", e.unstable},  {"verdicts", e.verdicts},         {"wall_s", e.wallSeconds}};
 }
 
 std::string formatTargetValue(TargetQuantity q, double v) {
@@ -95,6 +95,7 @@ nlohmann::json calibrationSearchToJson(const CalibrationSearchPlan& plan, const 
     j["relative_miss"] = byTarget(plan, relativeMisses(plan.targets, history[best]));
   }
   if (finished) j["unmet"] = unmetTargets(plan, options, *finished);
+  if (!history.empty()) j["verdicts"] = history[best].verdicts;
   nlohmann::json h = nlohmann::json::array();
   for (std::size_t k = 0; k < history.size(); ++k) h.push_back(evaluationToJson(plan, history[k], k));
   j["history"] = h;
@@ -118,8 +119,11 @@ std::vector<std::string> unmetTargets(const CalibrationSearchPlan& plan, const C
       lines.emplace_back(line);
       continue;
     }
-    std::string why = "the optimiser found no better point with the parameters it may move: the targets compete "
-                      "(the homogeneous lattice ties f_c / f_t and the strain at the peak to its bond law)";
+    std::string why = result.stopReason == "max_evaluations"
+                          ? "the search stopped at --max-evaluations " + std::to_string(options.maxEvaluations) +
+                                " (run it again into the same DIR with a larger one to continue)"
+                          : "the optimiser found no better point with the parameters it may move: the targets compete "
+                            "(the homogeneous lattice ties f_c / f_t and the strain at the peak to its bond law)";
     for (std::size_t i = 0; i < plan.parameters.size(); ++i) {
       const SearchParameter& p = plan.parameters[i];
       if (p.target != target.quantity) continue;
@@ -154,18 +158,25 @@ std::vector<SearchEvaluation> readCalibrationRecord(const fs::path& dir, const C
     throw std::runtime_error(file.string() + ": a calibration of another config, targets, seeds or tolerance: give "
                              "another --out (or remove the file to start over)");
   }
-  for (const nlohmann::json& h : j["history"]) {
-    SearchEvaluation e;
-    for (const SearchParameter& p : plan.parameters) e.values.push_back(h.at("values").at(p.name).get<double>());
-    for (const Target& t : plan.targets) {
-      std::vector<double> seeds;
-      for (const nlohmann::json& v : h.at("per_seed").at(targetName(t))) seeds.push_back(fromJson(v));
-      e.perSeed.push_back(seeds);
+  try {
+    for (const nlohmann::json& h : j.at("history")) {
+      SearchEvaluation e;
+      for (const SearchParameter& p : plan.parameters) e.values.push_back(h.at("values").at(p.name).get<double>());
+      for (const Target& t : plan.targets) {
+        std::vector<double> seeds;
+        for (const nlohmann::json& v : h.at("per_seed").at(targetName(t))) seeds.push_back(fromJson(v));
+        if (seeds.size() != plan.seeds.size()) throw std::runtime_error("a target without a value per seed");
+        e.perSeed.push_back(seeds);
+      }
+      e.unstable = h.at("unstable").get<bool>();
+      e.verdicts = h.at("verdicts").get<std::vector<std::string>>();
+      e.wallSeconds = h.at("wall_s").get<double>();
+      summariseEvaluation(plan.targets, &e);
+      evaluations.push_back(std::move(e));
     }
-    e.unstable = h.at("unstable").get<bool>();
-    e.wallSeconds = h.at("wall_s").get<double>();
-    summariseEvaluation(plan.targets, &e);
-    evaluations.push_back(std::move(e));
+  } catch (const std::exception& e) {
+    throw std::runtime_error(file.string() + ": evaluation " + std::to_string(evaluations.size() + 1) + " cannot be read (" +
+                             e.what() + "): remove the file to start over");
   }
   return evaluations;
 }

@@ -64,6 +64,7 @@ CalibrationSearchReport runCalibrationSearch(const CalibrationSearchRequest& req
       return refuse(source + ": bonds.model = \"none\": calibrate needs cohesive bonds (\"bar\" or \"beam\"); a packing "
                     "without bonds has no tensile strength to measure");
     }
+    checkSearchOptions(request.options);
     report.plan = planCalibrationSearch(config, targets, request.options.seedCount);
   } catch (const TargetError& e) {
     return refuse(e.what());
@@ -81,7 +82,7 @@ CalibrationSearchReport runCalibrationSearch(const CalibrationSearchRequest& req
   std::vector<SearchEvaluation> previous;
   try {
     previous = readCalibrationRecord(dir, plan, input);
-  } catch (const std::runtime_error& e) {
+  } catch (const std::exception& e) {
     return refuse(e.what());
   }
   if (hooks.onStart) hooks.onStart(plan, previous.size(), threads);
@@ -103,6 +104,9 @@ CalibrationSearchReport runCalibrationSearch(const CalibrationSearchRequest& req
   const SimulationParameters found = applySearchParameters(config, plan, report.result.history[report.result.best].values);
   writeFileAtomically(dir / "calibrated.toml", parametersToToml(found));
   for (const std::string& line : unmetTargets(plan, options, report.result)) report.warnings.push_back("not met: " + line);
+  for (const std::string& verdict : report.result.history[report.result.best].verdicts) {
+    report.warnings.push_back("best evaluation: " + verdict + " (docs/calibration.md, the verdicts)");
+  }
   if (request.plots) {
     if (const std::optional<std::string> failure = runPlotScript("plot_calibration.py", dir)) {
       report.warnings.push_back("the pictures were not drawn: " + *failure);

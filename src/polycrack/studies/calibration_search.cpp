@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <exception>
 #include <limits>
 
@@ -118,6 +119,19 @@ CalibrationSearchPlan planCalibrationSearch(const SimulationParameters& base, co
   return plan;
 }
 
+void checkSearchOptions(const CalibrationSearchOptions& options) {
+  char line[200];
+  const auto refuse = [&line](const char* option, double value, const char* allowed) {
+    std::snprintf(line, sizeof line, "%s %g: %s", option, value, allowed);
+    throw TargetError(line);
+  };
+  if (!(options.tolerance >= 1e-4 && options.tolerance <= 0.5)) refuse("--tolerance", options.tolerance, "must be in [0.0001, 0.5]");
+  if (options.maxEvaluations < 1) refuse("--max-evaluations", options.maxEvaluations, "must be >= 1");
+  if (options.seedCount < 3) refuse("--seeds", options.seedCount, "must be >= 3 (a mean and a scatter)");
+  if (!(options.tests.compressionSide >= 8.0)) refuse("--test-size", options.tests.compressionSide, "must be >= 8 particle sizes");
+  if (!(options.tests.discDiameter >= 10.0)) refuse("disc diameter", options.tests.discDiameter, "must be >= 10 particle sizes");
+}
+
 SimulationParameters applySearchParameters(const SimulationParameters& base, const CalibrationSearchPlan& plan,
                                            const std::vector<double>& values) {
   POLYCRACK_ASSERT(values.size() == plan.parameters.size(), "one value per parameter");
@@ -194,6 +208,10 @@ SearchEvaluation measureSearchPoint(const SimulationParameters& base, const Cali
       if (observer) observer(s, name, test);
     });
     e.unstable = e.unstable || r.unstable();
+    for (const CalibrationVerdict& v : calibrationVerdicts(r)) {
+      const std::string verdict = v.test + ": " + calibrationVerdictName(v.kind);
+      if (std::find(e.verdicts.begin(), e.verdicts.end(), verdict) == e.verdicts.end()) e.verdicts.push_back(verdict);
+    }
     for (std::size_t t = 0; t < plan.targets.size(); ++t) {
       e.perSeed[t].push_back(r.unstable() ? kNaN : measured(r, plan.targets[t].quantity));
     }

@@ -72,10 +72,18 @@ struct SearchEvaluation {
   std::vector<double> mean;                  // per target
   std::vector<double> std;                   // per target
   double objective = 0.0;
-  bool unstable = false;                     // a test became unstable (objective: kPenalty per target)
+  bool unstable = false;                     // a test became unstable (its targets: kMissPenalty each)
+  // What the tests' numbers are worth (calibrationVerdicts), "test: verdict" once each over the
+  // seeds, e.g. "compression: not_quasi_static", "brazilian: peak_not_reached" (a lower bound).
+  std::vector<std::string> verdicts;
   double wallSeconds = 0.0;
 };
 inline constexpr double kMissPenalty = 1.0e2;  // objective term of a target that was not measured
+
+// Refuses options out of their ranges (TargetError naming the option as the command line spells
+// it): tolerance in [1e-4, 0.5], maxEvaluations >= 1, seedCount >= 3, the compression square's
+// side >= 8 particle sizes and the disc's diameter >= 10.
+void checkSearchOptions(const CalibrationSearchOptions& options);
 
 // The mean, std and objective of an evaluation from its perSeed values.
 void summariseEvaluation(const std::vector<Target>& targets, SearchEvaluation* evaluation);
