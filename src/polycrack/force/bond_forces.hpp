@@ -48,6 +48,13 @@ BondBreak breakRecord(const System& system, std::size_t k);
 // depend on the thread count, and clears the flags.
 void recordBreaks(System& system);
 
+// The bonds' incidence for the sweep's deferral, the same for every bond kind: every bond of
+// particle i as second, broken or not, has its first at or above a (the lowest first of each
+// particle, kept by the bond incidence).
+inline bool bondPartnersFrom(const StepWorkspace& w, std::uint32_t i, std::uint32_t a) {
+  return w.bondIncidence.lowestFirst[i] >= a;
+}
+
 // Evaluates the intact bond k of kind K (the step's sweep, sim/particle_sweep, instantiated per
 // kind): its strain, then its kind's law, which either breaks it (breakBond; returns true) or
 // gives its loads (written to its force slots).

@@ -9,7 +9,7 @@
 #include "polycrack/core/assert.hpp"
 #include "polycrack/core/parallel.hpp"
 #include "polycrack/force/bond_forces.hpp"
-#include "polycrack/force/contact_law.hpp"
+#include "polycrack/force/contact_kinds.hpp"
 #include "polycrack/integrate/verlet.hpp"
 #include "polycrack/model/system.hpp"
 #include "polycrack/sim/step_workspace.hpp"
@@ -23,7 +23,8 @@ struct SweepCounts {
   int newBreaks = 0;
 };
 
-// Step 1a for candidate k = (p, q): slot k gets the outcome and, for a contact, its geometry.
+// Step 1a for candidate k = (p, q): slot k gets the outcome and, for a contact, its geometry
+// (step 1b, its force, is the contact kind's: ParticleContact::evaluate).
 inline void detectSlot(System& s, std::size_t k, SweepCounts* counts) {
   const std::uint32_t p = stepWorkspace(s).candidates.first[k], q = stepWorkspace(s).candidates.second[k];
   ContactSlot& c = stepWorkspace(s).contacts.particlePairs[k];
@@ -39,19 +40,6 @@ inline void detectSlot(System& s, std::size_t k, SweepCounts* counts) {
   c.point = g.point;
 }
 
-// Step 1b for an active slot k: the law's force on q (p gets -force) and the torques about both
-// centroids.
-inline void applyContactLaw(System& s, std::size_t k) {
-  const std::uint32_t p = stepWorkspace(s).candidates.first[k], q = stepWorkspace(s).candidates.second[k];
-  ContactSlot& c = stepWorkspace(s).contacts.particlePairs[k];
-  const double reducedMass = s.mass[p] * s.mass[q] / (s.mass[p] + s.mass[q]);
-  const Vec2 relativeVelocity = pointVelocity(s, q, c.point) - pointVelocity(s, p, c.point);
-  const double l = characteristicLength(s.equivalentRadius[p], s.equivalentRadius[q]);
-  c.force = contactForce(s.contactLaw, c.area, c.normal, l, reducedMass, relativeVelocity, s.contactLaw.friction);
-  c.torqueSecond = cross(c.point - s.position[q], c.force);
-  c.torqueFirst = -cross(c.point - s.position[p], c.force);
-}
-
 // Steps 1 and 2 for particle i: its pairs and its intact bonds (of kind K) as the first particle.
 template <class K>
 inline void evaluateRow(System& s, std::uint32_t i, SweepCounts* counts) {
@@ -62,7 +50,8 @@ inline void evaluateRow(System& s, std::uint32_t i, SweepCounts* counts) {
   const std::uint32_t begin = list.firstStart[i], end = list.firstStart[i + 1];
   for (std::uint32_t k = begin; k < end; ++k) detectSlot(s, k, counts);
   for (std::uint32_t k = begin; k < end; ++k) {
-    if (stepWorkspace(s).contacts.particlePairs[k].active) applyContactLaw(s, k);
+    ContactSlot& c = stepWorkspace(s).contacts.particlePairs[k];
+    if (c.active) ParticleContact::evaluate(s, stepWorkspace(s).candidates.first[k], stepWorkspace(s).candidates.second[k], &c);
   }
   BondIncidence& inc = stepWorkspace(s).bondIncidence;
   for (std::uint32_t e = inc.firstStart[i]; e < inc.firstStart[i + 1]; ++e) {
@@ -73,11 +62,11 @@ inline void evaluateRow(System& s, std::uint32_t i, SweepCounts* counts) {
   }
 }
 
-// True when every pair and bond in which i is the second particle has its first at or above a:
-// a sweep that started at a has evaluated them before reaching i (the lowest such first of each
-// particle is kept by the neighbour list and the bond incidence).
+// True when every contact (of every contact kind, force/contact_kinds.hpp) and every bond in
+// which i is the second body has its first at or above a: a sweep that started at a has
+// evaluated them before reaching i.
 inline bool partnersFrom(const System& s, std::uint32_t i, std::uint32_t a) {
-  return stepWorkspace(s).neighbours.lowestFirst[i] >= a && stepWorkspace(s).bondIncidence.lowestFirst[i] >= a;
+  return ContactKinds::partnersFrom(s.workspace(), i, a) && bondPartnersFrom(s.workspace(), i, a);
 }
 
 // First entry of the body slots' particle order with particle >= i.

@@ -2,7 +2,8 @@
 // The step's fused sweep over the particles (sim/step computeForces): for each particle i in
 // increasing index,
 //   1. its candidate pairs (i, j), j > i: narrow phase (contact/narrow_phase detectPair) for all
-//      of them, then for each contact the contact law (force/contact_law) -> slot k;
+//      of them, then for each contact its kind's evaluation (force/particle_contact.hpp
+//      ParticleContact::evaluate: the overlap-area law) -> slot k;
 //   2. its intact bonds (i, j), j > i: force and break rule of the law's bond kind
 //      (force/bond_forces evaluateBond<K>; the sweep is instantiated per kind, force/bond_kinds);
 //   3. the gather of i: external load, then its contact slots as second and as first, its body

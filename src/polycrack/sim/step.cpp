@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <optional>
 
-#include "polycrack/force/contact_law.hpp"
+#include "polycrack/force/body_contact.hpp"
 #include "polycrack/geometry/convex_intersection.hpp"
 #include "polycrack/integrate/verlet.hpp"
 #include "polycrack/sim/body_control.hpp"
@@ -86,9 +86,9 @@ void updateNeighbourList(System& s, Placement placement) {
                      &stepWorkspace(s).pairMemory);
 }
 
-// Stage "bodies": candidates by bounding box, clipping, the same contact law with the particle's
-// mass and the body's friction (with the body's tangential springs if it has them). Writes the
-// body slots and the springs' history.
+// Stage "bodies": candidates by bounding box, clipping, then the body contact kind's evaluation
+// (force/body_contact.hpp: the contact law with the particle's mass and the body's friction, with
+// the body's tangential springs if it has them). Writes the body slots and the springs' history.
 void evaluateBodyContacts(System& s) {
   BodyCandidates& candidates = stepWorkspace(s).contacts.bodyCandidates;
   candidates.clear();
@@ -118,11 +118,7 @@ void evaluateBodyContacts(System& s) {
   const std::uint32_t evaluation = stepWorkspace(s).sweepRanges.evaluation;
   const PolygonArray& world = s.worldPolygon;
   const std::int64_t n = static_cast<std::int64_t>(candidates.size());
-  for (Body& body : s.bodies) {
-    if (body.shearStiffness > 0.0 && body.shearHistory.size() != s.particleCount()) {
-      body.shearHistory.assign(s.particleCount(), BodyShearHistory{});  // once, at the first evaluation
-    }
-  }
+  BodyContact::prepareHistory(s);  // allocates once, at the first evaluation
 #pragma omp parallel for schedule(static) if (n >= parallelMinimumHeavyItems()) num_threads(s.threadCount)
   for (std::int64_t kk = 0; kk < n; ++kk) {
     const std::size_t k = static_cast<std::size_t>(kk);
@@ -136,20 +132,7 @@ void evaluateBodyContacts(System& s) {
     c.area = g.area;
     c.normal = g.normal;
     c.point = g.point;
-    const Vec2 relativeVelocity = pointVelocity(s, q, c.point) - body.velocity;
-    const double l = characteristicLengthBody(s.equivalentRadius[q]);
-    if (body.shearStiffness > 0.0) {
-      BodyShearHistory& h = body.shearHistory[q];
-      if (h.step != s.stepCount) h.before = h.step == s.stepCount - 1 ? h.after : ShearSpring{};
-      h.after = h.before;
-      c.force = shearSpringForce(s.contactLaw, body.shearStiffness, c.area, c.normal, l, s.mass[q], relativeVelocity,
-                                 body.friction, s.timeStep, &h.after);
-      h.step = s.stepCount;
-    } else {
-      c.force = contactForce(s.contactLaw, c.area, c.normal, l, s.mass[q], relativeVelocity, body.friction);
-    }
-    c.torqueSecond = cross(c.point - s.position[q], c.force);
-    c.torqueFirst = 0.0;
+    BodyContact::evaluate(s, body, q, &c);
   }
   // The slots in the order of the gather by particle: by (particle, slot), so that a particle's
   // body slots are summed in increasing slot index as a sweep over the slots would.

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "polycrack/core/state_archive.hpp"
+#include "polycrack/force/contact_kinds.hpp"
 #include "polycrack/geometry/polygon_visit.hpp"
 #include "polycrack/sim/step.hpp"
 #include "polycrack/sim/step_workspace.hpp"
@@ -73,7 +74,7 @@ void visitSystemState(Archive& a, S& s) {
     a.value("servo filtered follow force", w.control.servo.filteredFollowForce);
     a.fixed("gripped count", std::uint64_t{w.gripped.size()},
             "body '" + w.name + "' grips another number of particles than the test's " + std::to_string(w.gripped.size()));
-    a.records("shear history", w.shearHistory, 16 + 16 + 8, Archive::kAnyCount, "", [](auto& a, auto& h) {
+    a.records(BodyContact::kHistoryField, w.shearHistory, 16 + 16 + 8, Archive::kAnyCount, "", [](auto& a, auto& h) {
       a.value("before", h.before.elongation);
       a.value("after", h.after.elongation);
       a.value("step", h.step);
@@ -130,7 +131,7 @@ void visitStepWorkspace(Archive& a, S& s) {
     checkIndices(a, stepWorkspace(s).candidates.first, n, "candidate pairs");
     checkIndices(a, stepWorkspace(s).candidates.second, n, "candidate pairs");
   }
-  a.records("particle contacts", stepWorkspace(s).contacts.particlePairs, 1, stepWorkspace(s).candidates.size(),
+  a.records(ParticleContact::kSlotsField, stepWorkspace(s).contacts.particlePairs, 1, stepWorkspace(s).candidates.size(),
             "particle contacts: slot count differs from the candidate count", [](auto& a, auto& c) { visitSlot(a, c); });
   a.array("body candidate body", stepWorkspace(s).contacts.bodyCandidates.body);
   a.array("body candidates", stepWorkspace(s).contacts.bodyCandidates.particle, stepWorkspace(s).contacts.bodyCandidates.body.size());
@@ -138,7 +139,7 @@ void visitStepWorkspace(Archive& a, S& s) {
     checkIndices(a, stepWorkspace(s).contacts.bodyCandidates.body, bodies, "body candidates");
     checkIndices(a, stepWorkspace(s).contacts.bodyCandidates.particle, n, "body candidates");
   }
-  a.records("body contacts", stepWorkspace(s).contacts.bodyPairs, 1, stepWorkspace(s).contacts.bodyCandidates.size(),
+  a.records(BodyContact::kSlotsField, stepWorkspace(s).contacts.bodyPairs, 1, stepWorkspace(s).contacts.bodyCandidates.size(),
             "body contacts: slot count differs from the candidate count", [](auto& a, auto& c) { visitSlot(a, c); });
   a.value("active contacts", stepWorkspace(s).contacts.activeCount);
   // pair memory, one record per candidate: the separating direction, or for a pair that
@@ -148,7 +149,7 @@ void visitStepWorkspace(Archive& a, S& s) {
   if constexpr (Archive::kLoading) stepWorkspace(s).pairMemory.assign(stepWorkspace(s).candidates.size(), PairMemory{});
   a.value("pair memory aligned", memoryAligned);
   if (memoryAligned) {
-    a.each("pair memory", stepWorkspace(s).pairMemory, [](auto& a, auto& m) {
+    a.each(ParticleContact::kMemoryField, stepWorkspace(s).pairMemory, [](auto& a, auto& m) {
       bool overlapped = m.overlapped();
       a.value("overlapped", overlapped);
       if (overlapped) {

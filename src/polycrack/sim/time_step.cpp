@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "polycrack/force/bond_kinds.hpp"
-#include "polycrack/force/contact_law.hpp"
+#include "polycrack/force/contact_kinds.hpp"
 #include "polycrack/force/element_matrix.hpp"
 #include "polycrack/model/system.hpp"
 #include "polycrack/geometry/common_edge.hpp"
@@ -109,39 +109,41 @@ void addBonds(const System& s, const std::vector<double>& rho, RowBlocks* rows) 
   withBondKind(bondKindOf(s.bondLaw), [&](auto kind) { addBondsOf<decltype(kind)>(s, rho, rows); });
 }
 
-// A contact along the normal n at `point` between the sides sideI (n) and sideJ, stiffness
-// k d w / l, normal damper m_red gamma_n, tangential damper m_red gamma_t along perp(n) with
-// the tangential sides tangentI, tangentJ. sideJ empty (kinematic) rows are dropped by addElement.
-struct ContactTerms {
-  double stiffness = 0.0;       // k d w / l [N/m]
-  double normalDamper = 0.0;    // m_red gamma_n [kg/s]
-  double tangentDamper = 0.0;   // m_red gamma_t [kg/s]
-};
-
-void addContact(const ContactTerms& t, const ElementVector& normal, const ElementVector& tangent, RowBlock* stiffnessI,
+// A contact kind's rows (force/contact_kind.hpp ContactRows) along the normal n at a point
+// between the sides sideI (n) and sideJ: its normal spring along the generalised normal, its
+// normal and tangential dampers along the normal and the tangent perp(n). sideJ empty
+// (kinematic) rows are dropped by addElement.
+void addContact(const ContactRows& t, const ElementVector& normal, const ElementVector& tangent, RowBlock* stiffnessI,
                 RowBlock* stiffnessJ, RowBlock* dampingI, RowBlock* dampingJ) {
   ElementMatrix k{}, c{};
-  addRankOne(&k, normal, t.stiffness);
+  addRankOne(&k, normal, t.normalStiffness);
   addRankOne(&c, normal, t.normalDamper);
-  addRankOne(&c, tangent, t.tangentDamper);
+  addRankOne(&c, tangent, t.tangentialDamper);
   addElement(k, stiffnessI, stiffnessJ);
   addElement(c, dampingI, dampingJ);
+}
+
+// A contact kind's tangential spring against a rigid partner (no rows, no columns) along the
+// generalised tangent of particle i.
+void addRigidTangentialSpring(const ContactRows& t, const ElementVector& tangent, RowBlock* stiffnessI) {
+  ElementMatrix spring{};
+  addRankOne(&spring, tangent, t.tangentialSpring);
+  addElement(spring, stiffnessI, nullptr);
 }
 
 // Contacts: every edge of every particle pressed along its whole length w against what lies
 // across it (the compressed lattice, the stiffest contact state; dA/d delta = w for a straight
 // contact line, the force at the line's midpoint, docs/model.md section 4):
-//   - the part shared with a bonded neighbour j: a contact i-j, l = r_i + r_j, at the midpoint
-//     of the shared part, normal the edge's outward normal;
-//   - the rest of the edge: a contact with a partner like i itself (l = 2 r_i, mirrored lever
-//     arms, m_red = m_i / 2), which bounds a platen's (l = 2 r_i, m_red = m_i, no partner) and
-//     a fragment's of i's size; with the platens' tangential springs, also a platen's k_s d
-//     along the edge (Cundall-Strack, force/contact_law.hpp).
+//   - the part shared with a bonded neighbour j: a particle contact i-j at the midpoint of the
+//     shared part, normal the edge's outward normal (ParticleContact::pairRows);
+//   - the rest of the edge: a particle contact with a partner like i itself, mirrored lever arms
+//     (ParticleContact::freeEdgeRows), which bounds a fragment's of i's size and a platen's normal
+//     rows, and the body contact's rows of the same edge (BodyContact::freeEdgeRows: the
+//     platens' tangential spring k_s d along the edge, Cundall-Strack).
+// The rows' values are the kinds' (force/particle_contact.hpp, force/body_contact.hpp); these
+// loops place them.
 void addContacts(const System& s, const std::vector<double>& rho, RowBlocks* rows) {
-  const ContactLaw& law = s.contactLaw;
   const std::uint32_t n = s.particleCount();
-  double shearStiffness = 0.0;  // the platens' k_s [Pa], the largest
-  for (const Body& w : s.bodies) shearStiffness = std::max(shearStiffness, w.shearStiffness);
   std::vector<ConvexPolygon> world(n);
   std::vector<std::uint32_t> edgeStart(n + 1, 0);
   for (std::uint32_t i = 0; i < n; ++i) {
@@ -153,8 +155,6 @@ void addContacts(const System& s, const std::vector<double>& rho, RowBlocks* row
   for (std::size_t k = 0; k < b.size(); ++k) {
     const std::uint32_t i = b.first[k], j = b.second[k];
     const double tolerance = specimen_tolerance::kCollinearEdge * 2.0 * std::max(s.boundingRadius[i], s.boundingRadius[j]);
-    const double l = characteristicLength(s.equivalentRadius[i], s.equivalentRadius[j]);
-    const double reducedMass = s.mass[i] * s.mass[j] / (s.mass[i] + s.mass[j]);
     for (int v = 0; v < world[i].count; ++v) {
       Vec2 midpoint;
       const double w = sharedEdgeLength(edgeOf(world[i], v), world[j], tolerance, &midpoint);
@@ -163,9 +163,8 @@ void addContacts(const System& s, const std::vector<double>& rho, RowBlocks* row
       const Vec2 edge = world[i][v + 1 == world[i].count ? 0 : v + 1] - world[i][v];
       const Vec2 normal = normalized(Vec2{edge.y, -edge.x});  // outward of a CCW polygon
       const Vec2 tangent = perp(normal);
-      const ContactTerms terms{law.stiffness * law.thickness * w / l, reducedMass * law.normalDamping,
-                               reducedMass * law.tangentialDamping};
-      addContact(terms, pairDirection(sideOf(s, i, rho, midpoint, normal), sideOf(s, j, rho, midpoint, normal)),
+      addContact(ParticleContact::pairRows(s, i, j, w),
+                 pairDirection(sideOf(s, i, rho, midpoint, normal), sideOf(s, j, rho, midpoint, normal)),
                  pairDirection(sideOf(s, i, rho, midpoint, tangent), sideOf(s, j, rho, midpoint, tangent)),
                  rows->stiffnessOf(s, i), rows->stiffnessOf(s, j), rows->dampingOf(s, i), rows->dampingOf(s, j));
     }
@@ -176,7 +175,6 @@ void addContacts(const System& s, const std::vector<double>& rho, RowBlocks* row
   for (std::uint32_t i = 0; i < n; ++i) {
     if (s.inverseMass[i] == 0.0) continue;
     const ConvexPolygon& p = world[i];
-    const double l = characteristicLengthBody(s.equivalentRadius[i]);
     for (int v = 0; v < p.count; ++v) {
       const Vec2 edge = p[v + 1 == p.count ? 0 : v + 1] - p[v];
       const double free = length(edge) - shared[edgeStart[i] + static_cast<std::uint32_t>(v)];
@@ -190,14 +188,10 @@ void addContacts(const System& s, const std::vector<double>& rho, RowBlocks* row
       const ElementVector normalDirection{-sideN[0], -sideN[1], -sideN[2], sideN[0], sideN[1], -sideN[2]};
       const ElementVector tangentDirection{-sideT[0], -sideT[1], -sideT[2], sideT[0], sideT[1], -sideT[2]};
       RowBlock mirrorStiffness, mirrorDamping;  // the partner's rows, not kept
-      const ContactTerms terms{law.stiffness * law.thickness * free / l, 0.5 * s.mass[i] * law.normalDamping,
-                               0.5 * s.mass[i] * law.tangentialDamping};
-      addContact(terms, normalDirection, tangentDirection, &rows->stiffness[i], &mirrorStiffness, &rows->damping[i],
-                 &mirrorDamping);
-      // a platen's tangential spring: the platen is rigid, no partner
-      ElementMatrix spring{};
-      addRankOne(&spring, tangentDirection, shearStiffness * law.thickness);
-      addElement(spring, &rows->stiffness[i], nullptr);
+      addContact(ParticleContact::freeEdgeRows(s, i, free), normalDirection, tangentDirection, &rows->stiffness[i],
+                 &mirrorStiffness, &rows->damping[i], &mirrorDamping);
+      // a platen's: the platen is rigid, no partner
+      addRigidTangentialSpring(BodyContact::freeEdgeRows(s, i, free), tangentDirection, &rows->stiffness[i]);
     }
   }
 }
