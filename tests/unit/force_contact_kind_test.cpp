@@ -41,7 +41,8 @@ ContactSlot pairSlot(System& s, double overlap, Vec2 velocity) {
   s.velocity[1] = velocity;
   ContactGeometry g;
   ContactSlot c;
-  c.active = intersectConvex(testing::rectangle(s.position[0], kSide, kSide), testing::rectangle(s.position[1], kSide, kSide), &g);
+  const ConvexPolygon first = testing::rectangle(s.position[0], kSide, kSide);
+  c.active = intersectConvex(first, testing::rectangle(s.position[1], kSide, kSide), &g);
   EXPECT_TRUE(c.active);
   c.area = g.area;
   c.normal = g.normal;
@@ -69,40 +70,49 @@ ContactSlot bodySlot(System& s, double overlap, Vec2 velocity) {
 
 double relativeError(double value, double expected) { return std::abs(value - expected) / std::abs(expected); }
 
+// (f(x + h) - f(x - h)) / (2 h): the derivative of f at x.
+template <class F>
+double centralDifference(F&& f, double x, double h) {
+  return (f(x + h) - f(x - h)) / (2.0 * h);
+}
+
+// The derivatives of a slot's force at the overlap delta: dF_n / d delta, and -dF / dv along the
+// normal and along the tangent (the velocity of the slot's second body).
+struct ForceDerivatives {
+  double normalStiffness, normalDamper, tangentialDamper;
+};
+template <class Slot>
+ForceDerivatives derivativesOf(Slot&& slot) {
+  const Vec2 n = slot(kOverlap, Vec2{}).normal, t = perp(n);
+  const double v = 1.0e-3;  // [m/s]
+  auto normalForce = [&](double overlap) { return dot(slot(overlap, Vec2{}).force, n); };
+  auto normalAt = [&](double speed) { return dot(slot(kOverlap, speed * n).force, n); };
+  auto tangentialAt = [&](double speed) { return dot(slot(kOverlap, speed * t).force, t); };
+  return {centralDifference(normalForce, kOverlap, 0.01 * kOverlap), -centralDifference(normalAt, 0.0, v),
+          -centralDifference(tangentialAt, 0.0, v)};
+}
+
 TEST(ContactKinds, ParticlePairRowsAreTheDerivativesOfItsForce) {
   System s = twoSquares(2.0 * kDensity);  // unequal masses: m_red is not m / 2
+  EXPECT_NEAR(pairSlot(s, kOverlap, {}).normal.x, 1.0, 1e-15);
   const ContactRows rows = ParticleContact::pairRows(s, 0, 1, kSide);
-  const double h = 0.01 * kOverlap;
-  const Vec2 n = pairSlot(s, kOverlap, {}).normal;
-  EXPECT_NEAR(n.x, 1.0, 1e-15);
-  const double stiffness = (dot(pairSlot(s, kOverlap + h, {}).force, n) - dot(pairSlot(s, kOverlap - h, {}).force, n)) / (2.0 * h);
-  EXPECT_LT(relativeError(stiffness, rows.normalStiffness), kTolerance) << stiffness << " vs " << rows.normalStiffness;
-  // dampers: the second particle's velocity along n (approaching: -n) and along t = perp(n)
-  const double v = 1.0e-3;  // [m/s]
-  const Vec2 t = perp(n);
-  const double normalDamper = -(dot(pairSlot(s, kOverlap, v * n).force, n) - dot(pairSlot(s, kOverlap, -v * n).force, n)) / (2.0 * v);
-  EXPECT_LT(relativeError(normalDamper, rows.normalDamper), kTolerance) << normalDamper << " vs " << rows.normalDamper;
-  const double tangentialDamper =
-      -(dot(pairSlot(s, kOverlap, v * t).force, t) - dot(pairSlot(s, kOverlap, -v * t).force, t)) / (2.0 * v);
-  EXPECT_LT(relativeError(tangentialDamper, rows.tangentialDamper), kTolerance)
-      << tangentialDamper << " vs " << rows.tangentialDamper;
+  const ForceDerivatives d = derivativesOf([&](double overlap, Vec2 v) { return pairSlot(s, overlap, v); });
+  EXPECT_LT(relativeError(d.normalStiffness, rows.normalStiffness), kTolerance)
+      << d.normalStiffness << " vs " << rows.normalStiffness;
+  EXPECT_LT(relativeError(d.normalDamper, rows.normalDamper), kTolerance) << d.normalDamper << " vs " << rows.normalDamper;
+  EXPECT_LT(relativeError(d.tangentialDamper, rows.tangentialDamper), kTolerance)
+      << d.tangentialDamper << " vs " << rows.tangentialDamper;
   EXPECT_EQ(rows.tangentialSpring, 0.0);  // the particles' law has no tangential spring
 }
 
 TEST(ContactKinds, ParticleFreeEdgeRowsAreThoseOfAPartnerLikeItself) {
   System s = twoSquares();  // two equal squares: the free edge's partner is particle 1
   const ContactRows rows = ParticleContact::freeEdgeRows(s, 0, kSide);
-  const double h = 0.01 * kOverlap;
-  const Vec2 n = pairSlot(s, kOverlap, {}).normal;
-  const double stiffness = (dot(pairSlot(s, kOverlap + h, {}).force, n) - dot(pairSlot(s, kOverlap - h, {}).force, n)) / (2.0 * h);
-  EXPECT_LT(relativeError(stiffness, rows.normalStiffness), kTolerance) << stiffness << " vs " << rows.normalStiffness;
-  const double v = 1.0e-3;
-  const double normalDamper = -(dot(pairSlot(s, kOverlap, v * n).force, n) - dot(pairSlot(s, kOverlap, -v * n).force, n)) / (2.0 * v);
-  EXPECT_LT(relativeError(normalDamper, rows.normalDamper), kTolerance);
-  const Vec2 t = perp(n);
-  const double tangentialDamper =
-      -(dot(pairSlot(s, kOverlap, v * t).force, t) - dot(pairSlot(s, kOverlap, -v * t).force, t)) / (2.0 * v);
-  EXPECT_LT(relativeError(tangentialDamper, rows.tangentialDamper), kTolerance);
+  const ForceDerivatives d = derivativesOf([&](double overlap, Vec2 v) { return pairSlot(s, overlap, v); });
+  EXPECT_LT(relativeError(d.normalStiffness, rows.normalStiffness), kTolerance)
+      << d.normalStiffness << " vs " << rows.normalStiffness;
+  EXPECT_LT(relativeError(d.normalDamper, rows.normalDamper), kTolerance);
+  EXPECT_LT(relativeError(d.tangentialDamper, rows.tangentialDamper), kTolerance);
 }
 
 TEST(ContactKinds, BodyRowsAreItsSpringAndItsNormalRowsAreBoundByTheFreeEdge) {
@@ -112,33 +122,29 @@ TEST(ContactKinds, BodyRowsAreItsSpringAndItsNormalRowsAreBoundByTheFreeEdge) {
   BodyContact::prepareHistory(s);
   s.stepCount = 10;
   const ContactRows rows = BodyContact::freeEdgeRows(s, 0, kSide);
-  const ContactRows edge = ParticleContact::freeEdgeRows(s, 0, kSide);
-  const Vec2 n = bodySlot(s, kOverlap, {}).normal;
+  const Vec2 n = bodySlot(s, kOverlap, {}).normal, t = perp(n);
   EXPECT_NEAR(n.y, 1.0, 1e-15);
   // the tangential spring: the history's elongation xi along t, kept from the step before
-  const Vec2 t = perp(n);
-  const double xi = 1.0e-9;  // [m]: k_s d xi = 0.5 N, far below the Coulomb cap
   auto tangentialForce = [&](double elongation) {
     BodyShearHistory& history = s.bodies[0].shearHistory[0];
     history.step = s.stepCount - 1;
     history.after.elongation = elongation * t;
     return dot(bodySlot(s, kOverlap, {}).force, t);
   };
-  const double spring = -(tangentialForce(xi + 0.01 * xi) - tangentialForce(xi - 0.01 * xi)) / (0.02 * xi);
+  const double xi = 1.0e-9;  // [m]: k_s d xi = 0.5 N, far below the Coulomb cap
+  const double spring = -centralDifference(tangentialForce, xi, 0.01 * xi);
   EXPECT_LT(relativeError(spring, rows.tangentialSpring), kTolerance) << spring << " vs " << rows.tangentialSpring;
+  EXPECT_EQ(rows.normalStiffness, 0.0);
+  EXPECT_EQ(rows.normalDamper, 0.0);
   // the normal spring and dampers of the rigid partner, which the free edge's mirrored partner
   // bounds: the same spring, and half the dampers (each counted twice in the mirrored rows)
   s.bodies[0].shearStiffness = 0.0;
-  const double h = 0.01 * kOverlap;
-  const double stiffness = (dot(bodySlot(s, kOverlap + h, {}).force, n) - dot(bodySlot(s, kOverlap - h, {}).force, n)) / (2.0 * h);
-  EXPECT_LT(relativeError(stiffness, edge.normalStiffness), kTolerance) << stiffness << " vs " << edge.normalStiffness;
-  const double v = 1.0e-3;  // the particle's velocity: it approaches the wall along -n
-  const double normalDamper = -(dot(bodySlot(s, kOverlap, v * n).force, n) - dot(bodySlot(s, kOverlap, -v * n).force, n)) / (2.0 * v);
-  EXPECT_LT(relativeError(normalDamper, 2.0 * edge.normalDamper), kTolerance) << normalDamper << " vs " << edge.normalDamper;
-  const double tangentialDamper = -(dot(bodySlot(s, kOverlap, v * t).force, t) - dot(bodySlot(s, kOverlap, -v * t).force, t)) / (2.0 * v);
-  EXPECT_LT(relativeError(tangentialDamper, 2.0 * edge.tangentialDamper), kTolerance);
-  EXPECT_EQ(rows.normalStiffness, 0.0);
-  EXPECT_EQ(rows.normalDamper, 0.0);
+  const ContactRows edge = ParticleContact::freeEdgeRows(s, 0, kSide);
+  const ForceDerivatives d = derivativesOf([&](double overlap, Vec2 v) { return bodySlot(s, overlap, v); });
+  EXPECT_LT(relativeError(d.normalStiffness, edge.normalStiffness), kTolerance)
+      << d.normalStiffness << " vs " << edge.normalStiffness;
+  EXPECT_LT(relativeError(d.normalDamper, 2.0 * edge.normalDamper), kTolerance);
+  EXPECT_LT(relativeError(d.tangentialDamper, 2.0 * edge.tangentialDamper), kTolerance);
 }
 
 TEST(ContactKinds, TheDeferralAsksEveryKindsIncidence) {

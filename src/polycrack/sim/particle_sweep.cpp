@@ -51,7 +51,8 @@ inline void evaluateRow(System& s, std::uint32_t i, SweepCounts* counts) {
   for (std::uint32_t k = begin; k < end; ++k) detectSlot(s, k, counts);
   for (std::uint32_t k = begin; k < end; ++k) {
     ContactSlot& c = stepWorkspace(s).contacts.particlePairs[k];
-    if (c.active) ParticleContact::evaluate(s, stepWorkspace(s).candidates.first[k], stepWorkspace(s).candidates.second[k], &c);
+    const CandidatePairs& pairs = stepWorkspace(s).candidates;
+    if (c.active) ParticleContact::evaluate(s, pairs.first[k], pairs.second[k], &c);
   }
   BondIncidence& inc = stepWorkspace(s).bondIncidence;
   for (std::uint32_t e = inc.firstStart[i]; e < inc.firstStart[i + 1]; ++e) {
