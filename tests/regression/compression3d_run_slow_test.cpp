@@ -38,6 +38,7 @@
 #include "polycrack/reports/crack_sections3d.hpp"
 #include "polycrack/run/run_request.hpp"
 #include "support/temp_dir.hpp"
+#include "support/vtp_read.hpp"
 
 namespace polycrack {
 namespace {
@@ -144,9 +145,13 @@ TEST(Compression3DRun, ReachesItsPeakWithTheLatticeModulusOnAnyThreadCount) {
   // rounding) and lies within the crack's opening of its second cell's (5 % of a particle size; the
   // largest measured 53 um, 1 %).
   std::size_t traces = 0;
+  double brokenArea = 0.0;  // [m^2]
   RunHooks sections;
   sections.onEnd = [&](const TestRun& run, const RunOutcome&) {
     const auto& test = dynamic_cast<const Compression3DTest&>(run);
+    for (std::size_t k = 0; k < test.specimen().bonds.size(); ++k) {
+      if (test.system().state.bondBroken[k] != 0) brokenArea += test.specimen().bonds.area[k];
+    }
     const CrackSection section = crackSection(test, {2, 0.015});
     traces = section.traceBond.size();
     const FaceBonds& bonds = test.specimen().bonds;
@@ -163,7 +168,8 @@ TEST(Compression3DRun, ReachesItsPeakWithTheLatticeModulusOnAnyThreadCount) {
       }
     }
   };
-  const RunReport report = run(two, 2, {}, sections);
+  // A frame at the end only (vtk_every beyond the run's rows): its broken faces below.
+  const RunReport report = run(two, 2, {"output.vtk_every=100000"}, sections);
   ASSERT_EQ(report.status, kRunDone) << report.error;
   EXPECT_EQ(report.figures.endReason, "max_displacement");
 
@@ -180,6 +186,32 @@ TEST(Compression3DRun, ReachesItsPeakWithTheLatticeModulusOnAnyThreadCount) {
   EXPECT_TRUE(summary.contains("elastic_strain_ratio"));
 
   EXPECT_GT(traces, 0u) << "broken faces cross the central section";
+  // The final frame's broken faces (part 1 of vtk/run.pvd): one polygon per broken bond, moved
+  // rigidly, so that their areas (Newell's vector area, 1/2 |sum x_k x x_k+1|) add up to the
+  // broken bonds' face areas (1e-9 relative).
+  {
+    const std::string faces = text(two / "vtk" / "broken_faces_000000.vtp");
+    const std::vector<double> points = testing::vtpDataArray<double>(faces, "Points");
+    const std::vector<std::int64_t> connectivity = testing::vtpDataArray<std::int64_t>(faces, "connectivity");
+    const std::vector<std::int64_t> offsets = testing::vtpDataArray<std::int64_t>(faces, "offsets");
+    EXPECT_EQ(offsets.size(), summary["broken_bars_final"].get<std::size_t>());
+    double area = 0.0;
+    std::int64_t begin = 0;
+    for (const std::int64_t end : offsets) {
+      Vec3 twice{};
+      for (std::int64_t c = begin; c < end; ++c) {
+        const std::int64_t p = connectivity[static_cast<std::size_t>(c)];
+        const std::int64_t q = connectivity[static_cast<std::size_t>(c + 1 < end ? c + 1 : begin)];
+        const Vec3 a{points[3 * p], points[3 * p + 1], points[3 * p + 2]};
+        const Vec3 b{points[3 * q], points[3 * q + 1], points[3 * q + 2]};
+        twice += cross(a, b);
+      }
+      area += 0.5 * length(twice);
+      begin = end;
+    }
+    EXPECT_NEAR(area / brokenArea, 1.0, 1e-9);
+    EXPECT_NE(text(two / "vtk" / "run.pvd").find("part=\"1\" file=\"broken_faces_000000.vtp\""), std::string::npos);
+  }
   for (const char* picture : {"crack_section_xy.png", "crack_section_zy.png", "crack_section_xz.png",
                               "crack_face_xy.png", "crack_face_zy.png"}) {
     EXPECT_EQ(text(two / "pictures" / picture).substr(1, 3), "PNG") << picture;

@@ -127,4 +127,44 @@ void writeLinesVtp(const std::filesystem::path& file, std::span<const Vec3> poin
   out.commit();
 }
 
+void writePolygonsVtp(const std::filesystem::path& file, std::span<const Vec3> points,
+                      std::span<const std::int32_t> loopBegin, std::span<const std::int32_t> corners,
+                      std::span<const CellField> fields, const VtkOptions& options) {
+  if (loopBegin.empty() || loopBegin.front() != 0 || static_cast<std::size_t>(loopBegin.back()) != corners.size()) {
+    throw std::invalid_argument("VTK polygons: loopBegin must run from 0 to the corner count");
+  }
+  const std::size_t polygonCount = loopBegin.size() - 1;
+  std::vector<std::int64_t> connectivity, offsets;
+  connectivity.reserve(corners.size());
+  offsets.reserve(polygonCount);
+  for (std::size_t k = 0; k < polygonCount; ++k) {
+    if (loopBegin[k + 1] - loopBegin[k] < 3) {
+      throw std::invalid_argument("VTK polygons: polygon " + std::to_string(k) + " has fewer than 3 corners");
+    }
+    for (std::int32_t c = loopBegin[k]; c < loopBegin[k + 1]; ++c) {
+      const std::int32_t point = corners[static_cast<std::size_t>(c)];
+      if (point < 0 || static_cast<std::size_t>(point) >= points.size()) {
+        throw std::invalid_argument("VTK polygons: polygon " + std::to_string(k) + " names point " +
+                                    std::to_string(point) + " beyond the " + std::to_string(points.size()));
+      }
+      connectivity.push_back(point);
+    }
+    offsets.push_back(static_cast<std::int64_t>(connectivity.size()));
+  }
+  AtomicFileWriter out(file);
+  std::string text = fileHeader("PolyData");
+  text += "<Piece NumberOfPoints=\"" + std::to_string(points.size()) +
+          "\" NumberOfVerts=\"0\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"" +
+          std::to_string(polygonCount) + "\">\n<Points>\n";
+  appendVtkDataArray<double>(text, "Points", 3, flatPoints(points), options.encoding);
+  text += "</Points>\n<Polys>\n";
+  appendVtkDataArray<std::int64_t>(text, "connectivity", 1, connectivity, options.encoding);
+  appendVtkDataArray<std::int64_t>(text, "offsets", 1, offsets, options.encoding);
+  text += "</Polys>\n";
+  appendFields(text, out, fields, polygonCount, options.encoding);
+  text += "</Piece>\n</PolyData>\n</VTKFile>\n";
+  out.write(text);
+  out.commit();
+}
+
 }  // namespace polycrack

@@ -2,7 +2,9 @@
 // VTK XML files of a 3D specimen for ParaView, from plain arrays (no dependency on the engine):
 //  - polyhedral particles as an UnstructuredGrid (.vtu) of VTK_POLYHEDRON cells (type 42) with
 //    their faces stream, over shared points, with named cell fields;
-//  - bonds as a PolyData (.vtp) of lines between 3D points, with named cell fields.
+//  - bonds as a PolyData (.vtp) of lines between 3D points, with named cell fields;
+//  - faces (the broken faces of a specimen) as a PolyData (.vtp) of polygons, with named cell
+//    fields.
 // Written through AtomicFileWriter (never half-written in place), base64 or ascii (VtkOptions).
 #include <cstdint>
 #include <filesystem>
@@ -36,5 +38,11 @@ void writePolyhedraVtu(const std::filesystem::path& file, const PolyhedronCellsV
 void writeLinesVtp(const std::filesystem::path& file, std::span<const Vec3> points,
                    std::span<const std::int32_t> first, std::span<const std::int32_t> second,
                    std::span<const CellField> fields, const VtkOptions& options = {});
+
+// One polygon cell per loop: loop k is points[corners[loopBegin[k] .. loopBegin[k + 1])] [m]
+// (loopBegin has one entry more than there are loops), with the fields.
+void writePolygonsVtp(const std::filesystem::path& file, std::span<const Vec3> points,
+                      std::span<const std::int32_t> loopBegin, std::span<const std::int32_t> corners,
+                      std::span<const CellField> fields, const VtkOptions& options = {});
 
 }  // namespace polycrack

@@ -88,7 +88,41 @@ void Frames3D::write(const Compression3DTest& test) {
   std::snprintf(name, sizeof name, "particles_%06d.vtu", frames_);
   writePolyhedraVtu(dir_ / "vtk" / name, {points, cells.cellFaceBegin, cells.faceCornerBegin, corners}, fields);
   pvd_.add(s.state.time, name);
+  writeBrokenFaces(test);
   ++frames_;
+}
+
+void Frames3D::writeBrokenFaces(const Compression3DTest& test) {
+  const Specimen3D& specimen = test.specimen();
+  const CellComplex& cells = specimen.cells;
+  const FaceBonds& bonds = specimen.bonds;
+  const System3D& s = test.system();
+  std::vector<double> breakStep(bonds.size(), -1.0);
+  for (const Break3DRecord& b : test.breaks()) breakStep[b.bond] = static_cast<double>(b.step);
+  // Each broken face as its first cell's copy, moved rigidly with that cell.
+  std::vector<Vec3> points;
+  std::vector<std::int32_t> loopBegin{0}, corners;
+  std::vector<double> bond, step, area;
+  for (std::size_t k = 0; k < bonds.size(); ++k) {
+    if (s.state.bondBroken[k] == 0) continue;
+    const std::size_t c = static_cast<std::size_t>(bonds.cellA[k]);
+    const Quaternion turn = s.state.orientation[c] * conjugate(test.initialOrientation()[c]);
+    const Vec3 x0 = specimen.centroid[c], x = s.state.position[c];
+    const int face = bonds.faceA[k];
+    for (int corner = 0; corner < cells.faceCornerCount(face); ++corner) {
+      corners.push_back(static_cast<std::int32_t>(points.size()));
+      points.push_back(x + rotate(turn, cells.corner(face, corner) - x0));
+    }
+    loopBegin.push_back(static_cast<std::int32_t>(corners.size()));
+    bond.push_back(static_cast<double>(k));
+    step.push_back(breakStep[k]);
+    area.push_back(bonds.area[k]);
+  }
+  const CellField fields[] = {{"bond", 1, bond}, {"break_step", 1, step}, {"area_m2", 1, area}};
+  char name[64];
+  std::snprintf(name, sizeof name, "broken_faces_%06d.vtp", frames_);
+  writePolygonsVtp(dir_ / "vtk" / name, points, loopBegin, corners, fields);
+  pvd_.add(s.state.time, name, 1);
 }
 
 }  // namespace polycrack

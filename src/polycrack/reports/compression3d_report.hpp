@@ -10,8 +10,10 @@
 //   vtk/          particles_NNNNNN.vtu (the polyhedra as placed, with displacement, velocity,
 //                 rotation angle and damage) collected in vtk/run.pvd
 // Every file is written to a temporary name and renamed (formats/atomic_file).
+#include <algorithm>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -25,7 +27,8 @@ void writeBreaks3D(const std::filesystem::path& file, const Compression3DTest& t
 
 nlohmann::json makeSummary3D(const Compression3DTest& test, const RunFigures& figures, const nlohmann::json& config);
 
-// The VTK frames of a 3D run: DIR/vtk/particles_NNNNNN.vtu, one per call, collected in DIR/vtk/run.pvd.
+// The VTK frames of a 3D run, one per call, collected in DIR/vtk/run.pvd: the particles
+// (DIR/vtk/particles_NNNNNN.vtu, part 0) and the broken faces (broken_faces_NNNNNN.vtp, part 1).
 class Frames3D {
  public:
   explicit Frames3D(std::filesystem::path dir) : dir_(std::move(dir)), pvd_(dir_ / "vtk" / "run.pvd") {}
@@ -35,11 +38,16 @@ class Frames3D {
   // (a resume), rewrites run.pvd, and the next frame takes the next number.
   const std::vector<PvdEntry>& entries() const { return pvd_.entries(); }
   void restore(std::vector<PvdEntry> frames) {
-    frames_ = static_cast<int>(frames.size());
+    frames_ = static_cast<int>(std::count_if(frames.begin(), frames.end(), [](const PvdEntry& e) { return e.part == 0; }));
     pvd_.reset(std::move(frames));
   }
 
  private:
+  // The broken faces of the frame as polygons (broken_faces_NNNNNN.vtp, part 1 of the frame):
+  // each its first cell's copy of the face, moved rigidly with that cell, with its bond, the step
+  // that broke it and its area.
+  void writeBrokenFaces(const Compression3DTest& test);
+
   std::filesystem::path dir_;
   PvdCollection pvd_;
   int frames_ = 0;
