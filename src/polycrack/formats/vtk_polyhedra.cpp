@@ -95,6 +95,35 @@ void writePolyhedraVtu(const std::filesystem::path& file, const PolyhedronCellsV
   out.commit();
 }
 
+namespace {
+
+enum class PolyDataCells { Lines, Polys };
+
+// A <PolyData> of 3D points and cells of one kind (lines or polygons) in compressed rows: cell k
+// is connectivity[offsets[k - 1] .. offsets[k]) (offsets[-1] = 0), with the cell fields.
+void writePolyData(const std::filesystem::path& file, std::span<const Vec3> points, PolyDataCells kind,
+                   std::span<const std::int64_t> connectivity, std::span<const std::int64_t> offsets,
+                   std::span<const CellField> fields, const VtkOptions& options) {
+  const std::string cells = std::to_string(offsets.size());
+  const bool lines = kind == PolyDataCells::Lines;
+  AtomicFileWriter out(file);
+  std::string text = fileHeader("PolyData");
+  text += "<Piece NumberOfPoints=\"" + std::to_string(points.size()) + "\" NumberOfVerts=\"0\" NumberOfLines=\"" +
+          (lines ? cells : "0") + "\" NumberOfStrips=\"0\" NumberOfPolys=\"" + (lines ? "0" : cells) +
+          "\">\n<Points>\n";
+  appendVtkDataArray<double>(text, "Points", 3, flatPoints(points), options.encoding);
+  text += lines ? "</Points>\n<Lines>\n" : "</Points>\n<Polys>\n";
+  appendVtkDataArray<std::int64_t>(text, "connectivity", 1, connectivity, options.encoding);
+  appendVtkDataArray<std::int64_t>(text, "offsets", 1, offsets, options.encoding);
+  text += lines ? "</Lines>\n" : "</Polys>\n";
+  appendFields(text, out, fields, offsets.size(), options.encoding);
+  text += "</Piece>\n</PolyData>\n</VTKFile>\n";
+  out.write(text);
+  out.commit();
+}
+
+}  // namespace
+
 void writeLinesVtp(const std::filesystem::path& file, std::span<const Vec3> points, std::span<const std::int32_t> first,
                    std::span<const std::int32_t> second, std::span<const CellField> fields, const VtkOptions& options) {
   const std::size_t lineCount = first.size();
@@ -112,19 +141,7 @@ void writeLinesVtp(const std::filesystem::path& file, std::span<const Vec3> poin
     }
     offsets.push_back(static_cast<std::int64_t>(connectivity.size()));
   }
-  AtomicFileWriter out(file);
-  std::string text = fileHeader("PolyData");
-  text += "<Piece NumberOfPoints=\"" + std::to_string(points.size()) + "\" NumberOfVerts=\"0\" NumberOfLines=\"" +
-          std::to_string(lineCount) + "\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n<Points>\n";
-  appendVtkDataArray<double>(text, "Points", 3, flatPoints(points), options.encoding);
-  text += "</Points>\n<Lines>\n";
-  appendVtkDataArray<std::int64_t>(text, "connectivity", 1, connectivity, options.encoding);
-  appendVtkDataArray<std::int64_t>(text, "offsets", 1, offsets, options.encoding);
-  text += "</Lines>\n";
-  appendFields(text, out, fields, lineCount, options.encoding);
-  text += "</Piece>\n</PolyData>\n</VTKFile>\n";
-  out.write(text);
-  out.commit();
+  writePolyData(file, points, PolyDataCells::Lines, connectivity, offsets, fields, options);
 }
 
 void writePolygonsVtp(const std::filesystem::path& file, std::span<const Vec3> points,
@@ -151,20 +168,7 @@ void writePolygonsVtp(const std::filesystem::path& file, std::span<const Vec3> p
     }
     offsets.push_back(static_cast<std::int64_t>(connectivity.size()));
   }
-  AtomicFileWriter out(file);
-  std::string text = fileHeader("PolyData");
-  text += "<Piece NumberOfPoints=\"" + std::to_string(points.size()) +
-          "\" NumberOfVerts=\"0\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"" +
-          std::to_string(polygonCount) + "\">\n<Points>\n";
-  appendVtkDataArray<double>(text, "Points", 3, flatPoints(points), options.encoding);
-  text += "</Points>\n<Polys>\n";
-  appendVtkDataArray<std::int64_t>(text, "connectivity", 1, connectivity, options.encoding);
-  appendVtkDataArray<std::int64_t>(text, "offsets", 1, offsets, options.encoding);
-  text += "</Polys>\n";
-  appendFields(text, out, fields, polygonCount, options.encoding);
-  text += "</Piece>\n</PolyData>\n</VTKFile>\n";
-  out.write(text);
-  out.commit();
+  writePolyData(file, points, PolyDataCells::Polys, connectivity, offsets, fields, options);
 }
 
 }  // namespace polycrack
