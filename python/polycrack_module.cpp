@@ -198,6 +198,7 @@ py::dict calibrateConfig(const py::object& config, const py::object& targets, co
   request.options.seedCount = seeds;
   request.options.tests.compressionSide = testSize;
   request.options.tests.discDiameter = 1.5 * testSize;
+  request.options.tests.beamDepth = 0.5 * testSize;
   request.plots = plots;
   CalibrationSearchReport report;
   {

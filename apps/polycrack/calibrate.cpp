@@ -74,6 +74,7 @@ int calibrateToTarget(const RunOptions& o, const CalibrationTargetOptions& t) {
   request.options.seedCount = t.seeds;
   request.options.tests.compressionSide = t.testSize;
   request.options.tests.discDiameter = 1.5 * t.testSize;
+  request.options.tests.beamDepth = 0.5 * t.testSize;
   request.plots = !o.noPlots;
 
   CalibrationSearchHooks hooks;

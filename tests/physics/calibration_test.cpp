@@ -1,17 +1,21 @@
 // The virtual laboratory tests of `polycrack calibrate` (studies/calibration) against closed forms:
 // the modulus of the regular square lattice, its zero lateral ratio, the scaling of E with the
-// stiffnesses, the elastic-window fit and the Brazilian formula (docs/calibration.md).
+// stiffnesses, the elastic-window fit and the Brazilian formula (docs/calibration.md); the notched
+// beam that an evaluation with a G_F target adds.
 #include "polycrack/studies/calibration.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
+#include <string>
 
 #include "polycrack/experiments/compression.hpp"
 #include "polycrack/analysis/linear_fit.hpp"
 #include "polycrack/geometry/convex_polygon.hpp"
 #include "polycrack/specimen/outline.hpp"
+#include "polycrack/studies/calibration_search.hpp"
 
 namespace polycrack {
 namespace {
@@ -214,6 +218,44 @@ TEST(CalibrationBrazilian, SmallDiscSplitsAlongTheLoadedDiameter) {
   }
   EXPECT_GT(total, 0u);
   EXPECT_GE(2 * central, total);
+}
+
+// An evaluation with a G_F target runs the notched beam on every seed: a coarse config (5 mm
+// particles, beams with the failure surface; a beam 5 a deep and 20 a long, about 100
+// particles, the squares 8 a, the discs 12 a) measures a positive, finite G_F on each, and the
+// bonds' fracture energy is what the beam's work of fracture is made of: ten times more bond
+// energy gives a larger measured G_F (a physical fact, not a tolerance: the mean rises by more
+// than the seeds' scatter).
+TEST(CalibrationFractureEnergy, EvaluationMeasuresAGFThatGrowsWithTheBondsFractureEnergy) {
+  SimulationParameters p;
+  p.specimen.particleSize = 0.005;
+  p.loading.velocity = 2.0;  // over the config's 0.1 m: 20 /s
+  p.bonds.failure = BondFailure::Surface;
+  p.bonds.surface.fractureEnergy = 20.0;
+  CalibrationOptions o;
+  o.compressionSide = 8.0;
+  o.discDiameter = 12.0;
+  o.beamDepth = 5.0;
+  const CalibrationSearchPlan plan = planCalibrationSearch(p, {{TargetQuantity::FractureEnergy, 140.0}}, 3);
+  ASSERT_EQ(plan.parameters.size(), 1u);
+  ASSERT_EQ(plan.parameters[0].name, "bonds.fracture_energy");
+  const SearchEvaluation low = measureSearchPoint(p, plan, {20.0}, o, {});
+  const SearchEvaluation high = measureSearchPoint(p, plan, {200.0}, o, {});
+  for (const SearchEvaluation* e : {&low, &high}) {
+    ASSERT_FALSE(e->unstable);
+    ASSERT_EQ(e->perSeed[0].size(), 3u);
+    for (const double gf : e->perSeed[0]) {
+      EXPECT_TRUE(std::isfinite(gf));
+      EXPECT_GT(gf, 0.0);
+    }
+    EXPECT_GT(e->std[0], 0.0) << "three lattices, three values";
+  }
+  EXPECT_GT(high.mean[0] - low.mean[0], high.std[0] + low.std[0])
+      << "G_F " << low.mean[0] << " +- " << low.std[0] << " N/m at 20 N/m, " << high.mean[0] << " +- " << high.std[0]
+      << " N/m at 200 N/m";
+  std::printf("G_F %.1f +- %.1f N/m (bond 20 N/m), %.1f +- %.1f N/m (bond 200 N/m); %.1f s + %.1f s\n", low.mean[0],
+              low.std[0], high.mean[0], high.std[0], low.wallSeconds, high.wallSeconds);
+  for (const std::string& v : high.verdicts) std::printf("verdict: %s\n", v.c_str());
 }
 
 }  // namespace

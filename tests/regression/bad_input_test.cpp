@@ -195,7 +195,6 @@ const BadInput kCases[] = {
     {"CalibrateTensionAboveCompression", "[specimen]\n", Args{"calibrate", "bad.toml", "--out", "out", "--target", "f_c=10e6,f_t=12e6"}, "f_t = 12 MPa >= f_c = 10 MPa"},
     {"CalibrateRatioOfNoConcrete", "[specimen]\n", Args{"calibrate", "bad.toml", "--out", "out", "--target", "f_c=100e6,f_t=2e6"}, "f_t / f_c = 0.02: outside 0.03-0.2"},
     {"CalibrateTargetTwice", "[specimen]\n", Args{"calibrate", "bad.toml", "--out", "out", "--target", "f_c=38e6,f_c=40e6"}, "--target: f_c is given twice"},
-    {"CalibrateFractureEnergy", "[specimen]\n", Args{"calibrate", "bad.toml", "--out", "out", "--target", "G_F=140"}, "--target G_F: calibrate does not measure the fracture energy yet"},
     {"CalibrateRatioOfBars", "[bonds]\nmodel = \"bar\"\n", Args{"calibrate", "bad.toml", "--out", "out", "--target", "ratio=0.2"}, "bonds.model = \"bar\" has no parameter for the strain ratio"},
     {"CalibrateUnknownClass", "[specimen]\n", Args{"calibrate", "bad.toml", "--out", "out", "--class", "C33/40"}, "--class C33/40: not a strength class of fib Model Code 2010"},
     {"CalibrateTargetAndClass", "[specimen]\n", Args{"calibrate", "bad.toml", "--out", "out", "--class", "C30/37", "--target", "f_c=38e6"}, "--target and --class together"},

@@ -73,6 +73,31 @@ TEST(CalibrationPlan, BondLawNamesTheParameters) {
   EXPECT_EQ(b.parameters[0].name, "bonds.max_strain");
 }
 
+// G_F: bonds.fracture_energy of the failure surface, a tenth to ten times the config's value;
+// the paper's rule has none, so G_F moves nothing and only counts in the objective.
+TEST(CalibrationPlan, FractureEnergyMovesTheSurfacesFractureEnergy) {
+  SimulationParameters surface;
+  surface.bonds.failure = BondFailure::Surface;
+  surface.bonds.surface.fractureEnergy = 80.0;
+  const CalibrationSearchPlan s =
+      planCalibrationSearch(surface, {{TargetQuantity::TensileStrength, 3e6}, {TargetQuantity::FractureEnergy, 140}}, 3);
+  ASSERT_EQ(s.parameters.size(), 2u);
+  EXPECT_EQ(s.parameters[1].name, "bonds.fracture_energy");
+  EXPECT_EQ(s.parameters[1].unit, "N/m");
+  EXPECT_EQ(s.parameters[1].target, TargetQuantity::FractureEnergy);
+  EXPECT_DOUBLE_EQ(s.parameters[1].lowest, 8.0);
+  EXPECT_DOUBLE_EQ(s.parameters[1].highest, 800.0);
+  EXPECT_TRUE(measuresFractureEnergy(s));
+  EXPECT_EQ(applySearchParameters(surface, s, {3e6, 123.0}).bonds.surface.fractureEnergy, 123.0);
+
+  const CalibrationSearchPlan paper =
+      planCalibrationSearch({}, {{TargetQuantity::CompressiveStrength, 38e6}, {TargetQuantity::FractureEnergy, 140}}, 3);
+  ASSERT_EQ(paper.parameters.size(), 1u) << "G_F has no parameter under the paper's rule";
+  EXPECT_EQ(paper.parameters[0].name, "bonds.max_rotation");
+  EXPECT_TRUE(measuresFractureEnergy(paper)) << "it is measured all the same: it counts in the objective";
+  EXPECT_FALSE(measuresFractureEnergy(paperPlan()));
+}
+
 TEST(CalibrationPlan, RefusesWhatItCannotMove) {
   SimulationParameters bars;
   bars.bonds.model = BondModel::Bar;
@@ -85,7 +110,8 @@ TEST(CalibrationPlan, RefusesWhatItCannotMove) {
     return "(accepted)";
   };
   EXPECT_NE(message(bars, {{TargetQuantity::StrainRatio, 0.2}}).find("has no parameter for the strain ratio"), std::string::npos);
-  EXPECT_NE(message({}, {{TargetQuantity::FractureEnergy, 140}}).find("does not measure the fracture energy yet"), std::string::npos);
+  EXPECT_NE(message({}, {{TargetQuantity::FractureEnergy, 140}}).find("moves no parameter"), std::string::npos)
+      << "the paper's rule has no fracture energy to move";
   EXPECT_NE(message({}, {{TargetQuantity::StrainAtPeak, 0.0022}}).find("moves no parameter"), std::string::npos);
 }
 

@@ -1,5 +1,6 @@
 #include "polycrack/reports/calibration_search_report.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -49,7 +50,7 @@ nlohmann::json calibrationSearchInput(const CalibrationSearchPlan& plan, const C
   nlohmann::json targets = nlohmann::json::object();
   for (const Target& t : plan.targets) targets[targetName(t)] = t.value;
   const CalibrationOptions& c = options.tests;
-  return {{"config", config},
+  nlohmann::json input = {{"config", config},
           {"targets", targets},
           {"seeds", plan.seeds},
           {"tolerance", options.tolerance},
@@ -57,6 +58,8 @@ nlohmann::json calibrationSearchInput(const CalibrationSearchPlan& plan, const C
            {{"compression_side", c.compressionSide}, {"disc_diameter", c.discDiameter}, {"flat_width", c.flatWidth},
             {"disc_sides", c.discSides}, {"strain_per_row", c.strainPerRow}, {"max_strain", c.maxStrain},
             {"end_load_fraction", c.endLoadFraction}, {"elastic_low", c.elasticLow}, {"elastic_high", c.elasticHigh}}}};
+  if (measuresFractureEnergy(plan)) input["tests"]["beam_depth"] = c.beamDepth;
+  return input;
 }
 
 nlohmann::json calibrationSearchToJson(const CalibrationSearchPlan& plan, const CalibrationSearchOptions& options,
@@ -124,6 +127,12 @@ std::vector<std::string> unmetTargets(const CalibrationSearchPlan& plan, const C
                                 " (run it again into the same DIR with a larger one to continue)"
                           : "the optimiser found no better point with the parameters it may move: the targets compete "
                             "(the homogeneous lattice ties f_c / f_t and the strain at the peak to its bond law)";
+    const bool ownParameter = std::any_of(plan.parameters.begin(), plan.parameters.end(),
+                                          [&](const SearchParameter& p) { return p.target == target.quantity; });
+    if (target.quantity == TargetQuantity::FractureEnergy && !ownParameter) {
+      why = "no parameter of its own: the bond law breaks its bonds at once (G_F counts in the objective only; "
+            "bonds.failure = \"surface\" moves bonds.fracture_energy)";
+    }
     for (std::size_t i = 0; i < plan.parameters.size(); ++i) {
       const SearchParameter& p = plan.parameters[i];
       if (p.target != target.quantity) continue;

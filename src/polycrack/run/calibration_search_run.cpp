@@ -13,20 +13,19 @@ namespace polycrack {
 namespace fs = std::filesystem;
 namespace {
 
-// The targets of the request; for a class also its values (`class`, `not_measured` of the record)
-// and the note on its G_F. Throws TargetError.
-std::vector<Target> requestedTargets(const CalibrationSearchRequest& request, nlohmann::json* extra,
-                                     std::vector<std::string>* notes) {
-  if (!request.targets.empty() && !request.concreteClass.empty()) {
-    throw TargetError("--target and --class together: give one (a class stands for its targets f_c, f_t, E, eps_c1)");
-  }
-  if (request.targets.empty() && request.concreteClass.empty()) throw TargetError("no --target and no --class: give one");
+// The targets of the request; for a class also its values (`class` of the record). A class's G_F
+// is a target where the config's bond law has a parameter for it (bonds.failure = "surface":
+// bonds.fracture_energy); bars and the paper's rule break their bonds at once, so their G_F
+// follows from the strengths and the class's is noted instead (`not_measured`), with no bending
+// beam in the evaluations. Throws TargetError.
+std::vector<Target> requestedTargets(const CalibrationSearchRequest& request, const SimulationParameters& config,
+                                     nlohmann::json* extra, std::vector<std::string>* notes) {
   if (!request.targets.empty()) return parseTargets(request.targets);
   const ConcreteClass c = concreteClass(request.concreteClass);
+  const bool surface = config.bonds.model == BondModel::Beam && config.bonds.failure == BondFailure::Surface;
   std::vector<Target> targets;
-  // G_F is the class's, not a target: an evaluation does not measure it yet.
   for (const Target& target : concreteClassTargets(c)) {
-    if (target.quantity != TargetQuantity::FractureEnergy) targets.push_back(target);
+    if (surface || target.quantity != TargetQuantity::FractureEnergy) targets.push_back(target);
   }
   (*extra)["class"] = {{"name", c.name},
                        {"f_ck_Pa", c.characteristicStrength},
@@ -36,12 +35,27 @@ std::vector<Target> requestedTargets(const CalibrationSearchRequest& request, nl
                        {"G_F_N_per_m", c.fractureEnergy},
                        {"eps_c1", c.strainAtPeak},
                        {"source", "fib Model Code 2010, section 5.1 (mean values; E_ci for quartzite aggregate)"}};
-  (*extra)["not_measured"] = {"G_F"};
-  char line[200];
-  std::snprintf(line, sizeof line, "G_F = %.1f N/m of %s is not a target: calibrate does not measure the fracture energy yet",
-                c.fractureEnergy, c.name.c_str());
-  notes->emplace_back(line);
+  if (!surface) {
+    (*extra)["not_measured"] = {"G_F"};
+    char line[300];
+    std::snprintf(line, sizeof line, "G_F = %.1f N/m of %s is not a target: the config's bond law breaks its bonds at once, "
+                  "with no fracture energy to move (bonds.failure = \"surface\" makes it one)", c.fractureEnergy, c.name.c_str());
+    notes->emplace_back(line);
+  }
   return targets;
+}
+
+// The request names targets or a class, not both. Throws TargetError.
+void checkTargetRequest(const CalibrationSearchRequest& request) {
+  if (!request.targets.empty() && !request.concreteClass.empty()) {
+    throw TargetError("--target and --class together: give one (a class stands for its targets f_c, f_t, E, eps_c1, G_F)");
+  }
+  if (request.targets.empty() && request.concreteClass.empty()) throw TargetError("no --target and no --class: give one");
+  if (!request.targets.empty()) {
+    parseTargets(request.targets);
+  } else {
+    concreteClass(request.concreteClass);
+  }
 }
 
 }  // namespace
@@ -57,9 +71,10 @@ CalibrationSearchReport runCalibrationSearch(const CalibrationSearchRequest& req
   nlohmann::json extra = nlohmann::json::object();
   SimulationParameters config;
   try {
-    const std::vector<Target> targets = requestedTargets(request, &extra, &report.notes);
+    checkTargetRequest(request);
     std::string error;
     if (!loadRunInput(request.config, &config, nullptr, &error)) return refuse(error);
+    const std::vector<Target> targets = requestedTargets(request, config, &extra, &report.notes);
     if (config.bonds.model == BondModel::None) {
       return refuse(source + ": bonds.model = \"none\": calibrate needs cohesive bonds (\"bar\" or \"beam\"); a packing "
                     "without bonds has no tensile strength to measure");

@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "polycrack/analysis/linear_fit.hpp"
+#include "polycrack/experiments/bending.hpp"
 #include "polycrack/core/assert.hpp"
 #include "polycrack/sim/system_builder.hpp"
 #include "polycrack/sim/time_step.hpp"
@@ -55,6 +56,45 @@ SimulationParameters brazilianTestParameters(const SimulationParameters& base, c
   p.loading.velocity = strainRate(base) * diameter;
   p.run.maxDisplacement = options.maxStrain * diameter;
   return p;
+}
+
+SimulationParameters bendingTestParameters(const SimulationParameters& base, const CalibrationOptions& options) {
+  POLYCRACK_ASSERT(options.beamDepth >= 4.0, "beam of at least 4 particle sizes deep");
+  SimulationParameters p = virtualTestBase(base, options);
+  const double a = base.specimen.particleSize;
+  const double depth = options.beamDepth * a;
+  p.test.kind = TestKind::Bending;
+  p.specimen.outline.clear();
+  p.specimen.width = 4.0 * depth;
+  p.specimen.height = depth;
+  p.specimen.notchDepth = 0.2 * depth;
+  p.specimen.notchWidth = a;
+  p.loading.span = 0.8 * p.specimen.width;
+  p.loading.rollerRadius = 0.0;  // 2 a
+  p.loading.velocity = strainRate(base) * depth;
+  p.run.endLoadFraction = kBeamEndLoadFraction;
+  p.run.maxDisplacement = kBeamMaxDeflection * depth;
+  return p;
+}
+
+FractureEnergyTest measureFractureEnergy(const SimulationParameters& parameters, const CalibrationOptions& options,
+                                         const TestObserver& onRow) {
+  const SimulationParameters beam = bendingTestParameters(parameters, options);
+  FractureEnergyTest t;
+  t.run = runVirtualTest(beam, options, onRow);
+  t.ligamentArea = beam.specimen.thickness * (beam.specimen.height - beam.specimen.notchDepth);
+  if (t.run.series.empty()) {
+    t.fractureEnergy = ElasticFit::kNaN;
+    return t;
+  }
+  const Series& s = t.run.series;
+  std::vector<double> deflection(s.rowCount()), load(s.rowCount());
+  for (std::size_t r = 0; r < s.rowCount(); ++r) {
+    deflection[r] = s.at(r, channel::kDeflection);
+    load[r] = s.at(r, channel::kLoad);
+  }
+  t.fractureEnergy = fractureEnergy(deflection, load, t.ligamentArea, &t.tail);
+  return t;
 }
 
 // Flats at polar angles pi/2 +- alpha and -pi/2 +- alpha with sin(alpha) = flatWidth (chord

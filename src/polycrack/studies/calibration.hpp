@@ -7,7 +7,11 @@
 //      Poisson-like ratio nu from a linear fit over the elastic window, the compressive strength
 //      f_c = peak load / (side d) and the strain at the peak;
 //   2. Brazilian (splitting) test of a disc of diameter D = discDiameter * a with two flat
-//      loading faces of width flatWidth * D (flattened disc): f_t = 2 P_max / (pi D d).
+//      loading faces of width flatWidth * D (flattened disc): f_t = 2 P_max / (pi D d);
+//   3. only where the fracture energy is asked for (measureFractureEnergy): three-point bending of
+//      a notched beam of depth h = beamDepth * a, length 4 h, span 3.2 h, a notch h / 5 deep and one
+//      particle size wide (the proportions of examples/bending.toml), run until the load has
+//      fallen to 5 % of its peak: G_F = W / (d (h - a0)) (RILEM TC 50-FMC 1985).
 // The strain rate is that of the config's own test (loading.velocity / specimen.height), so the
 // platen speed scales with each specimen's height. No I/O (reports/calibration_report writes it).
 #include <cstdint>
@@ -24,6 +28,7 @@ namespace polycrack {
 struct CalibrationOptions {
   double compressionSide = 20.0;   // side of the square compression specimen / a [-] (>= 8)
   double discDiameter = 30.0;      // Brazilian disc diameter D / a [-] (>= 10)
+  double beamDepth = 10.0;         // depth h of the notched bending beam / a [-] (>= 4)
   double flatWidth = 0.1;          // width of each loading flat / D [-] (0, 0.5); 0.1: 2 alpha = 11.5 deg
   int discSides = 128;             // sides of the polygon that stands for the circle [-]
   double strainPerRow = 1.0e-5;    // nominal strain (platen travel / height) per series row [-]
@@ -105,6 +110,11 @@ struct CalibrationResult {
 // default 4 a. output.every is left for runVirtualTest to set from the time step.
 SimulationParameters compressionTestParameters(const SimulationParameters& base, const CalibrationOptions& options);
 SimulationParameters brazilianTestParameters(const SimulationParameters& base, const CalibrationOptions& options);
+// The notched beam (test 3): its nose moves at the config's strain rate times h, the run ends at 5 %
+// of the peak load (kBeamEndLoadFraction) or at a deflection of kBeamMaxDeflection h.
+inline constexpr double kBeamEndLoadFraction = 0.05;  // [-]
+inline constexpr double kBeamMaxDeflection = 0.05;    // nose travel / h [-]
+SimulationParameters bendingTestParameters(const SimulationParameters& base, const CalibrationOptions& options);
 
 // Circle of `diameter` centred at `centre` as a polygon of `sides` sides, cut by the two
 // horizontal chords of length flatWidth * diameter at the top and the bottom (loading flats).
@@ -131,6 +141,19 @@ double brazilianTensileStrength(double peakLoad, double diameter, double thickne
 using CalibrationObserver = std::function<void(const char* testName, const LabTest&)>;
 CalibrationResult calibrate(const SimulationParameters& parameters, const CalibrationOptions& options,
                             const CalibrationObserver& observer);
+
+// The fracture energy of the notched beam of bendingTestParameters(parameters, options): the work
+// of the load over the nose's travel over the ligament area (fractureEnergy of
+// experiments/bending.hpp), and the estimate of the work beyond the run's end that it leaves out.
+// `onRow` (may be empty) after every series row.
+struct FractureEnergyTest {
+  VirtualTestRun run;
+  double ligamentArea = 0.0;    // d (h - a0) [m^2]
+  double fractureEnergy = 0.0;  // G_F [J/m^2 = N/m]; NaN when the run has no rows
+  double tail = 0.0;            // the missing tail's estimate [J/m^2]
+};
+FractureEnergyTest measureFractureEnergy(const SimulationParameters& parameters, const CalibrationOptions& options,
+                                         const TestObserver& onRow);
 
 // What a calibration's numbers are worth, for every front end to report (the command line prints
 // them, calibration.json lists them):

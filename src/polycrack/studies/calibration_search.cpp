@@ -33,7 +33,7 @@ double measured(const CalibrationResult& r, TargetQuantity quantity) {
     case TargetQuantity::YoungsModulus: return r.elastic.youngsModulus;
     case TargetQuantity::StrainRatio: return r.elastic.poissonRatio;
     case TargetQuantity::StrainAtPeak: return r.compression.series.empty() ? kNaN : -r.strainAtPeak;
-    case TargetQuantity::FractureEnergy: return kNaN;
+    case TargetQuantity::FractureEnergy: return kNaN;  // the bending beam's (measureSearchPoint)
   }
   return kNaN;
 }
@@ -62,7 +62,6 @@ CalibrationSearchPlan planCalibrationSearch(const SimulationParameters& base, co
            (surface ? ", bonds.failure = \"surface\"" : "");
   };
   for (const Target& t : targets) {
-    const char* name = targetQuantityInfo(t.quantity).name;
     switch (t.quantity) {
       case TargetQuantity::YoungsModulus:
         plan.parameters.push_back(logParameter(SearchParameterKind::BondStiffness, "bonds.stiffness", "Pa", bonds.stiffness, t.quantity));
@@ -96,8 +95,12 @@ CalibrationSearchPlan planCalibrationSearch(const SimulationParameters& base, co
         }
         break;
       case TargetQuantity::FractureEnergy:
-        throw TargetError(std::string("--target ") + name + ": calibrate does not measure the fracture energy yet (no "
-                          "notched-bending test in an evaluation): leave G_F out");
+        // The paper's rule and bars break at once: no parameter of its own, G_F in the objective only.
+        if (surface) {
+          plan.parameters.push_back(logParameter(SearchParameterKind::FractureEnergy, "bonds.fracture_energy", "N/m",
+                                                 bonds.surface.fractureEnergy, t.quantity));
+        }
+        break;
       case TargetQuantity::StrainAtPeak: break;  // follows from f_c and E
     }
   }
@@ -113,7 +116,7 @@ CalibrationSearchPlan planCalibrationSearch(const SimulationParameters& base, co
   }
   if (plan.parameters.empty()) {
     throw TargetError("--target: " + describeTargets(targets) + " moves no parameter (eps_c1 follows from f_c and E: give "
-                      "them too)");
+                      "them too; G_F moves bonds.fracture_energy of bonds.failure = \"surface\" only)");
   }
   for (int s = 0; s < seedCount; ++s) plan.seeds.push_back(base.specimen.seed + static_cast<std::uint64_t>(s));
   return plan;
@@ -130,6 +133,7 @@ void checkSearchOptions(const CalibrationSearchOptions& options) {
   if (options.seedCount < 3) refuse("--seeds", options.seedCount, "must be >= 3 (a mean and a scatter)");
   if (!(options.tests.compressionSide >= 8.0)) refuse("--test-size", options.tests.compressionSide, "must be >= 8 particle sizes");
   if (!(options.tests.discDiameter >= 10.0)) refuse("disc diameter", options.tests.discDiameter, "must be >= 10 particle sizes");
+  if (!(options.tests.beamDepth >= 4.0)) refuse("beam depth", options.tests.beamDepth, "must be >= 4 particle sizes");
 }
 
 SimulationParameters applySearchParameters(const SimulationParameters& base, const CalibrationSearchPlan& plan,
@@ -149,6 +153,7 @@ SimulationParameters applySearchParameters(const SimulationParameters& base, con
       case SearchParameterKind::MaxRotation: p.bonds.maxRotation = v; break;
       case SearchParameterKind::TensileStrength: p.bonds.surface.tensileStrength = v; break;
       case SearchParameterKind::ShearStrength: p.bonds.surface.shearStrength = v; break;
+      case SearchParameterKind::FractureEnergy: p.bonds.surface.fractureEnergy = v; break;
     }
   }
   return p;
@@ -193,6 +198,11 @@ bool withinTolerance(const std::vector<Target>& targets, const SearchEvaluation&
   return true;
 }
 
+bool measuresFractureEnergy(const CalibrationSearchPlan& plan) {
+  return std::any_of(plan.targets.begin(), plan.targets.end(),
+                     [](const Target& t) { return t.quantity == TargetQuantity::FractureEnergy; });
+}
+
 SearchEvaluation measureSearchPoint(const SimulationParameters& base, const CalibrationSearchPlan& plan,
                                     const std::vector<double>& values, const CalibrationOptions& tests,
                                     const SearchObserver& observer) {
@@ -201,6 +211,11 @@ SearchEvaluation measureSearchPoint(const SimulationParameters& base, const Cali
   e.values = values;
   e.perSeed.assign(plan.targets.size(), {});
   const SimulationParameters material = applySearchParameters(base, plan, values);
+  const bool bending = measuresFractureEnergy(plan);
+  const auto addVerdict = [&e](const std::string& verdict) {
+    if (std::find(e.verdicts.begin(), e.verdicts.end(), verdict) == e.verdicts.end()) e.verdicts.push_back(verdict);
+  };
+  double largestTail = 0.0;  // missing tail / G_F over the seeds
   for (std::size_t s = 0; s < plan.seeds.size(); ++s) {
     SimulationParameters p = material;
     p.specimen.seed = plan.seeds[s];
@@ -208,13 +223,38 @@ SearchEvaluation measureSearchPoint(const SimulationParameters& base, const Cali
       if (observer) observer(s, name, test);
     });
     e.unstable = e.unstable || r.unstable();
-    for (const CalibrationVerdict& v : calibrationVerdicts(r)) {
-      const std::string verdict = v.test + ": " + calibrationVerdictName(v.kind);
-      if (std::find(e.verdicts.begin(), e.verdicts.end(), verdict) == e.verdicts.end()) e.verdicts.push_back(verdict);
+    for (const CalibrationVerdict& v : calibrationVerdicts(r)) addVerdict(v.test + ": " + calibrationVerdictName(v.kind));
+    double energy = kNaN;
+    if (bending && !r.unstable()) {
+      const FractureEnergyTest beam = measureFractureEnergy(p, tests, [&](const LabTest& test) {
+        if (observer) observer(s, "bending", test);
+      });
+      if (beam.run.endReason == EndReason::Unstable) {
+        e.unstable = true;
+        addVerdict("bending: unstable");
+      } else {
+        energy = beam.fractureEnergy;
+        // Quasi-static as the other tests (CalibrationResult::kMinTransitTimes), over the beam's
+        // length: the load goes from the nose to the supports.
+        const double waveSpeed = std::sqrt(r.elastic.youngsModulus / p.material.density);
+        if (!beam.run.series.empty() &&
+            beam.run.atPeak(channel::kTime) / (beam.run.width / waveSpeed) < CalibrationResult::kMinTransitTimes) {
+          addVerdict("bending: not_quasi_static");
+        }
+        if (!beam.run.peakReached()) addVerdict("bending: peak_not_reached");
+        if (std::isfinite(energy) && energy > 0.0) largestTail = std::max(largestTail, beam.tail / energy);
+      }
     }
     for (std::size_t t = 0; t < plan.targets.size(); ++t) {
-      e.perSeed[t].push_back(r.unstable() ? kNaN : measured(r, plan.targets[t].quantity));
+      const TargetQuantity q = plan.targets[t].quantity;
+      e.perSeed[t].push_back(r.unstable() ? kNaN : q == TargetQuantity::FractureEnergy ? energy : measured(r, q));
     }
+  }
+  if (largestTail > kLargeTail) {
+    char line[200];
+    std::snprintf(line, sizeof line, "bending: tail_large (the work beyond the beam's end, up to %.0f %% of G_F, is not in G_F)",
+                  100.0 * largestTail);
+    addVerdict(line);
   }
   summariseEvaluation(plan.targets, &e);
   e.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

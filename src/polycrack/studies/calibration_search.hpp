@@ -7,9 +7,12 @@
 //     ratio -> bonds.poisson_ratio (Timoshenko beams);
 //     f_c -> bonds.max_rotation (paper rule) or bonds.shear_strength (failure surface);
 //     f_t, f_ct_sp -> bonds.max_strain (paper rule, bars) or bonds.tensile_strength (surface);
+//     G_F -> bonds.fracture_energy (surface); the paper's rule and bars break at once at their
+//     strains, with no fracture energy of their own: G_F then counts in the objective only;
 //     eps_c1 moves none of its own (it follows from f_c and E) and counts in the objective.
 //   - One evaluation runs both virtual tests on `seeds` lattices (specimen.seed = the config's
-//     seed, +1, +2, ...) and takes the mean and the sample standard deviation of every target.
+//     seed, +1, +2, ...), and the notched bending beam where G_F is a target, and takes the mean
+//     and the sample standard deviation of every target.
 //   - The optimiser is NLopt's BOBYQA (Powell 2009) on the scaled parameters
 //     x = ln(p / p0) (p0 the config's value; bonds.poisson_ratio: x = (p - p0) / 0.5), objective
 //     sum over targets of ((mean - target) / target)^2. It stops when every target is within the
@@ -27,7 +30,9 @@
 
 namespace polycrack {
 
-enum class SearchParameterKind { BondStiffness, BondPoissonRatio, MaxStrain, MaxRotation, TensileStrength, ShearStrength };
+enum class SearchParameterKind {
+  BondStiffness, BondPoissonRatio, MaxStrain, MaxRotation, TensileStrength, ShearStrength, FractureEnergy
+};
 
 struct SearchParameter {
   SearchParameterKind kind;
@@ -55,8 +60,8 @@ struct CalibrationSearchOptions {
 };
 
 // The plan for `targets` on the config `base`. Throws TargetError (one line) for a target that
-// calibrate cannot measure yet (G_F), a target that the config's bond law has no parameter for,
-// or a set of targets that moves nothing.
+// the config's bond law has no parameter for (ratio without Timoshenko beams), or a set of targets
+// that moves nothing.
 CalibrationSearchPlan planCalibrationSearch(const SimulationParameters& base, const std::vector<Target>& targets,
                                             int seedCount);
 
@@ -74,15 +79,21 @@ struct SearchEvaluation {
   double objective = 0.0;
   bool unstable = false;                     // a test became unstable (its targets: kMissPenalty each)
   // What the tests' numbers are worth (calibrationVerdicts), "test: verdict" once each over the
-  // seeds, e.g. "compression: not_quasi_static", "brazilian: peak_not_reached" (a lower bound).
+  // seeds, e.g. "compression: not_quasi_static", "brazilian: peak_not_reached" (a lower bound);
+  // with G_F "bending: not_quasi_static" (its peak before kMinTransitTimes transits of the
+  // beam's length), "bending: peak_not_reached" and "bending: tail_large (...)" when the work beyond
+  // the beam's end is more than kLargeTail of G_F on a seed (the largest such fraction).
   std::vector<std::string> verdicts;
   double wallSeconds = 0.0;
 };
-inline constexpr double kMissPenalty = 1.0e2;  // objective term of a target that was not measured
+inline constexpr double kMissPenalty = 1.0e2;
+inline constexpr double kLargeTail = 0.1;      // missing tail / G_F above which G_F is warned of [-]
+// Whether the plan has a G_F target (then an evaluation runs the bending beam).
+bool measuresFractureEnergy(const CalibrationSearchPlan& plan);  // objective term of a target that was not measured
 
 // Refuses options out of their ranges (TargetError naming the option as the command line spells
 // it): tolerance in [1e-4, 0.5], maxEvaluations >= 1, seedCount >= 3, the compression square's
-// side >= 8 particle sizes and the disc's diameter >= 10.
+// side >= 8 particle sizes, the disc's diameter >= 10 and the beam's depth >= 4.
 void checkSearchOptions(const CalibrationSearchOptions& options);
 
 // The mean, std and objective of an evaluation from its perSeed values.
@@ -91,7 +102,8 @@ void summariseEvaluation(const std::vector<Target>& targets, SearchEvaluation* e
 std::vector<double> relativeMisses(const std::vector<Target>& targets, const SearchEvaluation& evaluation);
 bool withinTolerance(const std::vector<Target>& targets, const SearchEvaluation& evaluation, double tolerance);
 
-// Measures `values` with the virtual tests (both tests on every seed). `observer(seedIndex,
+// Measures `values` with the virtual tests (both tests on every seed, and the bending beam when
+// the plan has G_F; observer's testName "bending"). `observer(seedIndex,
 // testName, test)` after every series row (may be empty).
 using SearchObserver = std::function<void(std::size_t seedIndex, const char* testName, const LabTest&)>;
 SearchEvaluation measureSearchPoint(const SimulationParameters& base, const CalibrationSearchPlan& plan,
