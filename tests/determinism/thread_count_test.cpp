@@ -15,6 +15,8 @@
 #include "polycrack/specimen/generator.hpp"
 #include "polycrack/sim/step_workspace.hpp"
 
+#include "support/surface_bonds.hpp"
+
 namespace polycrack {
 namespace {
 
@@ -55,12 +57,7 @@ SimulationParameters fastParameters() {
 // l_ch = 2 E_b G_F / f_t^2 = 35 mm, bonds of m about 5-10 that soften over tens of peak strains.
 SimulationParameters surfaceParameters() {
   SimulationParameters p = fastParameters();
-  p.bonds.model = BondModel::Beam;
-  p.bonds.failure = BondFailure::Surface;
-  p.bonds.surface.tensileStrength = 0.1e6;
-  p.bonds.surface.shearStrength = 0.27e6;
-  p.bonds.surface.compressiveStrength = 5.0e6;
-  p.bonds.surface.fractureEnergy = 0.01;
+  testing::useFailureSurface(&p, 0.1e6, 0.27e6, 5.0e6, 0.01);  // f_t, f_s, f_c [Pa], G_F [N/m]
   return p;
 }
 

@@ -14,6 +14,7 @@
 #include "polycrack/config/config.hpp"
 #include "polycrack/sim/system_state.hpp"
 #include "polycrack/specimen/generator.hpp"
+#include "support/surface_bonds.hpp"
 
 namespace polycrack {
 namespace {
@@ -193,12 +194,7 @@ TEST(CheckpointsOfTheRig, RestoredProportionalBiaxialTestContinuesBitForBit) {
 // f_t 5 MPa (2.9e-4 at E_b 17.5 GPa), G_F 5 N/m (l_ch 7 mm, m about 0.2 for the 5 mm bonds).
 TEST_F(Checkpoints, RestoredSurfaceTestContinuesBitForBit) {
   SimulationParameters p = parameters();
-  p.bonds.model = BondModel::Beam;
-  p.bonds.failure = BondFailure::Surface;
-  p.bonds.surface.tensileStrength = 5.0e6;
-  p.bonds.surface.shearStrength = 13.5e6;
-  p.bonds.surface.compressiveStrength = 50.0e6;
-  p.bonds.surface.fractureEnergy = 5.0;
+  testing::useFailureSurface(&p, 5.0e6, 13.5e6, 50.0e6, 5.0);  // f_t, f_s, f_c [Pa], G_F [N/m]
   expectRestoredTestsContinueBitForBit(p, specimen());
 }
 

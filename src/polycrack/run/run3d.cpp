@@ -107,22 +107,7 @@ RunReport resumeRun3D(const fs::path& dir, const Checkpoint& checkpoint, Simulat
   if (!checkRunInput3D(request, parameters, &specimen, &built, &error)) return badInput3D(error);
   Compression3DTest& test = *built;
   CheckpointRunInfo info;
-  try {
-    info = restoreCheckpoint(checkpoint, test);
-  } catch (const CheckpointError& e) {
-    return badInput3D(e.what());
-  }
-  if (test.endReason() != EndReason::Running) {
-    RunReport report;
-    report.notice = dir.string() + ": the run has already ended (" + endReasonName(test.endReason()) + " at step " +
-                    std::to_string(test.counts().steps) + "); nothing to resume";
-    return report;
-  }
-  for (const fs::path& d : {dir / "vtk", dir / "pictures"}) {
-    std::error_code ec;
-    fs::create_directories(d, ec);
-    if (ec) return badInput3D("cannot create output directory '" + d.string() + "': " + ec.message());
-  }
+  if (std::optional<RunReport> ended = restoreForResume(dir, checkpoint, test, &info)) return *ended;
   return runPrepared3D(dir, parameters, test, team, info.wallSeconds, std::move(info.frames), hooks);
 }
 

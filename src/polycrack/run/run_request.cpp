@@ -153,6 +153,27 @@ RunReport runConfig(const RunRequest& request, const RunHooks& hooks) {
   return runPrepared(dir, parameters, specimen, test, visuals, control, hooks);
 }
 
+std::optional<RunReport> restoreForResume(const fs::path& dir, const Checkpoint& checkpoint, TestRun& test,
+                                         CheckpointRunInfo* info) {
+  try {
+    *info = restoreCheckpoint(checkpoint, test);
+  } catch (const CheckpointError& e) {
+    return badInput(e.what());
+  }
+  if (test.endReason() != EndReason::Running) {
+    RunReport report;
+    report.notice = dir.string() + ": the run has already ended (" + endReasonName(test.endReason()) + " at step " +
+                    std::to_string(test.counts().steps) + "); nothing to resume";
+    return report;
+  }
+  for (const fs::path& d : {dir / "vtk", dir / "pictures"}) {
+    std::error_code ec;
+    fs::create_directories(d, ec);
+    if (ec) return badInput("cannot create output directory '" + d.string() + "': " + ec.message());
+  }
+  return std::nullopt;
+}
+
 RunReport resumeRun(const fs::path& dir, int threadsOption, const RunHooks& hooks) {
   const fs::path file = dir / kCheckpointFileName;
   std::error_code ec;
@@ -177,21 +198,7 @@ RunReport resumeRun(const fs::path& dir, int threadsOption, const RunHooks& hook
   if (!buildLabTest(file, parameters, specimen, &built, &error)) return badInput(error);
   LabTest& test = *built;
   CheckpointRunInfo info;
-  try {
-    info = restoreCheckpoint(checkpoint, test);
-  } catch (const CheckpointError& e) {
-    return badInput(e.what());
-  }
-  if (test.endReason() != EndReason::Running) {
-    RunReport report;
-    report.notice = dir.string() + ": the run has already ended (" + endReasonName(test.endReason()) + " at step " +
-                    std::to_string(test.system().stepCount) + "); nothing to resume";
-    return report;
-  }
-  for (const fs::path& d : {dir / "vtk", dir / "pictures"}) {
-    fs::create_directories(d, ec);
-    if (ec) return badInput("cannot create output directory '" + d.string() + "': " + ec.message());
-  }
+  if (std::optional<RunReport> ended = restoreForResume(dir, checkpoint, test, &info)) return *ended;
   if (hooks.onStart) hooks.onStart(test, &specimen, threads);
   RunVisuals visuals(dir, specimen, parameters);
   visuals.restoreFrames(std::move(info.frames));

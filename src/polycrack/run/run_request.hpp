@@ -97,6 +97,14 @@ bool prepareRunDirectory(const std::filesystem::path& dir, bool force, const Sim
 bool loadCheckpointInput(const std::filesystem::path& file, Checkpoint* checkpoint, SimulationParameters* parameters,
                          Specimen* specimen, std::string* error);
 
+// What `resume` does with a constructed test of either dimension before it runs on: the
+// checkpoint's state loaded into it (*info: the wall time and frames), and the run directory's
+// vtk/ and pictures/ made again. A report to return at once (status 2 for a checkpoint that does
+// not fit or a directory that cannot be made; the notice of a run that has already ended), or
+// none when the run goes on.
+std::optional<RunReport> restoreForResume(const std::filesystem::path& dir, const Checkpoint& checkpoint,
+                                         TestRun& test, CheckpointRunInfo* info);
+
 // Puts a thread count into the parameters (over run.threads when positive; the test built from
 // them runs with it, System::threadCount) and returns the count the run uses
 // (core/parallel.hpp runThreadCount). OpenMP's process-wide settings are left as they are.
