@@ -58,6 +58,10 @@ max_strain = 0.0005
 max_rotation = 0.0005
 [material]
 contact_stiffness = 4.375e9
+# the plane's dampers, whose step (docs/model.md section 12) gives the run over 1,000 steps and
+# its first breaks before step 800
+normal_damping = 1e5
+tangential_damping = 1e5
 [loading]
 velocity = 0.25
 platen_friction = 0.0

@@ -806,6 +806,24 @@ TEST(ioConfig, DefaultsWhenKeysAreAbsent) {
   expectSameParameters(p, expected);
 }
 
+// The contact's dampers of a 3D config default to a tenth of the plane's rates (docs/config.md,
+// "The dimension"); given keys keep their values, the plane's defaults are unchanged.
+TEST(ioConfig, ThreeDimensionalContactDampersDefaultToATenthOfThePlanes) {
+  const SimulationParameters plane = parseConfig("[specimen]\n", "plane.toml", {});
+  EXPECT_EQ(plane.material.normalDamping, 1e5);
+  EXPECT_EQ(plane.material.tangentialDamping, 1e5);
+  const SimulationParameters box = parseConfig("[specimen]\ndimensions = 3\n", "box3d.toml", {});
+  EXPECT_EQ(box.material.normalDamping, kContactDamping3D);
+  EXPECT_EQ(box.material.tangentialDamping, kContactDamping3D);
+  EXPECT_EQ(kContactDamping3D, 0.1 * plane.material.normalDamping);
+  const SimulationParameters given = parseConfig(
+      "[specimen]\ndimensions = 3\n[material]\nnormal_damping = 1e5\ntangential_damping = 0.0\n", "given3d.toml", {});
+  EXPECT_EQ(given.material.normalDamping, 1e5);
+  EXPECT_EQ(given.material.tangentialDamping, 0.0);
+  // the resolved config a run writes reads back to the same dampers
+  expectSameParameters(parseConfig(parametersToToml(given), "resolved.toml", {}), given);
+}
+
 TEST(ioConfig, OutlineSetsWidthAndHeightToItsBoundingBox) {
   const SimulationParameters p =
       parseConfig("[specimen]\noutline = [[0.01, 0.02], [0.07, 0.02], [0.04, 0.1]]\n", "tri.toml", {});

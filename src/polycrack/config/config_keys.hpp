@@ -145,5 +145,8 @@ inline constexpr std::size_t kMaxOutlineVertices = 10000;
 inline constexpr double kMaxLatticeCells = 1.0e7;
 // The same in 3D (bounding box / particle_size^3): about 2 kB per cell (docs/model.md section 11).
 inline constexpr double kMaxLatticeCells3D = 4.0e6;
+// The 3D default of material.normal_damping and material.tangential_damping [1/s], a tenth of the
+// plane's (docs/config.md, "The dimension").
+inline constexpr double kContactDamping3D = 1.0e4;
 
 }  // namespace polycrack

@@ -462,6 +462,13 @@ void checkRules3D(SimulationParameters& p, const Provenance& from) {
   };
   // Its 3D default is off, so that the config.toml a 3D run writes runs again.
   if (!from.given(&keyNamed("run.mass_scaling"))) p.run.massScaling = 0.0;
+  // The contact's dampers default to a tenth of the plane's rates in 3D (docs/model.md section 12,
+  // "The time step in 3D"): a damper at the contact point acts on the particle's spin through its
+  // lever arm, so its row in the bound is gamma (m_red / I) |s x t|^2 summed over the faces, up to
+  // about 130 gamma on a cell of small inertia, and the plane's 1e5 / s would cap dt near
+  // 2 / (130 gamma) whatever the cell size.
+  if (!from.given(&keyNamed("material.normal_damping"))) p.material.normalDamping = kContactDamping3D;
+  if (!from.given(&keyNamed("material.tangential_damping"))) p.material.tangentialDamping = kContactDamping3D;
   notYet("run.mass_scaling", p.run.massScaling > 0.0, "the 3D time step scales no mass: set 0 or leave it out");
   const SpecimenParameters& s = p.specimen;
   const bool cylinder = s.shape == SpecimenShape::Cylinder;
