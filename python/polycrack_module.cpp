@@ -1,6 +1,7 @@
 // The Python module `polycrack` (docs/python.md): the library's run of a config into its run
-// directory (run/run_request: what `polycrack run` does), and a laboratory test to step, watch
-// and read from Python with numpy views of its state. Bad input raises polycrack.ConfigError (a
+// directory (run/run_request: what `polycrack run` does), and a laboratory test of either
+// dimension (the plane rig, the 3D compression) to step, watch and read from Python with numpy
+// views of its state. Bad input raises polycrack.ConfigError (a
 // ValueError) with the command line's one-line message; the GIL is released while the test
 // steps, and Ctrl-C ends the step loop after the current output row with KeyboardInterrupt, the
 // test still usable. A Test has one user at a time: a call from a second Python thread while
@@ -32,6 +33,7 @@
 #include "polycrack/reports/plot_process.hpp"
 #include "polycrack/reports/run_directory.hpp"
 #include "polycrack/run/calibration_search_run.hpp"
+#include "polycrack/run/run3d.hpp"
 #include "polycrack/run/run_request.hpp"
 #include "polycrack/specimen/generator.hpp"
 
@@ -260,16 +262,148 @@ class TestUse {
   bool nested_ = false;
 };
 
-// A test of the rig with the parameters and the specimen it refers to; with a run directory, it
-// steps under the run policy (run/run_session: VTK frames, series and checkpoints at their
-// cadence) and writes the outputs of `polycrack run` there.
+// A call that the test's dimension does not have (a 3D test's RVE fields, polygons, phases; a
+// plane test's orientations): NotImplementedError, naming the call and what to use instead.
+struct NotInThisDimension : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// The state a view of polycrack.Test shows, per particle and per bond, in the dimension's own
+// arrays: `components` (2 or 3) doubles per position, velocity and force.
+struct StateArrays {
+  const double* position = nullptr;  // [m]
+  const double* velocity = nullptr;  // [m/s]
+  const double* force = nullptr;     // [N]
+  const std::uint8_t* broken = nullptr;
+  const std::uint32_t* bondFirst = nullptr;
+  const std::uint32_t* bondSecond = nullptr;
+  std::size_t particles = 0, bonds = 0;
+  std::size_t components = 2;
+};
+
+// One dimension's test as polycrack.Test holds it: its parameters, its specimen and the TestRun
+// that every shared call drives (rows, series, peak, summary, checkpoints: experiments/test_run.hpp),
+// and the artifacts of its run directory for the run policy (run/run_session.hpp RunArtifacts).
+// Built on the heap and never moved: the test refers to the specimen and the parameters.
+class Model {
+ public:
+  Model() = default;
+  Model(const Model&) = delete;
+  Model& operator=(const Model&) = delete;
+  virtual ~Model() = default;
+
+  virtual TestRun& run() = 0;
+  virtual const TestRun& run() const = 0;
+  virtual const SimulationParameters& parameters() const = 0;
+  // The run policy over `dir`, which prepareRunDirectory made (fresh: the specimen's frame is
+  // written) or which holds the run being resumed (`frames`: those of vtk/run.pvd at its checkpoint).
+  virtual std::unique_ptr<RunSession> openSession(const fs::path& dir, const std::vector<PvdEntry>* frames,
+                                                  const RunControl& control) = 0;
+  // summary.json's content for the current state (reports/run_directory, reports/compression3d_report).
+  virtual nlohmann::json summary(const RunFigures& figures) const = 0;
+  virtual StateArrays arrays() const = 0;
+  virtual int threadCount() const = 0;
+};
+
+// The plane test on the rig (experiments/lab_test).
+class PlaneModel final : public Model {
+ public:
+  // Throws SpecimenError when the specimen cannot hold the test.
+  PlaneModel(SimulationParameters parameters, Specimen specimen)
+      : parameters_(std::move(parameters)), specimen_(std::move(specimen)), test_(parameters_, specimen_) {}
+
+  TestRun& run() override { return test_; }
+  const TestRun& run() const override { return test_; }
+  const SimulationParameters& parameters() const override { return parameters_; }
+  std::unique_ptr<RunSession> openSession(const fs::path& dir, const std::vector<PvdEntry>* frames,
+                                          const RunControl& control) override {
+    visuals_ = std::make_unique<RunVisuals>(dir, specimen_, parameters_);
+    if (frames != nullptr) {
+      visuals_->restoreFrames(*frames);
+    } else {
+      visuals_->writeSpecimen(test_.system());
+    }
+    return std::make_unique<RunSession>(dir, parameters_, specimen_, test_, *visuals_, control);
+  }
+  nlohmann::json summary(const RunFigures& figures) const override {
+    return makeSummary(test_, figures, parametersToJson(parameters_), specimen_.subParticleCount);
+  }
+  StateArrays arrays() const override {
+    const System& s = test_.system();
+    return {&s.position[0].x, &s.velocity[0].x, &s.force[0].x, s.bonds.broken.data(), s.bonds.first.data(),
+            s.bonds.second.data(), s.particleCount(), s.bonds.size(), 2};
+  }
+  int threadCount() const override { return test_.system().threadCount; }
+
+  const LabTest& lab() const { return test_; }
+  const Specimen& specimen() const { return specimen_; }
+
+ private:
+  SimulationParameters parameters_;
+  Specimen specimen_;
+  LabTest test_;
+  std::unique_ptr<RunVisuals> visuals_;  // with a run directory
+};
+
+// The 3D compression (experiments3d/compression3d) and its artifacts (run/run3d).
+class Model3D final : public Model {
+ public:
+  // `source` names the config in the message of a specimen that cannot be generated (InputError).
+  Model3D(SimulationParameters parameters, const fs::path& source) : parameters_(std::move(parameters)) {
+    RunRequest request;
+    request.config = source;
+    std::string error;
+    if (!checkRunInput3D(request, parameters_, &specimen_, &test_, &error)) throw InputError(error);
+  }
+
+  TestRun& run() override { return *test_; }
+  const TestRun& run() const override { return *test_; }
+  const SimulationParameters& parameters() const override { return parameters_; }
+  std::unique_ptr<RunSession> openSession(const fs::path& dir, const std::vector<PvdEntry>* frames,
+                                          const RunControl& control) override {
+    artifacts_ = std::make_unique<Compression3DArtifacts>(dir, parameters_, *test_);
+    if (frames != nullptr) artifacts_->restoreFrames(*frames);
+    return std::make_unique<RunSession>(dir, parameters_, *artifacts_, control);
+  }
+  nlohmann::json summary(const RunFigures& figures) const override {
+    return makeSummary3D(*test_, figures, parametersToJson(parameters_));
+  }
+  StateArrays arrays() const override {
+    const System3D& s = test_->system();
+    return {&s.state.position[0].x, &s.state.velocity[0].x, &s.state.force[0].x, s.state.bondBroken.data(),
+            s.constants.bondFirst.data(), s.constants.bondSecond.data(), s.particleCount(), s.state.bondBroken.size(), 3};
+  }
+  int threadCount() const override { return test_->system().threadCount; }
+
+  const Compression3DTest& solid() const { return *test_; }
+
+ private:
+  SimulationParameters parameters_;
+  Specimen3D specimen_;
+  std::optional<Compression3DTest> test_;
+  std::unique_ptr<Compression3DArtifacts> artifacts_;  // with a run directory
+};
+
+// The model of valid parameters of either dimension, with the run's thread count put into them
+// (*team: the count it runs with). `source` names the config in the messages (InputError).
+std::unique_ptr<Model> buildModel(const fs::path& source, SimulationParameters parameters, int threads, int* team) {
+  *team = applyThreads(parameters, threads);
+  if (parameters.specimen.dimensions == 3) return std::make_unique<Model3D>(std::move(parameters), source);
+  try {
+    Specimen specimen = generateSpecimen(parameters.specimen);
+    return std::make_unique<PlaneModel>(std::move(parameters), std::move(specimen));
+  } catch (const SpecimenError& e) {
+    throw InputError(source.string() + ": " + e.what());  // the generator's refusal, or the specimen cannot hold the test
+  }
+}
+
+// A test of either dimension (Model) with the parameters and the specimen it refers to; with a run
+// directory, it steps under the run policy (run/run_session: VTK frames, series and checkpoints at
+// their cadence) and writes the outputs of `polycrack run` there. Every call that means the same in
+// both dimensions goes through the TestRun.
 class Test {
  public:
-  Test(SimulationParameters parameters, Specimen specimen, int threads)
-      : parameters_(std::move(parameters)), specimen_(std::move(specimen)) {
-    threads_ = applyThreads(parameters_, threads);
-    test_ = std::make_unique<LabTest>(parameters_, specimen_);
-  }
+  Test(std::unique_ptr<Model> model, int threads) : model_(std::move(model)), threads_(threads) {}
 
   static std::unique_ptr<Test> fromSource(const ConfigSource& source, const std::vector<std::string>& overrides,
                                           int threads, const std::optional<fs::path>& out, bool force, bool plots) {
@@ -278,15 +412,11 @@ class Test {
     request.configText = source.text;
     request.overrides = overrides;
     SimulationParameters parameters;
-    Specimen specimen;
     std::string error;
-    if (!loadRunInput(request, &parameters, &specimen, &error)) throw InputError(error);
-    std::unique_ptr<Test> test;
-    try {
-      test = std::make_unique<Test>(std::move(parameters), std::move(specimen), threads);
-    } catch (const SpecimenError& e) {
-      throw InputError(source.file.string() + ": " + e.what());  // the specimen cannot hold the test
-    }
+    if (!loadRunParameters(request, &parameters, &error)) throw InputError(error);
+    int team = 1;
+    std::unique_ptr<Model> model = buildModel(source.file, std::move(parameters), threads, &team);
+    auto test = std::make_unique<Test>(std::move(model), team);
     if (out) test->attach(*out, force, plots);
     return test;
   }
@@ -304,29 +434,29 @@ class Test {
     return fromSource({"<dict>", tomlFromDict(config)}, overrides, threads, out, force, plots);
   }
 
-  // A test from a checkpoint: `path` is a run directory (its checkpoint.bin; the test goes on
-  // writing that directory's outputs, like `polycrack resume DIR`) or a checkpoint file.
+  // A test from a checkpoint of either dimension: `path` is a run directory (its checkpoint.bin;
+  // the test goes on writing that directory's outputs, like `polycrack resume DIR`) or a
+  // checkpoint file.
   static std::unique_ptr<Test> resume(const fs::path& path, int threads, bool plots) {
     std::error_code ec;
     const bool directory = fs::is_directory(path, ec);
     const fs::path file = directory ? path / kCheckpointFileName : path;
     Checkpoint checkpoint;
     SimulationParameters parameters;
-    Specimen specimen;
     std::string error;
-    if (!loadCheckpointInput(file, &checkpoint, &parameters, &specimen, &error)) throw InputError(error);
-    auto test = std::make_unique<Test>(std::move(parameters), std::move(specimen), threads);
+    if (!loadCheckpointInput(file, &checkpoint, &parameters, nullptr, &error)) throw InputError(error);
+    int team = 1;
+    std::unique_ptr<Model> model = buildModel(file, std::move(parameters), threads, &team);
+    auto test = std::make_unique<Test>(std::move(model), team);
     CheckpointRunInfo info;
     try {
-      info = restoreCheckpoint(checkpoint, *test->test_);
+      info = restoreCheckpoint(checkpoint, test->model_->run());
     } catch (const CheckpointError& e) {
       throw InputError(e.what());
     }
     if (directory) {
       for (const fs::path& d : {path / "vtk", path / "pictures"}) fs::create_directories(d);
-      test->visuals_ = std::make_unique<RunVisuals>(path, test->specimen_, test->parameters_);
-      test->visuals_->restoreFrames(std::move(info.frames));
-      test->startSession(path, info.wallSeconds, plots);
+      test->startSession(path, info.wallSeconds, plots, &info.frames);
     }
     return test;
   }
@@ -336,8 +466,8 @@ class Test {
   // With `steps`: the rows that cover that many time steps (a row is output.every steps).
   bool advance(int rows, std::optional<std::int64_t> steps, const std::optional<py::function>& onRow) {
     TestUse use(owner_);
-    if (steps) return advanceTo(test_->system().stepCount + *steps, {}, {}, onRow);
-    bool running = test_->endReason() == EndReason::Running;
+    if (steps) return advanceTo(run().counts().steps + *steps, {}, {}, onRow);
+    bool running = run().endReason() == EndReason::Running;
     for (int r = 0; r < rows && running; ++r) running = step(onRow);
     return running;
   }
@@ -347,12 +477,14 @@ class Test {
   bool advanceTo(std::optional<std::int64_t> stepCount, std::optional<double> time, std::optional<double> fraction,
                  const std::optional<py::function>& onRow) {
     TestUse use(owner_);
-    bool running = test_->endReason() == EndReason::Running;
+    const TestRun& test = run();
+    bool running = test.endReason() == EndReason::Running;
     const auto reached = [&] {
-      if (stepCount && test_->system().stepCount >= *stepCount) return true;
-      if (time && test_->system().time >= *time) return true;
-      if (fraction && test_->hasPeak() && test_->series().rowCount() - 1 > test_->peakRow() &&
-          test_->series().last(channel::kLoad) < *fraction * test_->atPeak(channel::kLoad)) {
+      const TestCounts counts = test.counts();
+      if (stepCount && counts.steps >= *stepCount) return true;
+      if (time && counts.time >= *time) return true;
+      if (fraction && test.hasPeak() && test.series().rowCount() - 1 > test.peakRow() &&
+          test.series().last(channel::kLoad) < *fraction * test.atPeak(channel::kLoad)) {
         return true;
       }
       return false;
@@ -386,36 +518,49 @@ class Test {
     if (session_) {
       payload = session_->checkpointPayload();
     } else {
-      encodeCheckpointPayload(*test_, parameters_, {}, &payload);
+      encodeCheckpointPayload(model_->run(), model_->parameters(), {}, &payload);
     }
     writeCheckpointFile(file, sealCheckpoint(payload));
   }
 
   py::dict rveFields(std::optional<double> radius) {
     TestUse use(owner_);
-    if (!radius) return fieldsDict(test_->fields());
+    const PlaneModel& plane = this->plane("rve_fields", "the RVE fields are of the plane model (docs/model.md section 7)");
+    if (!radius) return fieldsDict(plane.lab().fields());
     if (!(*radius > 0.0)) throw InputError("rve_fields: radius = " + std::to_string(*radius) + " m: must be > 0");
     RveFields fields;
     {
       py::gil_scoped_release release;
-      RveAnalysis analysis(test_->system(), specimen_.outline, *radius);
-      analysis.evaluate(test_->system(), &fields);
+      RveAnalysis analysis(plane.lab().system(), plane.specimen().outline, *radius);
+      analysis.evaluate(plane.lab().system(), &fields);
     }
     return fieldsDict(fields);
   }
 
   // The test's state for a reader that holds a TestUse (use()).
-  const LabTest& lab() const { return *test_; }
+  const TestRun& run() const { return model_->run(); }
+  const Model& model() const { return *model_; }
+  // The plane test for a call that only it has, else NotImplementedError naming `call` with `why`.
+  const PlaneModel& plane(const char* call, const char* why) const {
+    if (const auto* p = dynamic_cast<const PlaneModel*>(model_.get())) return *p;
+    throw NotInThisDimension(std::string("polycrack.Test.") + call + ": not for a 3D test (specimen.dimensions = 3): " +
+                             why + "; docs/python.md lists what a 3D test has");
+  }
+  // The 3D test for a call that only it has.
+  const Model3D& solid(const char* call, const char* why) const {
+    if (const auto* s = dynamic_cast<const Model3D*>(model_.get())) return *s;
+    throw NotInThisDimension(std::string("polycrack.Test.") + call +
+                             ": not for a plane test (specimen.dimensions = 2): " + why);
+  }
   TestUse use() const { return TestUse(owner_); }
-  const Specimen& specimen() const { return specimen_; }
-  const SimulationParameters& parameters() const { return parameters_; }
+  int threads() const { return threads_; }
   std::optional<fs::path> directory() const {
     return session_ ? std::optional<fs::path>(session_->directory()) : std::nullopt;
   }
 
   py::dict series() const {
     TestUse use(owner_);
-    const Series& s = test_->series();
+    const Series& s = run().series();
     py::dict columns;
     for (std::size_t c = 0; c < s.channels().size(); ++c) {
       py::array_t<double> values(static_cast<py::ssize_t>(s.rowCount()));
@@ -430,43 +575,40 @@ class Test {
     TestUse use(owner_);
     RunFigures figures;
     figures.threads = threads_;
-    figures.endReason = endReasonName(test_->endReason());
-    return fromJson(makeSummary(*test_, figures, parametersToJson(parameters_), specimen_.subParticleCount));
+    figures.endReason = endReasonName(run().endReason());
+    return fromJson(model_->summary(figures));
   }
 
  private:
+  TestRun& run() { return model_->run(); }
+
   void attach(const fs::path& dir, bool force, bool plots) {
     std::string error;
-    if (!prepareRunDirectory(dir, force, parameters_, &error)) throw InputError(error);
-    visuals_ = std::make_unique<RunVisuals>(dir, specimen_, parameters_);
-    visuals_->writeSpecimen(test_->system());
-    startSession(dir, 0.0, plots);
+    if (!prepareRunDirectory(dir, force, model_->parameters(), &error)) throw InputError(error);
+    startSession(dir, 0.0, plots, nullptr);
   }
 
-  void startSession(const fs::path& dir, double wallSecondsBefore, bool plots) {
+  void startSession(const fs::path& dir, double wallSecondsBefore, bool plots, const std::vector<PvdEntry>* frames) {
     RunControl control;
     control.plots = plots;
     control.threads = threads_;
     control.wallSecondsBefore = wallSecondsBefore;
-    session_ = std::make_unique<RunSession>(dir, parameters_, specimen_, *test_, *visuals_, control);
+    session_ = model_->openSession(dir, frames, control);
   }
 
   bool step(const std::optional<py::function>& onRow) {
     bool running = false;
     {
       py::gil_scoped_release release;
-      running = session_ ? session_->advanceRow() : test_->advance();
+      running = session_ ? session_->advanceRow() : run().advance();
     }
     if (onRow) (*onRow)();
     if (PyErr_CheckSignals() != 0) throw py::error_already_set();
     return running;
   }
 
-  SimulationParameters parameters_;
-  Specimen specimen_;
-  std::unique_ptr<LabTest> test_;
-  std::unique_ptr<RunVisuals> visuals_;   // with a run directory
-  std::unique_ptr<RunSession> session_;   // with a run directory
+  std::unique_ptr<Model> model_;
+  std::unique_ptr<RunSession> session_;  // with a run directory (destroyed before the model it drives)
   int threads_ = 1;
   mutable std::atomic<std::thread::id> owner_{};  // TestUse
 };
@@ -492,6 +634,13 @@ py::array view(const double* data, std::size_t count, std::size_t columns, py::h
   return a;
 }
 
+// A read-only numpy view of `count` bytes (flags, phases) at `data`, alive as long as `owner`.
+py::array byteView(const std::uint8_t* data, std::size_t count, py::handle owner) {
+  py::array a(py::dtype::of<std::uint8_t>(), {static_cast<py::ssize_t>(count)}, {1}, data, owner);
+  a.attr("setflags")(py::arg("write") = false);
+  return a;
+}
+
 // The folder of the plotting scripts from the place of this shared object (the build tree and an
 // install have the same layout: LIB/python3/dist-packages/ -> share/polycrack/).
 void findScripts() {
@@ -510,6 +659,13 @@ PYBIND11_MODULE(polycrack, m) {
   m.doc() = "polycrack: DEM of concrete fracture (docs/python.md). Lengths in m, forces in N, stresses in Pa, time in s.";
   findScripts();
   py::register_exception<InputError>(m, "ConfigError", PyExc_ValueError);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const NotInThisDimension& e) {
+      PyErr_SetString(PyExc_NotImplementedError, e.what());
+    }
+  });
   m.attr("openmp") = parallelThreadsAvailable();
 
   m.def("run", &runConfigFile, py::arg("config"), py::kw_only(), py::arg("out"),
@@ -532,7 +688,8 @@ PYBIND11_MODULE(polycrack, m) {
         "continues; returns calibration.json as a dict. Bad input raises ConfigError with the program's message.");
 
   const auto none = py::none();
-  py::class_<Test>(m, "Test", "A laboratory test on the rig (docs/tests.md), stepped from Python.")
+  py::class_<Test>(m, "Test", "A laboratory test of a config (docs/tests.md), plane or 3D (specimen.dimensions), "
+                             "stepped from Python.")
       .def_static("from_file", &Test::fromFile, py::arg("config"), py::arg("set") = std::vector<std::string>{},
                   py::arg("threads") = 0, py::kw_only(), py::arg("out") = none, py::arg("force") = false, py::arg("plots") = true,
                   "The test of a TOML config file, with --set overrides. With out=DIR it steps under the run "
@@ -571,97 +728,102 @@ PYBIND11_MODULE(polycrack, m) {
            "where a particle has no value (status != 0). Without radius: the fields of the last series row "
            "(analysis.rve_radius); with radius [m]: evaluated now for that radius.")
       .def_property_readonly("directory", &Test::directory, "the run directory, or None")
-      .def_property_readonly("rve_radius", reading([](const Test& t) { return t.lab().rveAnalysis().radius(); }),
-                             "the RVE radius of the run's fields (analysis.rve_radius) [m]")
-      .def_property_readonly("kind", reading([](const Test& t) { return std::string(t.lab().experiment().kind()); }))
+      .def_property_readonly("dimensions", reading([](const Test& t) { return t.run().dimensions(); }),
+                             "specimen.dimensions of the test: 2 (the plane model) or 3 (polyhedra)")
+      .def_property_readonly("rve_radius", reading([](const Test& t) {
+        return t.plane("rve_radius", "the RVE fields are of the plane model").lab().rveAnalysis().radius();
+      }), "the RVE radius of the run's fields (analysis.rve_radius) [m]; a plane test's")
+      .def_property_readonly("kind", reading([](const Test& t) { return std::string(t.run().kind()); }))
       .def_property_readonly("end_reason", reading([](const Test& t) {
-        return std::string(endReasonName(t.lab().endReason()));
+        return std::string(endReasonName(t.run().endReason()));
       }))
-      .def_property_readonly("step", reading([](const Test& t) { return t.lab().system().stepCount; }))
-      .def_property_readonly("time", reading([](const Test& t) { return t.lab().system().time; }), "simulated time [s]")
-      .def_property_readonly("time_step", reading([](const Test& t) { return t.lab().system().timeStep; }), "dt [s]")
-      .def_property_readonly("particle_count", reading([](const Test& t) { return t.lab().system().particleCount(); }))
-      .def_property_readonly("bond_count", reading([](const Test& t) { return t.lab().system().bonds.size(); }))
-      .def_property_readonly("threads", reading([](const Test& t) { return t.lab().system().threadCount; }),
+      .def_property_readonly("step", reading([](const Test& t) { return t.run().counts().steps; }))
+      .def_property_readonly("time", reading([](const Test& t) { return t.run().counts().time; }), "simulated time [s]")
+      .def_property_readonly("time_step", reading([](const Test& t) { return t.run().counts().timeStep; }), "dt [s]")
+      .def_property_readonly("particle_count", reading([](const Test& t) { return t.run().counts().particles; }))
+      .def_property_readonly("bond_count", reading([](const Test& t) { return t.run().counts().bonds; }))
+      .def_property_readonly("threads", reading([](const Test& t) { return t.model().threadCount(); }),
                              "the threads of this test's parallel loops: threads=, else run.threads, else OpenMP's "
                              "default (1 in a build without OpenMP)")
-      .def_property_readonly("sweep_threads", reading([](const Test& t) { return t.lab().system().workspace().sweepRanges.team; }),
-                             "the threads that ran the particle sweep of the last step, as OpenMP formed its team (1 "
-                             "when the sweep ran serially: below the parallel threshold, core/parallel.hpp)")
+      .def_property_readonly("sweep_threads", reading([](const Test& t) {
+        return t.plane("sweep_threads", "the 3D step keeps no record of its team").lab().system().workspace().sweepRanges.team;
+      }), "the threads that ran the particle sweep of the last step, as OpenMP formed its team (1 when the sweep ran "
+          "serially: below the parallel threshold, core/parallel.hpp); a plane test's")
       .def_property_readonly("series", &Test::series, "the series as {channel: numpy array}, one value per row (a copy)")
       .def_property_readonly("peak_row", [](const Test& t) -> py::object {
         const auto use = t.use();
-        return t.lab().hasPeak() ? py::cast(t.lab().peakRow()) : py::none();
+        return t.run().hasPeak() ? py::cast(t.run().peakRow()) : py::none();
       }, "the row of the largest load_N, None before the first row")
       .def("summary", &Test::summary, "summary.json's content for the current state, as a dict")
       .def_property_readonly("positions", [](py::object self) {
         const Test& t = self.cast<const Test&>();
         const auto use = t.use();
-        const System& s = t.lab().system();
-        return view(&s.position[0].x, s.particleCount(), 2, self);
-      }, "particle centroids (N, 2) [m]: a read-only view of the state")
+        const StateArrays a = t.model().arrays();
+        return view(a.position, a.particles, a.components, self);
+      }, "particle centroids (N, 2) in a plane test, (N, 3) in a 3D one [m]: a read-only view of the state")
       .def_property_readonly("velocities", [](py::object self) {
         const Test& t = self.cast<const Test&>();
         const auto use = t.use();
-        const System& s = t.lab().system();
-        return view(&s.velocity[0].x, s.particleCount(), 2, self);
-      }, "particle velocities (N, 2) [m/s]: a read-only view")
+        const StateArrays a = t.model().arrays();
+        return view(a.velocity, a.particles, a.components, self);
+      }, "particle velocities (N, 2) or (N, 3) [m/s]: a read-only view")
       .def_property_readonly("angles", [](py::object self) {
         const Test& t = self.cast<const Test&>();
         const auto use = t.use();
-        const System& s = t.lab().system();
+        const System& s = t.plane("angles", "a polyhedron turns about three axes: read orientations (N, 4)").lab().system();
         return view(s.angle.data(), s.particleCount(), 1, self);
-      }, "particle rotations since the start (N,) [rad]: a read-only view")
+      }, "particle rotations since the start (N,) [rad]: a read-only view; a plane test's")
+      .def_property_readonly("orientations", [](py::object self) {
+        const Test& t = self.cast<const Test&>();
+        const auto use = t.use();
+        const System3D& s =
+            t.solid("orientations", "a polygon turns about one axis: read angles (N,) [rad]").solid().system();
+        return view(&s.state.orientation[0].w, s.particleCount(), 4, self);
+      }, "each polyhedron's orientation (N, 4), the unit quaternion (w, x, y, z) from its principal frame to the "
+         "world: a read-only view; a 3D test's")
       .def_property_readonly("forces", [](py::object self) {
         const Test& t = self.cast<const Test&>();
         const auto use = t.use();
-        const System& s = t.lab().system();
-        return view(&s.force[0].x, s.particleCount(), 2, self);
-      }, "forces on the particles of the last evaluation (N, 2) [N]: a read-only view")
+        const StateArrays a = t.model().arrays();
+        return view(a.force, a.particles, a.components, self);
+      }, "forces on the particles of the last evaluation (N, 2) or (N, 3) [N]: a read-only view")
       .def_property_readonly("broken", [](py::object self) {
         const Test& t = self.cast<const Test&>();
         const auto use = t.use();
-        const System& s = t.lab().system();
-        py::array a(py::dtype::of<std::uint8_t>(), {static_cast<py::ssize_t>(s.bonds.size())}, {1}, s.bonds.broken.data(),
-                    self);
-        a.attr("setflags")(py::arg("write") = false);
-        return a;
+        const StateArrays a = t.model().arrays();
+        return byteView(a.broken, a.bonds, self);
       }, "the bonds' broken flags (B,) uint8: a read-only view")
       .def_property_readonly("phases", [](py::object self) -> py::object {
         const Test& t = self.cast<const Test&>();
         const auto use = t.use();
-        const System& s = t.lab().system();
+        const System& s = t.plane("phases", "a 3D specimen has no mesostructure yet").lab().system();
         if (s.phase.empty()) return py::none();
-        py::array a(py::dtype::of<std::uint8_t>(), {static_cast<py::ssize_t>(s.phase.size())}, {1}, s.phase.data(), self);
-        a.attr("setflags")(py::arg("write") = false);
-        return a;
+        return byteView(s.phase.data(), s.phase.size(), self);
       }, "each particle's phase (N,) uint8, 0 mortar, 1 aggregate ([mesostructure], docs/model.md section 10): a "
-         "read-only view; None for a homogeneous lattice")
+         "read-only view; None for a homogeneous lattice; a plane test's")
       .def_property_readonly("bond_phase_pairs", [](py::object self) -> py::object {
         const Test& t = self.cast<const Test&>();
         const auto use = t.use();
-        const System& s = t.lab().system();
+        const System& s = t.plane("bond_phase_pairs", "a 3D specimen has no mesostructure yet").lab().system();
         if (s.bonds.phasePair.empty()) return py::none();
-        py::array a(py::dtype::of<std::uint8_t>(), {static_cast<py::ssize_t>(s.bonds.phasePair.size())}, {1},
-                    s.bonds.phasePair.data(), self);
-        a.attr("setflags")(py::arg("write") = false);
-        return a;
+        return byteView(s.bonds.phasePair.data(), s.bonds.phasePair.size(), self);
       }, "each bond's phase pair (B,) uint8, 0 mortar-mortar, 1 interface, 2 aggregate-aggregate (breaks.csv's "
-         "phase_pair): a read-only view; None for a homogeneous lattice")
+         "phase_pair): a read-only view; None for a homogeneous lattice; a plane test's")
       .def_property_readonly("bonds", [](const Test& t) {
         const auto use = t.use();
-        const System& s = t.lab().system();
-        py::array_t<std::uint32_t> pairs({static_cast<py::ssize_t>(s.bonds.size()), py::ssize_t{2}});
+        const StateArrays a = t.model().arrays();
+        py::array_t<std::uint32_t> pairs({static_cast<py::ssize_t>(a.bonds), py::ssize_t{2}});
         auto p = pairs.mutable_unchecked<2>();
-        for (std::size_t k = 0; k < s.bonds.size(); ++k) {
-          p(static_cast<py::ssize_t>(k), 0) = s.bonds.first[k];
-          p(static_cast<py::ssize_t>(k), 1) = s.bonds.second[k];
+        for (std::size_t k = 0; k < a.bonds; ++k) {
+          p(static_cast<py::ssize_t>(k), 0) = a.bondFirst[k];
+          p(static_cast<py::ssize_t>(k), 1) = a.bondSecond[k];
         }
         return pairs;
       }, "the bonded particle pairs (B, 2) (a copy)")
       .def_property_readonly("polygons", [](const Test& t) {
         const auto use = t.use();
-        const std::vector<ConvexPolygon>& particles = t.specimen().particles;
+        const std::vector<ConvexPolygon>& particles =
+            t.plane("polygons", "its particles are polyhedra (`polycrack generate` writes them, specimen.vtu)").specimen().particles;
         std::size_t total = 0;
         for (const ConvexPolygon& p : particles) total += static_cast<std::size_t>(p.count);
         py::array_t<double> vertices({static_cast<py::ssize_t>(total), py::ssize_t{2}});
@@ -679,10 +841,11 @@ PYBIND11_MODULE(polycrack, m) {
         }
         return py::make_tuple(vertices, offsets);
       }, "the specimen's particles as generated: (vertices (V, 2) [m], offsets (N + 1,)); particle i is "
-         "vertices[offsets[i]:offsets[i + 1]], counter-clockwise")
+         "vertices[offsets[i]:offsets[i + 1]], counter-clockwise; a plane test's")
       .def_property_readonly("outline", [](const Test& t) {
         const auto use = t.use();
-        const std::vector<Vec2>& outline = t.specimen().outline;
+        const std::vector<Vec2>& outline =
+            t.plane("outline", "its outline is a box or a cylinder of specimen.*").specimen().outline;
         py::array_t<double> a({static_cast<py::ssize_t>(outline.size()), py::ssize_t{2}});
         auto v = a.mutable_unchecked<2>();
         for (std::size_t i = 0; i < outline.size(); ++i) {
@@ -690,5 +853,5 @@ PYBIND11_MODULE(polycrack, m) {
           v(static_cast<py::ssize_t>(i), 1) = outline[i].y;
         }
         return a;
-      }, "the specimen's outline (M, 2) [m], counter-clockwise");
+      }, "the specimen's outline (M, 2) [m], counter-clockwise; a plane test's");
 }

@@ -29,8 +29,8 @@ SMALL = ["specimen.width=0.04", "specimen.height=0.04", "loading.velocity=1.0", 
 TIMING_KEYS = {"wall_s", "particle_steps_per_s", "peak_memory_mib"}
 
 
-def program_run(out, sets):
-    argv = [BINARY, "run", QUICK, "--out", str(out), "--threads", "1", "--quiet", "--no-plots"]
+def program_run(out, sets, config=QUICK):
+    argv = [BINARY, "run", config, "--out", str(out), "--threads", "1", "--quiet", "--no-plots"]
     for s in sets:
         argv += ["--set", s]
     return subprocess.run(argv, capture_output=True, text=True)
@@ -233,6 +233,24 @@ def test_stepped_test_with_a_run_directory_writes_what_the_program_writes(tmp_pa
         polycrack.Test.from_file(QUICK, set=SMALL).write_outputs()
 
 
+def assert_resumed_directory_is_the_program_run(tmp_path, config, sets, rows):
+    """A run directory left mid-run (write_outputs of a running test after `rows` rows: interrupted,
+    with its checkpoint) continues to the outputs of the uninterrupted program run, byte for byte:
+    the frames before the interruption and after it, run.pvd, series, breaks, the pictures."""
+    cli = program_run(tmp_path / "cli", sets, config)
+    assert cli.returncode == 0, cli.stderr
+    first = polycrack.Test.from_file(config, set=sets, threads=1, out=str(tmp_path / "py"), plots=False)
+    first.advance(rows)
+    assert first.write_outputs()["end_reason"] == "interrupted"
+    second = polycrack.Test.resume(str(tmp_path / "py"), plots=False)
+    assert second.run_to_end()["end_reason"] == "max_displacement"
+    program, resumed = files_under(tmp_path / "cli"), files_under(tmp_path / "py")
+    assert sorted(resumed) == sorted(program)
+    for name in program:
+        if name not in ("summary.json", "checkpoint.bin"):  # they hold the wall clock
+            assert resumed[name] == program[name], name
+
+
 def test_resume_from_the_modules_checkpoint_continues_bit_for_bit(tmp_path):
     whole = polycrack.Test.from_file(QUICK, set=SMALL, threads=1)
     whole.advance(6)
@@ -247,21 +265,7 @@ def test_resume_from_the_modules_checkpoint_continues_bit_for_bit(tmp_path):
     assert np.array_equal(resumed.broken, whole.broken)
     for name, values in whole.series.items():
         assert np.array_equal(resumed.series[name], values, equal_nan=True), name
-    # A run directory left mid-run (write_outputs of a running test: interrupted, with its
-    # checkpoint) continues to the outputs of the uninterrupted program run.
-    sets = SMALL + ["output.vtk_every=4"]
-    cli = program_run(tmp_path / "cli", sets)
-    assert cli.returncode == 0, cli.stderr
-    first = polycrack.Test.from_file(QUICK, set=sets, threads=1, out=str(tmp_path / "py"), plots=False)
-    first.advance(5)
-    assert first.write_outputs()["end_reason"] == "interrupted"
-    second = polycrack.Test.resume(str(tmp_path / "py"), plots=False)
-    assert second.run_to_end()["end_reason"] == "max_displacement"
-    program, resumed = files_under(tmp_path / "cli"), files_under(tmp_path / "py")
-    assert sorted(resumed) == sorted(program)
-    for name in program:  # the frames before the interruption and after it, run.pvd, the pictures
-        if name not in ("summary.json", "checkpoint.bin"):
-            assert resumed[name] == program[name], name
+    assert_resumed_directory_is_the_program_run(tmp_path, QUICK, SMALL + ["output.vtk_every=4"], rows=5)
     with pytest.raises(polycrack.ConfigError, match="checkpoint"):
         polycrack.Test.resume(str(tmp_path / "no-such-file.bin"))
 
@@ -439,3 +443,93 @@ def test_calibrate_bad_targets_raise_the_programs_message(tmp_path):
         polycrack.calibrate(CALIBRATION, targets={"f_c": 38e6}, seeds=2, out=tmp_path / "f")
     for name in "abcdef":
         assert not (tmp_path / name).exists()
+
+
+# The 3D compression of examples/cube3d.toml on 64 cells of 25 mm, loaded at 2 m/s to 0.9 mm:
+# past its peak (row 36 of 50, the load down to 83 % of it at the end), about 4 s on one thread.
+CUBE3D = os.path.join(SOURCE, "examples", "cube3d.toml")
+CUBE3D_SETS = ["specimen.particle_size=0.025", "loading.velocity=2.0", "run.max_displacement=0.0009",
+               "output.vtk_every=0"]
+
+
+def series_csv(path):
+    """{column: numpy array} of a series.csv."""
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    return {name: np.array([float(r[name]) for r in rows]) for name in rows[0]}
+
+
+def test_3d_test_steps_to_the_strength_of_the_program_run(tmp_path):
+    """polycrack.Test of a 3D config: stepped past its peak, the strength and the series rows so far
+    of `polycrack run` of the same config, bit for bit; to its end, the whole series.csv."""
+    cli = program_run(tmp_path / "cli", CUBE3D_SETS, CUBE3D)
+    assert cli.returncode == 0, cli.stderr
+    with open(tmp_path / "cli" / "summary.json") as f:
+        program = json.load(f)
+    program_series = series_csv(tmp_path / "cli" / "series.csv")
+    test = polycrack.Test.from_file(CUBE3D, set=CUBE3D_SETS, threads=1)
+    assert (test.dimensions, test.kind, test.particle_count) == (3, "compression", 64)
+    assert test.advance_to(load_fraction=0.9) is True, "down to 90 % of the peak before the end"
+    rows = len(test.series["load_N"])
+    assert test.peak_row == int(np.argmax(program_series["load_N"])) < rows - 1
+    assert test.summary()["strength_Pa"] == program["strength_Pa"]
+    assert test.summary()["strain_at_peak"] == program["strain_at_peak"]
+    for name, values in test.series.items():
+        assert np.array_equal(values, program_series[name][:rows]), name
+    summary = test.run_to_end()
+    assert summary["end_reason"] == "max_displacement" and summary["dimensions"] == 3
+    assert without_timing(summary) == without_timing(program)
+    for name, values in test.series.items():
+        assert np.array_equal(values, program_series[name]), name
+
+
+def test_3d_views_alias_the_state():
+    test = polycrack.Test.from_file(CUBE3D, set=CUBE3D_SETS, threads=1)
+    n, b = test.particle_count, test.bond_count
+    views = {"positions": (n, 3), "velocities": (n, 3), "forces": (n, 3), "orientations": (n, 4), "broken": (b,)}
+    held = {name: getattr(test, name) for name in views}
+    for name, shape in views.items():
+        assert held[name].shape == shape, name
+        assert not held[name].flags.writeable, name
+    before = held["positions"].copy()
+    test.advance(30)
+    assert not np.array_equal(held["positions"], before), "a step moves the particles the view shows"
+    for name in views:
+        assert np.shares_memory(held[name], getattr(test, name)), name + ": no copy"
+    # Unit quaternions (the rotation keeps |q| = 1 to rounding), the broken flags the series' count.
+    assert np.abs(np.linalg.norm(held["orientations"], axis=1) - 1.0).max() < 1e-12
+    assert int(held["broken"].sum()) == test.series["broken_bars"][-1] > 0
+    pairs = test.bonds
+    assert pairs.shape == (b, 2) and (pairs[:, 0] < pairs[:, 1]).all() and pairs.max() < n
+
+
+def test_3d_resume_from_the_modules_checkpoint_continues_bit_for_bit(tmp_path):
+    whole = polycrack.Test.from_file(CUBE3D, set=CUBE3D_SETS, threads=1)
+    whole.advance(25)  # after the first breaks (row 24)
+    whole.save_checkpoint(str(tmp_path / "state.bin"))
+    whole.advance(15)
+    resumed = polycrack.Test.resume(str(tmp_path / "state.bin"), threads=2)
+    assert resumed.dimensions == 3 and resumed.step < whole.step
+    resumed.advance(15)
+    assert resumed.step == whole.step
+    for name in ("positions", "velocities", "orientations", "forces", "broken"):
+        assert np.array_equal(getattr(resumed, name), getattr(whole, name)), name
+    for name, values in whole.series.items():
+        assert np.array_equal(resumed.series[name], values), name
+    assert_resumed_directory_is_the_program_run(tmp_path, CUBE3D, CUBE3D_SETS + ["output.vtk_every=10"], rows=27)
+
+
+PLANE_ONLY = ("angles", "rve_radius", "rve_fields", "sweep_threads", "phases", "bond_phase_pairs", "polygons",
+              "outline")
+
+
+def test_3d_calls_of_the_plane_model_alone_raise_naming_the_call():
+    test = polycrack.Test.from_file(CUBE3D, set=CUBE3D_SETS, threads=1)
+    for call in PLANE_ONLY:
+        with pytest.raises(NotImplementedError, match=r"polycrack\.Test\." + call + ": not for a 3D test"):
+            value = getattr(test, call)
+            if callable(value):
+                value()
+    plane = polycrack.Test.from_file(QUICK, set=SMALL, threads=1)
+    with pytest.raises(NotImplementedError, match=r"polycrack\.Test\.orientations: not for a plane test"):
+        plane.orientations

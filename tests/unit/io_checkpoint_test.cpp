@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <cstring>
 #include <functional>
 #include <random>
 
@@ -14,6 +13,7 @@
 #include "polycrack/config/config.hpp"
 #include "polycrack/sim/system_state.hpp"
 #include "polycrack/specimen/generator.hpp"
+#include "support/in_place_arrays.hpp"
 #include "support/surface_bonds.hpp"
 
 namespace polycrack {
@@ -309,13 +309,8 @@ TEST_F(Checkpoints, RestoreWritesIntoTheArraysInPlace) {
   const System& s = test.system();
   while (s.breaks.size() == saved.breaks.size()) ASSERT_TRUE(test.advance()) << "the rows after it must break bars";
   ASSERT_NE(s.position, saved.position);
-  struct Array {
-    const char* name;
-    const void* data;
-    std::size_t bytes;
-  };
   const auto arrays = [](const System& x) {
-    return std::vector<Array>{
+    return std::vector<testing::StateArray>{
         {"position", x.position.data(), x.position.size() * sizeof(Vec2)},
         {"velocity", x.velocity.data(), x.velocity.size() * sizeof(Vec2)},
         {"angle", x.angle.data(), x.angle.size() * sizeof(double)},
@@ -328,17 +323,9 @@ TEST_F(Checkpoints, RestoreWritesIntoTheArraysInPlace) {
         {"bond force", x.bonds.forceOnFirst.data(), x.bonds.forceOnFirst.size() * sizeof(Vec2)},
     };
   };
-  const std::vector<Array> before = arrays(s);
-  const std::vector<Array> expected = arrays(saved);
+  const std::vector<testing::StateArray> before = arrays(s);
   restoreCheckpointPayload(payload, "test", test);
-  const std::vector<Array> after = arrays(s);
-  ASSERT_EQ(after.size(), before.size());
-  for (std::size_t a = 0; a < after.size(); ++a) {
-    SCOPED_TRACE(after[a].name);
-    EXPECT_EQ(after[a].data, before[a].data) << "the array was replaced: a view of it dangles";
-    ASSERT_EQ(after[a].bytes, expected[a].bytes);
-    EXPECT_EQ(std::memcmp(after[a].data, expected[a].data, after[a].bytes), 0) << "not the saved values";
-  }
+  testing::expectRestoredInPlace(before, arrays(s), arrays(saved));
   EXPECT_EQ(s.stepCount, saved.stepCount);
   EXPECT_EQ(s.breaks.size(), saved.breaks.size());
 }

@@ -22,6 +22,12 @@ void Compression3DArtifacts::keepState(double wallSeconds) {
   encodeCheckpointPayload(test_, parameters_, {wallSeconds, frames_.entries()}, modelFingerprint_, &lastGood_);
 }
 
+std::string Compression3DArtifacts::checkpointPayload(double wallSeconds) const {
+  std::string bytes;
+  encodeCheckpointPayload(test_, parameters_, {wallSeconds, frames_.entries()}, modelFingerprint_, &bytes);
+  return bytes;
+}
+
 void Compression3DArtifacts::restoreKeptState() {
   restoreCheckpointPayload(lastGood_, "the last good state", test_);
 }

@@ -3,7 +3,8 @@
 // test of experiments3d/compression3d through the run policy every test shares (run/run_session:
 // RunSession over this test's RunArtifacts) and the writers of reports/run_directory and
 // reports/compression3d_report, with its checkpoints and `polycrack resume` (checkpoint/checkpoint,
-// section "TS3D"). Not yet: Python's polycrack.Test, ensembles (they refuse a 3D config,
+// section "TS3D"); Python's polycrack.Test steps it through the same artifacts, and an
+// ensemble's realisations are such runs. Not yet: calibration (it refuses a 3D config,
 // kNo3DFrontEndMessage).
 #include <cstdint>
 #include <filesystem>
@@ -30,6 +31,7 @@ class Compression3DArtifacts final : public RunArtifacts {
   void restoreKeptState() override;
   bool writesCheckpoints() const override { return true; }
   void writeCheckpoint() override;
+  std::string checkpointPayload(double wallSeconds) const override;
   void writeFrame() override { frames_.write(test_); }
   // A resume: the frames of vtk/run.pvd at the checkpoint.
   void restoreFrames(std::vector<PvdEntry> frames) { frames_.restore(std::move(frames)); }

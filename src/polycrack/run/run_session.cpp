@@ -32,7 +32,7 @@ class RunSession::PlaneArtifacts final : public RunArtifacts {
         specimenFingerprint_(systemFingerprint(test.system())) {}
 
   TestRun& test() override { return test_; }
-  void keepState(double wallSeconds) override { lastGood_ = payload(wallSeconds); }
+  void keepState(double wallSeconds) override { lastGood_ = checkpointPayload(wallSeconds); }
   void restoreKeptState() override { restoreCheckpointPayload(lastGood_, "the last good state", test_); }
   bool writesCheckpoints() const override { return true; }
   void writeCheckpoint() override { writeCheckpointFile(dir_ / kCheckpointFileName, sealCheckpoint(lastGood_)); }
@@ -57,7 +57,7 @@ class RunSession::PlaneArtifacts final : public RunArtifacts {
     if (plots) visuals_.writePlots();
   }
 
-  std::string payload(double wallSeconds) const {
+  std::string checkpointPayload(double wallSeconds) const override {
     std::string bytes;
     encodeCheckpointPayload(test_, parameters_, {wallSeconds, visuals_.frames()}, specimenFingerprint_, &bytes);
     return bytes;
@@ -108,7 +108,7 @@ double RunSession::wallSeconds() const {
   return control_.wallSecondsBefore + std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
 }
 
-std::string RunSession::checkpointPayload() const { return plane_->payload(wallSeconds()); }
+std::string RunSession::checkpointPayload() const { return artifacts_.checkpointPayload(wallSeconds()); }
 
 bool RunSession::advanceRow() {
   if (!test_.advance()) return false;

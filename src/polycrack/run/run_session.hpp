@@ -44,8 +44,9 @@ struct RunOutcome {
 
 // What the run policy does with a test besides stepping it, for one kind of test (the seam
 // between the dimensions, docs/architecture.md section 6): keep the state after a good output row
-// and go back to it, the checkpoint of the kept state, a VTK frame of the current row, the tables
-// of the run so far beside series.csv (breaks, events), and every output but series.csv at the end.
+// and go back to it, the checkpoint of the kept state, the current state as a checkpoint payload
+// (a front end's save), a VTK frame of the current row, the tables of the run so far beside
+// series.csv (breaks, events), and every output but series.csv at the end.
 class RunArtifacts {
  public:
   virtual ~RunArtifacts() = default;
@@ -55,6 +56,8 @@ class RunArtifacts {
   // Whether the test has a checkpoint file (DIR/checkpoint.bin, `polycrack resume`).
   virtual bool writesCheckpoints() const = 0;
   virtual void writeCheckpoint() = 0;
+  // The current state with the frames so far and `wallSeconds` [s], as checkpoint.bin's payload.
+  virtual std::string checkpointPayload(double wallSeconds) const = 0;
   virtual void writeFrame() = 0;
   virtual void writeRunningTables() = 0;
   virtual void writeOutputs(const RunFigures& figures, bool plots) = 0;
@@ -83,8 +86,7 @@ class RunSession {
   // of the run as it stands (a test still running reads as interrupted). Call it once.
   RunOutcome finish();
 
-  // The plane test's state as a checkpoint file's payload (with the session's frames and wall
-  // time); a session of the plane test only.
+  // The test's state as a checkpoint file's payload, with the session's frames and wall time.
   std::string checkpointPayload() const;
 
   const std::filesystem::path& directory() const { return dir_; }
