@@ -187,7 +187,8 @@ const BadInput kCases[] = {
     {"EmissionIn3D", k3DBox + "[emission]\nb_window = 20\n", Args{"check", "bad.toml"}, "emission.b_window has no meaning for specimen.dimensions = 3"},
     {"BarsIn3D", k3DBox + "[bonds]\nmodel = \"bar\"\n", {}, "bonds.model has no meaning for specimen.dimensions = 3"},
     {"Bond3DIn2D", "[bonds]\nmodel_3d = \"timoshenko\"\n", {}, "bonds.model_3d has no meaning for specimen.dimensions = 2"},
-    {"Ensemble3D", k3DBox, Args{"ensemble", "bad.toml", "--seeds", "1-2", "--out", "out"}, "polycrack.Test and ensembles do not run a 3D config yet"},
+    {"Calibrate3D", k3DBox, Args{"calibrate", "bad.toml", "--out", "out"}, "`polycrack calibrate` and polycrack.calibrate do not run a 3D config yet"},
+    {"ForesightIn3D", k3DBox, Args{"ensemble", "bad.toml", "--seeds", "1-2", "--out", "out", "--foresight-load", "0.8"}, "--foresight-load: the foresight study replays the plane model"},
     // calibrate to a target: every refusal before anything runs or DIR is made
     {"CalibrateUnknownTarget", "[specimen]\n", Args{"calibrate", "bad.toml", "--out", "out", "--target", "fc=38e6"}, "--target: unknown target 'fc' (the targets are f_c, f_t, f_ct_sp, E, G_F, ratio, eps_c1)"},
     {"CalibrateTargetNotANumber", "[specimen]\n", Args{"calibrate", "bad.toml", "--out", "out", "--target", "f_c=38MPa"}, "--target f_c=38MPa: not a finite number (Pa)"},

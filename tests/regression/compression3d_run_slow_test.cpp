@@ -17,8 +17,8 @@
 //  - checkpoints: a run interrupted after its first breaks (the front end's stop flag, status 130)
 //    and resumed from DIR/checkpoint.bin on another thread count (run/run_request resumeRun, as
 //    `polycrack resume`) writes the uninterrupted run's series.csv, breaks.csv and vtk/run.pvd
-//    byte for byte; a resume of the completed run has nothing to do; the plane-only front ends
-//    (Python's polycrack.Test) refuse the 3D checkpoint with one line.
+//    byte for byte; a resume of the completed run has nothing to do; a plane-only front end
+//    (calibration) refuses the 3D checkpoint with one line.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -283,13 +283,14 @@ TEST(Compression3DRun, ResumesFromItsCheckpointBitForBitOnAnotherThreadCount) {
   ASSERT_GT(lines(cut / "breaks.csv").size(), 1u) << "the cut falls after the first breaks";
   ASSERT_LT(lines(cut / "breaks.csv").size(), wholeBreaks.size()) << "and before the last";
 
-  // A plane-only front end refuses the 3D checkpoint with one line.
+  // A plane-only front end (calibration) refuses the 3D checkpoint with one line.
   Checkpoint checkpoint;
   SimulationParameters parameters;
   Specimen specimen;
   std::string error;
   EXPECT_FALSE(loadCheckpointInput(cut / kCheckpointFileName, &checkpoint, &parameters, &specimen, &error));
-  EXPECT_NE(error.find("polycrack.Test and ensembles do not run a 3D config yet"), std::string::npos) << error;
+  EXPECT_NE(error.find("`polycrack calibrate` and polycrack.calibrate do not run a 3D config yet"), std::string::npos)
+      << error;
 
   RunHooks quiet;
   quiet.control.plots = false;

@@ -25,6 +25,7 @@
 #include "polycrack/formats/csv_writer.hpp"
 #include "polycrack/analysis/crack_pattern_distance.hpp"
 #include "polycrack/reports/crack_report.hpp"
+#include "support/ensemble_runs.hpp"
 #include "support/process.hpp"
 #include "support/time_limit.hpp"
 
@@ -32,8 +33,14 @@ namespace polycrack {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::expectSameRun;
+using testing::kMpirun;
+using testing::mpirunAvailable;
+using testing::readCells;
 using testing::readTextFile;
+using testing::reproducibleSummary;
 using testing::runPolycrack;
+using testing::setMpirunEnvironment;
 
 const char* kSmallConfig = R"([specimen]
 width = 0.04
@@ -63,46 +70,6 @@ class EnsembleTest : public ::testing::Test {
   }
   fs::path work_;
 };
-
-// Rows of a CSV as text cells (realisations.csv holds a text column).
-std::vector<std::vector<std::string>> readCells(const fs::path& file) {
-  std::vector<std::vector<std::string>> rows;
-  std::istringstream text(readTextFile(file));
-  for (std::string line; std::getline(text, line);) {
-    std::vector<std::string> cells;
-    std::stringstream cellStream(line);
-    for (std::string cell; std::getline(cellStream, cell, ',');) cells.push_back(cell);
-    rows.push_back(cells);
-  }
-  return rows;
-}
-
-// The summary without what depends on the machine (wall time, speed, thread count).
-nlohmann::json reproducibleSummary(const fs::path& runDir) {
-  nlohmann::json j = nlohmann::json::parse(readTextFile(runDir / "summary.json"));
-  for (const char* key : {"wall_s", "particle_steps_per_s", "peak_memory_mib", "threads"}) j.erase(key);
-  return j;
-}
-
-void expectSameRun(const fs::path& a, const fs::path& b) {
-  EXPECT_EQ(reproducibleSummary(a), reproducibleSummary(b)) << a << " vs " << b;
-  for (const char* file : {"series.csv", "breaks.csv", "config.toml"}) {
-    EXPECT_EQ(readTextFile(a / file), readTextFile(b / file)) << file << ": " << a << " vs " << b;
-  }
-}
-
-const char* kMpirun = "/usr/bin/mpirun";  // Debian's openmpi-bin
-bool mpirunAvailable() { return fs::exists(kMpirun); }
-
-// Root in CI; two ranks on a machine of fewer cores; OpenMPI's own leaks are no concern here.
-// The environment reaches mpirun and, by -x, the ranks (this process read its own ASAN_OPTIONS
-// at start-up already).
-void setMpirunEnvironment() {
-  for (const char* name : {"OMPI_ALLOW_RUN_AS_ROOT", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "OMPI_MCA_rmaps_base_oversubscribe"}) {
-    ::setenv(name, "1", 1);
-  }
-  ::setenv("ASAN_OPTIONS", "detect_leaks=0", 1);
-}
 
 TEST_F(EnsembleTest, UnderMpirunTwoRanksEqualsSeparateRunsBitForBit) {
   if (!mpirunAvailable()) GTEST_SKIP() << "mpirun not found (openmpi-bin)";

@@ -8,14 +8,15 @@
 #include "polycrack/checkpoint/checkpoint.hpp"
 #include "polycrack/config/config.hpp"
 #include "polycrack/run/ensemble_foresight.hpp"
+#include "polycrack/specimen3d/specimen.hpp"
 
 namespace polycrack {
 namespace fs = std::filesystem;
 
 bool prepareEnsemble(const EnsembleRequest& request, std::string* error) {
   try {
-    if (loadConfig(request.config, request.overrides).specimen.dimensions == 3) {
-      *error = request.config.string() + ": " + std::string(kNo3DFrontEndMessage);
+    if (loadConfig(request.config, request.overrides).specimen.dimensions == 3 && request.foresightLoad > 0.0) {
+      *error = request.config.string() + ": " + std::string(kNoForesight3DMessage);
       return false;
     }
   } catch (const ConfigError& e) {
@@ -111,7 +112,8 @@ namespace {
 
 // The crack-probability map and the crack scatter of the completed realisations of one swept
 // value, on a grid over the bounding box of that value's specimen outline (the width x height
-// rectangle without one).
+// rectangle without one; of a 3D specimen, its outline's extent in x and y, each cell a column
+// through z).
 struct SweepValueCracks {
   CrackProbabilityMap map;
   CrackScatter scatter;
@@ -130,7 +132,11 @@ SweepValueCracks sweepValueCracks(const EnsembleRequest& request, const Ensemble
   try {
     const SimulationParameters p = loadConfig(request.config, sweepValueOverrides(plan, value, request.overrides));
     double x0 = 0.0, y0 = 0.0, x1 = p.specimen.width, y1 = p.specimen.height;
-    if (!p.specimen.outline.empty()) {
+    if (p.specimen.dimensions == 3) {
+      // The 3D outline's extent in x and y: the map counts the breaks of each column through z.
+      const Outline3D outline = specimenOutline3D(p.specimen);
+      x0 = outline.lo.x, y0 = outline.lo.y, x1 = outline.hi.x, y1 = outline.hi.y;
+    } else if (!p.specimen.outline.empty()) {
       x0 = x1 = p.specimen.outline.front().x;
       y0 = y1 = p.specimen.outline.front().y;
       for (const Vec2& v : p.specimen.outline) {

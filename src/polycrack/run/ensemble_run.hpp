@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "polycrack/reports/ensemble_results.hpp"
@@ -33,8 +34,14 @@ struct EnsembleRequest {
   double foresightLoad = 0.0;          // F of the foresight study (run/ensemble_foresight), in (0, 1]; 0: none
 };
 
-// Validates the config with the request's overrides and creates DIR/runs/. Returns false with
-// *error set to the one line to show (the config's message, or that DIR/runs cannot be created).
+// The refusal of a foresight load for a config of specimen.dimensions = 3 (status 2).
+inline constexpr std::string_view kNoForesight3DMessage =
+    "--foresight-load: the foresight study replays the plane model (its RVE strains, its crack analysis); "
+    "specimen.dimensions = 3 has neither yet: run the 3D ensemble without --foresight-load";
+
+// Validates the config with the request's overrides (a 3D config with a foresight load is
+// refused: kNoForesight3DMessage) and creates DIR/runs/. Returns false with *error set to the one
+// line to show (the config's message, or that DIR/runs cannot be created).
 bool prepareEnsemble(const EnsembleRequest& request, std::string* error);
 
 // DIR/runs/<run name>/ of a realisation.

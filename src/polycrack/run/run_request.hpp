@@ -51,12 +51,12 @@ RunReport runConfig(const RunRequest& request, const RunHooks& hooks);
 RunReport resumeRun(const std::filesystem::path& dir, int threads, const RunHooks& hooks);
 
 // What the front ends that need a plane specimen answer for a valid config of specimen.dimensions
-// = 3 (status 2): runConfig (`polycrack run`, Python's polycrack.run), `polycrack check` and
-// resumeRun (`polycrack resume`) run the 3D compression (run/run3d); Python's polycrack.Test and
-// ensembles do not yet.
+// = 3 (status 2): runConfig (`polycrack run`, Python's polycrack.run), `polycrack check`,
+// resumeRun (`polycrack resume`), ensembles and Python's polycrack.Test run the 3D compression
+// (run/run3d); calibration does not yet.
 inline constexpr std::string_view kNo3DFrontEndMessage =
-    "specimen.dimensions = 3: polycrack.Test and ensembles do not run a 3D config yet (`polycrack run`, "
-    "`polycrack check`, `polycrack resume` and polycrack.run do)";
+    "specimen.dimensions = 3: `polycrack calibrate` and polycrack.calibrate do not run a 3D config yet "
+    "(`polycrack run`, `check`, `resume`, `ensemble`, polycrack.run and polycrack.Test do)";
 
 // The parameters of a config (a file, or request.configText) with overrides, of either dimension.
 // Returns false with *error set (the config's own message).
