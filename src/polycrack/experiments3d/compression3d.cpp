@@ -182,6 +182,18 @@ bool Compression3DTest::checkStability() {
     instability_ = {x.step, 0, buffer};
     return false;
   }
+  // Runaway overlap: a contact deeper than kMaxOverlapFraction of the smaller particle's volume,
+  // the plane rig's guard with volumes for areas.
+  const DeepestOverlap3D deepest = deepestOverlap3D(system_);
+  if (deepest.fraction > kMaxOverlapFraction) {
+    std::snprintf(buffer, sizeof buffer,
+                  "particle %u overlaps by %.0f %% of its volume at step %lld (limit %.0f %%): reduce "
+                  "run.time_step_safety (now %g) or loading.velocity, or raise material.normal_damping",
+                  deepest.particle, 100.0 * deepest.fraction, static_cast<long long>(x.step),
+                  100.0 * kMaxOverlapFraction, parameters_.run.timeStepSafety);
+    instability_ = {x.step, deepest.particle, buffer};
+    return false;
+  }
   return true;
 }
 

@@ -5,9 +5,10 @@
 // lower one fixed, the upper one moving down at loading.velocity; run in output intervals by the
 // run policy every test shares (experiments/test_run.hpp: the peak, the collapse, the strain
 // limit, max_displacement, max_steps), with the stability guards of the plane rig (non-finite
-// state, runaway kinetic energy). Its channels are the plane compression test's where they mean
-// the same (experiments/channels.hpp), the lateral gauges along x and z beside their mean. No I/O:
-// the run layer writes what this records.
+// state, runaway kinetic energy, an overlap deeper than a quarter of the smaller particle). Its
+// channels are the plane compression test's where they mean the same (experiments/channels.hpp),
+// the lateral gauges along x and z beside their mean. No I/O: the run layer writes what this
+// records.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -53,6 +54,7 @@ struct Break3DRecord {
 class Compression3DTest final : public TestRun {
  public:
   static constexpr double kMaxKineticEnergyRatio = 10.0;  // as the plane rig's guard
+  static constexpr double kMaxOverlapFraction = 0.25;     // of the smaller particle's volume, as the plane's area
 
   // The System of the specimen with its platens, dt from timeStep3D, the forces of the start.
   // `specimen` must outlive the test.

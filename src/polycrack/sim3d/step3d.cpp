@@ -49,6 +49,7 @@ void contactOfPair(System3D& s, std::size_t k, PolyhedronOverlapScratch* scratch
   slot.force = contactPair3D(law, overlap.volume, overlap.centroid, overlap.normal,
                              characteristicLength3D(c.equivalentRadius[i], c.equivalentRadius[j]), reducedMass, a, b,
                              p.friction, s.state.timeStep, nullptr);
+  slot.volume = overlap.volume;
   slot.active = 1;
 }
 
@@ -81,6 +82,7 @@ void contactOfBody(System3D& s, std::size_t body, std::size_t i, PolyhedronOverl
                              characteristicLengthBody3D(c.equivalentRadius[i]), c.mass[i], particle,
                              s.state.bodies[body].velocity, spec.friction, s.state.timeStep,
                              &s.state.bodySpring[at], &slot.torque);
+  slot.volume = overlap.volume;
   slot.active = 1;
 }
 

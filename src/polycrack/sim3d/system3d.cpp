@@ -322,6 +322,27 @@ double timeStep3D(const System3D& s) {
   return p.timeStepSafety * stabilityLimit3D(frequencyBounds3D(rows));
 }
 
+DeepestOverlap3D deepestOverlap3D(const System3D& s) {
+  const Step3DWorkspace& w = s.workspace;
+  const System3DConstants& c = s.constants;
+  const double density = c.parameters.density;
+  DeepestOverlap3D deepest;
+  const auto consider = [&](double volume, std::uint32_t particle) {
+    const double fraction = volume / (c.mass[particle] / density);
+    if (fraction > deepest.fraction) deepest = {fraction, particle};
+  };
+  for (std::size_t k = 0; k < w.pairSlot.size(); ++k) {
+    if (!w.pairSlot[k].active) continue;
+    const std::uint32_t i = w.list.pairs[k].first, j = w.list.pairs[k].second;
+    consider(w.pairSlot[k].volume, c.mass[j] < c.mass[i] ? j : i);
+  }
+  const std::size_t n = s.particleCount();
+  for (std::size_t at = 0; at < w.bodySlot.size(); ++at) {
+    if (w.bodySlot[at].active) consider(w.bodySlot[at].volume, static_cast<std::uint32_t>(at % n));
+  }
+  return deepest;
+}
+
 std::string saveSystem3DState(const System3D& system) {
   return archivedBytes(system, [](SaveArchive& a, const System3D& s) { saveAll(a, s); });
 }

@@ -100,12 +100,14 @@ struct System3DConstants {
 // A contact slot: what pair k exerts at this evaluation (zero when apart).
 struct ContactSlot3D {
   PairForce3D force;
+  double volume = 0.0;  // the overlap V [m^3] (the stability guard's depth)
   std::uint8_t active = 0;
 };
 
 // A particle's contact with a body (per (body, particle)): force and torque on the particle.
 struct BodySlot3D {
   Vec3 force, torque;
+  double volume = 0.0;  // the overlap V [m^3]
   std::uint8_t active = 0;
 };
 
@@ -146,6 +148,15 @@ System3D buildSystem3D(const Specimen3D& specimen, const System3DParameters& par
 // pair presses) and at each particle the bodies may touch (k_n = k pi R^2 / (2 r): the bounding
 // radius's disc, an upper bound on the pressed face) [s].
 double timeStep3D(const System3D& system);
+
+// The deepest contact of the last evaluation: the overlap volume over the smaller particle's
+// volume (a body's contact: over the particle's), the largest over the active pair and body slots,
+// and the particle it belongs to (the smaller one of a pair; the first of equal ones).
+struct DeepestOverlap3D {
+  double fraction = 0.0;  // V / V_smaller [-]
+  std::uint32_t particle = 0;
+};
+DeepestOverlap3D deepestOverlap3D(const System3D& system);
 
 // The visits' uses (core/state_archive.hpp).
 std::string saveSystem3DState(const System3D& system);           // the state's visit, then the workspace's
