@@ -448,8 +448,10 @@ def test_calibrate_bad_targets_raise_the_programs_message(tmp_path):
 # The 3D compression of examples/cube3d.toml on 64 cells of 25 mm, loaded at 2 m/s to 0.9 mm:
 # past its peak (row 36 of 50, the load down to 83 % of it at the end), about 4 s on one thread.
 CUBE3D = os.path.join(SOURCE, "examples", "cube3d.toml")
+# The 64-cell cube with the plane's dampers, whose step (docs/model.md section 12, "The time step
+# in 3D") gives the run the 48 rows over which the tests below count theirs.
 CUBE3D_SETS = ["specimen.particle_size=0.025", "loading.velocity=2.0", "run.max_displacement=0.0009",
-               "output.vtk_every=0"]
+               "output.vtk_every=0", "material.normal_damping=1e5", "material.tangential_damping=1e5"]
 
 
 def series_csv(path):
