@@ -29,6 +29,15 @@ std::vector<Channel> biaxialChannels() {
   };
 }
 
+ServoControl confiningServo(double stiffness, double crossing, double modulus, double density, double loadingVelocity) {
+  const double tau = 0.25 * crossing / std::sqrt(modulus / density);
+  ServoControl servo;
+  servo.gain = servoGain(stiffness, tau);
+  servo.maxSpeed = 100.0 * loadingVelocity;
+  servo.filterTime = 0.05 * tau;
+  return servo;
+}
+
 void BiaxialExperiment::assemble(System& system, const Specimen& specimen) {
   Vec2 lo, hi;
   outlineBounds(specimen.outline, &lo, &hi);
@@ -60,13 +69,10 @@ void BiaxialExperiment::assemble(System& system, const Specimen& specimen) {
   const double modulus = parameters_.bonds.model == BondModel::None ? parameters_.material.contactStiffness
                                                                    : parameters_.bonds.stiffness;
   const double stiffness = modulus * height_ * system.thickness / width_;
-  const double tau = 0.25 * width_ / std::sqrt(modulus / parameters_.material.density);
   for (Body* lateral : {&left, &right}) {
     ServoControl& servo = lateral->control.servo;
     lateral->control.kind = BodyControlKind::Servo;
-    servo.gain = servoGain(stiffness, tau);
-    servo.maxSpeed = 100.0 * parameters_.loading.velocity;
-    servo.filterTime = 0.05 * tau;
+    servo = confiningServo(stiffness, width_, modulus, parameters_.material.density, parameters_.loading.velocity);
     if (parameters_.loading.lateralPressure > 0.0) {
       servo.targetForce = parameters_.loading.lateralPressure * height_ * system.thickness;
     } else {

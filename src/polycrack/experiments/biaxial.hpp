@@ -18,6 +18,21 @@ namespace polycrack {
 // kinetic_energy_J, contacts, step, load_upper_N, load_lower_N, load_left_N, load_right_N.
 std::vector<Channel> biaxialChannels();
 
+// The settings of a confining platen's servo (model/body.hpp), shared by the plane biaxial test and
+// the 3D rig (experiments3d/multiaxial3d): against a specimen of axial stiffness `stiffness` k
+// [N/m] across the platen (E A / L), the force relaxes with tau = a quarter of the time an elastic
+// wave of speed sqrt(E / rho) needs to cross the specimen's extent `crossing` L [m] along the
+// platen's axis, G = 1 / (k tau) (servoGain); the filter takes tau / 20, the speed cap is a hundred
+// times the loading speed `loadingVelocity` [m/s]. `modulus` E [Pa], `density` rho [kg/m^3]. Why
+// it is stable: the platen, the specimen's spring and the filter make the second-order loop
+// tau_f tau s^2 + tau s + 1 = 0 (F' = k v, v = G (target - F_f), F_f' = (F - F_f) / tau_f), of
+// damping ratio zeta = sqrt(tau / tau_f) / 2 = 2.2: overdamped, it reaches its target without
+// overshoot; a specimen softer than E (the lattice's modulus is below its bonds', cracks) lowers
+// k G and raises zeta further. Its update once per step stays stable as long as the filter's blend
+// min(dt / tau_f, 1) <= 1 and the loop's gain per step dt k G = dt / tau is far below 1 (tau is some
+// forty steps of the plane rig at a = 4 mm). Target, follow and ratio are left to the caller.
+ServoControl confiningServo(double stiffness, double crossing, double modulus, double density, double loadingVelocity);
+
 class BiaxialExperiment : public Experiment {
  public:
   static constexpr const char* kLowerPlaten = "lower_platen";

@@ -60,6 +60,14 @@ struct BodyControl {
   ServoControl servo;           // BodyControlKind::Servo
 };
 
+// One step of the servo law above, shared by the plane bodies (sim/body_control) and the 3D rig
+// bodies (sim3d/step3d): the two filters F_f, L_f advanced over dt [s] in place (*filteredForce,
+// *filteredFollowForce), and the body's speed along its axis [m/s] returned. `measured` is the
+// body's axial force F [N], `leader` the axial force L of body `follow` [N] (read only when
+// follow >= 0). The law's settings are read from `law` (its own filtered forces are not).
+double servoSpeed(const ServoControl& law, double measured, double leader, double dt, double* filteredForce,
+                  double* filteredFollowForce);
+
 // Gain G [m/(N s)] of a servo that reaches its target with the time constant `relaxationTime`
 // [s] against a specimen of stiffness `stiffness` [N/m]: G = 1 / (k tau).
 double servoGain(double stiffness, double relaxationTime);

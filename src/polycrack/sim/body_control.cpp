@@ -48,16 +48,9 @@ void updateBodyControls(System& s) {
       case BodyControlKind::Velocity: b.velocity = b.control.velocity; break;
       case BodyControlKind::Servo: {
         ServoControl& servo = b.control.servo;
-        const double measured = b.axialForce();
-        const double blend = servo.filterTime > 0.0 ? std::min(s.timeStep / servo.filterTime, 1.0) : 1.0;
-        servo.filteredForce += blend * (measured - servo.filteredForce);
-        double target = servo.targetForce;
-        if (servo.follow >= 0) {
-          const double leader = s.bodies[static_cast<std::size_t>(servo.follow)].axialForce();
-          servo.filteredFollowForce += blend * (leader - servo.filteredFollowForce);
-          target += servo.followRatio * servo.filteredFollowForce;
-        }
-        const double speed = std::clamp(servo.gain * (target - servo.filteredForce), -servo.maxSpeed, servo.maxSpeed);
+        const double leader = servo.follow >= 0 ? s.bodies[static_cast<std::size_t>(servo.follow)].axialForce() : 0.0;
+        const double speed = servoSpeed(servo, b.axialForce(), leader, s.timeStep, &servo.filteredForce,
+                                        &servo.filteredFollowForce);
         b.velocity = speed * b.axis;
         break;
       }

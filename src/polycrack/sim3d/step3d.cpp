@@ -207,6 +207,22 @@ void computeForces3D(System3D& s) {
   w.forcesValid = true;
 }
 
+void updateRigBodyControls3D(System3D& s) {
+  const std::vector<RigBody3DSpec>& specs = s.constants.bodySpec;
+  std::vector<RigBody3DState>& bodies = s.state.bodies;
+  for (std::size_t b = 0; b < specs.size(); ++b) {
+    const RigBody3DSpec& spec = specs[b];
+    if (spec.control != RigControl3D::Servo) continue;
+    RigBody3DState& body = bodies[b];
+    const std::int32_t follow = spec.servo.follow;
+    const std::size_t leader = static_cast<std::size_t>(follow);
+    const double leaderForce = follow >= 0 ? -dot(bodies[leader].reaction, specs[leader].axis) : 0.0;
+    const double speed = servoSpeed(spec.servo, -dot(body.reaction, spec.axis), leaderForce, s.state.timeStep,
+                                    &body.filteredForce, &body.filteredFollowForce);
+    body.velocity = speed * spec.axis;
+  }
+}
+
 void step3D(System3D& s) {
   if (!s.workspace.forcesValid) computeForces3D(s);
   System3DState& x = s.state;
@@ -228,6 +244,7 @@ void step3D(System3D& s) {
   for (long i = 0; i < n; ++i) {
     rigidHalfKick(arrays, static_cast<std::size_t>(i), static_cast<std::size_t>(i) + 1, dt, gravity);
   }
+  updateRigBodyControls3D(s);
 }
 
 }  // namespace polycrack

@@ -1,7 +1,7 @@
 #pragma once
 // The 3D time step (docs/architecture.md, "The 3D System and its step"; docs/model.md section 12):
 //   half kick and drift   integrate/rigid_rotation (Verlet for the centroid, NO_SQUISH for q)
-//   bodies                x_b += dt v_b (prescribed velocity)
+//   bodies                x_b += dt v_b (a prescribed velocity, or a servo's of the last controls)
 //   forces                computeForces3D:
 //     placement           the world polyhedra from the shapes, x and q; the world angular velocity
 //     neighbour list      rebuilt when a centroid moved more than skin / 2 (contact3d)
@@ -15,6 +15,8 @@
 //                         each in increasing index (the sums of a sequential sweep)
 //     reactions           each body's, over the particles in index order
 //   half kick
+//   controls              updateRigBodyControls3D: each servo body's velocity from this step's
+//                         reactions (in body order)
 // Every stage writes only its own slots, so the result is bit-identical for any thread count
 // (OpenMP over particles, pairs, bonds with num_threads(System3D::threadCount)). Nothing is
 // allocated once the System is built (the arrays are sized or reserved by buildSystem3D).
@@ -25,6 +27,12 @@ namespace polycrack {
 // The forces and torques at the current positions and orientations (the state's force, torque,
 // the bodies' reactions, the breaks of this evaluation).
 void computeForces3D(System3D& system);
+
+// Stage "controls", after the last half kick of a step (and once when a test is built, after its
+// first forces): the velocity of every servo body from its reaction along its axis and its
+// leader's (model/body.hpp servoSpeed with the state's filters), in body order; a body of
+// RigControl3D::Velocity keeps its velocity.
+void updateRigBodyControls3D(System3D& system);
 
 // One step of dt = state.timeStep.
 void step3D(System3D& system);

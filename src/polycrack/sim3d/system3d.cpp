@@ -20,7 +20,8 @@ ConvexPolyhedron boxAbout(const RigBody3DSpec& spec, Vec3 position) {
 
 // S: System3DState or its const.
 template <class Archive, class S>
-void visitState(Archive& a, S& s, std::size_t bondCount, std::size_t bodyCount) {
+void visitState(Archive& a, S& s, std::size_t bondCount, const std::vector<RigBody3DSpec>& bodySpec) {
+  const std::size_t bodyCount = bodySpec.size();
   const std::size_t n = s.position.size();
   a.fixed("particle count", std::uint64_t{n}, "particle count differs from the System's " + std::to_string(n));
   a.fixed("bond count", std::uint64_t{bondCount}, "bond count differs from the System's " + std::to_string(bondCount));
@@ -42,10 +43,16 @@ void visitState(Archive& a, S& s, std::size_t bondCount, std::size_t bodyCount) 
       if (b.bond >= bondCount) a.fail("a break names a bond out of range");
     }
   }
-  a.each("bodies", s.bodies, [](auto& a, auto& b) {
+  std::size_t body = 0;
+  a.each("bodies", s.bodies, [&](auto& a, auto& b) {
     a.value("position", b.position);
     a.value("velocity", b.velocity);
     a.value("reaction", b.reaction);
+    // a servo's filters, of servo bodies only (a body at a prescribed velocity has none)
+    if (bodySpec[body++].control == RigControl3D::Servo) {
+      a.value("servo filtered force", b.filteredForce);
+      a.value("servo filtered follow force", b.filteredFollowForce);
+    }
   });
   a.each("body spring", s.bodySpring, [](auto& a, auto& x) { a.value("elongation", x.elongation); });
   a.value("time step", s.timeStep);
@@ -141,6 +148,16 @@ void visitConstants(SaveArchive& a, const System3DConstants& c) {
     a.value("hi", b.hi);
     a.nested("law", b.law, law);
     a.value("friction", b.friction);
+    // a servo's settings, of servo bodies only (a body at a prescribed velocity has none)
+    if (b.control != RigControl3D::Servo) return;
+    a.value("control", static_cast<std::uint32_t>(b.control));
+    a.value("axis", b.axis);
+    a.value("servo target force", b.servo.targetForce);
+    a.value("servo follow", std::int64_t{b.servo.follow});
+    a.value("servo follow ratio", b.servo.followRatio);
+    a.value("servo gain", b.servo.gain);
+    a.value("servo max speed", b.servo.maxSpeed);
+    a.value("servo filter time", b.servo.filterTime);
   });
   const System3DParameters& p = c.parameters;
   a.value("density", p.density);
@@ -170,7 +187,7 @@ std::size_t bodyCount(const System3D& s) { return s.constants.bodySpec.size(); }
 std::size_t bondCount(const System3D& s) { return s.constants.bondRest.size(); }
 
 void saveAll(SaveArchive& a, const System3D& s) {
-  visitState(a, s.state, bondCount(s), bodyCount(s));
+  visitState(a, s.state, bondCount(s), s.constants.bodySpec);
   visitWorkspace(a, s.workspace, s.particleCount(), bodyCount(s));
 }
 
@@ -236,7 +253,7 @@ System3D buildSystem3D(const Specimen3D& specimen, const System3DParameters& par
   x.bondBroken.assign(faces.size(), 0);
   x.breaks.reserve(faces.size());
   c.bodySpec = bodies;
-  for (const RigBody3DSpec& b : bodies) x.bodies.push_back({b.position, b.velocity, {}});
+  for (const RigBody3DSpec& b : bodies) x.bodies.push_back({b.position, b.velocity, {}, 0.0, 0.0});
   x.bodySpring.assign(n * bodies.size(), {});
 
   w.pairSlot.reserve(16 * n);
@@ -329,7 +346,7 @@ std::string saveSystem3DState(const System3D& system) {
 void loadSystem3DState(const std::string& bytes, System3D* system) {
   BinaryReader in(bytes, "3D System state");
   LoadArchive a(&in);
-  visitState(a, system->state, bondCount(*system), bodyCount(*system));
+  visitState(a, system->state, bondCount(*system), system->constants.bodySpec);
   visitWorkspace(a, system->workspace, system->particleCount(), bodyCount(*system));
   in.expectEnd();
 }
@@ -342,7 +359,7 @@ std::uint64_t system3DStateDigest(const System3D& system) { return fnv1a64(saveS
 
 std::optional<FieldDifference> firstState3DDifference(const System3D& a, const System3D& b) {
   return firstDifference(a, b, [](SaveArchive& ar, const System3D& s) {
-    visitState(ar, s.state, bondCount(s), bodyCount(s));
+    visitState(ar, s.state, bondCount(s), s.constants.bodySpec);
   });
 }
 

@@ -2,8 +2,8 @@
 // The 3D engine's System (docs/model.md section 12, "The 3D engine"; docs/architecture.md,
 // "The 3D System and its step"): the rigid polyhedra of a Specimen3D, their bonds on shared faces
 // (force3d/bond_laws3d), their contacts (contact3d, force3d/contact_law3d) and the rig's bodies
-// (platens: boxes of infinite mass translating at a prescribed velocity), in the plane System's
-// three parts:
+// (platens: boxes of infinite mass translating at a prescribed velocity or as servos on their
+// reaction), in the plane System's three parts:
 //   System3DState      what a run advances (positions, velocities, orientations and their
 //                      momenta, forces, the bonds' broken flags and breaks, the bodies' motion and
 //                      their tangential springs, dt, time, step count): saved, loaded, compared;
@@ -26,6 +26,7 @@
 #include "polycrack/force3d/contact_law3d.hpp"
 #include "polycrack/geometry3d/convex_polyhedron.hpp"
 #include "polycrack/geometry3d/polyhedron_overlap.hpp"
+#include "polycrack/model/body.hpp"
 #include "polycrack/specimen3d/specimen.hpp"
 
 namespace polycrack {
@@ -47,14 +48,27 @@ struct System3DParameters {
   int threads = 0;                            // the run's thread count; 0: OpenMP's default
 };
 
-// A rig body: a box [lo, hi] about its position, of infinite mass, translating at `velocity`.
+// How a rig body moves. Velocity: at its state's velocity (set when built from `velocity`; a test
+// may prescribe another between steps, e.g. an axial platen that waits for the confinement).
+// Servo: a servo on its reaction along `axis` (model/body.hpp ServoControl, the plane bodies' law:
+// v = clamp(G (F_0 + ratio L_f - F_f), -v_max, v_max) axis with F = -reaction . axis, compressive
+// positive, and L the axial force of body `servo.follow`), set by the controls stage after each
+// step's forces (sim3d/step3d updateRigBodyControls3D).
+enum class RigControl3D : std::uint8_t { Velocity, Servo };
+
+// A rig body: a box [lo, hi] about its position, of infinite mass, translating.
 struct RigBody3DSpec {
   std::string name;
   Vec3 lo, hi;                  // the box's corners relative to `position` [m]
   Vec3 position{};              // [m]
-  Vec3 velocity{};              // [m/s]
+  Vec3 velocity{};              // the initial velocity [m/s]
   ContactLaw3D law{30e9, 0.0, 0.0, 0.0};  // k [Pa], damping [1/s], k_s [N/m] of the tangential spring
   double friction = 0.0;                   // mu [-]
+  RigControl3D control = RigControl3D::Velocity;
+  Vec3 axis{0.0, 1.0, 0.0};     // loading direction, unit, pointing into the specimen [-] (Servo)
+  // The servo's settings (Servo): F_0 [N], follow, ratio [-], G [m/(N s)], v_max [m/s], tau_f [s];
+  // its filtered forces are the state's (RigBody3DState), not these.
+  ServoControl servo;
 };
 
 // A bond broken by the step: which, and when.
@@ -68,6 +82,9 @@ struct RigBody3DState {
   Vec3 position{};  // [m]
   Vec3 velocity{};  // [m/s]
   Vec3 reaction{};  // the particles' force on the body at the last evaluation [N]
+  // A servo's filters (RigControl3D::Servo; saved only for servo bodies): F_f, its own axial force
+  // filtered, and L_f, its leader's [N].
+  double filteredForce = 0.0, filteredFollowForce = 0.0;
 };
 
 struct System3DState {
