@@ -786,12 +786,23 @@ TEST(ioConfig, ReadsEveryKey) {
       "[specimen]\ndimensions = 3\nshape = \"cylinder\"\ndiameter = 0.05\nheight = 0.1\n", "cylinder3d.toml", {});
   EXPECT_EQ(cylinder3d.specimen.shape, SpecimenShape::Cylinder);
   EXPECT_EQ(cylinder3d.specimen.diameter, 0.05);
+  // The 3D triaxial test: two ratios, or one for x and z alike (stress_ratio_z not given).
+  const char* kTriaxialBox = "[test]\nkind = \"triaxial\"\n[specimen]\ndimensions = 3\nwidth = 0.04\nheight = 0.04\ndepth = 0.04\n";
+  const SimulationParameters triaxial =
+      parseConfig(std::string(kTriaxialBox) + "[loading]\nstress_ratio = 0.5\nstress_ratio_z = 0.25\n", "triaxial.toml", {});
+  EXPECT_EQ(triaxial.test.kind, TestKind::Triaxial);
+  EXPECT_EQ(triaxial.loading.stressRatio, 0.5);
+  EXPECT_EQ(triaxial.loading.stressRatioZ, 0.25);
+  const SimulationParameters alike =
+      parseConfig(std::string(kTriaxialBox) + "[loading]\nstress_ratio = 0.4\n", "alike.toml", {});
+  EXPECT_EQ(alike.loading.stressRatioZ, 0.4) << "sigma_z / sigma_y is sigma_x / sigma_y unless given";
   // The configs cover the whole table: every key differs from its default in the config of a
   // test it applies to.
   const SimulationParameters defaults;
   for (const ConfigKey& key : configKeys()) {
     bool covered = false;
-    for (const SimulationParameters* q : {&p, &brazilian, &tension, &biaxial, &confined, &bending, &box3d, &cylinder3d}) {
+    for (const SimulationParameters* q :
+         {&p, &brazilian, &tension, &biaxial, &confined, &bending, &box3d, &cylinder3d, &triaxial}) {
       covered = covered || (key.appliesTo(*q) && formatKeyValue(key, *q) != formatKeyValue(key, defaults));
     }
     EXPECT_TRUE(covered) << key.name << " is not covered by the test configs";

@@ -155,6 +155,7 @@ FailureMode classifyFailure(const std::vector<CrackFace>& faces, const CrackPatt
   switch (g.kind) {
     case TestKind::Compression:
     case TestKind::Biaxial:
+    case TestKind::Triaxial:
       if (axialSplitting(dominant, frame)) return FailureMode::AxialSplitting;
       if (shearBand(dominant, frame)) return FailureMode::ShearBand;
       if (cone(faces, g, frame)) return FailureMode::Cone;

@@ -33,16 +33,16 @@ constexpr double kMaxAggregateFraction = 0.7;  // [-] above any random packing o
 // The kinds a key applies to.
 constexpr TestKindSet kCompression = kindBit(TestKind::Compression), kBrazilian = kindBit(TestKind::Brazilian),
                       kTension = kindBit(TestKind::Tension), kBiaxial = kindBit(TestKind::Biaxial),
-                      kBending = kindBit(TestKind::Bending);
+                      kBending = kindBit(TestKind::Bending), kTriaxial = kindBit(TestKind::Triaxial);
 
 const ConfigKey kKeys[] = {
     // [test]
     {"test.kind", "-", {}, "",
      "the laboratory test on the rig: uniaxial compression, Brazilian splitting of a disc, three-point bending "
-     "of a notched beam, direct tension, biaxial compression (docs/tests.md)",
+     "of a notched beam, direct tension, biaxial compression, triaxial compression (3D only; docs/tests.md)",
      [](P& p) -> ConfigField { return &p.test.kind; }},
     // [specimen]
-    {"specimen.dimensions", "-", between(2.0, 3.0), "3: test.kind = \"compression\"; not yet run (no 3D engine)",
+    {"specimen.dimensions", "-", between(2.0, 3.0), "3: test.kind = \"compression\", \"biaxial\" or \"triaxial\"",
      "2: the plane model (polygons of thickness d); 3: polyhedral particles in a box or a cylinder "
      "(docs/model.md section 11; `polycrack generate` writes the specimen)",
      [](P& p) -> ConfigField { return &p.specimen.dimensions; }},
@@ -51,11 +51,11 @@ const ConfigKey kKeys[] = {
      [](P& p) -> ConfigField { return &p.specimen.shape; }, kEveryKind, kSpace},
     {"specimen.width", "m", positive(kMaxLength), "",
      "width (x) of the rectangular specimen [0, width] x [0, height]; bending: the beam's length; 3D: the box's",
-     [](P& p) -> ConfigField { return &p.specimen.width; }, kCompression | kBending | kTension | kBiaxial},
+     [](P& p) -> ConfigField { return &p.specimen.width; }, kCompression | kBending | kTension | kBiaxial | kTriaxial},
     {"specimen.height", "m", positive(kMaxLength), "",
      "height (y, the loading direction) of the rectangular specimen; bending: the beam's depth h; 3D: of the box or "
      "the cylinder",
-     [](P& p) -> ConfigField { return &p.specimen.height; }, kCompression | kBending | kTension | kBiaxial},
+     [](P& p) -> ConfigField { return &p.specimen.height; }, kCompression | kBending | kTension | kBiaxial | kTriaxial},
     {"specimen.diameter", "m", positive(kMaxLength), "",
      "diameter D of the Brazilian test's disc (the lattice cut to a polygon of the circle, vertices a / 4 apart); 3D: "
      "of the cylinder (a prism over a regular polygon of about pi D / a facets, at least 64)",
@@ -226,12 +226,13 @@ const ConfigKey kKeys[] = {
      [](P& p) -> ConfigField { return &p.loading.velocity; }},
     {"loading.platen_friction", "-", nonNegative(kMaxFriction), "",
      "platen-particle Coulomb friction coefficient (and of the strips, the supports and the nose)",
-     [](P& p) -> ConfigField { return &p.loading.platenFriction; }, kCompression | kBrazilian | kBending | kBiaxial},
+     [](P& p) -> ConfigField { return &p.loading.platenFriction; },
+     kCompression | kBrazilian | kBending | kBiaxial | kTriaxial},
     {"loading.platen_shear_stiffness", "Pa", nonNegative(kMaxModulus), "",
      "tangential spring k_s of a particle-platen contact, F_t = -k_s d xi capped by mu F_n (static friction); "
      "0 = the paper's viscous, Coulomb-capped law",
      [](P& p) -> ConfigField { return &p.loading.platenShearStiffness; },
-     kCompression | kBrazilian | kBending | kBiaxial},
+     kCompression | kBrazilian | kBending | kBiaxial | kTriaxial},
     {"loading.strip_width", "m", nonNegative(kMaxLength), "< the disc's diameter",
      "width b of the Brazilian test's flat loading strips; 0 = D / 15 (EN 12390-6: 10 mm on a 150 mm cylinder)",
      [](P& p) -> ConfigField { return &p.loading.stripWidth; }, kBrazilian},
@@ -240,11 +241,17 @@ const ConfigKey kKeys[] = {
      [](P& p) -> ConfigField { return &p.loading.gripLength; }, kTension},
     {"loading.stress_ratio", "-", between(0.0, 1.0), "not together with loading.lateral_pressure",
      "biaxial: the lateral platens hold the lateral compressive stress at this fraction of the axial one "
-     "(proportional loading, Kupfer et al. 1969); 0 = uniaxial",
-     [](P& p) -> ConfigField { return &p.loading.stressRatio; }, kBiaxial},
+     "(proportional loading, Kupfer et al. 1969); 0 = uniaxial; triaxial: sigma_x / sigma_y (and sigma_z / sigma_y "
+     "unless loading.stress_ratio_z is given)",
+     [](P& p) -> ConfigField { return &p.loading.stressRatio; }, kBiaxial | kTriaxial},
+    {"loading.stress_ratio_z", "-", between(0.0, 1.0), "not together with loading.lateral_pressure; not given: = loading.stress_ratio",
+     "triaxial: the z platens hold sigma_z at this fraction of the axial stress sigma_y (the path sigma_y : sigma_x "
+     ": sigma_z = 1 : stress_ratio : stress_ratio_z)",
+     [](P& p) -> ConfigField { return &p.loading.stressRatioZ; }, kTriaxial, kSpace},
     {"loading.lateral_pressure", "Pa", nonNegative(kMaxModulus), "not together with loading.stress_ratio",
-     "biaxial: a constant lateral compressive stress, reached before the axial loading starts",
-     [](P& p) -> ConfigField { return &p.loading.lateralPressure; }, kBiaxial},
+     "biaxial: a constant lateral compressive stress on x; triaxial: on x and z; reached before the axial loading "
+     "starts",
+     [](P& p) -> ConfigField { return &p.loading.lateralPressure; }, kBiaxial | kTriaxial},
     {"loading.span", "m", nonNegative(kMaxLength), "<= specimen.width",
      "bending: the distance S of the two supports, centred on the notch; 0 = 0.8 x specimen.width",
      [](P& p) -> ConfigField { return &p.loading.span; }, kBending},
@@ -275,7 +282,7 @@ const ConfigKey kKeys[] = {
     {"run.max_strain", "-", between(0.0, 1.0), "",
      "a run that has not peaked (no row's load below 0.7 of the largest before it) stops when the moving body's travel "
      "reaches this x specimen height (end_reason \"no_peak_by_max_strain\"); 0 = the test's own: 0.01 for a "
-     "confined biaxial test, none for the others",
+     "confined biaxial or triaxial test, none for the others",
      [](P& p) -> ConfigField { return &p.run.maxStrain; }},
     {"run.max_steps", "-", atLeast(1.0), "", "stop after this many time steps",
      [](P& p) -> ConfigField { return &p.run.maxSteps; }},

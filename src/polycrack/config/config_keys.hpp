@@ -102,7 +102,8 @@ inline constexpr NamedValue<TestKind> kTestKindNames[] = {
     {TestKind::Brazilian, "brazilian"},
     {TestKind::Bending, "bending"},
     {TestKind::Tension, "tension"},
-    {TestKind::Biaxial, "biaxial"}};
+    {TestKind::Biaxial, "biaxial"},
+    {TestKind::Triaxial, "triaxial"}};
 inline std::span<const NamedValue<BondModel>> namedValues(const BondModel*) { return kBondModelNames; }
 inline constexpr NamedValue<BondModel3D> kBondModel3DNames[] = {{BondModel3D::RigidBodySpring, "rigid_body_spring"},
                                                                 {BondModel3D::Timoshenko, "timoshenko"}};

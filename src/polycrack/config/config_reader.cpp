@@ -429,16 +429,40 @@ const ConfigKey& keyNamed(std::string_view name) {
   return *key;
 }
 
+// The confinement of the biaxial and triaxial tests: a constant pressure or proportional
+// stresses, not both; the triaxial test's sigma_z / sigma_y is sigma_x / sigma_y unless given.
+void checkConfinement(SimulationParameters& p, const Provenance& from) {
+  const ConfigKey& ratioKey = keyNamed("loading.stress_ratio");
+  const ConfigKey& ratioZKey = keyNamed("loading.stress_ratio_z");
+  const ConfigKey& pressureKey = keyNamed("loading.lateral_pressure");
+  LoadingParameters& l = p.loading;
+  if (!from.given(&ratioZKey)) l.stressRatioZ = p.test.kind == TestKind::Triaxial ? l.stressRatio : 0.0;
+  if ((l.stressRatio > 0.0 || l.stressRatioZ > 0.0) && l.lateralPressure > 0.0) {
+    const ConfigKey& ratio = l.stressRatio > 0.0 ? ratioKey : ratioZKey;
+    const ConfigKey& blamed = from.given(&pressureKey) ? pressureKey : ratio;
+    failValue(from.origin(&blamed), blamed, shorten(formatKeyValue(blamed, p)),
+              std::string(ratio.name) + " and loading.lateral_pressure are exclusive: give one of them",
+              from.defaultNote(&blamed));
+  }
+}
+
 // The 3D specimen: the box width x height x depth or the cylinder diameter x height; the keys of
 // the other shape refused; the particle size against the smallest extent and the cell count.
 void checkRules3D(SimulationParameters& p, const Provenance& from) {
   auto failKey = [&](const ConfigKey& key, const std::string& allowed) {
     failValue(from.origin(&key), key, shorten(formatKeyValue(key, p)), allowed, from.defaultNote(&key));
   };
-  if (p.test.kind != TestKind::Compression) {
-    failKey(keyNamed("test.kind"), "must be \"compression\" for specimen.dimensions = 3 (the one test of the 3D specimen)");
+  const TestKind kind = p.test.kind;
+  if (kind != TestKind::Compression && kind != TestKind::Biaxial && kind != TestKind::Triaxial) {
+    failKey(keyNamed("test.kind"),
+            "must be \"compression\", \"biaxial\" or \"triaxial\" for specimen.dimensions = 3 (the tests of the 3D "
+            "specimen so far)");
   }
   const std::string shape(valueName(p.specimen.shape));
+  if (kind != TestKind::Compression && p.specimen.shape != SpecimenShape::Box) {
+    failKey(keyNamed("specimen.shape"), "must be \"box\" for test.kind = \"" + std::string(testKindName(kind)) +
+                                            "\" (its lateral platens press on the box's faces)");
+  }
   for (const ConfigKey& key : configKeys()) {
     if (from.given(&key) && key.section() == "specimen" && !key.appliesToShape(p.specimen.shape)) {
       fail(from.origin(&key) + ": " + std::string(key.name) + " has no meaning for specimen.shape = \"" + shape +
@@ -447,10 +471,11 @@ void checkRules3D(SimulationParameters& p, const Provenance& from) {
   }
   for (const ConfigKey& key : configKeys()) {
     if (from.given(&key) && key.section() != "specimen" && !key.appliesTo(p.test.kind)) {
-      fail(from.origin(&key) + ": " + std::string(key.name) + " does not apply to test.kind = \"compression\" " +
-           "(docs/config.md lists the keys of each test)");
+      fail(from.origin(&key) + ": " + std::string(key.name) + " does not apply to test.kind = \"" +
+           std::string(testKindName(kind)) + "\" (docs/config.md lists the keys of each test)");
     }
   }
+  checkConfinement(p, from);
   // What the 3D compression does not run yet (docs/config.md, "The dimension"): refused with one
   // line that names the key, by run and check alike.
   const auto notYet = [&](const char* name, bool refused, const char* what) {
@@ -505,6 +530,11 @@ void checkRules(SimulationParameters& p, const Provenance& from) {
     return;
   }
 
+  // The tests of the 3D rig alone.
+  if (p.test.kind == TestKind::Triaxial) {
+    failKey(keyNamed("test.kind"), "needs specimen.dimensions = 3 (the true-triaxial rig presses the box's six faces; "
+                                   "the plane model has the biaxial test)");
+  }
   // Keys of another test: an error that names the key and the kind (in the order of the table).
   const std::string kind(testKindName(p.test.kind));
   for (const ConfigKey& key : configKeys()) {
@@ -603,10 +633,7 @@ void checkRules(SimulationParameters& p, const Provenance& from) {
     }
   }
 
-  if (p.loading.stressRatio > 0.0 && p.loading.lateralPressure > 0.0) {
-    failKey(keyNamed(from.given(&keyNamed("loading.lateral_pressure")) ? "loading.lateral_pressure" : "loading.stress_ratio"),
-            "loading.stress_ratio and loading.lateral_pressure are exclusive: give one of them");
-  }
+  checkConfinement(p, from);
 
   // The aggregates: D_min resolved by the lattice (a cell or more), D_min <= D_max.
   const MesostructureParameters& meso = p.specimen.mesostructure;

@@ -50,6 +50,11 @@ inline constexpr const char* kStressLat = "stress_lat_Pa";
 inline constexpr const char* kLoadLeft = "load_left_N";
 inline constexpr const char* kLoadRight = "load_right_N";
 
+// The 3D biaxial and triaxial tests (experiments3d/multiaxial3d.hpp): the mean compressive stress of
+// the x platens and of the z platens (0 without them: the 3D biaxial test's free z faces).
+inline constexpr const char* kStressX = "stress_x_Pa";
+inline constexpr const char* kStressZ = "stress_z_Pa";
+
 // A loading path (loading.displacement_path, experiments/loading_path.hpp), only with one: the
 // segment of the row (k < n: towards target k; n: the loading after the last target) and its
 // direction (+1 the travel grows, loading; -1 it shrinks, unloading).

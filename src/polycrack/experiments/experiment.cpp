@@ -1,5 +1,7 @@
 #include "polycrack/experiments/experiment.hpp"
 
+#include <stdexcept>
+
 #include "polycrack/experiments/bending.hpp"
 #include "polycrack/experiments/biaxial.hpp"
 #include "polycrack/experiments/brazilian.hpp"
@@ -30,6 +32,7 @@ std::unique_ptr<Experiment> makeExperiment(const SimulationParameters& parameter
     case TestKind::Tension: return std::make_unique<TensionExperiment>(parameters);
     case TestKind::Biaxial: return std::make_unique<BiaxialExperiment>(parameters);
     case TestKind::Bending: return std::make_unique<BendingExperiment>(parameters);
+    case TestKind::Triaxial: throw std::invalid_argument("test.kind = \"triaxial\" is a test of the 3D rig (specimen.dimensions = 3)");
   }
   return std::make_unique<CompressionExperiment>(parameters);
 }

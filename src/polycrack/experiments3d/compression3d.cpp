@@ -6,14 +6,16 @@
 #include <limits>
 
 #include "polycrack/core/binary_stream.hpp"
+#include "polycrack/experiments/biaxial.hpp"
 #include "polycrack/experiments/channels.hpp"
+#include "polycrack/experiments3d/multiaxial3d.hpp"
 #include "polycrack/integrate/rigid_rotation.hpp"
 #include "polycrack/sim3d/step3d.hpp"
 
 namespace polycrack {
 namespace {
 
-constexpr std::size_t kLower = 0, kUpper = 1;
+constexpr std::size_t kLower = kLowerPlaten3D, kUpper = kUpperPlaten3D;
 constexpr std::uint32_t kTest3DTag = sectionTag("TS3D");  // the checkpoint section of the test
 
 // The extents of the specimen's vertices [m].
@@ -75,6 +77,7 @@ std::vector<RigBody3DSpec> compressionPlatens3D(const SimulationParameters& para
   upper.lo.y = hi.y;
   upper.hi.y = hi.y + 0.5 * height;
   upper.velocity = {0.0, -parameters.loading.velocity, 0.0};
+  upper.axis = {0.0, -1.0, 0.0};  // into the specimen: its axial force is the servos' leader
   return {lower, upper};
 }
 
@@ -99,11 +102,26 @@ std::vector<Channel> compression3DChannels() {
   };
 }
 
+std::vector<Channel> rig3DChannels(TestKind kind) {
+  std::vector<Channel> channels = compression3DChannels();
+  if (!multiaxialKind3D(kind)) return channels;
+  channels.push_back({channel::kStressX, "(force of lateral_x_low + lateral_x_high) / 2 / (height * depth), compression "
+                                         "positive [Pa]"});
+  channels.push_back({channel::kStressZ, "(force of lateral_z_low + lateral_z_high) / 2 / (width * height), compression "
+                                         "positive; 0 without z platens (biaxial) [Pa]"});
+  return channels;
+}
+
+std::vector<RigBody3DSpec> rigBodies3D(const SimulationParameters& parameters, const Specimen3D& specimen) {
+  return multiaxialKind3D(parameters.test.kind) ? multiaxialPlatens3D(parameters, specimen)
+                                                : compressionPlatens3D(parameters, specimen);
+}
+
 Compression3DTest::Compression3DTest(const SimulationParameters& parameters, const Specimen3D& specimen)
     : parameters_(parameters),
       specimen_(specimen),
-      system_(buildSystem3D(specimen, system3DParameters(parameters), compressionPlatens3D(parameters, specimen))),
-      series_(compression3DChannels()) {
+      system_(buildSystem3D(specimen, system3DParameters(parameters), rigBodies3D(parameters, specimen))),
+      series_(rig3DChannels(parameters.test.kind)) {
   Vec3 lo, hi;
   specimenBounds(specimen, &lo, &hi);
   height_ = hi.y - lo.y;
@@ -124,9 +142,25 @@ Compression3DTest::Compression3DTest(const SimulationParameters& parameters, con
   gaugeLength_ = {meanComponent(x, bands_[1], 0) - meanComponent(x, bands_[0], 0),
                   meanComponent(x, bands_[3], 1) - meanComponent(x, bands_[2], 1),
                   meanComponent(x, bands_[5], 2) - meanComponent(x, bands_[4], 2)};
+  const Vec3 size = specimen.outline.hi - specimen.outline.lo;
+  lateralArea_ = {size.y * size.z, 0.0, size.x * size.y};
   row_.resize(series_.channelCount());
   breaks_.reserve(system_.constants.bondRest.size());
   computeForces3D(system_);
+  updateRigBodyControls3D(system_);
+}
+
+const char* Compression3DTest::kind() const {
+  switch (parameters_.test.kind) {
+    case TestKind::Biaxial: return "biaxial";
+    case TestKind::Triaxial: return "triaxial";
+    default: return "compression";
+  }
+}
+
+double Compression3DTest::maxStrain() const {
+  if (parameters_.run.maxStrain > 0.0) return parameters_.run.maxStrain;
+  return confined3D(parameters_) ? BiaxialExperiment::kConfinedMaxStrain : 0.0;
 }
 
 TestCounts Compression3DTest::counts() const {
@@ -191,21 +225,27 @@ bool Compression3DTest::advance() {
   const std::int64_t steps = std::min(parameters_.output.every, parameters_.run.maxSteps - x.step);
   // The platens' loads summed over the interval (a load cell's average; docs/model.md section 7).
   double upperSum = 0.0, lowerSum = 0.0;
+  const std::size_t bodies = x.bodies.size();
+  double lateralSum[kMaxBodies] = {};
   for (std::int64_t n = 0; n < steps; ++n) {
     const std::size_t breaksBefore = x.breaks.size();
-    Vec3 reactionBefore[2], positionBefore[2];
-    for (std::size_t b = 0; b < 2; ++b) {
+    Vec3 reactionBefore[kMaxBodies], positionBefore[kMaxBodies];
+    for (std::size_t b = 0; b < bodies; ++b) {
       reactionBefore[b] = x.bodies[b].reaction;
       positionBefore[b] = x.bodies[b].position;
     }
     step3D(system_);
     // the work of the platens on the particles (trapezoidal in the reaction): -R . dx
-    for (std::size_t b = 0; b < 2; ++b) {
+    for (std::size_t b = 0; b < bodies; ++b) {
       bodyWork_ -= dot(0.5 * (reactionBefore[b] + x.bodies[b].reaction), x.bodies[b].position - positionBefore[b]);
     }
     const double upper = x.bodies[kUpper].reaction.y, lower = -x.bodies[kLower].reaction.y;
     upperSum += upper;
     lowerSum += lower;
+    // the lateral platens' axial forces F = -R . axis, compressive positive
+    for (std::size_t b = kLateralXLow; b < bodies; ++b) {
+      lateralSum[b] -= dot(x.bodies[b].reaction, system_.constants.bodySpec[b].axis);
+    }
     for (std::size_t k = breaksBefore; k < x.breaks.size(); ++k) {
       const BondBreak3D& b = x.breaks[k];
       breaks_.push_back({b.bond, b.step, b.time, 0.5 * (upper + lower)});
@@ -248,13 +288,35 @@ bool Compression3DTest::advance() {
                            gauge[0],
                            gauge[2]};
   std::copy(std::begin(values), std::end(values), row_.begin());
+  if (multiaxialKind3D(parameters_.test.kind)) {
+    // the lateral stresses: each pair's mean force over the face it presses
+    const auto pairStress = [&](std::size_t first, int axis) {
+      if (first + 1 >= bodies) return 0.0;
+      const double mean = 0.5 * (lateralSum[first] + lateralSum[first + 1]) / static_cast<double>(steps);
+      return mean / component(lateralArea_, axis);
+    };
+    row_[std::size(values)] = pairStress(kLateralXLow, 0);
+    row_[std::size(values) + 1] = pairStress(kLateralZLow, 2);
+  }
   series_.append(row_);
+  startAxialLoading();
   watch_.notePeak(series_);
   RowFacts facts;
   facts.damaged = system_.constants.bondRest.empty() || !x.breaks.empty();
   facts.steps = x.step;
   endReason_ = watch_.judgeRow(series_, facts, endLimits(), [] { return false; }).end;
   return endReason_ == EndReason::Running;
+}
+
+void Compression3DTest::startAxialLoading() {
+  const double p = parameters_.loading.lateralPressure;
+  RigBody3DState& upper = system_.state.bodies[kUpper];
+  if (!multiaxialKind3D(parameters_.test.kind) || p <= 0.0 || upper.velocity.y != 0.0) return;
+  const double tolerance = BiaxialExperiment::kConfinementTolerance * p;
+  const bool zConfined = parameters_.test.kind == TestKind::Triaxial;
+  if (std::abs(series_.last(channel::kStressX) - p) > tolerance) return;
+  if (zConfined && std::abs(series_.last(channel::kStressZ) - p) > tolerance) return;
+  upper.velocity = {0.0, -parameters_.loading.velocity, 0.0};
 }
 
 std::uint64_t Compression3DTest::modelFingerprint() const { return system3DFingerprint(system_); }

@@ -2,7 +2,9 @@
 // The compression test of a 3D specimen (docs/tests.md, docs/model.md section 12, "The compression
 // test in 3D"): the polyhedral box or cylinder (specimen3d/) between two platens, boxes of
 // infinite mass three specimen widths wide and half a height thick (sim3d/ RigBody3DSpec), the
-// lower one fixed, the upper one moving down at loading.velocity; run in output intervals by the
+// lower one fixed, the upper one moving down at loading.velocity; with test.kind = "biaxial" or
+// "triaxial" the same test of the box with servo platens on its x (and z) faces besides
+// (experiments3d/multiaxial3d) and the channels stress_x_Pa, stress_z_Pa; run in output intervals by the
 // run policy every test shares (experiments/test_run.hpp: the peak, the collapse, the strain
 // limit, max_displacement, max_steps), with the stability guards of the plane rig (non-finite
 // state, runaway kinetic energy). Its channels are the plane compression test's where they mean
@@ -34,13 +36,19 @@ inline constexpr const char* kStrainLatZ = "strain_lat_z";
 System3DParameters system3DParameters(const SimulationParameters& parameters);
 
 // The two platens on the specimen's faces y = lo.y and y = hi.y, named lower_platen and
-// upper_platen: the contact law of material.* with the tangential spring k_s = 
+// upper_platen (axes +y and -y, into the specimen): the contact law of material.* with the tangential spring k_s = 
 // loading.platen_shear_stiffness times the particle size a [N/m] (the plane law's k_s d with the
 // contact's depth d taken as a), loading.platen_friction.
 std::vector<RigBody3DSpec> compressionPlatens3D(const SimulationParameters& parameters, const Specimen3D& specimen);
 
 // The channels of the 3D compression test, in column order.
 std::vector<Channel> compression3DChannels();
+// The channels of the 3D test of `kind`: the compression's, then for biaxial and triaxial the
+// lateral stresses stress_x_Pa and stress_z_Pa.
+std::vector<Channel> rig3DChannels(TestKind kind);
+// The bodies of the 3D test of parameters.test.kind: compressionPlatens3D, or the multiaxial rig
+// (experiments3d/multiaxial3d multiaxialPlatens3D).
+std::vector<RigBody3DSpec> rigBodies3D(const SimulationParameters& parameters, const Specimen3D& specimen);
 
 // A bond broken in the run, with the test's load at its step.
 struct Break3DRecord {
@@ -54,13 +62,14 @@ class Compression3DTest final : public TestRun {
  public:
   static constexpr double kMaxKineticEnergyRatio = 10.0;  // as the plane rig's guard
 
-  // The System of the specimen with its platens, dt from timeStep3D, the forces of the start.
+  // The System of the specimen with its platens, dt from timeStep3D, the forces of the start and
+  // the servos' first velocities.
   // `specimen` must outlive the test.
   Compression3DTest(const SimulationParameters& parameters, const Specimen3D& specimen);
 
   bool advance() override;
   const SimulationParameters& parameters() const override { return parameters_; }
-  const char* kind() const override { return "compression"; }
+  const char* kind() const override;  // test.kind: "compression", "biaxial" or "triaxial"
   int dimensions() const override { return 3; }
   TestCounts counts() const override;
   EndReason endReason() const override { return endReason_; }
@@ -78,8 +87,9 @@ class Compression3DTest final : public TestRun {
   const std::vector<Quaternion>& initialOrientation() const { return initialOrientation_; }
   double specimenHeight() const { return height_; }
   double loadedArea() const { return area_; }  // the cross-section, outline volume / height [m^2]
-  // The strain limit [-]: run.max_strain; 0 = none.
-  double maxStrain() const { return parameters_.run.maxStrain; }
+  // The strain limit [-]: run.max_strain; 0 = the test's own: the plane biaxial test's
+  // kConfinedMaxStrain under a confinement (experiments3d/multiaxial3d confined3D), none without.
+  double maxStrain() const;
 
   // Checkpoints (TestRun): the System's state and the step's workspace that a resume needs
   // (sim3d/system3d saveSystem3DState), the series, the peak, the end, the instability, the
@@ -90,6 +100,10 @@ class Compression3DTest final : public TestRun {
 
  private:
   bool checkStability();
+  // Under loading.lateral_pressure (biaxial, triaxial): once the last row's lateral stresses are
+  // within BiaxialExperiment::kConfinementTolerance of it, the upper platen starts at
+  // loading.velocity (its velocity is the state's: a resume continues where the run was).
+  void startAxialLoading();
   EndLimits endLimits() const;
   double kineticEnergy() const;
 
@@ -103,6 +117,7 @@ class Compression3DTest final : public TestRun {
   // of each face of the bounding box, and the initial distances between the opposite bands' means.
   std::vector<std::uint32_t> bands_[6];  // -x, +x, -y, +y, -z, +z
   Vec3 gaugeLength_;                      // [m]
+  Vec3 lateralArea_;                      // the faces the x and z platens press [m^2] (y: unused)
   std::vector<Quaternion> initialOrientation_;
   // state
   PeakWatch watch_;
@@ -110,6 +125,7 @@ class Compression3DTest final : public TestRun {
   InstabilityReport instability_;
   std::vector<Break3DRecord> breaks_;
   double bodyWork_ = 0.0;  // [J]
+  static constexpr std::size_t kMaxBodies = 6;  // the triaxial rig's
   // scratch of advance()
   std::vector<double> row_;
 };

@@ -12,7 +12,7 @@
 namespace polycrack {
 
 // [test]: which laboratory test runs on the rig (experiments/, docs/tests.md).
-enum class TestKind { Compression, Brazilian, Tension, Biaxial, Bending };
+enum class TestKind { Compression, Brazilian, Tension, Biaxial, Bending, Triaxial };
 
 struct TestParameters {
   TestKind kind = TestKind::Compression;
@@ -131,9 +131,13 @@ struct LoadingParameters {
                                       // (EN 12390-6: 10 mm strips on a 150 mm cylinder)
   double gripLength = 0.0;            // [m] [0, inf): tension grips hold the end zones this deep;
                                       // 0 = 2 particle sizes
-  double stressRatio = 0.0;           // alpha [-] [0, 1]: biaxial, lateral / axial compressive stress
-  double lateralPressure = 0.0;       // p [Pa] [0, inf): biaxial, a constant lateral stress reached
-                                      // before the axial loading (exclusive with stressRatio)
+  double stressRatio = 0.0;           // alpha [-] [0, 1]: biaxial, lateral / axial compressive stress;
+                                      // triaxial (3D): sigma_x / sigma_y
+  double stressRatioZ = 0.0;          // alpha_z [-] [0, 1]: triaxial (3D), sigma_z / sigma_y; the
+                                      // config reader sets it to stressRatio when not given
+  double lateralPressure = 0.0;       // p [Pa] [0, inf): biaxial (on x), triaxial (on x and z), a
+                                      // constant lateral stress reached before the axial loading
+                                      // (exclusive with stressRatio)
   double span = 0.0;                  // S [m] [0, width]: bending, the supports' distance; 0 = 0.8 width
   double rollerRadius = 0.0;          // [m] [0, inf): bending, the supports' and the nose's radius;
                                       // 0 = 2 particle sizes

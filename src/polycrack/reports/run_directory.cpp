@@ -113,6 +113,8 @@ nlohmann::json makeRunSummary(const TestRun& test, const RunFigures& figures, co
     atEnd("load_at_end_N", channel::kLoad);
     atEnd("stress_at_end_Pa", channel::kStress);
     atEnd("lateral_stress_at_end_Pa", channel::kStressLat);
+    atEnd("stress_x_at_end_Pa", channel::kStressX);
+    atEnd("stress_z_at_end_Pa", channel::kStressZ);
     atEnd("strain_at_end", channel::kStrainLong);
     atEnd("displacement_at_end_m", channel::kDisplacement);
   } else {
@@ -123,6 +125,8 @@ nlohmann::json makeRunSummary(const TestRun& test, const RunFigures& figures, co
     atPeak("peak_stress_Pa", channel::kStress);
     atPeak("strength_Pa", channel::kStress);  // the test's nominal strength (docs/tests.md)
     atPeak("lateral_stress_at_peak_Pa", channel::kStressLat);
+    atPeak("stress_x_at_peak_Pa", channel::kStressX);  // the 3D biaxial and triaxial tests' lateral stresses
+    atPeak("stress_z_at_peak_Pa", channel::kStressZ);
     atPeak("cmod_at_peak_m", channel::kCmod);
     atPeak("strain_at_peak", channel::kStrainLong);
     atPeak("displacement_at_peak_m", channel::kDisplacement);
