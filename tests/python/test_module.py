@@ -521,6 +521,60 @@ def test_3d_resume_from_the_modules_checkpoint_continues_bit_for_bit(tmp_path):
     assert_resumed_directory_is_the_program_run(tmp_path, CUBE3D, CUBE3D_SETS + ["output.vtk_every=10"], rows=27)
 
 
+# The runaway cube of physics.OverlapGuard3D with rows of 2 steps: bonds that break at once, no
+# dampers, the largest safety factor and a platen at 250 m/s; the overlap guard stops it at step 4
+# (a contact deeper than a quarter of a cell) and the run goes back to its last good state, step 2.
+UNSTABLE3D = """
+[specimen]
+dimensions = 3
+width = 0.03
+height = 0.03
+depth = 0.03
+particle_size = 0.005
+seed = 3
+[material]
+normal_damping = 0.0
+tangential_damping = 0.0
+[bonds]
+damping = 0.0
+max_strain = 1e-9
+max_rotation = 1e-9
+[loading]
+velocity = 250.0
+[run]
+time_step_safety = 1.0
+max_displacement = 0.01
+[output]
+every = 2
+vtk_every = 0
+"""
+VIEWS3D = ("positions", "velocities", "orientations", "forces", "broken")
+
+
+def test_3d_views_show_the_state_restored_after_an_instability_and_a_resume(tmp_path):
+    """As the plane test's: the restore of the last good state after a 3D instability, and a resume
+    of that run, write into the arrays the views alias."""
+    reference = polycrack.Test.from_toml(UNSTABLE3D, threads=1)
+    reference.advance(1)
+    assert reference.step == 2 and reference.dimensions == 3
+    test = polycrack.Test.from_toml(UNSTABLE3D, threads=1, out=str(tmp_path / "run"), plots=False)
+    views = {name: getattr(test, name) for name in VIEWS3D}
+    summary = test.run_to_end()
+    assert summary["end_reason"] == "unstable"
+    assert test.step == 2, "back at the last good state"
+    for name, view in views.items():
+        assert np.shares_memory(view, getattr(test, name)), name + ": the view lost the test's array"
+        assert np.array_equal(view, getattr(reference, name)), name + ": not the restored state"
+    resumed = polycrack.Test.resume(str(tmp_path / "run"), threads=1, plots=False)
+    views = {name: getattr(resumed, name) for name in VIEWS3D}
+    assert resumed.step == 2
+    assert resumed.run_to_end()["end_reason"] == "unstable"
+    assert resumed.step == 2
+    for name, view in views.items():
+        assert np.shares_memory(view, getattr(resumed, name)), name + ": the view lost the test's array"
+        assert np.array_equal(view, getattr(reference, name)), name + ": not the restored state"
+
+
 PLANE_ONLY = ("angles", "rve_radius", "rve_fields", "sweep_threads", "phases", "bond_phase_pairs", "polygons",
               "outline")
 
