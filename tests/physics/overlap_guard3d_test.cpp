@@ -3,6 +3,9 @@
 // as unstable with one line that names the particle, the depth and the step.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -13,6 +16,7 @@
 
 namespace polycrack {
 namespace {
+namespace fs = std::filesystem;
 
 // The depth of the slots by hand: two pairs and a body contact over three particles of known
 // volumes (m / rho).
@@ -45,34 +49,13 @@ TEST(OverlapGuard3D, DeepestOverlapIsTheVolumeOverTheSmallerParticles) {
   EXPECT_DOUBLE_EQ(deepestOverlap3D(s).fraction, 0.6);
 }
 
-// A cube whose bonds break at once, without dampers, the largest safety factor and an upper
-// platen at 500 m/s: the platen drives its row of cells into the next within the first interval
-// (measured: 52 % of a cell's volume by step 10), and the guard ends the run there.
+// The runaway cube of tests/regression/data/unstable3d.toml (its comment says why it stops at
+// step 10): the guard ends the run there.
 TEST(OverlapGuard3D, ARunawayOverlapEndsTheRunAsUnstable) {
-  const SimulationParameters p = parseConfig(R"(
-[specimen]
-dimensions = 3
-width = 0.03
-height = 0.03
-depth = 0.03
-particle_size = 0.005
-seed = 3
-[material]
-normal_damping = 0.0
-tangential_damping = 0.0
-[bonds]
-damping = 0.0
-max_strain = 1e-9
-max_rotation = 1e-9
-[loading]
-velocity = 500.0
-[run]
-time_step_safety = 1.0
-max_displacement = 0.01
-[output]
-every = 10
-)",
-                                             "runaway3d.toml", {});
+  std::ifstream in(fs::path(POLYCRACK_SOURCE_DIR) / "tests" / "regression" / "data" / "unstable3d.toml");
+  ASSERT_TRUE(in) << "tests/regression/data/unstable3d.toml is missing";
+  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  const SimulationParameters p = parseConfig(text, "unstable3d.toml", {});
   const Specimen3D specimen = generateSpecimen3D(p.specimen);
   Compression3DTest test(p, specimen);
   while (test.advance()) {

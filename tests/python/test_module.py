@@ -308,28 +308,34 @@ with open(os.path.join(SOURCE, "tests", "regression", "data", "unstable.toml")) 
 VIEWS = ("positions", "velocities", "angles", "forces")
 
 
-def test_views_show_the_state_restored_after_an_instability_and_a_resume(tmp_path):
+def assert_views_show_the_restored_state(tmp_path, toml, views, rows, set=()):
     """The numpy views alias the test's arrays for as long as the test lives: a restore (the last
-    good state after an instability, a resume) writes into them, it does not replace them."""
-    reference = polycrack.Test.from_toml(UNSTABLE, threads=1)
-    reference.advance(3)
-    assert reference.step == 30
-    test = polycrack.Test.from_toml(UNSTABLE, threads=1, out=str(tmp_path / "run"), plots=False)
-    views = {name: getattr(test, name) for name in VIEWS}
+    good state after an instability, a resume) writes into them, it does not replace them. The
+    run of `toml` goes unstable in the row after `rows` good ones."""
+    reference = polycrack.Test.from_toml(toml, set=list(set), threads=1)
+    reference.advance(rows)
+    good = reference.step
+    test = polycrack.Test.from_toml(toml, set=list(set), threads=1, out=str(tmp_path / "run"), plots=False)
+    held = {name: getattr(test, name) for name in views}
     assert test.run_to_end()["end_reason"] == "unstable"
-    assert test.step == 30, "back at the last good state"
-    for name, view in views.items():
+    assert test.step == good, "back at the last good state"
+    for name, view in held.items():
         # Aliasing first: a view that lost its array would read freed memory below.
         assert np.shares_memory(view, getattr(test, name)), name + ": the view lost the test's array"
         assert np.array_equal(view, getattr(reference, name)), name + ": not the restored state"
     resumed = polycrack.Test.resume(str(tmp_path / "run"), threads=1, plots=False)
-    views = {name: getattr(resumed, name) for name in VIEWS}
-    assert resumed.step == 30
+    held = {name: getattr(resumed, name) for name in views}
+    assert resumed.step == good
     assert resumed.run_to_end()["end_reason"] == "unstable"
-    assert resumed.step == 30
-    for name, view in views.items():
+    assert resumed.step == good
+    for name, view in held.items():
         assert np.shares_memory(view, getattr(resumed, name)), name + ": the view lost the test's array"
         assert np.array_equal(view, getattr(reference, name)), name + ": not the restored state"
+    return good
+
+
+def test_views_show_the_state_restored_after_an_instability_and_a_resume(tmp_path):
+    assert assert_views_show_the_restored_state(tmp_path, UNSTABLE, VIEWS, rows=3) == 30
 
 
 def test_two_tests_in_one_process_run_with_their_own_thread_counts():
@@ -521,58 +527,18 @@ def test_3d_resume_from_the_modules_checkpoint_continues_bit_for_bit(tmp_path):
     assert_resumed_directory_is_the_program_run(tmp_path, CUBE3D, CUBE3D_SETS + ["output.vtk_every=10"], rows=27)
 
 
-# The runaway cube of physics.OverlapGuard3D with rows of 2 steps: bonds that break at once, no
-# dampers, the largest safety factor and a platen at 250 m/s; the overlap guard stops it at step 4
-# (a contact deeper than a quarter of a cell) and the run goes back to its last good state, step 2.
-UNSTABLE3D = """
-[specimen]
-dimensions = 3
-width = 0.03
-height = 0.03
-depth = 0.03
-particle_size = 0.005
-seed = 3
-[material]
-normal_damping = 0.0
-tangential_damping = 0.0
-[bonds]
-damping = 0.0
-max_strain = 1e-9
-max_rotation = 1e-9
-[loading]
-velocity = 250.0
-[run]
-time_step_safety = 1.0
-max_displacement = 0.01
-[output]
-every = 2
-vtk_every = 0
-"""
+# The runaway cube of tests/regression/data/unstable3d.toml at 250 m/s with rows of 2 steps: the
+# overlap guard stops it at step 4 and the run goes back to its last good state, step 2.
+with open(os.path.join(SOURCE, "tests", "regression", "data", "unstable3d.toml")) as f:
+    UNSTABLE3D = f.read()
+UNSTABLE3D_SETS = ("loading.velocity=250", "output.every=2")
 VIEWS3D = ("positions", "velocities", "orientations", "forces", "broken")
 
 
 def test_3d_views_show_the_state_restored_after_an_instability_and_a_resume(tmp_path):
-    """As the plane test's: the restore of the last good state after a 3D instability, and a resume
-    of that run, write into the arrays the views alias."""
-    reference = polycrack.Test.from_toml(UNSTABLE3D, threads=1)
-    reference.advance(1)
-    assert reference.step == 2 and reference.dimensions == 3
-    test = polycrack.Test.from_toml(UNSTABLE3D, threads=1, out=str(tmp_path / "run"), plots=False)
-    views = {name: getattr(test, name) for name in VIEWS3D}
-    summary = test.run_to_end()
-    assert summary["end_reason"] == "unstable"
-    assert test.step == 2, "back at the last good state"
-    for name, view in views.items():
-        assert np.shares_memory(view, getattr(test, name)), name + ": the view lost the test's array"
-        assert np.array_equal(view, getattr(reference, name)), name + ": not the restored state"
-    resumed = polycrack.Test.resume(str(tmp_path / "run"), threads=1, plots=False)
-    views = {name: getattr(resumed, name) for name in VIEWS3D}
-    assert resumed.step == 2
-    assert resumed.run_to_end()["end_reason"] == "unstable"
-    assert resumed.step == 2
-    for name, view in views.items():
-        assert np.shares_memory(view, getattr(resumed, name)), name + ": the view lost the test's array"
-        assert np.array_equal(view, getattr(reference, name)), name + ": not the restored state"
+    """As the plane test's, for the restore after a 3D instability and the resume of that run."""
+    good = assert_views_show_the_restored_state(tmp_path, UNSTABLE3D, VIEWS3D, rows=1, set=UNSTABLE3D_SETS)
+    assert good == 2
 
 
 PLANE_ONLY = ("angles", "rve_radius", "rve_fields", "sweep_threads", "phases", "bond_phase_pairs", "polygons",
