@@ -1,6 +1,6 @@
 // The 3D engine's step (sim3d/step3d, docs/architecture.md "The 3D System and its step"):
 //   BM_Step3D/<cells a side>/<threads>   one whole step of a generated cube of side (cells a side)
-//                                        times 5 mm (10: about 1k cells, 20: about 8k), every bond a
+//                                        times 5 mm (10: about 1k cells, 20: about 8k, 40: about 64k), every bond a
 //                                        rigid-body spring, between two platens closing at 0.05 m/s,
 //                                        after 20 steps from rest (the list built, the planes
 //                                        remembered).
@@ -84,7 +84,14 @@ void BM_Step3D(benchmark::State& state) {
       benchmark::Counter(n * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["bytes_per_particle"] = static_cast<double>(systemBytes(s)) / n;
 }
-BENCHMARK(BM_Step3D)->Args({10, 1})->Args({10, 2})->Args({20, 1})->Args({20, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Step3D)
+    ->Args({10, 1})
+    ->Args({10, 2})
+    ->Args({20, 1})
+    ->Args({20, 2})
+    ->Args({40, 1})
+    ->Args({40, 2})
+    ->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace polycrack

@@ -111,7 +111,8 @@ const BadInput kCases[] = {
     {"CheckZeroFractureEnergy", "[bonds]\nfailure = \"surface\"\nfracture_energy = 0\n", Args{"check", "bad.toml"}, "bonds.fracture_energy = 0 N/m: must be > 0"},
     {"CheckNegativeFrictionSlope", "[bonds]\nfriction_slope = -0.1\n", Args{"check", "bad.toml"}, "bonds.friction_slope = -0.1: must be >= 0"},
     {"BrokenResidualOne", "[bonds]\nfailure = \"surface\"\nbroken_residual = 1.0\n", {}, "bonds.broken_residual = 1.0: must be < 1"},
-    {"SurfaceIn3D", "[specimen]\ndimensions = 3\n[bonds]\nfailure = \"surface\"\n", {}, "bonds.failure has no meaning for specimen.dimensions = 3"},
+    {"SurfaceStiffnessRatioIn3D", k3DBox + "[bonds]\nfailure = \"surface\"\nstiffness_ratio = 0.3\n", {}, "bonds.stiffness_ratio has no meaning for specimen.dimensions = 3"},
+    {"NegativeTensileStrengthIn3D", k3DBox + "[bonds]\nfailure = \"surface\"\ntensile_strength = -3e6\n", {}, "bad.toml:9: bonds.tensile_strength = -3e+06 Pa: must be > 0"},
     // the acoustic-emission clustering (docs/emission.md)
     {"ZeroClusterDistance", "[emission]\ncluster_distance = 0\n", {}, "emission.cluster_distance = 0 particle sizes: must be > 0"},
     {"CrackFasterThanShearWave", "[emission]\ncrack_speed_fraction = 1.5\n", {}, "emission.crack_speed_fraction = 1.5: must be <= 1"},

@@ -10,6 +10,7 @@
 #include "polycrack/force/bond_forces.hpp"
 #include "polycrack/force3d/bond_laws3d.hpp"
 #include "polycrack/force3d/stiffness_rows3d.hpp"
+#include "support/bond_material3d.hpp"
 
 namespace polycrack {
 namespace {
@@ -48,15 +49,7 @@ struct Pair {
   BondEnd3D i, j;
 };
 
-BondMaterial3D material() {
-  BondMaterial3D m;
-  m.modulus = kModulus;
-  m.shearRatio = 0.3;
-  m.rotationRatio = 0.8;
-  m.poissonRatio = 0.2;
-  m.shearFactor = 5.0 / 6.0;
-  return m;
-}
+BondMaterial3D material() { return testing::oneBondMaterial3D(); }
 
 // The bond between i at the origin and j at (L0, 0, 0); the bodies' frames are random (the bond
 // must not depend on them).

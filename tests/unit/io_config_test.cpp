@@ -835,6 +835,26 @@ TEST(ioConfig, ThreeDimensionalContactDampersDefaultToATenthOfThePlanes) {
   expectSameParameters(parseConfig(parametersToToml(given), "resolved.toml", {}), given);
 }
 
+// The failure surface in 3D: bonds.failure and the surface's strengths read as in 2D, for either
+// bond form; the system's parameters carry them to the 3D engine.
+TEST(ioConfig, ThreeDimensionalBondsTakeTheFailureSurface) {
+  for (const char* form : {"rigid_body_spring", "timoshenko"}) {
+    const SimulationParameters p = parseConfig(
+        std::string("[specimen]\ndimensions = 3\n[bonds]\nmodel_3d = \"") + form +
+            "\"\nfailure = \"surface\"\ntensile_strength = 2.5e6\nshear_strength = 7e6\nfriction_slope = 0.4\n"
+            "compressive_strength = 9e7\nfracture_energy = 80\nbroken_residual = 0.02\n",
+        "surface3d.toml", {});
+    EXPECT_EQ(p.bonds.failure, BondFailure::Surface);
+    EXPECT_EQ(p.bonds.surface.tensileStrength, 2.5e6);
+    EXPECT_EQ(p.bonds.surface.shearStrength, 7e6);
+    EXPECT_EQ(p.bonds.surface.frictionSlope, 0.4);
+    EXPECT_EQ(p.bonds.surface.compressiveStrength, 9e7);
+    EXPECT_EQ(p.bonds.surface.fractureEnergy, 80.0);
+    EXPECT_EQ(p.bonds.surface.brokenResidual, 0.02);
+    expectSameParameters(parseConfig(parametersToToml(p), "resolved.toml", {}), p);
+  }
+}
+
 TEST(ioConfig, OutlineSetsWidthAndHeightToItsBoundingBox) {
   const SimulationParameters p =
       parseConfig("[specimen]\noutline = [[0.01, 0.02], [0.07, 0.02], [0.04, 0.1]]\n", "tri.toml", {});

@@ -43,12 +43,21 @@ void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); 
 namespace polycrack {
 namespace {
 
-System3D movingSystem(std::uint64_t seed) {
+// With `surface`, the bonds fail by the failure surface with strengths at the paper's limits here
+// (f_t = E0 2e-5) and a ductility m of about 1 at 5 mm (l_ch = 2 E0 G_F / f_t^2 = 15 mm), so that
+// bonds soften and break in a few hundred steps of the random motion.
+System3D movingSystem(std::uint64_t seed, bool surface = false) {
   const Specimen3D specimen = generateSpecimen3D(testing::boxSpecimen3D(0.02, 0.02, 0.02, 0.005, seed));
   System3DParameters p = testing::concrete3D(BondLaw3DKind::RigidBodySpring);
   p.bondStrainLimit = 2e-5;
   p.bondRotationLimit = 1e-3;
   p.bondTwistLimit = 1e-3;
+  if (surface) {
+    p.bondFailure = BondFailure::Surface;
+    p.bondSurface.tensileStrength = 6e5;
+    p.bondSurface.shearStrength = 1.6e6;
+    p.bondSurface.fractureEnergy = 0.09;
+  }
   System3D s = buildSystem3D(specimen, p, testing::platens3D(specimen, 0.5, {30e9, 0.0, 0.0, 1e6}, 0.2));
   testing::randomMotion(&s, 0.2, 20.0, seed);
   return s;
@@ -74,6 +83,50 @@ TEST(System3DState, SaveLoadRoundTripsBitForBit) {
   }
   EXPECT_EQ(system3DStateDigest(a), system3DStateDigest(b));
   EXPECT_GT(a.state.step, 0);
+}
+
+// Under the failure surface the state carries each bond's damage and history: they round-trip,
+// the runs go on with the same bits, a perturbed damage is named, the surface's parameters are in
+// the fingerprint, and a load refuses a damage out of [0, 1].
+TEST(System3DState, TheFailureSurfacesHistoryRoundTripsAndIsCompared) {
+  System3D a = movingSystem(3, true);
+  ASSERT_EQ(a.constants.bondSurface.size(), a.constants.bondRest.size());
+  ASSERT_EQ(a.state.bondFailure.size(), a.constants.bondRest.size());
+  for (int k = 0; k < 300; ++k) step3D(a);
+  std::size_t softening = 0;
+  for (std::size_t k = 0; k < a.state.bondFailure.size(); ++k) {
+    if (!a.state.bondBroken[k] && a.state.bondFailure[k].damage > 0.0) ++softening;
+  }
+  ASSERT_GT(softening, 0u) << "bonds soften";
+  ASSERT_GT(a.state.breaks.size(), 0u) << "and break";
+  const std::string bytes = saveSystem3DState(a);
+  EXPECT_GT(bytes.size(), saveSystem3DState(movingSystem(3)).size() + 16 * a.state.bondFailure.size() - 1)
+      << "the paper's state carries no failure records";
+  System3D b = movingSystem(3, true);
+  loadSystem3DState(bytes, &b);
+  EXPECT_EQ(saveSystem3DState(b), bytes);
+  for (int k = 0; k < 100; ++k) {
+    step3D(a);
+    step3D(b);
+  }
+  EXPECT_EQ(system3DStateDigest(a), system3DStateDigest(b));
+
+  System3D c = b;
+  std::size_t damaged = 0;
+  while (c.state.bondFailure[damaged].damage == 0.0) ++damaged;
+  c.state.bondFailure[damaged].damage = std::nextafter(c.state.bondFailure[damaged].damage, 2.0);
+  const auto d = firstState3DDifference(b, c);
+  ASSERT_TRUE(d.has_value());
+  EXPECT_EQ(d->field, "bond failure[" + std::to_string(damaged) + "].damage");
+
+  System3D weaker = movingSystem(3, true);
+  weaker.constants.parameters.bondSurface.fractureEnergy *= 1.0 + 1e-15;
+  EXPECT_NE(system3DFingerprint(weaker), system3DFingerprint(movingSystem(3, true)));
+  EXPECT_NE(system3DFingerprint(movingSystem(3)), system3DFingerprint(movingSystem(3, true)));
+
+  c.state.bondFailure[damaged].damage = 1.5;
+  System3D e = movingSystem(3, true);
+  EXPECT_THROW(loadSystem3DState(saveSystem3DState(c), &e), BinaryFormatError);
 }
 
 TEST(System3DState, CompareNamesThePerturbedField) {
@@ -149,6 +202,17 @@ TEST(Step3D, AllocatesNothingAfterTheFirstStep) {
   EXPECT_EQ(during, 0);
   EXPECT_GT(s.workspace.list.builds, builds);  // rebuilds happened
   EXPECT_GT(s.state.breaks.size(), breaks);    // and breaks
+}
+
+// The same under the failure surface: softening bonds and their breaks allocate nothing.
+TEST(Step3D, AllocatesNothingUnderTheFailureSurface) {
+  System3D s = movingSystem(3, true);
+  step3D(s);
+  const std::size_t breaks = s.state.breaks.size();
+  const long before = allocations.load();
+  for (int k = 0; k < 400; ++k) step3D(s);
+  EXPECT_EQ(allocations.load() - before, 0);
+  EXPECT_GT(s.state.breaks.size(), breaks);
 }
 
 }  // namespace

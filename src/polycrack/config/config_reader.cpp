@@ -495,6 +495,12 @@ void checkRules3D(SimulationParameters& p, const Provenance& from) {
   if (!from.given(&keyNamed("material.normal_damping"))) p.material.normalDamping = kContactDamping3D;
   if (!from.given(&keyNamed("material.tangential_damping"))) p.material.tangentialDamping = kContactDamping3D;
   notYet("run.mass_scaling", p.run.massScaling > 0.0, "the 3D time step scales no mass: set 0 or leave it out");
+  // The failure surface on the faces of either bond form (docs/model.md section 12).
+  if (p.bonds.failure == BondFailure::Surface) {
+    if (const std::optional<BondFailureParameterError> error = checkBondFailureParameters(p.bonds.surface)) {
+      failKey(keyNamed("bonds." + error->name), error->allowed);
+    }
+  }
   const SpecimenParameters& s = p.specimen;
   const bool cylinder = s.shape == SpecimenShape::Cylinder;
   const Vec3 box = cylinder ? Vec3{s.diameter, s.height, s.diameter} : Vec3{s.width, s.height, s.depth};

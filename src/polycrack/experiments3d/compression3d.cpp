@@ -52,6 +52,8 @@ System3DParameters system3DParameters(const SimulationParameters& parameters) {
   p.bondStrainLimit = b.maxStrain;
   p.bondRotationLimit = b.maxRotation;
   p.bondTwistLimit = b.maxRotation;
+  p.bondFailure = b.failure;
+  p.bondSurface = b.surface;
   p.contact = {m.contactStiffness, m.normalDamping, m.tangentialDamping, 0.0};
   p.friction = m.friction;
   p.timeStepSafety = parameters.run.timeStepSafety;

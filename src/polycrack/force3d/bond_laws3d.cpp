@@ -41,6 +41,31 @@ Quaternion halfRotation(const Quaternion& d) { return normalized(Quaternion{1.0 
 
 }  // namespace
 
+BondSection3D bondSection3D(BondLaw3DKind kind, const BondFace3D& face, Vec3 e0) {
+  BondSection3D s;
+  s.area = face.area;
+  s.polarMoment = face.secondMomentMinor + face.secondMomentMajor;
+  if (kind == BondLaw3DKind::RigidBodySpring) {
+    s.axisX = face.normal;
+    s.axisY = face.minorAxis;
+    s.axisZ = face.majorAxis;
+    s.momentY = face.secondMomentMinor;
+    s.momentZ = face.secondMomentMajor;
+    return s;
+  }
+  // the chord frame (e, y, z): y the face axis less its part along e (of the two axes the one
+  // farther from e), z = e x y; the section's moments go with their axes
+  const Vec3 minorOff = face.minorAxis - dot(face.minorAxis, e0) * e0;
+  const Vec3 majorOff = face.majorAxis - dot(face.majorAxis, e0) * e0;
+  const bool minorFirst = lengthSquared(minorOff) >= lengthSquared(majorOff);
+  s.axisX = e0;
+  s.axisY = normalized(minorFirst ? minorOff : majorOff);
+  s.axisZ = cross(e0, s.axisY);
+  s.momentY = minorFirst ? face.secondMomentMinor : face.secondMomentMajor;
+  s.momentZ = minorFirst ? face.secondMomentMajor : face.secondMomentMinor;
+  return s;
+}
+
 BondRest3D makeBondRest3D(BondLaw3DKind kind, const BondMaterial3D& m, const BondFace3D& face, Vec3 xi,
                           const Quaternion& qi, double massI, Vec3 xj, const Quaternion& qj, double massJ) {
   BondRest3D b;
@@ -53,27 +78,18 @@ BondRest3D makeBondRest3D(BondLaw3DKind kind, const BondMaterial3D& m, const Bon
   b.reducedMass = massI * massJ / (massI + massJ);
   b.leverInI = rotateInverse(qi, face.centroid - xi);
   b.leverInJ = rotateInverse(qj, face.centroid - xj);
-  const double polar = face.secondMomentMinor + face.secondMomentMajor;  // I_p [m^4]
-  Quaternion frame;
+  const BondSection3D section = bondSection3D(kind, face, e0);
+  const double polar = section.polarMoment;  // I_p [m^4]
+  const Quaternion frame = frameQuaternion(section.axisX, section.axisY, section.axisZ);
   if (kind == BondLaw3DKind::RigidBodySpring) {
     // D = E0 diag(1, alpha, alpha, beta, beta, beta) (A, A, A, I_p, I_1, I_2) / L0
-    frame = frameQuaternion(face.normal, face.minorAxis, face.majorAxis);
     b.chordInBond = rotateInverse(frame, e0);
     const double k = m.modulus / L0;
     b.translationStiffness = {k * face.area, m.shearRatio * k * face.area, m.shearRatio * k * face.area};
     b.rotationStiffness = {m.rotationRatio * k * polar, m.rotationRatio * k * face.secondMomentMinor,
                            m.rotationRatio * k * face.secondMomentMajor};
   } else {
-    // the chord frame (e, y, z): y the face axis less its part along e (of the two axes the one
-    // farther from e), z = e x y; the section's moments go with their axes
-    const Vec3 minorOff = face.minorAxis - dot(face.minorAxis, e0) * e0;
-    const Vec3 majorOff = face.majorAxis - dot(face.majorAxis, e0) * e0;
-    const bool minorFirst = lengthSquared(minorOff) >= lengthSquared(majorOff);
-    const Vec3 y0 = normalized(minorFirst ? minorOff : majorOff);
-    const Vec3 z0 = cross(e0, y0);
-    const double momentY = minorFirst ? face.secondMomentMinor : face.secondMomentMajor;
-    const double momentZ = minorFirst ? face.secondMomentMajor : face.secondMomentMinor;
-    frame = frameQuaternion(e0, y0, z0);
+    const double momentY = section.momentY, momentZ = section.momentZ;
     b.chordInBond = {1.0, 0.0, 0.0};
     const double shearModulus = m.modulus / (2.0 * (1.0 + m.poissonRatio));
     // Phi = 12 E I / (kappa G A L0^2); kappa = 0 is the shear-rigid (Euler-Bernoulli) element
@@ -154,6 +170,11 @@ void evaluateBond3D(const BondRest3D& b, double damping, const BondEnd3D& i, con
     out.twist = rotation.x;
     // springs D in the mean frame; the pair of forces at the midpoint P of the two points
     const Vec3 k = b.translationStiffness, kr = b.rotationStiffness;
+    out.momentI[0] = out.momentJ[0] = kr.y * rotation.y;
+    out.momentI[1] = out.momentJ[1] = kr.z * rotation.z;
+    out.torque = kr.x * rotation.x;
+    const double shearY = k.y * gap.y, shearZ = k.z * gap.z;
+    out.shearForce = std::sqrt(shearY * shearY + shearZ * shearZ);
     const Vec3 localForce{-(k.x * gap.x + b.reducedMass * damping * normalRate), -k.y * gap.y, -k.z * gap.z};
     const Vec3 localMoment{-kr.x * rotation.x, -kr.y * rotation.y, -kr.z * rotation.z};
     const Vec3 forceOnJ = rotate(gm, localForce);
@@ -189,6 +210,13 @@ void evaluateBond3D(const BondRest3D& b, double damping, const BondEnd3D& i, con
   out.shearStrain[0] = -0.5 * (thetaI.z + thetaJ.z);
   out.shearStrain[1] = 0.5 * (thetaI.y + thetaJ.y);
   out.twist = twist;
+  out.momentI[0] = localI.y;
+  out.momentI[1] = localI.z;
+  out.momentJ[0] = localJ.y;
+  out.momentJ[1] = localJ.z;
+  out.torque = torsion;
+  const double sumY = localI.y + localJ.y, sumZ = localI.z + localJ.z;
+  out.shearForce = std::sqrt(sumY * sumY + sumZ * sumZ) / L0;
   forces->forceOnJ = forceOnJ;
   forces->torqueOnI = torqueI;
   forces->torqueOnJ = torqueJ;

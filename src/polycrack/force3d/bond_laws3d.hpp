@@ -84,6 +84,19 @@ struct BondRest3D {
   double shearParameterZ = 0.0;  // Phi_z
 };
 
+// The face as the section of a bond of `kind` whose rest chord is e_0 (unit, from i to j): the
+// bond's local frame (x, y, z) at rest in world axes (the rigid-body spring's (n, m_1, m_2); the
+// beam's chord frame (e_0, y, z) with y the face axis, minor or major, farther from e_0, less its
+// part along e_0) and the face's area and second moments about the local y and z axes.
+struct BondSection3D {
+  Vec3 axisX, axisY, axisZ;  // unit, right-handed, world
+  double area = 0.0;         // A [m^2]
+  double momentY = 0.0;      // I_y [m^4], about axisY
+  double momentZ = 0.0;      // I_z [m^4], about axisZ
+  double polarMoment = 0.0;  // I_p = I_1 + I_2 [m^4]
+};
+BondSection3D bondSection3D(BondLaw3DKind kind, const BondFace3D& face, Vec3 restChordDirection);
+
 // The bond of the given kind on a face between bodies i and j at rest (centroids x_i != x_j,
 // orientations q_i, q_j, masses m_i, m_j [kg]).
 BondRest3D makeBondRest3D(BondLaw3DKind kind, const BondMaterial3D& material, const BondFace3D& face,
@@ -108,12 +121,23 @@ struct BondEnd3D {
 //   twist         the relative rotation about the local x axis [rad]
 //   bendingI, bendingJ  the ends' rotations about the local y, z axes relative to the co-rotated
 //                 chord frame [rad] (both kinds; the plane model's th_i, th_j)
+// and the section's elastic resultants in the bond's local frame (no damper), for a failure law
+// that reads tractions (force3d/bond_surface3d):
+//   momentI, momentJ  the bending moments about the local y, z axes at each end [N m]: the facet's
+//                 rotational springs (the same at both ends), the beam's end moments
+//   torque        the torsional moment about the local x axis [N m]
+//   shearForce    the magnitude of the shear force in the section's plane [N]: the facet's
+//                 tangential springs; the beam's |tau_i + tau_j| / L0 over the local y, z moments
 struct BondDeformation3D {
   double normalStrain = 0.0;
   double shearStrain[2] = {0.0, 0.0};
   double twist = 0.0;
   double bendingI[2] = {0.0, 0.0};
   double bendingJ[2] = {0.0, 0.0};
+  double momentI[2] = {0.0, 0.0};
+  double momentJ[2] = {0.0, 0.0};
+  double torque = 0.0;
+  double shearForce = 0.0;
 };
 
 // What a bond exerts: the force on j (i gets the opposite) at one point, and the torques about

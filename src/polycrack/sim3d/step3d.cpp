@@ -101,8 +101,18 @@ void forceOfBond(System3D& s, std::size_t k) {
   BondDeformation3D deformation;
   const System3DParameters& p = c.parameters;
   evaluateBond3D(c.bondRest[k], p.bondDamping, a, b, &w.bondSlot[k], &deformation);
-  const bool breaks =
-      bondReachesBreakRule3D(deformation, p.bondStrainLimit, p.bondRotationLimit, p.bondTwistLimit);
+  bool breaks = false;
+  if (p.bondFailure == BondFailure::Surface) {
+    // the surface on the face's resultants; a softening bond carries (1 - d) of the intact one's
+    // forces, and breaks once it counts as broken (force/bond_failure_surface bondCountsAsBroken)
+    const BondSurface3D& surface = c.bondSurface[k];
+    BondFailureState& failure = s.state.bondFailure[k];
+    const double damage = updateBondFailure(c.surface, surface.softening, bondFaceStrains3D(surface, deformation), failure);
+    breaks = bondCountsAsBroken(failure, c.surface);
+    if (!breaks && damage > 0.0) scaleBondForces3D(1.0 - damage, &w.bondSlot[k]);
+  } else {
+    breaks = bondReachesBreakRule3D(deformation, p.bondStrainLimit, p.bondRotationLimit, p.bondTwistLimit);
+  }
   w.bondBreaking[k] = breaks ? 1 : 0;
   if (breaks) w.bondSlot[k] = {};
 }

@@ -20,7 +20,7 @@ ConvexPolyhedron boxAbout(const RigBody3DSpec& spec, Vec3 position) {
 
 // S: System3DState or its const.
 template <class Archive, class S>
-void visitState(Archive& a, S& s, std::size_t bondCount, const std::vector<RigBody3DSpec>& bodySpec) {
+void visitState(Archive& a, S& s, std::size_t bondCount, const std::vector<RigBody3DSpec>& bodySpec, bool surface) {
   const std::size_t bodyCount = bodySpec.size();
   const std::size_t n = s.position.size();
   a.fixed("particle count", std::uint64_t{n}, "particle count differs from the System's " + std::to_string(n));
@@ -42,6 +42,19 @@ void visitState(Archive& a, S& s, std::size_t bondCount, const std::vector<RigBo
     for (const BondBreak3D& b : s.breaks) {
       if (b.bond >= bondCount) a.fail("a break names a bond out of range");
     }
+  }
+  // the failure surface's history of each bond, under the surface only
+  if (surface) {
+    a.records("bond failure", s.bondFailure, 16, bondCount, "the bonds' failure states have the wrong count",
+              [](auto& a, auto& f) {
+                a.value("damage", f.damage);
+                a.value("max loading ratio", f.maxLoadingRatio);
+                if constexpr (Archive::kLoading) {
+                  if (!(f.damage >= 0.0 && f.damage <= 1.0 && f.maxLoadingRatio >= 1.0)) {
+                    a.fail("a bond's failure state is out of range");
+                  }
+                }
+              });
   }
   std::size_t body = 0;
   a.each("bodies", s.bodies, [&](auto& a, auto& b) {
@@ -171,6 +184,19 @@ void visitConstants(SaveArchive& a, const System3DConstants& c) {
   a.value("bond strain limit", p.bondStrainLimit);
   a.value("bond rotation limit", p.bondRotationLimit);
   a.value("bond twist limit", p.bondTwistLimit);
+  // the failure surface's parameters, under the surface only (each bond's constants follow from
+  // them and the rest data)
+  if (p.bondFailure == BondFailure::Surface) {
+    const BondFailureParameters& f = p.bondSurface;
+    a.value("bond failure", static_cast<std::uint32_t>(p.bondFailure));
+    a.value("surface tensile strength", f.tensileStrength);
+    a.value("surface shear strength", f.shearStrength);
+    a.value("surface friction slope", f.frictionSlope);
+    a.value("surface compressive strength", f.compressiveStrength);
+    a.value("surface fracture energy", f.fractureEnergy);
+    a.value("surface stiffness ratio", f.stiffnessRatio);
+    a.value("surface broken residual", f.brokenResidual);
+  }
   a.nested("contact", p.contact, law);
   a.value("friction", p.friction);
   a.value("skin fraction", p.skinFraction);
@@ -185,9 +211,10 @@ void visitConstants(SaveArchive& a, const System3DConstants& c) {
 
 std::size_t bodyCount(const System3D& s) { return s.constants.bodySpec.size(); }
 std::size_t bondCount(const System3D& s) { return s.constants.bondRest.size(); }
+bool usesSurface(const System3D& s) { return s.constants.parameters.bondFailure == BondFailure::Surface; }
 
 void saveAll(SaveArchive& a, const System3D& s) {
-  visitState(a, s.state, bondCount(s), s.constants.bodySpec);
+  visitState(a, s.state, bondCount(s), s.constants.bodySpec, usesSurface(s));
   visitWorkspace(a, s.workspace, s.particleCount(), bodyCount(s));
 }
 
@@ -252,6 +279,24 @@ System3D buildSystem3D(const Specimen3D& specimen, const System3DParameters& par
   }
   x.bondBroken.assign(faces.size(), 0);
   x.breaks.reserve(faces.size());
+  if (parameters.bondFailure == BondFailure::Surface) {
+    // the surface on each face: the bond's section in its rest frame, the face's corners about
+    // its centroid; the modulus the facet's E0 or the beam's E
+    c.surface = bondFailureConstants(parameters.bondSurface);
+    std::vector<Vec3> corners;
+    for (std::size_t k = 0; k < faces.size(); ++k) {
+      const BondFace3D face = bondFace3D(faces, k);
+      const Vec3 chord = x.position[c.bondSecond[k]] - x.position[c.bondFirst[k]];
+      const BondSection3D section = bondSection3D(parameters.bondKind, face, (1.0 / length(chord)) * chord);
+      const int f = faces.faceA[k];
+      corners.clear();
+      for (int v = 0; v < specimen.cells.faceCornerCount(f); ++v) corners.push_back(specimen.cells.corner(f, v));
+      c.bondSurface.push_back(makeBondSurface3D(c.surface, parameters.bondMaterial.modulus, c.bondRest[k].restLength,
+                                                section, bondFaceExtent3D(section, face.centroid, corners.data(),
+                                                                          corners.size())));
+    }
+    x.bondFailure.assign(faces.size(), BondFailureState{});
+  }
   c.bodySpec = bodies;
   for (const RigBody3DSpec& b : bodies) x.bodies.push_back({b.position, b.velocity, {}, 0.0, 0.0});
   x.bodySpring.assign(n * bodies.size(), {});
@@ -367,7 +412,7 @@ std::string saveSystem3DState(const System3D& system) {
 void loadSystem3DState(const std::string& bytes, System3D* system) {
   BinaryReader in(bytes, "3D System state");
   LoadArchive a(&in);
-  visitState(a, system->state, bondCount(*system), system->constants.bodySpec);
+  visitState(a, system->state, bondCount(*system), system->constants.bodySpec, usesSurface(*system));
   visitWorkspace(a, system->workspace, system->particleCount(), bodyCount(*system));
   in.expectEnd();
 }
@@ -380,7 +425,7 @@ std::uint64_t system3DStateDigest(const System3D& system) { return fnv1a64(saveS
 
 std::optional<FieldDifference> firstState3DDifference(const System3D& a, const System3D& b) {
   return firstDifference(a, b, [](SaveArchive& ar, const System3D& s) {
-    visitState(ar, s.state, bondCount(s), s.constants.bodySpec);
+    visitState(ar, s.state, bondCount(s), s.constants.bodySpec, usesSurface(s));
   });
 }
 

@@ -23,10 +23,12 @@
 #include "polycrack/core/state_archive.hpp"
 #include "polycrack/core/vec3.hpp"
 #include "polycrack/force3d/bond_laws3d.hpp"
+#include "polycrack/force3d/bond_surface3d.hpp"
 #include "polycrack/force3d/contact_law3d.hpp"
 #include "polycrack/geometry3d/convex_polyhedron.hpp"
 #include "polycrack/geometry3d/polyhedron_overlap.hpp"
 #include "polycrack/model/body.hpp"
+#include "polycrack/model/parameters.hpp"
 #include "polycrack/specimen3d/specimen.hpp"
 
 namespace polycrack {
@@ -40,6 +42,10 @@ struct System3DParameters {
   double bondStrainLimit = 1.0;        // eps_max [-] (bondReachesBreakRule3D)
   double bondRotationLimit = 1.0;      // th_max [rad]
   double bondTwistLimit = 1.0;         // tw_max [rad]
+  // How a bond fails: the paper's rule extended by torsion (bondReachesBreakRule3D, the limits
+  // above), or the failure surface with softening (force3d/bond_surface3d) of these parameters.
+  BondFailure bondFailure = BondFailure::Paper;
+  BondFailureParameters bondSurface;
   ContactLaw3D contact{30e9, 0.0, 0.0, 0.0};  // between particles: k [Pa], gamma_n, gamma_t [1/s]; k_s unused
   double friction = 0.0;                      // mu between particles [-]
   double skinFraction = 0.1;                  // the neighbour list's skin / the largest bounding radius [-]
@@ -92,6 +98,9 @@ struct System3DState {
   std::vector<Quaternion> orientation, rotationMomentum;  // q (principal -> world), p = 2 q (0, L_b)
   std::vector<std::uint8_t> bondBroken;                   // per bond, 1 once broken
   std::vector<BondBreak3D> breaks;                        // in the order of breaking, bond order within a step
+  // Per bond under the failure surface (empty under the paper's rule): its damage d and the
+  // largest loading ratio reached (force/bond_failure_surface BondFailureState).
+  std::vector<BondFailureState> bondFailure;
   std::vector<RigBody3DState> bodies;
   std::vector<ShearSpring3D> bodySpring;  // per (body, particle): body * n + i
   double timeStep = 0.0;                  // dt [s]
@@ -107,6 +116,9 @@ struct System3DConstants {
   std::vector<PolyhedronShape> shape;            // in the principal frame, about the centroid
   std::vector<std::uint32_t> bondFirst, bondSecond;  // i < j
   std::vector<BondRest3D> bondRest;
+  // The failure surface's constants and each bond's (empty under the paper's rule).
+  BondFailureConstants surface;
+  std::vector<BondSurface3D> bondSurface;
   // The bonds of each particle in increasing bond index (for the gather): particle i's bonds are
   // bondOfParticle[bondStart[i] .. bondStart[i + 1]).
   std::vector<std::uint32_t> bondStart, bondOfParticle;
