@@ -18,7 +18,8 @@
 //    and resumed from DIR/checkpoint.bin on another thread count (run/run_request resumeRun, as
 //    `polycrack resume`) writes the uninterrupted run's series.csv, breaks.csv and vtk/run.pvd
 //    byte for byte; a resume of the completed run has nothing to do; a plane-only front end
-//    (calibration) refuses the 3D checkpoint with one line.
+//    (calibration) refuses the 3D checkpoint with one line;
+//  - under the failure surface: the damaged_bonds channel, and the resume bit for bit.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -311,6 +312,62 @@ TEST(Compression3DRun, ResumesFromItsCheckpointBitForBitOnAnotherThreadCount) {
   const RunReport again = resumeRun(whole, 2, quiet);
   EXPECT_EQ(again.status, kRunDone);
   EXPECT_NE(again.notice.find("the run has already ended (max_displacement"), std::string::npos) << again.notice;
+}
+
+}  // namespace
+}  // namespace polycrack
+
+namespace polycrack {
+namespace {
+
+// Under the failure surface (f_t = 3 MPa, s = 8 MPa; G_F = 2 N/m gives l_ch = 2 E0 G_F / f_t^2 =
+// 7.8 mm, a ductility of about 0.3 at 5 mm, so that bonds break within the run): the series counts the bonds that have reached the
+// surface (damaged_bonds: never fewer than the broken ones, never falling, and the first of them
+// before the first break), and a run interrupted after its first breaks resumes on another thread
+// count to the uninterrupted run's series and breaks byte for byte (each bond's damage and history
+// travel in the checkpoint).
+TEST(Compression3DRun, UnderTheFailureSurfaceCountsTheDamagedBondsAndResumesBitForBit) {
+  testing::TempDir work("compression3d", "surface");
+  const std::vector<std::string> surface{"bonds.failure=surface", "bonds.tensile_strength=3e6",
+                                         "bonds.shear_strength=8e6", "bonds.fracture_energy=2",
+                                         "output.checkpoint_every=4"};
+  const fs::path whole = work.path() / "whole", cut = work.path() / "cut";
+  ASSERT_EQ(run(whole, 2, surface).status, kRunDone);
+  const Table series = readTable(whole / "series.csv");
+  const std::size_t damaged = series.column("damaged_bonds"), broken = series.column("broken_bars");
+  ASSERT_EQ(series.names.back(), "damaged_bonds");
+  std::size_t firstDamaged = series.rows.size(), firstBroken = series.rows.size();
+  for (std::size_t r = 0; r < series.rows.size(); ++r) {
+    const std::vector<double>& row = series.rows[r];
+    EXPECT_GE(row[damaged], row[broken]) << "row " << r;
+    if (r > 0) {
+      EXPECT_GE(row[damaged], series.rows[r - 1][damaged]) << "row " << r;
+    }
+    if (row[damaged] > 0.0) firstDamaged = std::min(firstDamaged, r);
+    if (row[broken] > 0.0) firstBroken = std::min(firstBroken, r);
+  }
+  ASSERT_LT(firstBroken, series.rows.size()) << "bonds break";
+  EXPECT_LT(firstDamaged, firstBroken) << "they soften before they break";
+  const std::size_t rows = series.rows.size();
+  ASSERT_GT(rows, firstBroken + 4) << "the run goes on past the cut after its first breaks";
+
+  static volatile std::sig_atomic_t stop = 0;
+  static std::size_t stopRow = 0;
+  stop = 0;
+  stopRow = firstBroken + 2;
+  RunHooks stopping;
+  stopping.control.stop = &stop;
+  stopping.control.onRow = [](const TestRun& test) {
+    if (test.series().rowCount() == stopRow) stop = 1;
+  };
+  ASSERT_EQ(run(cut, 1, surface, stopping).status, kRunInterrupted);
+  ASSERT_LT(lines(cut / "series.csv").size(), rows + 1);
+  RunHooks quiet;
+  quiet.control.plots = false;
+  const RunReport resumed = resumeRun(cut, 2, quiet);
+  ASSERT_EQ(resumed.status, kRunDone) << resumed.error;
+  EXPECT_EQ(text(cut / "series.csv"), text(whole / "series.csv"));
+  EXPECT_EQ(text(cut / "breaks.csv"), text(whole / "breaks.csv"));
 }
 
 }  // namespace

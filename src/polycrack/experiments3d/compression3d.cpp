@@ -104,13 +104,18 @@ std::vector<Channel> compression3DChannels() {
   };
 }
 
-std::vector<Channel> rig3DChannels(TestKind kind) {
+std::vector<Channel> rig3DChannels(TestKind kind, BondFailure failure) {
   std::vector<Channel> channels = compression3DChannels();
-  if (!multiaxialKind3D(kind)) return channels;
-  channels.push_back({channel::kStressX, "(force of lateral_x_low + lateral_x_high) / 2 / (height * depth), compression "
-                                         "positive [Pa]"});
-  channels.push_back({channel::kStressZ, "(force of lateral_z_low + lateral_z_high) / 2 / (width * height), compression "
-                                         "positive; 0 without z platens (biaxial) [Pa]"});
+  if (multiaxialKind3D(kind)) {
+    channels.push_back({channel::kStressX, "(force of lateral_x_low + lateral_x_high) / 2 / (height * depth), "
+                                           "compression positive [Pa]"});
+    channels.push_back({channel::kStressZ, "(force of lateral_z_low + lateral_z_high) / 2 / (width * height), "
+                                           "compression positive; 0 without z platens (biaxial) [Pa]"});
+  }
+  if (failure == BondFailure::Surface) {
+    channels.push_back({channel::kDamagedBonds, "bonds that have reached the failure surface (damage d > 0), broken "
+                                                "or not: the micro-cracking [count]"});
+  }
   return channels;
 }
 
@@ -123,7 +128,7 @@ Compression3DTest::Compression3DTest(const SimulationParameters& parameters, con
     : parameters_(parameters),
       specimen_(specimen),
       system_(buildSystem3D(specimen, system3DParameters(parameters), rigBodies3D(parameters, specimen))),
-      series_(rig3DChannels(parameters.test.kind)) {
+      series_(rig3DChannels(parameters.test.kind, parameters.bonds.failure)) {
   Vec3 lo, hi;
   specimenBounds(specimen, &lo, &hi);
   height_ = hi.y - lo.y;
@@ -311,6 +316,11 @@ bool Compression3DTest::advance() {
     };
     row_[std::size(values)] = pairStress(kLateralXLow, 0);
     row_[std::size(values) + 1] = pairStress(kLateralZLow, 2);
+  }
+  if (!x.bondFailure.empty()) {
+    std::size_t damaged = 0;
+    for (const BondFailureState& f : x.bondFailure) damaged += f.damage > 0.0 ? 1 : 0;
+    row_.back() = static_cast<double>(damaged);
   }
   series_.append(row_);
   startAxialLoading();

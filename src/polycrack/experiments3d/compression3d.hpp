@@ -27,6 +27,8 @@ namespace channel {
 // The 3D compression test: the lateral band gauges along x and z (strain_lat is their mean).
 inline constexpr const char* kStrainLatX = "strain_lat_x";
 inline constexpr const char* kStrainLatZ = "strain_lat_z";
+// Under the failure surface: the bonds that have reached it (d > 0), broken or not.
+inline constexpr const char* kDamagedBonds = "damaged_bonds";
 }  // namespace channel
 
 // The 3D model's parameters of a config (SI units): material.* for the contact law between
@@ -45,8 +47,8 @@ std::vector<RigBody3DSpec> compressionPlatens3D(const SimulationParameters& para
 // The channels of the 3D compression test, in column order.
 std::vector<Channel> compression3DChannels();
 // The channels of the 3D test of `kind`: the compression's, then for biaxial and triaxial the
-// lateral stresses stress_x_Pa and stress_z_Pa.
-std::vector<Channel> rig3DChannels(TestKind kind);
+// lateral stresses stress_x_Pa and stress_z_Pa, then under the failure surface damaged_bonds.
+std::vector<Channel> rig3DChannels(TestKind kind, BondFailure failure = BondFailure::Paper);
 // The bodies of the 3D test of parameters.test.kind: compressionPlatens3D, or the multiaxial rig
 // (experiments3d/multiaxial3d multiaxialPlatens3D).
 std::vector<RigBody3DSpec> rigBodies3D(const SimulationParameters& parameters, const Specimen3D& specimen);
