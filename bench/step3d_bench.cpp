@@ -1,9 +1,10 @@
 // The 3D engine's step (sim3d/step3d, docs/architecture.md "The 3D System and its step"):
-//   BM_Step3D/<cells a side>/<threads>   one whole step of a generated cube of side (cells a side)
+//   BM_Step3D/<cells a side>/<threads>[/1]  one whole step of a generated cube of side (cells a side)
 //                                        times 5 mm (10: about 1k cells, 20: about 8k, 40: about 64k), every bond a
 //                                        rigid-body spring, between two platens closing at 0.05 m/s,
 //                                        after 20 steps from rest (the list built, the planes
-//                                        remembered).
+//                                        remembered); a third argument 1: the bonds under the
+//                                        failure surface (bonds.failure = "surface", its defaults).
 // Counters: "particle_steps_per_s" (cells times steps per wall second), "bytes_per_particle" (the
 // System's arrays, state, constants and workspace, by their capacities, per cell).
 #include <benchmark/benchmark.h>
@@ -28,9 +29,10 @@ std::size_t systemBytes(const System3D& s) {
   const System3DConstants& c = s.constants;
   const Step3DWorkspace& w = s.workspace;
   return bytesOf(x.position) + bytesOf(x.velocity) + bytesOf(x.force) + bytesOf(x.torque) + bytesOf(x.orientation) +
-         bytesOf(x.rotationMomentum) + bytesOf(x.bondBroken) + bytesOf(x.breaks) + bytesOf(x.bodySpring) +
+         bytesOf(x.rotationMomentum) + bytesOf(x.bondBroken) + bytesOf(x.breaks) + bytesOf(x.bondFailure) + bytesOf(x.bodySpring) +
          bytesOf(c.mass) + bytesOf(c.inverseMass) + bytesOf(c.inversePrincipalInertia) + bytesOf(c.equivalentRadius) +
-         bytesOf(c.shape) + bytesOf(c.bondFirst) + bytesOf(c.bondSecond) + bytesOf(c.bondRest) + bytesOf(c.bondStart) +
+         bytesOf(c.shape) + bytesOf(c.bondFirst) + bytesOf(c.bondSecond) + bytesOf(c.bondRest) + bytesOf(c.bondSurface) +
+         bytesOf(c.bondStart) +
          bytesOf(c.bondOfParticle) + bytesOf(w.list.referencePosition) + bytesOf(w.list.pairs) +
          bytesOf(w.list.memory) + bytesOf(w.list.firstStart) + bytesOf(w.list.secondStart) +
          bytesOf(w.list.asSecond) + bytesOf(w.list.cellStart) + bytesOf(w.list.cellParticle) +
@@ -40,7 +42,7 @@ std::size_t systemBytes(const System3D& s) {
          bytesOf(w.boundingRadius) + bytesOf(w.scratch);
 }
 
-System3D pressedCube(int cellsPerSide, int threads) {
+System3D pressedCube(int cellsPerSide, int threads, bool surface) {
   const double a = 0.005, side = a * cellsPerSide;
   SpecimenParameters sp;
   sp.dimensions = 3;
@@ -54,6 +56,7 @@ System3D pressedCube(int cellsPerSide, int threads) {
   p.contact.stiffness = 30e9;
   p.friction = 0.3;
   p.threads = threads;
+  if (surface) p.bondFailure = BondFailure::Surface;
   Vec3 lo{1e9, 1e9, 1e9}, hi{-1e9, -1e9, -1e9};
   for (const Vec3& v : specimen.cells.vertices) {
     lo = {std::min(lo.x, v.x), std::min(lo.y, v.y), std::min(lo.z, v.z)};
@@ -76,7 +79,8 @@ System3D pressedCube(int cellsPerSide, int threads) {
 }
 
 void BM_Step3D(benchmark::State& state) {
-  System3D s = pressedCube(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  System3D s = pressedCube(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
+                           state.range(2) == 1);
   for (auto _ : state) step3D(s);
   const double n = static_cast<double>(s.particleCount());
   state.counters["cells"] = n;
@@ -85,12 +89,13 @@ void BM_Step3D(benchmark::State& state) {
   state.counters["bytes_per_particle"] = static_cast<double>(systemBytes(s)) / n;
 }
 BENCHMARK(BM_Step3D)
-    ->Args({10, 1})
-    ->Args({10, 2})
-    ->Args({20, 1})
-    ->Args({20, 2})
-    ->Args({40, 1})
-    ->Args({40, 2})
+    ->Args({10, 1, 0})
+    ->Args({10, 2, 0})
+    ->Args({20, 1, 0})
+    ->Args({20, 2, 0})
+    ->Args({40, 1, 0})
+    ->Args({40, 2, 0})
+    ->Args({20, 1, 1})
     ->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
