@@ -26,6 +26,14 @@
 //    the same order, each 1.5-1.8 % of the plane's step later (3 % asserted: the rotations enter
 //    the break rule); the layer's z motion stays below 2.5e-7 a (1e-6 asserted: no z platens, by
 //    symmetry every force on a prism lies in its mid-plane, to rounding).
+//  - the 3D compression test of the prisms as it runs (experiments3d/compression3d: its own step
+//    and the 3D law's radius r = (3 V / (4 pi))^(1/3), 1.76 times the plane's for t = 4 a, so
+//    that every contact is 0.57 as stiff), to the same platen travel in the elastic part: the
+//    stress 0.681 of the plane's (the platens' contacts in series with 8 cells across carry most
+//    of the compliance), the band gauges' secant modulus 0.935 of it (a pressed face's contact in
+//    parallel with its bond), the strain ratio of the x gauge 0.177 against the plane's 0.193
+//    (0.02, 0.02 and 0.03 asserted). Its strain_lat and strain_ratio are NaN: no cell of a layer
+//    lies in a z band (both are within two a of the z faces, the centroids at t / 2 = 2 a).
 // The masses, inertias, bond constants, undamped forces and loads were checked to fail when the
 // layer's thickness enters the comparison as 1.01 t (kThicknessScale).
 #include <gtest/gtest.h>
@@ -35,6 +43,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "polycrack/experiments/channels.hpp"
 #include "polycrack/experiments/lab_test.hpp"
 #include "polycrack/experiments3d/compression3d.hpp"
 #include "polycrack/integrate/rigid_rotation.hpp"
@@ -245,6 +254,51 @@ TEST(PrismLayerPlane, TheLayerFollowsThePlaneRunPastTheFirstBreaks) {
     EXPECT_EQ(s3.state.breaks[k].bond, s2.breaks[k].bond);
     EXPECT_LT(std::abs(lag), 0.03);
   }
+}
+
+
+// The secant modulus of the band gauge at the last row: stress / -strain_long [Pa].
+double secantModulus(const Series& series) {
+  return series.last(channel::kStress) / -series.last(channel::kStrainLong);
+}
+
+TEST(PrismLayerPlane, TheCompressionTest3DOfThePrismsOnItsOwnStepAndRadii) {
+  const SimulationParameters p = consistencyParameters();
+  const Specimen plane = generateSpecimen(p.specimen);
+  const Specimen3D prisms = extrudeSpecimen(plane, kLayer);
+  LabTest test2(p, plane);
+  Compression3DTest test3(p, prisms);
+  // to the same platen travel, in the elastic part (the plane's first break comes at 4e-4 s)
+  const double travel = 0.5 * 1.5e-4;
+  while (test2.advance() && test2.series().last(channel::kDisplacement) < travel) {}
+  while (test3.advance() && test3.series().last(channel::kDisplacement) < travel) {}
+  const Series& a = test2.series();
+  const Series& b = test3.series();
+  std::printf("dt plane %.4g s, 3D %.4g s; at %.3g m: stress plane %.4g MPa, 3D %.4g MPa (%.4f); gauge modulus %.4g, %.4g GPa (%.4f); "
+              "platen strain %.4g %.4g; breaks %zu %zu; strain ratio %.4f %.4f\n",
+              test2.system().timeStep, test3.system().state.timeStep, travel, 1e-6 * a.last(channel::kStress), 1e-6 * b.last(channel::kStress),
+              b.last(channel::kStress) / a.last(channel::kStress), 1e-9 * secantModulus(a), 1e-9 * secantModulus(b),
+              secantModulus(b) / secantModulus(a), a.last(channel::kStrainLongPlaten), b.last(channel::kStrainLongPlaten),
+              test2.system().breaks.size(), test3.system().state.breaks.size(), a.last(channel::kStrainRatio), b.last(channel::kStrainRatio));
+  double radius = 0.0;
+  for (std::size_t i = 0; i < prisms.volume.size(); ++i) {
+    radius += test3.system().constants.equivalentRadius[i] / test2.system().equivalentRadius[i];
+  }
+  radius /= static_cast<double>(prisms.volume.size());
+  std::printf("3D radius / plane radius %.4f; lateral x gauge %.4g vs plane %.4g (%.4f)\n", radius,
+              b.last(channel::kStrainLatX), a.last(channel::kStrainLat), b.last(channel::kStrainLatX) / a.last(channel::kStrainLat));
+  // the 3D radius of a prism 4 a thick is 1.76 times the plane's: every contact 0.57 as stiff
+  EXPECT_NEAR(radius, 1.757, 0.01);
+  ASSERT_TRUE(test2.system().breaks.empty() && test3.system().state.breaks.empty());
+  // the platen contacts, in series with the specimen (8 cells across): 0.68 of the plane's stress
+  EXPECT_NEAR(b.last(channel::kStress) / a.last(channel::kStress), 0.681, 0.02);
+  // the gauges see the lattice alone: a pressed face's contact in parallel with its bond
+  EXPECT_NEAR(secantModulus(b) / secantModulus(a), 0.935, 0.02);
+  // the lateral gauge along x against the plane's (the z gauge of a layer has no bands)
+  const double ratio2 = -a.last(channel::kStrainLat) / a.last(channel::kStrainLong);
+  const double ratio3 = -b.last(channel::kStrainLatX) / b.last(channel::kStrainLong);
+  std::printf("strain ratio plane %.4f, 3D along x %.4f\n", ratio2, ratio3);
+  EXPECT_NEAR(ratio3, ratio2, 0.03);
 }
 
 }  // namespace
