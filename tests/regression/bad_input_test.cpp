@@ -176,7 +176,11 @@ const BadInput kCases[] = {
     {"DepthOfACylinder", k3DCylinder + "depth = 0.1\n", {}, "specimen.depth has no meaning for specimen.shape = \"cylinder\""},
     {"UnknownShape", k3DBox + "shape = \"sphere\"\n", {}, "specimen.shape = \"sphere\": must be one of \"box\" | \"cylinder\""},
     {"FourDimensions", "[specimen]\ndimensions = 4\n", {}, "specimen.dimensions = 4: must be <= 3"},
-    {"BrazilianIn3D", "[test]\nkind = \"brazilian\"\n" + k3DBox, {}, "test.kind = \"brazilian\": must be \"compression\", \"biaxial\" or \"triaxial\" for specimen.dimensions = 3"},
+    {"BendingIn3D", "[test]\nkind = \"bending\"\n" + k3DBox, {}, "test.kind = \"bending\": must be \"compression\", \"biaxial\", \"triaxial\", \"brazilian\" or \"tension\" for specimen.dimensions = 3"},
+    {"BrazilianBox3D", "[test]\nkind = \"brazilian\"\n" + k3DBox, {}, "specimen.shape = \"box\" (default): must be \"cylinder\" for test.kind = \"brazilian\""},
+    {"GripLengthOfPrism3D", "[test]\nkind = \"tension\"\n" + k3DBox + "[loading]\ngrip_length = 0.03\n", {}, "loading.grip_length = 0.03 m: must be < 0.03 m, half the specimen height"},
+    {"CheckGripHoldsNothing3D", "[test]\nkind = \"tension\"\n" + k3DBox + "[loading]\ngrip_length = 1e-6\n", Args{"check", "bad.toml"}, "loading.grip_length: 1e-06 m holds no particle at the lower end"},
+    {"CheckBrazilianStripOfCylinder3D", "[test]\nkind = \"brazilian\"\n" + k3DCylinder + "[loading]\nstrip_width = 0.05\n", Args{"check", "bad.toml"}, "loading.strip_width = 0.05 m: must be < 0.05 m, the cylinder's diameter"},
     // the 3D rig's kinds and keys: a 3D-only kind or key in 2D, a key of another kind, the rules
     {"TriaxialIn2D", "[test]\nkind = \"triaxial\"\n", {}, "test.kind = \"triaxial\": needs specimen.dimensions = 3"},
     {"CheckTriaxialIn2D", "[test]\nkind = \"triaxial\"\n", Args{"check", "bad.toml"}, "test.kind = \"triaxial\": needs specimen.dimensions = 3"},

@@ -21,7 +21,6 @@
 #include <csignal>
 #include <fstream>
 #include <iterator>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -30,6 +29,7 @@
 #include "polycrack/checkpoint/checkpoint.hpp"
 #include "polycrack/experiments/biaxial.hpp"
 #include "polycrack/run/run_request.hpp"
+#include "support/run_outputs.hpp"
 #include "support/temp_dir.hpp"
 
 namespace polycrack {
@@ -77,38 +77,6 @@ std::string text(const fs::path& file) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-// The columns of series.csv by name.
-struct Table {
-  std::vector<std::string> names;
-  std::vector<std::vector<double>> rows;
-  std::vector<double> column(const std::string& name) const {
-    for (std::size_t k = 0; k < names.size(); ++k) {
-      if (names[k] != name) continue;
-      std::vector<double> values;
-      for (const auto& row : rows) values.push_back(row[k]);
-      return values;
-    }
-    ADD_FAILURE() << "no column " << name;
-    return std::vector<double>(rows.size(), 0.0);
-  }
-};
-
-Table readTable(const fs::path& file) {
-  std::ifstream in(file);
-  Table t;
-  std::string line;
-  if (!std::getline(in, line)) return t;
-  std::stringstream header(line);
-  for (std::string cell; std::getline(header, cell, ',');) t.names.push_back(cell);
-  while (std::getline(in, line)) {
-    std::stringstream s(line);
-    std::vector<double> row;
-    for (std::string cell; std::getline(s, cell, ',');) row.push_back(std::stod(cell));
-    t.rows.push_back(row);
-  }
-  return t;
-}
-
 RunReport run(const fs::path& out, const std::string& kind, std::vector<std::string> overrides, int threads = 2,
               RunHooks hooks = {}) {
   RunRequest request;
@@ -128,7 +96,7 @@ TEST(Multiaxial3DRun, TriaxialPressureIsReachedBeforeTheAxialLoadingAndHeld) {
   const double p = 1e6;
   const RunReport report = run(work.path(), "triaxial", {"loading.lateral_pressure=1e6"});
   ASSERT_EQ(report.status, kRunDone) << report.error;
-  const Table t = readTable(work.path() / "series.csv");
+  const testing::CsvColumns t = testing::readCsvColumns(work.path() / "series.csv");
   const std::vector<double> u = t.column("displacement_m"), sx = t.column("stress_x_Pa"), sz = t.column("stress_z_Pa");
   std::size_t start = 0;  // the first row with the upper platen moving
   while (start < u.size() && u[start] == 0.0) ++start;
@@ -157,7 +125,7 @@ TEST(Multiaxial3DRun, BiaxialServosHoldTheStressRatioWithFreeZFaces) {
   testing::TempDir work("multiaxial3d", "ratio");
   const RunReport report = run(work.path(), "biaxial", {"loading.stress_ratio=0.5", kLongerRun});
   ASSERT_EQ(report.status, kRunDone) << report.error;
-  const Table t = readTable(work.path() / "series.csv");
+  const testing::CsvColumns t = testing::readCsvColumns(work.path() / "series.csv");
   const std::vector<double> sy = t.column("stress_Pa"), sx = t.column("stress_x_Pa"), sz = t.column("stress_z_Pa");
   double worst = 0.0;
   std::size_t rows = 0;
@@ -182,7 +150,7 @@ struct Increments {
   double sy = 0.0, sx = 0.0, sz = 0.0, ey = 0.0, ex = 0.0, ez = 0.0;
 };
 
-Increments increments(const Table& t) {
+Increments increments(const testing::CsvColumns& t) {
   const std::vector<double> sy = t.column("stress_Pa");
   std::size_t from = 0;
   while (from < sy.size() && sy[from] < 0.3 * sy.back()) ++from;
@@ -209,11 +177,11 @@ TEST(Multiaxial3DRun, TriaxialProportionalStrainsAreHookesLawOfTheLattice) {
             kRunDone);
   // E and nu of the lattice from the uniaxial run (compressive stresses positive, strains
   // positive in tension)
-  const Increments u = increments(readTable(uniaxial / "series.csv"));
+  const Increments u = increments(testing::readCsvColumns(uniaxial / "series.csv"));
   const double modulus = -u.sy / u.ey, poisson = -0.5 * (u.ex + u.ez) / u.ey;
   ASSERT_GT(modulus, 1e9);
   ASSERT_GT(poisson, 0.0);
-  const Increments d = increments(readTable(triaxial / "series.csv"));
+  const Increments d = increments(testing::readCsvColumns(triaxial / "series.csv"));
   EXPECT_NEAR(d.sx / d.sy, 0.5, 0.02);
   EXPECT_NEAR(d.sz / d.sy, 0.25, 0.02);
   const double ey = -(d.sy - poisson * (d.sx + d.sz)) / modulus;
@@ -233,7 +201,7 @@ TEST(Multiaxial3DRun, ResumesFromItsCheckpointBitForBitOnAnotherThreadCount) {
   const std::vector<std::string> keys{"loading.lateral_pressure=1e6", "output.checkpoint_every=3"};
   const fs::path whole = work.path() / "whole", cut = work.path() / "cut";
   ASSERT_EQ(run(whole, "triaxial", keys).status, kRunDone);
-  const Table t = readTable(whole / "series.csv");
+  const testing::CsvColumns t = testing::readCsvColumns(whole / "series.csv");
   const std::vector<double> u = t.column("displacement_m");
   std::size_t start = 0;
   while (start < u.size() && u[start] == 0.0) ++start;

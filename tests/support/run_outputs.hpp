@@ -1,8 +1,16 @@
 #pragma once
 // Reading a run directory's outputs in tests.
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "polycrack/run/run_request.hpp"
 
 namespace polycrack::testing {
 
@@ -30,6 +38,65 @@ inline nlohmann::json summaryWithoutRunFigures(const std::filesystem::path& dir)
   for (const char* key : {"wall_s", "particle_steps_per_s", "peak_memory_mib", "threads"}) j.erase(key);
   j["config"]["run"].erase("threads");
   return j;
+}
+
+// A file's bytes, and its lines.
+inline std::string readFileText(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+inline std::vector<std::string> readFileLines(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::vector<std::string> out;
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+// The run of a config text into `out` through the run layer (runConfig, as `polycrack run`),
+// without plots.
+inline RunReport runConfigText(const char* name, const char* text, const std::filesystem::path& out, int threads,
+                               std::vector<std::string> overrides = {}, RunHooks hooks = {}) {
+  RunRequest request;
+  request.config = name;
+  request.configText = text;
+  request.out = out;
+  request.threads = threads;
+  request.overrides = std::move(overrides);
+  hooks.control.plots = false;
+  return runConfig(request, hooks);
+}
+
+// A CSV of numbers with a header line (series.csv, breaks.csv), its columns by name.
+struct CsvColumns {
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> rows;
+  std::vector<double> column(const std::string& name) const {
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      if (names[k] != name) continue;
+      std::vector<double> values;
+      for (const auto& row : rows) values.push_back(row[k]);
+      return values;
+    }
+    ADD_FAILURE() << "no column " << name;
+    return std::vector<double>(rows.size(), 0.0);
+  }
+};
+
+inline CsvColumns readCsvColumns(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  CsvColumns t;
+  std::string line;
+  if (!std::getline(in, line)) return t;
+  std::stringstream header(line);
+  for (std::string cell; std::getline(header, cell, ',');) t.names.push_back(cell);
+  while (std::getline(in, line)) {
+    std::stringstream s(line);
+    std::vector<double> row;
+    for (std::string cell; std::getline(s, cell, ',');) row.push_back(std::stod(cell));
+    t.rows.push_back(row);
+  }
+  return t;
 }
 
 }  // namespace polycrack::testing

@@ -786,6 +786,16 @@ TEST(ioConfig, ReadsEveryKey) {
       "[specimen]\ndimensions = 3\nshape = \"cylinder\"\ndiameter = 0.05\nheight = 0.1\n", "cylinder3d.toml", {});
   EXPECT_EQ(cylinder3d.specimen.shape, SpecimenShape::Cylinder);
   EXPECT_EQ(cylinder3d.specimen.diameter, 0.05);
+  EXPECT_FALSE(cylinder3d.specimen.disc) << "the compression cylinder stands along y";
+  // The 3D Brazilian test: the cylinder lies along z (specimen.disc), its height the length.
+  const SimulationParameters brazilian3d = parseConfig(
+      "[test]\nkind = \"brazilian\"\n[specimen]\ndimensions = 3\nshape = \"cylinder\"\ndiameter = 0.1\nheight = "
+      "0.05\n[loading]\nstrip_width = 0.01\n",
+      "brazilian3d.toml", {});
+  EXPECT_EQ(brazilian3d.test.kind, TestKind::Brazilian);
+  EXPECT_TRUE(brazilian3d.specimen.disc);
+  EXPECT_EQ(brazilian3d.specimen.height, 0.05);
+  EXPECT_EQ(brazilian3d.loading.stripWidth, 0.01);
   // The 3D triaxial test: two ratios, or one for x and z alike (stress_ratio_z not given).
   const char* kTriaxialBox = "[test]\nkind = \"triaxial\"\n[specimen]\ndimensions = 3\nwidth = 0.04\nheight = 0.04\ndepth = 0.04\n";
   const SimulationParameters triaxial =

@@ -189,6 +189,42 @@ TEST(specimen3dCells, CellsTileTheFacetedCylinder) {
   }
 }
 
+// The Brazilian test's cylinder (specimen.disc in 3D): its axis along z, the circle in x and y, a
+// vertex on the loaded diameter at y = 0 and y = D (where the strips touch), the same prism's
+// volume, and the cells tiling it.
+TEST(specimen3dCells, CellsTileTheCylinderLyingAlongZ) {
+  const double d = 0.03, h = 0.02, a = 0.0025;
+  SpecimenParameters p = cylinderParameters(d, h, a, 3);
+  p.disc = true;
+  const Specimen3D s = generateSpecimen3D(p);
+  EXPECT_EQ(s.outline.axis, CylinderAxis::Z);
+  EXPECT_EQ(s.outline.hi.x, d);
+  EXPECT_EQ(s.outline.hi.y, d);
+  EXPECT_EQ(s.outline.hi.z, h);
+  ASSERT_EQ(s.outline.facets.size(), 64u);
+  const double circle = std::numbers::pi * 0.25 * d * d * h;
+  EXPECT_NEAR(s.outline.volume() / circle, 64.0 / (2.0 * std::numbers::pi) * std::sin(2.0 * std::numbers::pi / 64.0),
+              1e-15);
+  for (const OutlinePlane& f : s.outline.facets) EXPECT_EQ(f.normal.z, 0.0);
+  // the polygon's vertices at 0.5 D (1 + cos, 1 + sin) of 2 pi k / N: k = N / 4 and 3 N / 4 are the
+  // loaded diameter's ends, inside the outline's planes within round-off
+  for (const Vec3 end : {Vec3{0.5 * d, d, 0.5 * h}, Vec3{0.5 * d, 0.0, 0.5 * h}}) {
+    double highest = -1.0;
+    for (const OutlinePlane& f : s.outline.facets) highest = std::max(highest, dot(f.normal, end) - f.offset);
+    EXPECT_NEAR(highest, 0.0, 1e-15) << "a vertex of the polygon at y = " << end.y;
+  }
+  EXPECT_NEAR(totalVolume(s) / s.outline.volume() - 1.0, 0.0, 1e-12);
+  expectWeldedComplex(s, 1e-12 * a);
+  expectBondsOnSharedFaces(s);
+  double lowest = d, highest = 0.0;
+  for (const Vec3& v : s.cells.vertices) {
+    for (const OutlinePlane& f : s.outline.facets) ASSERT_LE(dot(f.normal, v), f.offset + 1e-12 * a);
+    lowest = std::min(lowest, v.y), highest = std::max(highest, v.y);
+  }
+  EXPECT_NEAR(lowest, 0.0, 1e-12 * a) << "the cells reach the lower generatrix";
+  EXPECT_NEAR(highest, d, 1e-12 * a);
+}
+
 TEST(specimen3dCells, TheSameSeedGivesTheSameCellsBitForBit) {
   const SpecimenParameters p = testing::boxSpecimen3D(0.02, 0.02, 0.02, 0.0025, 11);
   const Specimen3D first = generateSpecimen3D(p);

@@ -42,19 +42,21 @@ const ConfigKey kKeys[] = {
      "of a notched beam, direct tension, biaxial compression, triaxial compression (3D only; docs/tests.md)",
      [](P& p) -> ConfigField { return &p.test.kind; }},
     // [specimen]
-    {"specimen.dimensions", "-", between(2.0, 3.0), "3: test.kind = \"compression\", \"biaxial\" or \"triaxial\"",
+    {"specimen.dimensions", "-", between(2.0, 3.0),
+     "3: test.kind = \"compression\", \"biaxial\", \"triaxial\", \"brazilian\" or \"tension\"",
      "2: the plane model (polygons of thickness d); 3: polyhedral particles in a box or a cylinder "
      "(docs/model.md section 11; `polycrack generate` writes the specimen)",
      [](P& p) -> ConfigField { return &p.specimen.dimensions; }},
     {"specimen.shape", "-", {}, "",
-     "3D outline: the box width x height x depth, or the cylinder of diameter and height (axis along y)",
+     "3D outline: the box width x height x depth, or the cylinder of diameter and height (axis along y; along z, "
+     "across the load, for test.kind = \"brazilian\")",
      [](P& p) -> ConfigField { return &p.specimen.shape; }, kEveryKind, kSpace},
     {"specimen.width", "m", positive(kMaxLength), "",
      "width (x) of the rectangular specimen [0, width] x [0, height]; bending: the beam's length; 3D: the box's",
      [](P& p) -> ConfigField { return &p.specimen.width; }, kCompression | kBending | kTension | kBiaxial | kTriaxial},
     {"specimen.height", "m", positive(kMaxLength), "",
      "height (y, the loading direction) of the rectangular specimen; bending: the beam's depth h; 3D: of the box or "
-     "the cylinder",
+     "the cylinder (its length along the axis: y, or z for test.kind = \"brazilian\")",
      [](P& p) -> ConfigField { return &p.specimen.height; }, kCompression | kBending | kTension | kBiaxial | kTriaxial},
     {"specimen.diameter", "m", positive(kMaxLength), "",
      "diameter D of the Brazilian test's disc (the lattice cut to a polygon of the circle, vertices a / 4 apart); 3D: "

@@ -453,13 +453,28 @@ void checkRules3D(SimulationParameters& p, const Provenance& from) {
     failValue(from.origin(&key), key, shorten(formatKeyValue(key, p)), allowed, from.defaultNote(&key));
   };
   const TestKind kind = p.test.kind;
-  if (kind != TestKind::Compression && kind != TestKind::Biaxial && kind != TestKind::Triaxial) {
+  if (kind == TestKind::Bending) {
     failKey(keyNamed("test.kind"),
-            "must be \"compression\", \"biaxial\" or \"triaxial\" for specimen.dimensions = 3 (the tests of the 3D "
-            "specimen so far)");
+            "must be \"compression\", \"biaxial\", \"triaxial\", \"brazilian\" or \"tension\" for "
+            "specimen.dimensions = 3 (the tests of the 3D specimen so far)");
   }
   const std::string shape(valueName(p.specimen.shape));
-  if (kind != TestKind::Compression && p.specimen.shape != SpecimenShape::Box) {
+  // The Brazilian test's cylinder lies between its strips with its axis along z (specimen3d/outline
+  // CylinderAxis::Z); specimen.height is its length.
+  p.specimen.disc = kind == TestKind::Brazilian;
+  if (kind == TestKind::Brazilian && p.specimen.shape != SpecimenShape::Cylinder) {
+    failKey(keyNamed("specimen.shape"), "must be \"cylinder\" for test.kind = \"brazilian\" (its strips load the "
+                                        "cylinder along its generatrix)");
+  }
+  if (kind == TestKind::Brazilian && !(p.loading.stripWidth < p.specimen.diameter)) {
+    failKey(keyNamed("loading.strip_width"),
+            "must be < " + formatRoundTrip(p.specimen.diameter) + " m, the cylinder's diameter");
+  }
+  if (kind == TestKind::Tension && !(p.loading.gripLength < 0.5 * p.specimen.height)) {
+    failKey(keyNamed("loading.grip_length"),
+            "must be < " + formatRoundTrip(0.5 * p.specimen.height) + " m, half the specimen height");
+  }
+  if ((kind == TestKind::Biaxial || kind == TestKind::Triaxial) && p.specimen.shape != SpecimenShape::Box) {
     failKey(keyNamed("specimen.shape"), "must be \"box\" for test.kind = \"" + std::string(testKindName(kind)) +
                                             "\" (its lateral platens press on the box's faces)");
   }
@@ -497,7 +512,8 @@ void checkRules3D(SimulationParameters& p, const Provenance& from) {
   notYet("run.mass_scaling", p.run.massScaling > 0.0, "the 3D time step scales no mass: set 0 or leave it out");
   const SpecimenParameters& s = p.specimen;
   const bool cylinder = s.shape == SpecimenShape::Cylinder;
-  const Vec3 box = cylinder ? Vec3{s.diameter, s.height, s.diameter} : Vec3{s.width, s.height, s.depth};
+  const Vec3 lying{s.diameter, s.diameter, s.height}, standing{s.diameter, s.height, s.diameter};
+  const Vec3 box = !cylinder ? Vec3{s.width, s.height, s.depth} : (s.disc ? lying : standing);
   const double smallest = std::min({box.x, box.y, box.z});
   const double a = s.particleSize;
   const ConfigKey& sizeKey = keyNamed("specimen.particle_size");

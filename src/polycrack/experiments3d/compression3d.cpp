@@ -4,13 +4,18 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <numbers>
 
 #include "polycrack/core/binary_stream.hpp"
 #include "polycrack/experiments/biaxial.hpp"
+#include "polycrack/experiments/brazilian.hpp"
+#include "polycrack/experiments/tension.hpp"
+#include "polycrack/formats/number_format.hpp"
 #include "polycrack/experiments/channels.hpp"
 #include "polycrack/experiments3d/multiaxial3d.hpp"
 #include "polycrack/integrate/rigid_rotation.hpp"
 #include "polycrack/sim3d/step3d.hpp"
+#include "polycrack/specimen/generator.hpp"
 
 namespace polycrack {
 namespace {
@@ -102,7 +107,90 @@ std::vector<Channel> compression3DChannels() {
   };
 }
 
+std::vector<Channel> brazilian3DChannels() {
+  return {
+      {channel::kTime, "time [s]"},
+      {channel::kDisplacement, "upper strip travel, downwards positive [m]"},
+      {channel::kLoad, "(load_upper_N + load_lower_N) / 2, compression positive [N]"},
+      {channel::kStress, "splitting tensile stress 2 P / (pi D L) of the load P [Pa]"},
+      {channel::kBrokenBars, "bonds broken since the start [count]"},
+      {channel::kKineticEnergy, "kinetic energy of the particles, translation and rotation [J]"},
+      {channel::kContacts, "active particle-particle and particle-strip contacts [count]"},
+      {channel::kStep, "time steps since the start [count]"},
+      {channel::kLoadUpper, "interval mean of the particles' force on the upper strip, upwards [N]"},
+      {channel::kLoadLower, "interval mean of the particles' force on the lower strip, downwards [N]"},
+      {channel::kSigmaXxCentre, "x force of the intact bonds across the plane x = D/2 within |y - D/2| < D/4, over "
+                                "D/2 x L, tension positive [Pa]"},
+  };
+}
+
+std::vector<RigBody3DSpec> brazilianStrips3D(const SimulationParameters& parameters, const Specimen3D& specimen) {
+  std::vector<RigBody3DSpec> strips = compressionPlatens3D(parameters, specimen);
+  Vec3 lo, hi;
+  specimenBounds(specimen, &lo, &hi);
+  const double centre = 0.5 * (lo.x + hi.x), halfWidth = 0.5 * stripWidth(parameters), depth = 0.25 * (hi.y - lo.y);
+  const char* names[] = {BrazilianExperiment::kLowerStrip, BrazilianExperiment::kUpperStrip};
+  for (std::size_t k = 0; k < 2; ++k) {
+    RigBody3DSpec& strip = strips[k];
+    strip.name = names[k];
+    strip.lo.x = centre - halfWidth, strip.hi.x = centre + halfWidth;
+    strip.lo.z = lo.z, strip.hi.z = hi.z;
+  }
+  strips[kLower].lo.y = lo.y - depth;
+  strips[kUpper].hi.y = hi.y + depth;
+  return strips;
+}
+
+std::vector<Channel> tension3DChannels() {
+  return {
+      {channel::kTime, "time [s]"},
+      {channel::kDisplacement, "upper grip travel, upwards positive [m]"},
+      {channel::kLoad, "(load_upper_N + load_lower_N) / 2, tension positive [N]"},
+      {channel::kStress, "tensile stress P / A, A the cross-section between the grips (outline volume / height) [Pa]"},
+      {channel::kStrainNominal, "grip travel / free length between the grips, tension positive [-]"},
+      {channel::kBrokenBars, "bonds broken since the start [count]"},
+      {channel::kKineticEnergy, "kinetic energy of the free particles, translation and rotation [J]"},
+      {channel::kContacts, "active particle-particle and particle-grip contacts [count]"},
+      {channel::kStep, "time steps since the start [count]"},
+      {channel::kLoadUpper, "interval mean of the upper grip's pull, tension positive [N]"},
+      {channel::kLoadLower, "interval mean of the lower grip's pull, tension positive [N]"},
+      {channel::kStrainLong, "band gauge (y) between the free length's quarter points, tension positive [-]"},
+  };
+}
+
+std::vector<RigBody3DSpec> tensionGrips3D(const SimulationParameters& parameters, const Specimen3D& specimen) {
+  std::vector<RigBody3DSpec> grips = compressionPlatens3D(parameters, specimen);
+  Vec3 lo, hi;
+  specimenBounds(specimen, &lo, &hi);
+  const double grip = gripLength(parameters);
+  const char* names[] = {TensionExperiment::kLowerGrip, TensionExperiment::kUpperGrip};
+  for (std::size_t k = 0; k < 2; ++k) {
+    RigBody3DSpec& jaw = grips[k];
+    jaw.name = names[k];
+    jaw.lo.x = lo.x, jaw.hi.x = hi.x, jaw.lo.z = lo.z, jaw.hi.z = hi.z;
+  }
+  grips[kLower].lo.y = lo.y - grip;
+  grips[kUpper].hi.y = hi.y + grip;
+  grips[kUpper].velocity = {0.0, parameters.loading.velocity, 0.0};
+  grips[kUpper].axis = {0.0, 1.0, 0.0};
+  for (std::uint32_t i = 0; i < specimen.centroid.size(); ++i) {
+    const double y = specimen.centroid[i].y;
+    if (y < lo.y + grip) grips[kLower].gripped.push_back(i);
+    else if (y > hi.y - grip) grips[kUpper].gripped.push_back(i);
+  }
+  for (std::size_t k = 0; k < 2; ++k) {
+    if (!grips[k].gripped.empty()) continue;
+    throw SpecimenError("loading.grip_length: " + formatRoundTrip(grip) + " m holds no particle at the " +
+                        (k == kLower ? "lower" : "upper") +
+                        " end of the specimen (a grip holds the particles whose centroids lie within it): use at "
+                        "least the particle size, " + formatRoundTrip(parameters.specimen.particleSize) + " m");
+  }
+  return grips;
+}
+
 std::vector<Channel> rig3DChannels(TestKind kind) {
+  if (kind == TestKind::Brazilian) return brazilian3DChannels();
+  if (kind == TestKind::Tension) return tension3DChannels();
   std::vector<Channel> channels = compression3DChannels();
   if (!multiaxialKind3D(kind)) return channels;
   channels.push_back({channel::kStressX, "(force of lateral_x_low + lateral_x_high) / 2 / (height * depth), compression "
@@ -113,6 +201,8 @@ std::vector<Channel> rig3DChannels(TestKind kind) {
 }
 
 std::vector<RigBody3DSpec> rigBodies3D(const SimulationParameters& parameters, const Specimen3D& specimen) {
+  if (parameters.test.kind == TestKind::Brazilian) return brazilianStrips3D(parameters, specimen);
+  if (parameters.test.kind == TestKind::Tension) return tensionGrips3D(parameters, specimen);
   return multiaxialKind3D(parameters.test.kind) ? multiaxialPlatens3D(parameters, specimen)
                                                 : compressionPlatens3D(parameters, specimen);
 }
@@ -144,6 +234,30 @@ Compression3DTest::Compression3DTest(const SimulationParameters& parameters, con
                   meanComponent(x, bands_[5], 2) - meanComponent(x, bands_[4], 2)};
   const Vec3 size = specimen.outline.hi - specimen.outline.lo;
   lateralArea_ = {size.y * size.z, 0.0, size.x * size.y};
+  if (brazilian()) {
+    const Vec3 centre = 0.5 * (specimen.outline.lo + specimen.outline.hi);
+    const double diameter = size.x;
+    for (std::uint32_t k = 0; k < system_.constants.bondRest.size(); ++k) {
+      const Vec3 face = specimen.bonds.centroid[k];
+      const double first = x[system_.constants.bondFirst[k]].x - centre.x;
+      const double second = x[system_.constants.bondSecond[k]].x - centre.x;
+      if (std::abs(face.y - centre.y) >= 0.25 * diameter || (first < 0.0) == (second < 0.0)) continue;
+      centreBonds_.push_back(k);
+      centreSide_.push_back(second > 0.0 ? 1.0 : -1.0);
+    }
+    centreArea_ = 0.5 * diameter * size.z;
+  }
+  if (tension()) {
+    const double grip = gripLength(parameters);
+    freeLength_ = height_ - 2.0 * grip;
+    const double quarter[] = {lo.y + grip + 0.25 * freeLength_, hi.y - grip - 0.25 * freeLength_};
+    for (int k = 0; k < 2; ++k) {
+      for (std::uint32_t i = 0; i < x.size(); ++i) {
+        if (std::abs(x[i].y - quarter[k]) < parameters.specimen.particleSize) tensionBands_[k].push_back(i);
+      }
+    }
+    tensionGaugeLength_ = meanComponent(x, tensionBands_[1], 1) - meanComponent(x, tensionBands_[0], 1);
+  }
   row_.resize(series_.channelCount());
   breaks_.reserve(system_.constants.bondRest.size());
   computeForces3D(system_);
@@ -154,6 +268,8 @@ const char* Compression3DTest::kind() const {
   switch (parameters_.test.kind) {
     case TestKind::Biaxial: return "biaxial";
     case TestKind::Triaxial: return "triaxial";
+    case TestKind::Brazilian: return "brazilian";
+    case TestKind::Tension: return "tension";
     default: return "compression";
   }
 }
@@ -180,12 +296,22 @@ double Compression3DTest::kineticEnergy() const {
   const System3DConstants& c = system_.constants;
   double energy = 0.0;
   for (std::size_t i = 0; i < x.position.size(); ++i) {
+    if (c.inverseMass[i] == 0.0) continue;  // a grip's particle: part of the rig
     const Vec3 lb = bodyAngularMomentum(x.orientation[i], x.rotationMomentum[i]);
     const Vec3 inv = c.inversePrincipalInertia[i];
     energy += 0.5 * c.mass[i] * lengthSquared(x.velocity[i]) +
               0.5 * (inv.x * lb.x * lb.x + inv.y * lb.y * lb.y + inv.z * lb.z * lb.z);
   }
   return energy;
+}
+
+double Compression3DTest::centreStress() const {
+  // the force on the +x cell of each bond is the pull of the -x side across the plane
+  double force = 0.0;
+  for (std::size_t m = 0; m < centreBonds_.size(); ++m) {
+    force -= centreSide_[m] * system_.workspace.bondSlot[centreBonds_[m]].forceOnJ.x;
+  }
+  return force / centreArea_;
 }
 
 bool Compression3DTest::checkStability() {
@@ -239,6 +365,7 @@ bool Compression3DTest::advance() {
   double upperSum = 0.0, lowerSum = 0.0;
   const std::size_t bodies = x.bodies.size();
   double lateralSum[kMaxBodies] = {};
+  const double sign = tension() ? -1.0 : 1.0;
   for (std::int64_t n = 0; n < steps; ++n) {
     const std::size_t breaksBefore = x.breaks.size();
     Vec3 reactionBefore[kMaxBodies], positionBefore[kMaxBodies];
@@ -251,7 +378,8 @@ bool Compression3DTest::advance() {
     for (std::size_t b = 0; b < bodies; ++b) {
       bodyWork_ -= dot(0.5 * (reactionBefore[b] + x.bodies[b].reaction), x.bodies[b].position - positionBefore[b]);
     }
-    const double upper = x.bodies[kUpper].reaction.y, lower = -x.bodies[kLower].reaction.y;
+    // the loads, compression positive; the grips' pulls, tension positive
+    const double upper = sign * x.bodies[kUpper].reaction.y, lower = -sign * x.bodies[kLower].reaction.y;
     upperSum += upper;
     lowerSum += lower;
     // the lateral platens' axial forces F = -R . axis, compressive positive
@@ -269,7 +397,46 @@ bool Compression3DTest::advance() {
   }
   const double loadUpper = upperSum / static_cast<double>(steps), loadLower = lowerSum / static_cast<double>(steps);
   const double load = 0.5 * (loadUpper + loadLower);
-  const double displacement = upperStart_ - x.bodies[kUpper].position.y;
+  const double displacement = sign * (upperStart_ - x.bodies[kUpper].position.y);
+  const double contacts = static_cast<double>(system_.workspace.activeContacts + system_.workspace.activeBodyContacts);
+  if (brazilian()) {
+    const Vec3 size = specimen_.outline.hi - specimen_.outline.lo;
+    // In the order of brazilian3DChannels(): f_ct,sp = 2 P / (pi D L).
+    const double values[] = {x.time,
+                             displacement,
+                             load,
+                             2.0 * load / (std::numbers::pi * size.x * size.z),
+                             static_cast<double>(x.breaks.size()),
+                             kineticEnergy(),
+                             contacts,
+                             static_cast<double>(x.step),
+                             loadUpper,
+                             loadLower,
+                             centreStress()};
+    std::copy(std::begin(values), std::end(values), row_.begin());
+    return endRow();
+  }
+  if (tension()) {
+    const std::vector<Vec3>& x0 = specimen_.centroid;
+    const auto moved = [&](const std::vector<std::uint32_t>& band) {
+      return meanComponent(x.position, band, 1) - meanComponent(x0, band, 1);
+    };
+    // In the order of tension3DChannels().
+    const double values[] = {x.time,
+                             displacement,
+                             load,
+                             load / area_,
+                             displacement / freeLength_,
+                             static_cast<double>(x.breaks.size()),
+                             kineticEnergy(),
+                             contacts,
+                             static_cast<double>(x.step),
+                             loadUpper,
+                             loadLower,
+                             (moved(tensionBands_[1]) - moved(tensionBands_[0])) / tensionGaugeLength_};
+    std::copy(std::begin(values), std::end(values), row_.begin());
+    return endRow();
+  }
   // The band gauges: the mean displacement of the far band less the near band's, over their
   // initial distance (engineering strains, negative in compression).
   const std::vector<Vec3>& x0 = specimen_.centroid;
@@ -292,7 +459,7 @@ bool Compression3DTest::advance() {
                            strainLong != 0.0 ? -strainLat / strainLong : 0.0,
                            static_cast<double>(x.breaks.size()),
                            kineticEnergy(),
-                           static_cast<double>(system_.workspace.activeContacts + system_.workspace.activeBodyContacts),
+                           contacts,
                            static_cast<double>(x.step),
                            loadLower,
                            -displacement / height_,
@@ -310,6 +477,11 @@ bool Compression3DTest::advance() {
     row_[std::size(values)] = pairStress(kLateralXLow, 0);
     row_[std::size(values) + 1] = pairStress(kLateralZLow, 2);
   }
+  return endRow();
+}
+
+bool Compression3DTest::endRow() {
+  const System3DState& x = system_.state;
   series_.append(row_);
   startAxialLoading();
   watch_.notePeak(series_);

@@ -4,7 +4,11 @@
 // infinite mass three specimen widths wide and half a height thick (sim3d/ RigBody3DSpec), the
 // lower one fixed, the upper one moving down at loading.velocity; with test.kind = "biaxial" or
 // "triaxial" the same test of the box with servo platens on its x (and z) faces besides
-// (experiments3d/multiaxial3d) and the channels stress_x_Pa, stress_z_Pa; run in output intervals by the
+// (experiments3d/multiaxial3d) and the channels stress_x_Pa, stress_z_Pa; with test.kind =
+// "brazilian" the cylinder lying along z between two strips along its generatrix (docs/tests.md,
+// "Brazilian splitting in 3D"), the plane Brazilian test's channels; with "tension" the box or
+// cylinder whose end zones are glued to two grips (sim3d/ RigBody3DSpec::gripped), the lower one
+// fixed, the upper one moving up, the plane tension test's channels; run in output intervals by the
 // run policy every test shares (experiments/test_run.hpp: the peak, the collapse, the strain
 // limit, max_displacement, max_steps), with the stability guards of the plane rig (non-finite
 // state, runaway kinetic energy, an overlap deeper than a quarter of the smaller particle). Its
@@ -44,11 +48,33 @@ std::vector<RigBody3DSpec> compressionPlatens3D(const SimulationParameters& para
 
 // The channels of the 3D compression test, in column order.
 std::vector<Channel> compression3DChannels();
+// The channels of the 3D Brazilian test, the plane test's (experiments/brazilian brazilianChannels)
+// in its order: time_s, displacement_m, load_N, stress_Pa = 2 P / (pi D L), broken_bars,
+// kinetic_energy_J, contacts, step, load_upper_N, load_lower_N, sigma_xx_centre_Pa.
+std::vector<Channel> brazilian3DChannels();
+// The channels of the 3D tension test: the plane test's (experiments/tension tensionChannels) in
+// its order: time_s, displacement_m, load_N, stress_Pa = P / A, strain_nominal, broken_bars,
+// kinetic_energy_J, contacts, step, load_upper_N, load_lower_N; then strain_long, the band gauge
+// between the free length's quarter points.
+std::vector<Channel> tension3DChannels();
 // The channels of the 3D test of `kind`: the compression's, then for biaxial and triaxial the
-// lateral stresses stress_x_Pa and stress_z_Pa.
+// lateral stresses stress_x_Pa and stress_z_Pa; the Brazilian and the tension test's own.
 std::vector<Channel> rig3DChannels(TestKind kind);
-// The bodies of the 3D test of parameters.test.kind: compressionPlatens3D, or the multiaxial rig
-// (experiments3d/multiaxial3d multiaxialPlatens3D).
+// The Brazilian test's strips on the cylinder lying along z (specimen3d/outline CylinderAxis::Z),
+// named lower_strip and upper_strip (indices kLowerPlaten3D, kUpperPlaten3D; axes +y and -y):
+// boxes loading.strip_width b wide (experiments/brazilian stripWidth: D / 15 when 0) about the
+// loaded diameter x = D / 2, D / 4 deep, as long as the cylinder (z), their faces on its lowest
+// and highest generatrix; the contact law, friction and upper velocity of compressionPlatens3D.
+std::vector<RigBody3DSpec> brazilianStrips3D(const SimulationParameters& parameters, const Specimen3D& specimen);
+// The tension test's grips, named lower_grip and upper_grip (indices kLowerPlaten3D,
+// kUpperPlaten3D): each grips the particles whose initial centroid lies within
+// loading.grip_length g (experiments/tension gripLength: 2 a when 0) of its end face; their jaws
+// are boxes g deep outside the specimen, as wide and deep as it (they touch only the particles
+// they hold), with the platens' contact law; the upper one moves up at loading.velocity. Throws
+// SpecimenError when a grip holds no particle.
+std::vector<RigBody3DSpec> tensionGrips3D(const SimulationParameters& parameters, const Specimen3D& specimen);
+// The bodies of the 3D test of parameters.test.kind: compressionPlatens3D, the multiaxial rig
+// (experiments3d/multiaxial3d multiaxialPlatens3D), brazilianStrips3D or tensionGrips3D.
 std::vector<RigBody3DSpec> rigBodies3D(const SimulationParameters& parameters, const Specimen3D& specimen);
 
 // A bond broken in the run, with the test's load at its step.
@@ -71,7 +97,7 @@ class Compression3DTest final : public TestRun {
 
   bool advance() override;
   const SimulationParameters& parameters() const override { return parameters_; }
-  const char* kind() const override;  // test.kind: "compression", "biaxial" or "triaxial"
+  const char* kind() const override;  // test.kind: "compression", "biaxial", "triaxial", "brazilian", "tension"
   int dimensions() const override { return 3; }
   TestCounts counts() const override;
   EndReason endReason() const override { return endReason_; }
@@ -89,6 +115,14 @@ class Compression3DTest final : public TestRun {
   const std::vector<Quaternion>& initialOrientation() const { return initialOrientation_; }
   double specimenHeight() const { return height_; }
   double loadedArea() const { return area_; }  // the cross-section, outline volume / height [m^2]
+  bool brazilian() const { return parameters_.test.kind == TestKind::Brazilian; }
+  bool tension() const { return parameters_.test.kind == TestKind::Tension; }
+  // The tension test: the length between the grips' zones, H - 2 g [m] (0 in the other tests).
+  double freeLength() const { return freeLength_; }
+  // The Brazilian test: the bonds whose face centroid lies in the central half of the loaded
+  // diameter's height (|y - D/2| < D/4) and whose cells' centroids lie on either side of the plane
+  // x = D/2, where sigma_xx_centre_Pa sums their force across it (none in the other tests).
+  const std::vector<std::uint32_t>& centreBonds() const { return centreBonds_; }
   // The strain limit [-]: run.max_strain; 0 = the test's own: the plane biaxial test's
   // kConfinedMaxStrain under a confinement (experiments3d/multiaxial3d confined3D), none without.
   double maxStrain() const;
@@ -102,12 +136,18 @@ class Compression3DTest final : public TestRun {
 
  private:
   bool checkStability();
+  // Appends the row in row_, then the servos' start, the peak and the end of the run policy:
+  // whether the run goes on.
+  bool endRow();
   // Under loading.lateral_pressure (biaxial, triaxial): once the last row's lateral stresses are
   // within BiaxialExperiment::kConfinementTolerance of it, the upper platen starts at
   // loading.velocity (its velocity is the state's: a resume continues where the run was).
   void startAxialLoading();
   EndLimits endLimits() const;
   double kineticEnergy() const;
+  // The Brazilian test's sigma_xx_centre_Pa: the x force that the intact centreBonds transmit
+  // across the plane x = D/2 (tension positive) over the band's section D/2 x L [Pa].
+  double centreStress() const;
 
   SimulationParameters parameters_;
   const Specimen3D& specimen_;
@@ -120,6 +160,17 @@ class Compression3DTest final : public TestRun {
   std::vector<std::uint32_t> bands_[6];  // -x, +x, -y, +y, -z, +z
   Vec3 gaugeLength_;                      // [m]
   Vec3 lateralArea_;                      // the faces the x and z platens press [m^2] (y: unused)
+  // The Brazilian test: the bonds across the loaded diameter's central half, +1 where the bond's
+  // second cell lies on the +x side (the force on it is the pull across the plane) and -1 where
+  // its first does; the band's section [m^2].
+  std::vector<std::uint32_t> centreBonds_;
+  std::vector<double> centreSide_;
+  double centreArea_ = 0.0;
+  // The tension test: the free length, and the gauge bands (particles within a of the free
+  // length's quarter points) and their initial distance [m].
+  double freeLength_ = 0.0;
+  std::vector<std::uint32_t> tensionBands_[2];
+  double tensionGaugeLength_ = 0.0;
   std::vector<Quaternion> initialOrientation_;
   // state
   PeakWatch watch_;

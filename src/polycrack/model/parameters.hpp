@@ -74,7 +74,8 @@ struct SpecimenParameters {
   double depth = 0.1;              // [m] (0, inf): 3D box, extent along z
   SpecimenShape shape = SpecimenShape::Box;  // 3D outline; a cylinder uses diameter and height
   // Not a config key: the outline is the disc of `diameter` (discOutline), set by the config
-  // reader for test.kind = "brazilian"; width and height are then D.
+  // reader for test.kind = "brazilian"; width and height are then D. 3D: the cylinder lies with
+  // its axis along z (specimen3d/outline CylinderAxis::Z), `height` its length.
   bool disc = false;
   // The [mesostructure] section (above).
   MesostructureParameters mesostructure;

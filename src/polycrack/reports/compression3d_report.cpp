@@ -33,8 +33,19 @@ constexpr double kElasticLow = 0.1, kElasticHigh = 0.4;
 
 nlohmann::json makeSummary3D(const Compression3DTest& test, const RunFigures& figures, const nlohmann::json& config) {
   nlohmann::json j = makeRunSummary(test, figures, config);
+  if (test.brazilian()) {
+    // the splitting strength f_ct,sp = 2 P / (pi D L) is strength_Pa
+    const Outline3D& outline = test.specimen().outline;
+    j["diameter_m"] = outline.hi.x - outline.lo.x;
+    j["length_m"] = outline.hi.z - outline.lo.z;
+    return j;
+  }
   j["area_m2"] = test.loadedArea();
   j["height_m"] = test.specimenHeight();
+  if (test.tension()) {
+    j["free_length_m"] = test.freeLength();
+    return j;
+  }
   ElasticFit fit;
   if (test.hasPeak()) {
     fit = fitElastic(test.series(), test.loadedArea(), test.atPeak(channel::kStress), kElasticLow, kElasticHigh);

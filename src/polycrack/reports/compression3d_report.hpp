@@ -6,7 +6,10 @@
 //   summary.json  makeRunSummary's keys of every test, with the elastic fit of the plane
 //                 calibration (studies/calibration fitElastic over 10-40 % of the strength before
 //                 the first break): youngs_modulus_Pa, youngs_modulus_platen_Pa,
-//                 elastic_strain_ratio, elastic_fit_rows; the specimen's cross-section
+//                 elastic_strain_ratio, elastic_fit_rows; the specimen's cross-section; the
+//                 Brazilian test's: its cylinder's diameter_m and length_m instead (strength_Pa is
+//                 its f_ct,sp); the tension test's: the cross-section, height and free_length_m
+//                 between the grips, no elastic fit
 //   vtk/          particles_NNNNNN.vtu (the polyhedra as placed, with displacement, velocity,
 //                 rotation angle and damage) collected in vtk/run.pvd
 // Every file is written to a temporary name and renamed (formats/atomic_file).

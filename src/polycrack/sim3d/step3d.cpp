@@ -146,6 +146,21 @@ void gatherParticle(System3D& s, std::size_t i) {
   s.state.torque[i] = torque;
 }
 
+// The grips' particles at their grip: x_i = position + offset, v_i = the grip's velocity, no spin.
+void followGrips(System3D& s) {
+  System3DState& x = s.state;
+  const std::vector<RigBody3DSpec>& specs = s.constants.bodySpec;
+  for (std::size_t b = 0; b < specs.size(); ++b) {
+    const RigBody3DState& body = x.bodies[b];
+    for (std::size_t k = 0; k < specs[b].gripped.size(); ++k) {
+      const std::uint32_t i = specs[b].gripped[k];
+      x.position[i] = body.position + specs[b].gripOffset[k];
+      x.velocity[i] = body.velocity;
+      x.rotationMomentum[i] = {0.0, 0.0, 0.0, 0.0};
+    }
+  }
+}
+
 }  // namespace
 
 void computeForces3D(System3D& s) {
@@ -202,6 +217,8 @@ void computeForces3D(System3D& s) {
       reaction -= slot.force;
       ++activeBodies;
     }
+    // a grip carries what the specimen exerts on its particles (their contacts with it cancel)
+    for (std::uint32_t i : c.bodySpec[b].gripped) reaction += x.force[i];
     x.bodies[b].reaction = reaction;
   }
   w.activeContacts = active;
@@ -222,6 +239,7 @@ void updateRigBodyControls3D(System3D& s) {
     const double speed = servoSpeed(spec.servo, -dot(body.reaction, spec.axis), leaderForce, s.state.timeStep,
                                     &body.filteredForce, &body.filteredFollowForce);
     body.velocity = speed * spec.axis;
+    for (std::uint32_t i : spec.gripped) s.state.velocity[i] = body.velocity;
   }
 }
 
@@ -239,6 +257,7 @@ void step3D(System3D& s) {
     rigidHalfKickAndDrift(arrays, static_cast<std::size_t>(i), static_cast<std::size_t>(i) + 1, dt, gravity);
   }
   for (RigBody3DState& b : x.bodies) b.position += dt * b.velocity;
+  followGrips(s);
   ++x.step;
   x.time += dt;
   computeForces3D(s);

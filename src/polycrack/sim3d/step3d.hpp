@@ -2,6 +2,8 @@
 // The 3D time step (docs/architecture.md, "The 3D System and its step"; docs/model.md section 12):
 //   half kick and drift   integrate/rigid_rotation (Verlet for the centroid, NO_SQUISH for q)
 //   bodies                x_b += dt v_b (a prescribed velocity, or a servo's of the last controls)
+//   grips                 each gripped particle at its grip: x_i = x_b + its offset, v_i = v_b,
+//                         no spin (its zero inverse mass and inertia leave the kicks nothing)
 //   forces                computeForces3D:
 //     placement           the world polyhedra from the shapes, x and q; the world angular velocity
 //     neighbour list      rebuilt when a centroid moved more than skin / 2 (contact3d)
@@ -13,7 +15,8 @@
 //     breaks              in bond order: the bonds marked now break for good (carrying nothing)
 //     gather              per particle: its pairs as first, as second, its body slots, its bonds,
 //                         each in increasing index (the sums of a sequential sweep)
-//     reactions           each body's, over the particles in index order
+//     reactions           each body's, over the particles in index order, and a grip's the
+//                         forces on its particles, in increasing index
 //   half kick
 //   controls              updateRigBodyControls3D: each servo body's velocity from this step's
 //                         reactions (in body order)
@@ -30,8 +33,8 @@ void computeForces3D(System3D& system);
 
 // Stage "controls", after the last half kick of a step (and once when a test is built, after its
 // first forces): the velocity of every servo body from its reaction along its axis and its
-// leader's (model/body.hpp servoSpeed with the state's filters), in body order; a body of
-// RigControl3D::Velocity keeps its velocity.
+// leader's (model/body.hpp servoSpeed with the state's filters), in body order, and the particles
+// it grips at that velocity; a body of RigControl3D::Velocity keeps its velocity.
 void updateRigBodyControls3D(System3D& system);
 
 // One step of dt = state.timeStep.

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 #include "polycrack/core/parallel.hpp"
 #include "polycrack/core/principal_axes.hpp"
@@ -148,6 +150,11 @@ void visitConstants(SaveArchive& a, const System3DConstants& c) {
     a.value("hi", b.hi);
     a.nested("law", b.law, law);
     a.value("friction", b.friction);
+    // a grip's particles, of grips only
+    if (!b.gripped.empty()) {
+      a.array("gripped", b.gripped);
+      a.array("grip offset", b.gripOffset);
+    }
     // a servo's settings, of servo bodies only (a body at a prescribed velocity has none)
     if (b.control != RigControl3D::Servo) return;
     a.value("control", static_cast<std::uint32_t>(b.control));
@@ -254,6 +261,25 @@ System3D buildSystem3D(const Specimen3D& specimen, const System3DParameters& par
   x.breaks.reserve(faces.size());
   c.bodySpec = bodies;
   for (const RigBody3DSpec& b : bodies) x.bodies.push_back({b.position, b.velocity, {}, 0.0, 0.0});
+  // the grips' particles: infinite mass, at the grip's velocity, their offsets from it
+  std::vector<std::uint8_t> gripped(n, 0);
+  for (RigBody3DSpec& b : c.bodySpec) {
+    b.gripOffset.clear();
+    std::uint32_t previous = 0;
+    for (std::size_t k = 0; k < b.gripped.size(); ++k) {
+      const std::uint32_t i = b.gripped[k];
+      if (i >= n || (k > 0 && i <= previous) || gripped[i]) {
+        throw std::invalid_argument("grip '" + b.name + "': particle " + std::to_string(i) +
+                                    " is out of range, out of order or gripped twice");
+      }
+      previous = i;
+      gripped[i] = 1;
+      c.inverseMass[i] = 0.0;
+      c.inversePrincipalInertia[i] = {};
+      x.velocity[i] = b.velocity;
+      b.gripOffset.push_back(x.position[i] - b.position);
+    }
+  }
   x.bodySpring.assign(n * bodies.size(), {});
 
   w.pairSlot.reserve(16 * n);

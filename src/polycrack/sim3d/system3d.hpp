@@ -56,7 +56,11 @@ struct System3DParameters {
 // step's forces (sim3d/step3d updateRigBodyControls3D).
 enum class RigControl3D : std::uint8_t { Velocity, Servo };
 
-// A rig body: a box [lo, hi] about its position, of infinite mass, translating.
+// A rig body: a box [lo, hi] about its position, of infinite mass, translating; it may grip
+// particles (a tension test's grip, as the plane bodies of model/body.hpp do): they are glued to
+// it, of infinite mass (zero inverse mass and inertia), placed at its position plus their offset
+// after every drift and moving at its velocity without spin (sim3d/step3d), and what the specimen
+// exerts on them is part of its reaction.
 struct RigBody3DSpec {
   std::string name;
   Vec3 lo, hi;                  // the box's corners relative to `position` [m]
@@ -69,6 +73,10 @@ struct RigBody3DSpec {
   // The servo's settings (Servo): F_0 [N], follow, ratio [-], G [m/(N s)], v_max [m/s], tau_f [s];
   // its filtered forces are the state's (RigBody3DState), not these.
   ServoControl servo;
+  // The particles it grips, in increasing index (each by one body at most; buildSystem3D checks),
+  // and their offsets x_i - position at the start [m] (set by buildSystem3D).
+  std::vector<std::uint32_t> gripped;
+  std::vector<Vec3> gripOffset;
 };
 
 // A bond broken by the step: which, and when.
@@ -156,7 +164,9 @@ struct System3D {
 BondFace3D bondFace3D(const FaceBonds& bonds, std::size_t k);
 
 // The System of a specimen: every cell a rigid body of density rho in its principal frame, every
-// bond of parameters.bondKind, the bodies as given; the time step from timeStep3D.
+// bond of parameters.bondKind, the bodies as given (their gripped particles glued to them; throws
+// std::invalid_argument for a gripped index out of range or gripped twice); the time step from
+// timeStep3D.
 System3D buildSystem3D(const Specimen3D& specimen, const System3DParameters& parameters,
                        const std::vector<RigBody3DSpec>& bodies);
 

@@ -19,7 +19,7 @@ double Outline3D::volume() const {
   if (shape == Outline3DShape::Box) return e.x * e.y * e.z;
   const double r = 0.5 * e.x;
   const double n = static_cast<double>(facets.size());
-  return 0.5 * n * r * r * std::sin(2.0 * std::numbers::pi / n) * e.y;
+  return 0.5 * n * r * r * std::sin(2.0 * std::numbers::pi / n) * (axis == CylinderAxis::Y ? e.y : e.z);
 }
 
 Outline3D boxOutline(double width, double height, double depth) {
@@ -29,17 +29,19 @@ Outline3D boxOutline(double width, double height, double depth) {
   return o;
 }
 
-Outline3D cylinderOutline(double diameter, double height, int facetCount) {
+Outline3D cylinderOutline(double diameter, double height, int facetCount, CylinderAxis axis) {
   Outline3D o;
   o.shape = Outline3DShape::Cylinder;
-  o.hi = {diameter, height, diameter};
+  o.axis = axis;
+  const bool alongY = axis == CylinderAxis::Y;
+  o.hi = alongY ? Vec3{diameter, height, diameter} : Vec3{diameter, diameter, height};
   const double r = 0.5 * diameter;
-  const Vec3 axis{r, 0.0, r};
+  const Vec3 centre = alongY ? Vec3{r, 0.0, r} : Vec3{r, r, 0.0};
   const double apothem = r * std::cos(std::numbers::pi / facetCount);
   for (int k = 0; k < facetCount; ++k) {
     const double angle = 2.0 * std::numbers::pi * (k + 0.5) / facetCount;
-    const Vec3 n{std::cos(angle), 0.0, std::sin(angle)};
-    o.facets.push_back({n, dot(n, axis) + apothem});
+    const Vec3 n = alongY ? Vec3{std::cos(angle), 0.0, std::sin(angle)} : Vec3{std::cos(angle), std::sin(angle), 0.0};
+    o.facets.push_back({n, dot(n, centre) + apothem});
   }
   return o;
 }

@@ -8,7 +8,9 @@ namespace polycrack {
 
 Outline3D specimenOutline3D(const SpecimenParameters& p) {
   if (p.shape == SpecimenShape::Cylinder) {
-    return cylinderOutline(p.diameter, p.height, cylinderFacetCount(p.diameter, p.particleSize));
+    // the Brazilian test's cylinder lies with its axis along z, loaded across it along y
+    return cylinderOutline(p.diameter, p.height, cylinderFacetCount(p.diameter, p.particleSize),
+                           p.disc ? CylinderAxis::Z : CylinderAxis::Y);
   }
   return boxOutline(p.width, p.height, p.depth);
 }
