@@ -13,6 +13,11 @@
 //    offset and moves at its velocity, bit for bit, its spin zero; no bond between two particles of
 //    one grip breaks (they move as one body), the breaks lie between the grips (every broken face's
 //    centroid within a particle size of the free length), the run peaks and collapses;
+//  - with run.end_load_fraction 1e-9 (the collapse out of reach while the bonds still hold) and
+//    rows of 100 steps (the run policy judges the collapse first, so the row that parts the grips
+//    must still carry a mean pull: with rows of 25 steps its mean load is the rebound's push), the
+//    run ends "separated" at the first row after which no chain of intact bonds joins the two
+//    grips, by a breadth-first search of the test's own over the intact bonds after every row;
 //  - the same bits on 1 and 2 threads, and a run interrupted after its first breaks and resumed
 //    from its checkpoint on another thread count writes the uninterrupted run's series.csv and
 //    breaks.csv byte for byte.
@@ -150,6 +155,47 @@ TEST(Tension3DRun, TheGlueHoldsAndTheCrackRunsBetweenTheGrips) {
     EXPECT_GT(y, kGrip - kParticle) << "bond " << b.bond;
     EXPECT_LT(y, kHeight - kGrip + kParticle) << "bond " << b.bond;
   }
+}
+
+// Whether a chain of intact bonds joins a particle of grip 0 to one of grip 1 (breadth-first).
+bool gripsJoined(const System3D& s) {
+  const std::size_t n = s.particleCount();
+  std::vector<std::vector<std::uint32_t>> next(n);
+  for (std::size_t k = 0; k < s.constants.bondFirst.size(); ++k) {
+    if (s.state.bondBroken[k]) continue;
+    next[s.constants.bondFirst[k]].push_back(s.constants.bondSecond[k]);
+    next[s.constants.bondSecond[k]].push_back(s.constants.bondFirst[k]);
+  }
+  std::vector<char> seen(n, 0);
+  std::vector<std::uint32_t> queue(s.constants.bodySpec[0].gripped);
+  for (std::uint32_t i : queue) seen[i] = 1;
+  for (std::size_t q = 0; q < queue.size(); ++q) {
+    for (std::uint32_t j : next[queue[q]]) {
+      if (!seen[j]) seen[j] = 1, queue.push_back(j);
+    }
+  }
+  for (std::uint32_t i : s.constants.bodySpec[1].gripped) {
+    if (seen[i]) return true;
+  }
+  return false;
+}
+
+TEST(Tension3DRun, EndsSeparatedAtTheFirstRowWithoutABondChainBetweenTheGrips) {
+  SimulationParameters parameters =
+      parseConfig(kPrism, "tension3d_test.toml", {"run.threads=1", "run.end_load_fraction=1e-9", "run.max_displacement=2e-4", "output.every=100"});
+  const Specimen3D specimen = generateSpecimen3D(parameters.specimen);
+  Compression3DTest test(parameters, specimen);
+  for (;;) {
+    const bool goesOn = test.advance();
+    const bool joined = gripsJoined(test.system());
+    if (!goesOn) {
+      EXPECT_FALSE(joined) << "the run ended " << endReasonName(test.endReason()) << " with the grips joined";
+      break;
+    }
+    ASSERT_TRUE(joined) << "the run went on after row " << test.series().rowCount() << " parted the grips";
+  }
+  EXPECT_EQ(test.endReason(), EndReason::Separated) << "rows " << test.series().rowCount();
+  EXPECT_TRUE(test.peaked());
 }
 
 TEST(Tension3DRun, SameBitsOnAnyThreadCountAndAcrossAResume) {

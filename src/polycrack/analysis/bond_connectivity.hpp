@@ -17,6 +17,11 @@ class BondConnectivity {
   // True when some particle of `first` and some particle of `second` lie in the same component
   // of the graph of the intact bonds of `system`.
   bool joined(const System& system, std::span<const std::uint32_t> first, std::span<const std::uint32_t> second);
+  // The same over any lattice: `particleCount` particles, bond k between bondFirst[k] and
+  // bondSecond[k], intact where bondBroken[k] == 0 (the 3D System's arrays).
+  bool joined(std::size_t particleCount, std::span<const std::uint32_t> bondFirst,
+              std::span<const std::uint32_t> bondSecond, std::span<const std::uint8_t> bondBroken,
+              std::span<const std::uint32_t> first, std::span<const std::uint32_t> second);
 
  private:
   std::uint32_t root(std::uint32_t i);

@@ -501,8 +501,15 @@ bool Compression3DTest::endRow() {
   RowFacts facts;
   facts.damaged = system_.constants.bondRest.empty() || !x.breaks.empty();
   facts.steps = x.step;
-  endReason_ = watch_.judgeRow(series_, facts, endLimits(), [] { return false; }).end;
+  endReason_ = watch_.judgeRow(series_, facts, endLimits(), [&] { return separated(); }).end;
   return endReason_ == EndReason::Running;
+}
+
+bool Compression3DTest::separated() const {
+  if (!tension() || system_.state.breaks.empty()) return false;
+  const System3DConstants& c = system_.constants;
+  return !connectivity_.joined(system_.particleCount(), c.bondFirst, c.bondSecond, system_.state.bondBroken,
+                               c.bodySpec[kLower].gripped, c.bodySpec[kUpper].gripped);
 }
 
 void Compression3DTest::startAxialLoading() {

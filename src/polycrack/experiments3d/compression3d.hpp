@@ -9,16 +9,17 @@
 // "Brazilian splitting in 3D"), the plane Brazilian test's channels; with "tension" the box or
 // cylinder whose end zones are glued to two grips (sim3d/ RigBody3DSpec::gripped), the lower one
 // fixed, the upper one moving up, the plane tension test's channels; run in output intervals by the
-// run policy every test shares (experiments/test_run.hpp: the peak, the collapse, the strain
-// limit, max_displacement, max_steps), with the stability guards of the plane rig (non-finite
-// state, runaway kinetic energy, an overlap deeper than a quarter of the smaller particle). Its
-// channels are the plane compression test's where they mean the same (experiments/channels.hpp),
+// run policy every test shares (experiments/test_run.hpp: the peak, the collapse, the tension
+// test's separation of its grips, the strain limit, max_displacement, max_steps), with the
+// stability guards of the plane rig (non-finite state, runaway kinetic energy, an overlap deeper
+// than a quarter of the smaller particle). Its channels are the plane compression test's where they mean the same (experiments/channels.hpp),
 // the lateral gauges along x and z beside their mean. No I/O: the run layer writes what this
 // records.
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "polycrack/analysis/bond_connectivity.hpp"
 #include "polycrack/experiments/test_run.hpp"
 #include "polycrack/model/parameters.hpp"
 #include "polycrack/model/series.hpp"
@@ -146,6 +147,9 @@ class Compression3DTest final : public TestRun {
   // within BiaxialExperiment::kConfinementTolerance of it, the upper platen starts at
   // loading.velocity (its velocity is the state's: a resume continues where the run was).
   void startAxialLoading();
+  // The tension test's end: no chain of intact bonds joins the particles of the two grips
+  // (analysis/bond_connectivity, as the plane tension test's); false in the other tests.
+  bool separated() const;
   EndLimits endLimits() const;
   double kineticEnergy() const;
   // The Brazilian test's sigma_xx_centre_Pa: the x force that the intact centreBonds transmit
@@ -182,8 +186,9 @@ class Compression3DTest final : public TestRun {
   std::vector<Break3DRecord> breaks_;
   double bodyWork_ = 0.0;  // [J]
   static constexpr std::size_t kMaxBodies = 6;  // the triaxial rig's
-  // scratch of advance()
+  // scratch of advance() and separated()
   std::vector<double> row_;
+  mutable BondConnectivity connectivity_;
 };
 
 }  // namespace polycrack
