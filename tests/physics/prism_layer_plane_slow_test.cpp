@@ -32,8 +32,9 @@
 //    stress 0.681 of the plane's (the platens' contacts in series with 8 cells across carry most
 //    of the compliance), the band gauges' secant modulus 0.935 of it (a pressed face's contact in
 //    parallel with its bond), the strain ratio of the x gauge 0.177 against the plane's 0.193
-//    (0.02, 0.02 and 0.03 asserted). Its strain_lat and strain_ratio are NaN: no cell of a layer
-//    lies in a z band (both are within two a of the z faces, the centroids at t / 2 = 2 a).
+//    (0.02, 0.02 and 0.03 asserted). No cell of a layer lies in a z band (both are within two a
+//    of the z faces, the centroids at t / 2 = 2 a): strain_lat_z is NaN, strain_lat the x gauge
+//    and strain_ratio its ratio.
 // The masses, inertias, bond constants, undamped forces and loads were checked to fail when the
 // layer's thickness enters the comparison as 1.01 t (kThicknessScale).
 #include <gtest/gtest.h>
@@ -294,11 +295,15 @@ TEST(PrismLayerPlane, TheCompressionTest3DOfThePrismsOnItsOwnStepAndRadii) {
   EXPECT_NEAR(b.last(channel::kStress) / a.last(channel::kStress), 0.681, 0.02);
   // the gauges see the lattice alone: a pressed face's contact in parallel with its bond
   EXPECT_NEAR(secantModulus(b) / secantModulus(a), 0.935, 0.02);
-  // the lateral gauge along x against the plane's (the z gauge of a layer has no bands)
+  // the lateral gauge along x against the plane's; the z gauge of a layer has no bands, so
+  // strain_lat is the x gauge and strain_ratio its ratio
   const double ratio2 = -a.last(channel::kStrainLat) / a.last(channel::kStrainLong);
   const double ratio3 = -b.last(channel::kStrainLatX) / b.last(channel::kStrainLong);
   std::printf("strain ratio plane %.4f, 3D along x %.4f\n", ratio2, ratio3);
   EXPECT_NEAR(ratio3, ratio2, 0.03);
+  EXPECT_TRUE(std::isnan(b.last(channel::kStrainLatZ)));
+  EXPECT_EQ(b.last(channel::kStrainLat), b.last(channel::kStrainLatX));
+  EXPECT_DOUBLE_EQ(b.last(channel::kStrainRatio), ratio3);
 }
 
 }  // namespace

@@ -95,7 +95,7 @@ std::vector<Channel> compression3DChannels() {
       {channel::kLoad, "(load_upper_N + load_lower_N) / 2, compression positive [N]"},
       {channel::kStress, "load / the specimen's cross-section (outline volume / height), compression positive [Pa]"},
       {channel::kStrainLong, "longitudinal band gauge (y), negative in compression [-]"},
-      {channel::kStrainLat, "(strain_lat_x + strain_lat_z) / 2, the lateral band gauges' mean [-]"},
+      {channel::kStrainLat, "(strain_lat_x + strain_lat_z) / 2, the lateral band gauges' mean; strain_lat_x alone where a z band holds no particle (a layer one cell thick) [-]"},
       {channel::kStrainRatio, "-strain_lat / strain_long [-]"},
       {channel::kBrokenBars, "bonds broken since the start [count]"},
       {channel::kKineticEnergy, "kinetic energy of the particles, translation and rotation [J]"},
@@ -455,7 +455,11 @@ bool Compression3DTest::advance() {
                          (meanComponent(x.position, nearBand, axis) - meanComponent(x0, nearBand, axis));
     gauge[axis] = moved / component(gaugeLength_, axis);
   }
-  const double strainLong = gauge[1], strainLat = 0.5 * (gauge[0] + gauge[2]);
+  // The lateral strain: the mean of the lateral gauges that have both bands (a layer one cell
+  // thick has no particle in a z band: then the x gauge alone).
+  const bool xGauge = !bands_[0].empty() && !bands_[1].empty(), zGauge = !bands_[4].empty() && !bands_[5].empty();
+  const double strainLong = gauge[1];
+  const double strainLat = xGauge && zGauge ? 0.5 * (gauge[0] + gauge[2]) : xGauge ? gauge[0] : gauge[2];
   // In the order of compression3DChannels().
   const double values[] = {x.time,
                            displacement,
