@@ -113,6 +113,7 @@ const BadInput kCases[] = {
     {"BrokenResidualOne", "[bonds]\nfailure = \"surface\"\nbroken_residual = 1.0\n", {}, "bonds.broken_residual = 1.0: must be < 1"},
     {"SurfaceStiffnessRatioIn3D", k3DBox + "[bonds]\nfailure = \"surface\"\nstiffness_ratio = 0.3\n", {}, "bonds.stiffness_ratio has no meaning for specimen.dimensions = 3"},
     {"NegativeTensileStrengthIn3D", k3DBox + "[bonds]\nfailure = \"surface\"\ntensile_strength = -3e6\n", {}, "bad.toml:9: bonds.tensile_strength = -3e+06 Pa: must be > 0"},
+    {"StrengthSpreadUnderThePapersRuleIn3D", k3DBox + "[mesostructure]\nstrength_spread = 0.2\n", {}, "bad.toml:8: mesostructure.strength_spread = 0.2: must be 0 under bonds.failure = \"paper\" for specimen.dimensions = 3"},
     // the acoustic-emission clustering (docs/emission.md)
     {"ZeroClusterDistance", "[emission]\ncluster_distance = 0\n", {}, "emission.cluster_distance = 0 particle sizes: must be > 0"},
     {"CrackFasterThanShearWave", "[emission]\ncrack_speed_fraction = 1.5\n", {}, "emission.crack_speed_fraction = 1.5: must be <= 1"},

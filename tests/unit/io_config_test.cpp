@@ -952,7 +952,11 @@ TEST(ioConfig, ThreeDimensionalConfigsRoundTripWithoutTheOtherDimensionsKeys) {
     for (const char* absent : {"thickness", "outline", "notch_depth", "notch_width"}) {
       EXPECT_FALSE(json["specimen"].contains(absent)) << absent;
     }
-    EXPECT_FALSE(json.contains("mesostructure"));
+    // of [mesostructure] the bonds' strength scatter alone (no aggregates in 3D)
+    ASSERT_TRUE(json.contains("mesostructure"));
+    for (const auto& [key, value] : json["mesostructure"].items()) {
+      EXPECT_TRUE(key == "strength_spread" || key == "strength_distribution" || key == "strength_seed") << key;
+    }
     EXPECT_FALSE(json.contains("world"));
     const bool cylinder = p.specimen.shape == SpecimenShape::Cylinder;
     EXPECT_EQ(json["specimen"].contains("diameter"), cylinder);

@@ -214,14 +214,15 @@ const ConfigKey kKeys[] = {
      "interface bonds: E_b / (kappa G_b) = this x 2 (1 + bonds.poisson_ratio) / bonds.shear_factor",
      [](P& p) -> ConfigField { return &p.specimen.mesostructure.interface.shearFlexibility; }, kEveryKind, kPlane},
     {"mesostructure.strength_spread", "-", between(0.0, 1.0), "",
-     "coefficient of variation of a random multiplier (mean 1) of every bond's break strain and rotation; 0 = none "
-     "(also without aggregates)",
-     [](P& p) -> ConfigField { return &p.specimen.mesostructure.strengthSpread; }, kEveryKind, kPlane},
+     "coefficient of variation of a random multiplier (mean 1) of every bond's break strain and rotation, or of "
+     "its failure surface (bonds.failure = \"surface\"; in 3D under the surface only); 0 = none (also without "
+     "aggregates)",
+     [](P& p) -> ConfigField { return &p.specimen.mesostructure.strengthSpread; }, kEveryKind, kBothDimensions},
     {"mesostructure.strength_distribution", "-", {}, "",
      "law of the strength multiplier: Weibull of mean 1, or Gaussian 1 + spread Z truncated to > 0",
-     [](P& p) -> ConfigField { return &p.specimen.mesostructure.strengthDistribution; }, kEveryKind, kPlane},
+     [](P& p) -> ConfigField { return &p.specimen.mesostructure.strengthDistribution; }, kEveryKind, kBothDimensions},
     {"mesostructure.strength_seed", "-", atLeast(0.0), "", "seed of the strength multipliers' stream (bond order)",
-     [](P& p) -> ConfigField { return &p.specimen.mesostructure.strengthSeed; }, kEveryKind, kPlane},
+     [](P& p) -> ConfigField { return &p.specimen.mesostructure.strengthSeed; }, kEveryKind, kBothDimensions},
     // [loading]
     {"loading.velocity", "m/s", positive(kMaxVelocity), "",
      "speed of the moving body: the upper platen or strip (down), the loading nose (down), the upper grip (up)",

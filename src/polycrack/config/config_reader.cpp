@@ -516,6 +516,13 @@ void checkRules3D(SimulationParameters& p, const Provenance& from) {
       failKey(keyNamed("bonds." + error->name), error->allowed);
     }
   }
+  // A strength scatter scales each bond's failure surface; the paper's rule in 3D has one set of
+  // break limits for every bond.
+  if (p.bonds.failure != BondFailure::Surface && p.specimen.mesostructure.strengthSpread > 0.0) {
+    failKey(keyNamed("mesostructure.strength_spread"),
+            "must be 0 under bonds.failure = \"paper\" for specimen.dimensions = 3 (the spread scales each bond's "
+            "failure surface: set bonds.failure = \"surface\")");
+  }
   const SpecimenParameters& s = p.specimen;
   const bool cylinder = s.shape == SpecimenShape::Cylinder;
   const Vec3 lying{s.diameter, s.diameter, s.height}, standing{s.diameter, s.height, s.diameter};

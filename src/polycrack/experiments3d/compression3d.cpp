@@ -59,6 +59,10 @@ System3DParameters system3DParameters(const SimulationParameters& parameters) {
   p.bondTwistLimit = b.maxRotation;
   p.bondFailure = b.failure;
   p.bondSurface = b.surface;
+  const MesostructureParameters& scatter = parameters.specimen.mesostructure;
+  p.bondStrengthSpread = scatter.strengthSpread;
+  p.bondStrengthDistribution = scatter.strengthDistribution;
+  p.bondStrengthSeed = scatter.strengthSeed;
   p.contact = {m.contactStiffness, m.normalDamping, m.tangentialDamping, 0.0};
   p.friction = m.friction;
   p.timeStepSafety = parameters.run.timeStepSafety;

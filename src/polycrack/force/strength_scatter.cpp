@@ -36,7 +36,10 @@ void truncatedGaussianMoments(double c, double* mean, double* standardDeviation)
 }
 
 StrengthScatter::StrengthScatter(const MesostructureParameters& p)
-    : rng_(p.strengthSeed), distribution_(p.strengthDistribution), spread_(p.strengthSpread) {
+    : StrengthScatter(p.strengthSpread, p.strengthDistribution, p.strengthSeed) {}
+
+StrengthScatter::StrengthScatter(double spread, StrengthDistribution distribution, std::uint64_t seed)
+    : rng_(seed), distribution_(distribution), spread_(spread) {
   if (spread_ > 0.0 && distribution_ == StrengthDistribution::Weibull) {
     weibullModulus_ = weibullModulusForSpread(spread_);
     weibullScale_ = 1.0 / std::tgamma(1.0 + 1.0 / weibullModulus_);

@@ -25,6 +25,8 @@ void truncatedGaussianMoments(double spread, double* mean, double* standardDevia
 class StrengthScatter {
  public:
   StrengthScatter(const MesostructureParameters& parameters);
+  // spread c [-] in [0, 1], the law, the stream's seed.
+  StrengthScatter(double spread, StrengthDistribution distribution, std::uint64_t seed);
   double draw();
 
  private:

@@ -20,11 +20,11 @@ BondFaceExtent3D bondFaceExtent3D(const BondSection3D& section, Vec3 centroid, c
 }
 
 BondSurface3D makeBondSurface3D(const BondFailureConstants& constants, double modulus, double restLength,
-                                const BondSection3D& section, const BondFaceExtent3D& extent) {
+                                const BondSection3D& section, const BondFaceExtent3D& extent, double strengthFactor) {
   POLYCRACK_ASSERT(section.area > 0.0 && section.momentY > 0.0 && section.momentZ > 0.0,
                    "a bond's face has an area and second moments");
   BondSurface3D s;
-  s.softening = bondSoftening(constants, modulus, restLength);
+  s.softening = bondSoftening(constants, modulus, restLength, strengthFactor);
   const double shearModulus = constants.stiffnessRatio * modulus;  // alpha E [Pa]
   s.shearPerForce = 1.0 / (shearModulus * section.area);
   s.shearPerTorque = extent.radius / (shearModulus * section.polarMoment);

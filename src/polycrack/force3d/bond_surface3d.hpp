@@ -44,9 +44,11 @@ struct BondSurface3D {
   double bendingPerMomentZ = 0.0;  // c_y / (E I_z) [1/(N m)]
 };
 // E [Pa] > 0 (the facet's E0, the beam's E), L0 [m] > 0 (the crack band), the section and its
-// extents; the bond's strength factor 1.
+// extents; the bond's strength factor s_k [-] > 0 (its strength scatter, force/strength_scatter;
+// 1 without it), which scales the whole surface as in the plane (bondSoftening).
 BondSurface3D makeBondSurface3D(const BondFailureConstants& constants, double modulus, double restLength,
-                                const BondSection3D& section, const BondFaceExtent3D& extent);
+                                const BondSection3D& section, const BondFaceExtent3D& extent,
+                                double strengthFactor = 1.0);
 
 // The face strains of a bond's deformation (force3d/bond_laws3d evaluateBond3D).
 inline BondFaceStrains bondFaceStrains3D(const BondSurface3D& s, const BondDeformation3D& d) {

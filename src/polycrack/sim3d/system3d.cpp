@@ -8,6 +8,7 @@
 
 #include "polycrack/core/parallel.hpp"
 #include "polycrack/core/principal_axes.hpp"
+#include "polycrack/force/strength_scatter.hpp"
 #include "polycrack/force3d/stiffness_rows3d.hpp"
 #include "polycrack/specimen3d/cells.hpp"
 
@@ -203,6 +204,12 @@ void visitConstants(SaveArchive& a, const System3DConstants& c) {
     a.value("surface fracture energy", f.fractureEnergy);
     a.value("surface stiffness ratio", f.stiffnessRatio);
     a.value("surface broken residual", f.brokenResidual);
+    // the strength scatter, where there is one (the factors follow from its stream)
+    if (p.bondStrengthSpread > 0.0) {
+      a.value("surface strength spread", p.bondStrengthSpread);
+      a.value("surface strength distribution", static_cast<std::uint32_t>(p.bondStrengthDistribution));
+      a.value("surface strength seed", p.bondStrengthSeed);
+    }
   }
   a.nested("contact", p.contact, law);
   a.value("friction", p.friction);
@@ -290,6 +297,9 @@ System3D buildSystem3D(const Specimen3D& specimen, const System3DParameters& par
     // the surface on each face: the bond's section in its rest frame, the face's corners about
     // its centroid; the modulus the facet's E0 or the beam's E
     c.surface = bondFailureConstants(parameters.bondSurface);
+    StrengthScatter scatter(parameters.bondStrengthSpread, parameters.bondStrengthDistribution,
+                            parameters.bondStrengthSeed);
+    if (parameters.bondStrengthSpread > 0.0) c.bondStrengthFactor.resize(faces.size());
     std::vector<Vec3> corners;
     for (std::size_t k = 0; k < faces.size(); ++k) {
       const BondFace3D face = bondFace3D(faces, k);
@@ -298,9 +308,12 @@ System3D buildSystem3D(const Specimen3D& specimen, const System3DParameters& par
       const int f = faces.faceA[k];
       corners.clear();
       for (int v = 0; v < specimen.cells.faceCornerCount(f); ++v) corners.push_back(specimen.cells.corner(f, v));
+      const double strengthFactor = scatter.draw();
+      if (!c.bondStrengthFactor.empty()) c.bondStrengthFactor[k] = strengthFactor;
       c.bondSurface.push_back(makeBondSurface3D(c.surface, parameters.bondMaterial.modulus, c.bondRest[k].restLength,
-                                                section, bondFaceExtent3D(section, face.centroid, corners.data(),
-                                                                          corners.size())));
+                                                section,
+                                                bondFaceExtent3D(section, face.centroid, corners.data(), corners.size()),
+                                                strengthFactor));
     }
     x.bondFailure.assign(faces.size(), BondFailureState{});
   }

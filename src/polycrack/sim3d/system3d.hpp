@@ -46,6 +46,12 @@ struct System3DParameters {
   // above), or the failure surface with softening (force3d/bond_surface3d) of these parameters.
   BondFailure bondFailure = BondFailure::Paper;
   BondFailureParameters bondSurface;
+  // Under the surface: each bond's strength factor s_k, a random multiplier of mean 1 and
+  // coefficient of variation `bondStrengthSpread` drawn in bond order (force/strength_scatter,
+  // the plane's mesostructure.strength_spread); 0: s_k = 1 without a draw.
+  double bondStrengthSpread = 0.0;                                     // c [-] [0, 1]
+  StrengthDistribution bondStrengthDistribution = StrengthDistribution::Weibull;
+  std::uint64_t bondStrengthSeed = 1;                                  // [-]
   ContactLaw3D contact{30e9, 0.0, 0.0, 0.0};  // between particles: k [Pa], gamma_n, gamma_t [1/s]; k_s unused
   double friction = 0.0;                      // mu between particles [-]
   double skinFraction = 0.1;                  // the neighbour list's skin / the largest bounding radius [-]
@@ -127,6 +133,7 @@ struct System3DConstants {
   // The failure surface's constants and each bond's (empty under the paper's rule).
   BondFailureConstants surface;
   std::vector<BondSurface3D> bondSurface;
+  std::vector<double> bondStrengthFactor;  // s_k per bond under a strength scatter (else empty)
   // The bonds of each particle in increasing bond index (for the gather): particle i's bonds are
   // bondOfParticle[bondStart[i] .. bondStart[i + 1]).
   std::vector<std::uint32_t> bondStart, bondOfParticle;
