@@ -43,6 +43,10 @@ its source allows, the verdict "within" or "miss"); a point whose cases have not
                              z): about 4 (Richart et al. 1928: 4.1), band 3-5
   f_c (alpha) / f_c          Kupfer & Gerstle 1973 (1 + 3.65 alpha) / (1 + alpha)^2: 1.25 at 0.5,
                              1.16 at 1; band +-10 %
+  biaxial splitting          the share of the broken face area whose normal lies within 30 degrees
+                             of z (faces parallel to the plate's free faces) above the lattice's
+                             own share by at least 0.05 (Kupfer et al. 1969: the plates split
+                             parallel to their free faces), on the last VTK frame
   the wall time of every case and the suite's sum.
 """
 import csv
@@ -54,6 +58,8 @@ import subprocess
 import sys
 import time
 import tomllib
+
+import validation_lab
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SEEDS = 5
@@ -108,11 +114,11 @@ def cases(quick):
         out.append({"name": "bending", "example": "bending3d.toml", "sets": []})
     out.append({"name": "biaxial_1.0", "example": "triaxial3d.toml",
                 "sets": ['test.kind="biaxial"', "loading.lateral_pressure=0", "loading.stress_ratio=1.0"]
-                + _platens(GREASED)})
+                + _platens(GREASED) + last_frame})
     if not quick:
         out.append({"name": "biaxial_0.5", "example": "triaxial3d.toml",
                     "sets": ['test.kind="biaxial"', "loading.lateral_pressure=0", "loading.stress_ratio=0.5"]
-                    + _platens(GREASED)})
+                    + _platens(GREASED) + last_frame})
     return out
 
 
@@ -224,8 +230,12 @@ def compression_metrics(out_dir, name, summary):
     return {"ratio_40": ratio_at(0.4), "ratio_80": ratio_at(0.8), "onset": onset}
 
 
-def steep_shares(out_dir, name):
-    """(steep share of the broken faces, the lattice's own) of a run's last VTK frame, or None."""
+def face_shares(out_dir, name, axis):
+    """(share of the broken face area whose normal lies within 30 degrees of `axis`, the lattice's
+    own share) of a run's last VTK frame, or None without one. axis 1 (y, the load): a normal
+    within 60 degrees of the plane across it, |n_y| < 0.5, the steep faces of splitting parallel
+    to the load; axis 2 (z): |n_z| > cos 30 deg, the faces parallel to the free z faces of a
+    biaxial plate (its splitting)."""
     from pathlib import Path
     vtk_dir = Path(out_dir) / "cases" / name / "vtk"
     faces = sorted(vtk_dir.glob("broken_faces_*.vtp"))
@@ -237,16 +247,18 @@ def steep_shares(out_dir, name):
     normals, areas = co.broken_faces(faces[-1])
     if len(areas) == 0:
         return None
-    steep, _ = co.statistics(normals, areas)
-    lattice, _ = co.statistics(*co.lattice_faces(particles[0]))
-    return steep, lattice
+    if axis == 1:
+        steep, _ = co.statistics(normals, areas)
+        lattice, _ = co.statistics(*co.lattice_faces(particles[0]))
+        return steep, lattice
+
+    def across(n, a):
+        return a[abs(n[:, axis]) > math.cos(math.radians(30.0))].sum() / a.sum()
+    return across(normals, areas), across(*co.lattice_faces(particles[0]))
 
 
 def _point(name, measured, expected, band, source, unit="", seeds=1):
-    low, high = band
-    ok = measured is not None and math.isfinite(measured) and low <= measured <= high
-    return {"point": name, "measured": measured, "expected": expected, "band_low": low, "band_high": high,
-            "unit": unit, "seeds": seeds, "source": source, "verdict": "within" if ok else "miss"}
+    return dict(validation_lab._point(name, measured, expected, band, source, unit), seeds=seeds)
 
 
 def _seeded(out_dir, prefix, count):
@@ -280,7 +292,7 @@ def points(out_dir):
         if onsets:
             out.append(_point("micro-cracking onset / peak stress", statistics.mean(onsets), 0.4, (0.3, 0.5),
                               "micro-cracking from 30-50 % of the peak (Kupfer et al. 1969)", "", len(onsets)))
-        shares = [x for x in (steep_shares(out_dir, n) for n, _ in greased) if x]
+        shares = [x for x in (face_shares(out_dir, n, 1) for n, _ in greased) if x]
         if shares:
             excess = statistics.mean(steep - lattice for steep, lattice in shares)
             out.append(_point("greased: steep broken faces above the lattice's share", excess, 0.1, (0.05, 1.0),
@@ -325,6 +337,11 @@ def points(out_dir):
             name = f"f_c (alpha = {alpha}) / f_c" + ("" if peaked else " (no peak: stress at the end)")
             out.append(_point(name, stress / reference["strength_Pa"], expected, (0.9 * expected, 1.1 * expected),
                               "Kupfer et al. 1969; Kupfer & Gerstle 1973 (1 + 3.65 a) / (1 + a)^2"))
+        split = face_shares(out_dir, f"biaxial_{alpha}", 2) if plate else None
+        if split:
+            out.append(_point(f"biaxial {alpha}: broken faces parallel to the free faces above the lattice's share",
+                              split[0] - split[1], 0.1, (0.05, 1.0),
+                              "Kupfer et al. 1969: the plates split parallel to their free faces"))
     return out
 
 
@@ -348,18 +365,9 @@ def wall_times(out_dir):
 
 
 def write(points_list, times, out_dir):
-    """DIR/validation_3d.json and .csv; the table printed."""
-    with open(os.path.join(out_dir, "validation_3d.json"), "w") as stream:
-        json.dump({"points": points_list, "wall_s": times, "total_wall_s": sum(times.values())}, stream, indent=2)
-    names = ["point", "measured", "expected", "band_low", "band_high", "unit", "seeds", "verdict", "source"]
-    with open(os.path.join(out_dir, "validation_3d.csv"), "w", newline="") as stream:
-        writer = csv.DictWriter(stream, fieldnames=names)
-        writer.writeheader()
-        writer.writerows(points_list)
-    print(f"\n{'point':56s} {'measured':>9s} {'expected':>9s} {'band':>13s} seeds  verdict")
-    for p in points_list:
-        band = f"{p['band_low']:.3g}-{p['band_high']:.3g}"
-        print(f"{p['point']:56s} {p['measured']:9.3g} {p['expected']:9.3g} {band:>13s} {p['seeds']:5d}  {p['verdict']}")
+    """DIR/validation_3d.json (with every case's wall time) and .csv; the table printed."""
+    validation_lab.write_points(points_list, out_dir, "validation_3d",
+                                {"wall_s": times, "total_wall_s": sum(times.values())})
     print(f"\nwall time: {sum(times.values()):.0f} s over {len(times)} cases "
           + ", ".join(f"{n} {t:.0f} s" for n, t in times.items()))
 
@@ -374,20 +382,7 @@ def plot(points_list, out_dir, image_dir):
     os.makedirs(image_dir, exist_ok=True)
     fig, (left, right) = plt.subplots(1, 2, figsize=(14, 0.42 * max(len(points_list), 8) + 1.5),
                                       gridspec_kw={"width_ratios": [1.2, 1]})
-    for k, p in enumerate(points_list):
-        scale = p["expected"] if p["expected"] else 1.0
-        left.fill_betweenx([k - 0.35, k + 0.35], max(p["band_low"] / scale, 1e-2), p["band_high"] / scale, color="0.85")
-        value = p["measured"] / scale if math.isfinite(p["measured"]) else math.nan
-        left.plot([max(value, 1e-2)], [k], "o", color="tab:green" if p["verdict"] == "within" else "tab:red")
-        left.annotate(f"{p['measured']:.3g} {p['unit']}".strip(), (max(value, 1e-2), k), textcoords="offset points",
-                      xytext=(6, -3), fontsize=8)
-    left.axvline(1.0, color="0.4", lw=0.8)
-    left.set_xscale("log")
-    left.set_yticks(range(len(points_list)))
-    left.set_yticklabels([p["point"] for p in points_list], fontsize=8)
-    left.invert_yaxis()
-    left.set_xlabel("measured / laboratory (log; grey: the band the source allows)")
-    left.set_title("The 3D concrete in the laboratory's tests (one material)")
+    validation_lab.draw_points(left, points_list, "The 3D concrete in the laboratory's tests (one material)")
     for name, colour in (("cube_greased_s1", "tab:blue"), ("cube_dry_s1", "tab:orange"), ("triaxial_0.1", "tab:green"),
                          ("triaxial_0.2", "tab:olive"), ("biaxial_0.5", "tab:purple"), ("biaxial_1.0", "tab:red")):
         if not summary_of(out_dir, name) or not os.path.isfile(os.path.join(out_dir, "cases", name, "series.csv")):

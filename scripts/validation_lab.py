@@ -136,19 +136,48 @@ def verdicts(out_dir):
     return points
 
 
-def write(points, out_dir):
-    """DIR/lab_tests.json and DIR/lab_tests.csv; the table printed."""
-    with open(os.path.join(out_dir, "lab_tests.json"), "w") as stream:
-        json.dump({"points": points}, stream, indent=2)
-    names = ["point", "measured", "expected", "band_low", "band_high", "unit", "verdict", "source"]
-    with open(os.path.join(out_dir, "lab_tests.csv"), "w", newline="") as stream:
+def write_points(points, out_dir, stem, extra=None):
+    """DIR/STEM.json ({"points": ...} and `extra`) and DIR/STEM.csv, one point a row; the table
+    printed."""
+    with open(os.path.join(out_dir, stem + ".json"), "w") as stream:
+        json.dump(dict({"points": points}, **(extra or {})), stream, indent=2)
+    names = ["point", "measured", "expected", "band_low", "band_high", "unit"]
+    names += [k for k in (points[0] if points else {}) if k not in names + ["verdict", "source"]]
+    names += ["verdict", "source"]
+    with open(os.path.join(out_dir, stem + ".csv"), "w", newline="") as stream:
         writer = csv.DictWriter(stream, fieldnames=names)
         writer.writeheader()
         writer.writerows(points)
-    print(f"\n{'point':62s} {'measured':>9s} {'expected':>9s} {'band':>17s}  verdict")
+    width = max([len(p["point"]) for p in points] + [5])
+    print(f"\n{'point':{width}s} {'measured':>9s} {'expected':>9s} {'band':>17s}  verdict")
     for p in points:
         band = f"{p['band_low']:.3g}-{p['band_high']:.3g}"
-        print(f"{p['point']:62s} {p['measured']:9.3g} {p['expected']:9.3g} {band:>17s}  {p['verdict']}")
+        print(f"{p['point']:{width}s} {p['measured']:9.3g} {p['expected']:9.3g} {band:>17s}  {p['verdict']}")
+
+
+def write(points, out_dir):
+    """DIR/lab_tests.json and DIR/lab_tests.csv; the table printed."""
+    write_points(points, out_dir, "lab_tests")
+
+
+def draw_points(ax, points, title):
+    """Measured / expected per point on a log axis (a floor of 0.01 for bands from 0), the band
+    its source allows shaded, green within and red outside."""
+    floor = 1e-2
+    for k, p in enumerate(points):
+        scale = p["expected"] if p["expected"] else 1.0
+        ax.fill_betweenx([k - 0.35, k + 0.35], max(p["band_low"] / scale, floor), p["band_high"] / scale, color="0.85")
+        value = max(p["measured"] / scale, floor) if math.isfinite(p["measured"]) else math.nan
+        ax.plot([value], [k], "o", color="tab:green" if p["verdict"] == "within" else "tab:red")
+        ax.annotate(f"{p['measured']:.3g} {p['unit']}".strip(), (value, k), textcoords="offset points",
+                    xytext=(6, -3), fontsize=8)
+    ax.axvline(1.0, color="0.4", lw=0.8)
+    ax.set_xscale("log")
+    ax.set_yticks(range(len(points)))
+    ax.set_yticklabels([p["point"] for p in points], fontsize=8)
+    ax.invert_yaxis()
+    ax.set_xlabel("measured / laboratory (log; grey: the band the source allows)")
+    ax.set_title(title)
 
 
 def _save(plt, fig, path):
@@ -168,20 +197,7 @@ def plot(points, out_dir, image_dir):
 
     os.makedirs(image_dir, exist_ok=True)
     fig, ax = plt.subplots(figsize=(8, 0.45 * len(points) + 1.5))
-    for k, p in enumerate(points):
-        low, high = p["band_low"] / p["expected"], p["band_high"] / p["expected"]
-        ax.fill_betweenx([k - 0.35, k + 0.35], low, high, color="0.85")
-        value = p["measured"] / p["expected"]
-        ax.plot([value], [k], "o", color="tab:green" if p["verdict"] == "within" else "tab:red")
-        ax.annotate(f"{p['measured']:.3g} {p['unit']}".strip(), (value, k), textcoords="offset points",
-                    xytext=(6, -3), fontsize=8)
-    ax.axvline(1.0, color="0.4", lw=0.8)
-    ax.set_xscale("log")
-    ax.set_yticks(range(len(points)))
-    ax.set_yticklabels([p["point"] for p in points], fontsize=8)
-    ax.invert_yaxis()
-    ax.set_xlabel("measured / laboratory (log; grey: the band the source allows)")
-    ax.set_title("The default material in the laboratory's tests (one material for all)")
+    draw_points(ax, points, "The default material in the laboratory's tests (one material for all)")
     _save(plt, fig, os.path.join(image_dir, "lab_tests.png"))
 
     # The crack patterns of the tests side by side, at the end of each run.
