@@ -9,9 +9,9 @@ particle size). One thread per run, --jobs runs at a time.
 
   cube_greased_sK   examples/cube3d.toml, brush platens (friction 0.02), seeds 1-5
   cube_dry_sK       the same, dry steel platens (friction 0.6), seeds 1-5
-  cylinder_dry_sK   examples/cylinder3d.toml at 100 x 200 mm, dry platens, 10 / s, seeds 1-3
-  tension           a prism 100 x 200 x 100 mm between glued grips 2 a deep, 10 / s
-  brazilian         examples/brazilian3d.toml (D 100 mm, L 50 mm, strips 10 mm)
+  cylinder_dry_sK   examples/cylinder3d.toml at 100 x 200 mm, dry platens, 1 m/s (5 / s), seeds 1-3
+  tension           a prism 100 x 200 x 100 mm between glued grips 2 a deep, 0.1 m/s
+  brazilian         examples/brazilian3d.toml (D 100 mm, L 50 mm, strips 10 mm, 0.5 m/s)
   bending           examples/bending3d.toml (a notched prism in three-point bending), when present
   triaxial_0.1      examples/triaxial3d.toml at a confining pressure of 0.1 f_c (f_c of
   triaxial_0.2        cube_greased_s1, the same platens), and 0.2 f_c
@@ -40,7 +40,10 @@ its source allows, the verdict "within" or "miss"); a point whose cases have not
   f_t / f_ct,sp              0.9 (EN 1992-1-1 3.1.2 (8)), band 0.8-1.0
   G_F                        73 f_cm^0.18 N/m (fib MC2010 5.1-9), band +-30 %
   k at 0.1 f_c, 0.2 f_c      (f - f_c) / p, p the held lateral stress at the peak (mean of x and
-                             z): about 4 (Richart et al. 1928: 4.1), band 3-5
+                             z): about 4 (Richart et al. 1928: 4.1), band 3-5; a run that ends
+                             at the strain limit (1 %) has peaked where its stress has fallen 5 %
+                             below its largest row by then (confined_peak), else its stresses at
+                             the end give a lower bound
   f_c (alpha) / f_c          Kupfer & Gerstle 1973 (1 + 3.65 alpha) / (1 + alpha)^2: 1.25 at 0.5,
                              1.16 at 1; band +-10 %
   biaxial splitting          the share of the broken face area whose normal lies within 30 degrees
@@ -105,10 +108,14 @@ def cases(quick):
         for k in range(1, CYLINDER_SEEDS + 1):
             out.append({"name": f"cylinder_dry_s{k}", "example": "cylinder3d.toml",
                         "sets": [f"specimen.seed={k}", "specimen.diameter=0.1", "specimen.height=0.2",
-                                 "loading.velocity=2.0", "run.max_displacement=0.0012"] + _platens(DRY)})
+                                 "loading.velocity=1.0", "run.max_displacement=0.0012"] + _platens(DRY)})
+    # The tension test at 0.1 m/s: a grip started at v sends a stress wave of rho c v into the
+    # prism it is glued to (2400 kg/m^3, c = sqrt(E / rho) about 4 km/s: 1 MPa at 0.1 m/s, 16 MPa
+    # at 1.5 m/s), which must stay well below the tensile strength. The strips and platens press
+    # through their contacts, whose stiffness ramps the load up.
     out.append({"name": "tension", "example": "tension3d.toml",
-                "sets": ["specimen.width=0.1", "specimen.depth=0.1", "specimen.height=0.2", "loading.velocity=1.5",
-                         "run.max_displacement=0.0004", "loading.grip_length=0.0"]})
+                "sets": ["specimen.width=0.1", "specimen.depth=0.1", "specimen.height=0.2", "loading.velocity=0.1",
+                         "run.max_displacement=0.0001", "loading.grip_length=0.0"]})
     out.append({"name": "brazilian", "example": "brazilian3d.toml", "sets": []})
     if os.path.isfile(os.path.join(ROOT, "examples", "bending3d.toml")):
         out.append({"name": "bending", "example": "bending3d.toml", "sets": []})
@@ -257,6 +264,26 @@ def face_shares(out_dir, name, axis):
     return across(normals, areas), across(*co.lattice_faces(particles[0]))
 
 
+PEAK_DROP = 0.05  # a confined curve has peaked when it has fallen this far below its largest stress
+
+
+def confined_peak(out_dir, name, summary):
+    """(the axial stress at the peak, the mean of the lateral stresses x and z held then, whether
+    it is a peak) of a triaxial case. The run policy's peak (its load below 0.7 of the largest)
+    is taken where the run has one; a confined run whose stress has fallen by at least PEAK_DROP
+    from its largest row by the end has peaked there too (a gentle softening the policy's 0.7
+    does not see); else the stresses at the end, a lower bound."""
+    if summary.get("peak_reached", True):
+        return (summary["strength_Pa"], 0.5 * (summary["stress_x_at_peak_Pa"] + summary["stress_z_at_peak_Pa"]), True)
+    path = os.path.join(out_dir, "cases", name, "series.csv")
+    if os.path.isfile(path):
+        rows = _series(out_dir, name)
+        top = max(rows, key=lambda r: float(r["stress_Pa"]))
+        if float(rows[-1]["stress_Pa"]) <= (1.0 - PEAK_DROP) * float(top["stress_Pa"]):
+            return (float(top["stress_Pa"]), 0.5 * (float(top["stress_x_Pa"]) + float(top["stress_z_Pa"])), True)
+    return (summary["stress_at_end_Pa"], 0.5 * (summary["stress_x_at_end_Pa"] + summary["stress_z_at_end_Pa"]), False)
+
+
 def _point(name, measured, expected, band, source, unit="", seeds=1):
     return dict(validation_lab._point(name, measured, expected, band, source, unit), seeds=seeds)
 
@@ -325,10 +352,10 @@ def points(out_dir):
     for fraction in ("0.1", "0.2"):
         confined = summary_of(out_dir, f"triaxial_{fraction}")
         if reference and confined:
-            held = 0.5 * (confined["stress_x_at_peak_Pa"] + confined["stress_z_at_peak_Pa"])
-            k = (confined["strength_Pa"] - reference["strength_Pa"]) / held
-            out.append(_point(f"triaxial k at p = {fraction} f_c", k, 4.0, (3.0, 5.0),
-                              "Richart et al. 1928: f = f_c + 4.1 p"))
+            stress, held, peaked = confined_peak(out_dir, f"triaxial_{fraction}", confined)
+            name = f"triaxial k at p = {fraction} f_c" + ("" if peaked else " (no peak: a lower bound)")
+            out.append(_point(name, (stress - reference["strength_Pa"]) / held, 4.0, (3.0, 5.0),
+                              "Richart et al. 1928: f = f_c + 4.1 p, p the held lateral stress"))
     for alpha, expected in KUPFER.items():
         plate = summary_of(out_dir, f"biaxial_{alpha}")
         if reference and plate:

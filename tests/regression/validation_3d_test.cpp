@@ -2,8 +2,8 @@
 // --plots-only`, docs/validation.md) on case directories written here, whose numbers give each
 // point in closed form: f_c and its CoV over two seeds, dry / greased, the strain at peak, the
 // elastic ratio, the ratio at 80 % over 40 % of the peak and the micro-cracking onset from the
-// series, cylinder / cube, f_t / f_c, f_t / f_ct,sp, G_F against 73 f_cm^0.18, Richart's k on the
-// held lateral stress, Kupfer's ratios (one with no peak: the stress at the end) — to 1e-12
+// series, cylinder / cube, f_t / f_c, f_t / f_ct,sp, Richart's k on the held lateral stress (one
+// with no peak: a lower bound from the end), Kupfer's ratios (one with no peak) — to 1e-12
 // relative, with the verdicts, the wall times and the figure. Skipped when /usr/bin/python3 lacks
 // matplotlib. And `--check-only`: every case's config with examples/concrete3d.toml is valid
 // (`polycrack check`), and a material the 3D model refuses stops the suite with polycrack's line,
@@ -78,9 +78,13 @@ TEST(Validation3D, PointsVerdictsAndWallTimesFromTheCases) {
             {{"strength_Pa", 9.0 * g1}, {"peak_reached", false}, {"stress_at_end_Pa", 1.5 * g1},
              {"end_reason", "no_peak_by_max_strain"}},
             20.0);
+  // no peak by the strain limit: a lower bound from the stresses at the end
+  writeCase(cases, "triaxial_0.2",
+            {{"stress_at_end_Pa", g1 + 2.0 * p}, {"stress_x_at_end_Pa", p}, {"stress_z_at_end_Pa", p},
+             {"peak_reached", false}, {"end_reason", "no_peak_by_max_strain"}},
+            21.0);
   // not finished: left out of the points and the times
-  fs::create_directories(cases / "triaxial_0.2");
-  std::ofstream(cases / "triaxial_0.2" / "summary.json") << R"({"end_reason": "running"})";
+  writeCase(cases, "cylinder_dry_s2", {{"strength_Pa", 1e9}, {"end_reason", "running"}}, 99.0);
   const testing::ProcessResult r = testing::runExecutable(
       {"/usr/bin/python3", POLYCRACK_SOURCE_DIR "/scripts/validate", "--suite", "3d", "--plots-only", "--out",
        work.path().string(), "--images", (work.path() / "images").string()},
@@ -111,15 +115,43 @@ TEST(Validation3D, PointsVerdictsAndWallTimesFromTheCases) {
   expectPoint("cylinder / cube (dry)", cylinder / fcDry, 0.8, "within");
   expectPoint("f_t / f_c", ft / fc, 0.085, "within");
   expectPoint("f_t / f_ct,sp", ft / fsp, 0.9, "within");
-  expectPoint("G_F", gf, 73.0 * std::pow(fc / 1e6, 0.18), "within");
   expectPoint("triaxial k at p = 0.1 f_c", 4.2, 4.0, "within");
   expectPoint("f_c (alpha = 1.0) / f_c", 1.2, 4.65 / 4.0, "within");
   expectPoint("f_c (alpha = 0.5) / f_c (no peak: stress at the end)", 1.5, 2.825 / 2.25, "miss");
-  EXPECT_EQ(pt.count("triaxial k at p = 0.2 f_c"), 0u) << "an unfinished case makes no point";
-  EXPECT_EQ(table["wall_s"].size(), 11u);
-  EXPECT_NEAR(table["total_wall_s"].get<double>(), 10.0 + 11 + 12 + 13 + 14 + 15 + 16 + 17 + 18 + 19 + 20, 1e-9);
+  expectPoint("triaxial k at p = 0.2 f_c (no peak: a lower bound)", 2.0, 4.0, "miss");
+  expectPoint("G_F", gf, 73.0 * std::pow(fc / 1e6, 0.18), "within");
+  EXPECT_EQ(pt["cylinder / cube (dry)"]["seeds"], 1) << "an unfinished case counts in no point";
+  EXPECT_EQ(table["wall_s"].size(), 12u);
+  EXPECT_NEAR(table["total_wall_s"].get<double>(), 10.0 + 11 + 12 + 13 + 14 + 15 + 16 + 17 + 18 + 19 + 20 + 21, 1e-9);
   EXPECT_TRUE(fs::exists(work.path() / "images" / "validation_3d.png"));
   EXPECT_TRUE(fs::exists(out / "validation_3d.csv"));
+
+  // A series that has fallen 10 % from its largest row by the end has peaked there (the run
+  // policy's 0.7 not reached): k from that row's axial and lateral stresses; 4 % is no peak.
+  const auto confinedSeries = [&](double drop) {
+    std::ofstream series(cases / "triaxial_0.2" / "series.csv");
+    series << "stress_Pa,stress_x_Pa,stress_z_Pa,strain_long\n"
+           << number(g1) << "," << number(0.5 * p) << "," << number(0.5 * p) << ",-0.001\n"
+           << number(g1 + 3.8 * 1.2 * p) << "," << number(1.1 * p) << "," << number(1.3 * p) << ",-0.002\n"
+           << number((1.0 - drop) * (g1 + 3.8 * 1.2 * p)) << "," << number(p) << "," << number(p) << ",-0.003\n";
+  };
+  const auto rerun = [&] {
+    const testing::ProcessResult again = testing::runExecutable(
+        {"/usr/bin/python3", POLYCRACK_SOURCE_DIR "/scripts/validate", "--suite", "3d", "--plots-only", "--out",
+         work.path().string(), "--images", (work.path() / "images").string()},
+        work.path());
+    EXPECT_EQ(again.status, 0) << again.err;
+    std::ifstream in2(out / "validation_3d.json");
+    const nlohmann::json table2 = nlohmann::json::parse(in2);
+    pt.clear();
+    for (const nlohmann::json& x : table2["points"]) pt[x["point"].get<std::string>()] = x;
+  };
+  confinedSeries(0.10);
+  rerun();
+  expectPoint("triaxial k at p = 0.2 f_c", 3.8, 4.0, "within");
+  confinedSeries(0.04);
+  rerun();
+  expectPoint("triaxial k at p = 0.2 f_c (no peak: a lower bound)", 2.0, 4.0, "miss");
 }
 
 TEST(Validation3D, CheckOnlyPassesTheConcreteAndStopsAtARefusedMaterial) {
