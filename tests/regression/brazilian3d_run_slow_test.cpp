@@ -21,7 +21,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <csignal>
 #include <fstream>
 #include <numbers>
 #include <string>
@@ -149,28 +148,12 @@ TEST(Brazilian3DRun, ResumesFromItsCheckpointBitForBitOnAnotherThreadCount) {
   const std::vector<std::string> outputs{"output.checkpoint_every=3"};
   const fs::path whole = work.path() / "whole", cut = work.path() / "cut";
   ASSERT_EQ(run(whole, 2, outputs).status, kRunDone);
-  const std::vector<std::string> wholeBreaks = testing::readFileLines(whole / "breaks.csv");
-  // Stopped after row 20 (step 2,000: past the first breaks, checked below), as SIGINT stops the
-  // command line: the stop flag raised, the run ends after that row with a checkpoint.
-  static volatile std::sig_atomic_t stop = 0;
-  stop = 0;
-  RunHooks stopping;
-  stopping.control.stop = &stop;
-  stopping.control.onRow = [](const TestRun& test) {
-    if (test.series().rowCount() == 20) stop = 1;
-  };
-  const RunReport interrupted = run(cut, 2, outputs, stopping);
+  // Stopped after row 20 (step 2,000: past the first breaks, checked by the resume's helper).
+  const RunReport interrupted = run(cut, 2, outputs, testing::stopAfterRow(20));
   ASSERT_EQ(interrupted.status, kRunInterrupted) << interrupted.error;
   ASSERT_TRUE(fs::exists(cut / kCheckpointFileName));
   EXPECT_EQ(testing::readFileLines(cut / "series.csv").size(), 21u);
-  ASSERT_GT(testing::readFileLines(cut / "breaks.csv").size(), 1u) << "the cut falls after the first breaks";
-  ASSERT_LT(testing::readFileLines(cut / "breaks.csv").size(), wholeBreaks.size()) << "and before the last";
-  RunHooks quiet;
-  quiet.control.plots = false;
-  const RunReport resumed = resumeRun(cut, 1, quiet);
-  ASSERT_EQ(resumed.status, kRunDone) << resumed.error;
-  EXPECT_EQ(testing::readFileText(cut / "series.csv"), testing::readFileText(whole / "series.csv"));
-  EXPECT_EQ(testing::readFileLines(cut / "breaks.csv"), wholeBreaks);
+  testing::expectResumesAsTheWholeRun(cut, whole);
   EXPECT_EQ(nlohmann::json::parse(testing::readFileText(cut / "summary.json"))["test"], "brazilian");
 }
 

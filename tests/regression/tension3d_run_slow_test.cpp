@@ -23,7 +23,6 @@
 //    breaks.csv byte for byte.
 #include <gtest/gtest.h>
 
-#include <csignal>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -206,25 +205,10 @@ TEST(Tension3DRun, SameBitsOnAnyThreadCountAndAcrossAResume) {
   ASSERT_EQ(run(one, 1, outputs).status, kRunDone);
   EXPECT_EQ(testing::readFileText(one / "series.csv"), testing::readFileText(two / "series.csv"));
   EXPECT_EQ(testing::readFileText(one / "breaks.csv"), testing::readFileText(two / "breaks.csv"));
-  // Stopped after row 12 (step 300: past the first breaks, checked below), as SIGINT stops it.
-  static volatile std::sig_atomic_t stop = 0;
-  stop = 0;
-  RunHooks stopping;
-  stopping.control.stop = &stop;
-  stopping.control.onRow = [](const TestRun& test) {
-    if (test.series().rowCount() == 12) stop = 1;
-  };
-  const RunReport interrupted = run(cut, 2, outputs, stopping);
+  // Stopped after row 12 (step 300: past the first breaks, checked by the resume's helper).
+  const RunReport interrupted = run(cut, 2, outputs, testing::stopAfterRow(12));
   ASSERT_EQ(interrupted.status, kRunInterrupted) << interrupted.error;
-  ASSERT_GT(testing::readFileLines(cut / "breaks.csv").size(), 1u) << "the cut falls after the first breaks";
-  ASSERT_LT(testing::readFileLines(cut / "breaks.csv").size(), testing::readFileLines(two / "breaks.csv").size())
-      << "and before the last";
-  RunHooks quiet;
-  quiet.control.plots = false;
-  const RunReport resumed = resumeRun(cut, 1, quiet);
-  ASSERT_EQ(resumed.status, kRunDone) << resumed.error;
-  EXPECT_EQ(testing::readFileText(cut / "series.csv"), testing::readFileText(two / "series.csv"));
-  EXPECT_EQ(testing::readFileText(cut / "breaks.csv"), testing::readFileText(two / "breaks.csv"));
+  testing::expectResumesAsTheWholeRun(cut, two);
 }
 
 }  // namespace

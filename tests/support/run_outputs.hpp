@@ -2,6 +2,7 @@
 // Reading a run directory's outputs in tests.
 #include <gtest/gtest.h>
 
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -65,6 +66,35 @@ inline RunReport runConfigText(const char* name, const char* text, const std::fi
   request.overrides = std::move(overrides);
   hooks.control.plots = false;
   return runConfig(request, hooks);
+}
+
+// Hooks that stop a run after its series row `row`, as SIGINT stops the command line: the stop
+// flag raised, the run ends after that row with a checkpoint (one stopping run at a time).
+inline RunHooks stopAfterRow(std::size_t row) {
+  static volatile std::sig_atomic_t stop = 0;
+  stop = 0;
+  RunHooks hooks;
+  hooks.control.stop = &stop;
+  hooks.control.onRow = [row](const TestRun& test) {
+    if (test.series().rowCount() == row) stop = 1;
+  };
+  return hooks;
+}
+
+// Resumes the interrupted run in `cut` on one thread, without plots, to its end: it must end as
+// done, and write the series.csv and breaks.csv of the uninterrupted run in `whole` byte for byte.
+// The cut must have fallen after the first break of `whole` and before its last.
+inline RunReport expectResumesAsTheWholeRun(const std::filesystem::path& cut, const std::filesystem::path& whole) {
+  const std::size_t cutBreaks = readFileLines(cut / "breaks.csv").size();
+  EXPECT_GT(cutBreaks, 1u) << "the cut falls after the first breaks";
+  EXPECT_LT(cutBreaks, readFileLines(whole / "breaks.csv").size()) << "and before the last";
+  RunHooks quiet;
+  quiet.control.plots = false;
+  const RunReport resumed = resumeRun(cut, 1, quiet);
+  EXPECT_EQ(resumed.status, kRunDone) << resumed.error;
+  EXPECT_EQ(readFileText(cut / "series.csv"), readFileText(whole / "series.csv"));
+  EXPECT_EQ(readFileText(cut / "breaks.csv"), readFileText(whole / "breaks.csv"));
+  return resumed;
 }
 
 // A CSV of numbers with a header line (series.csv, breaks.csv), its columns by name.
