@@ -43,7 +43,7 @@ const ConfigKey kKeys[] = {
      [](P& p) -> ConfigField { return &p.test.kind; }},
     // [specimen]
     {"specimen.dimensions", "-", between(2.0, 3.0),
-     "3: test.kind = \"compression\", \"biaxial\", \"triaxial\", \"brazilian\" or \"tension\"",
+     "3: test.kind = \"compression\", \"biaxial\", \"triaxial\", \"brazilian\", \"tension\" or \"bending\"",
      "2: the plane model (polygons of thickness d); 3: polyhedral particles in a box or a cylinder "
      "(docs/model.md section 11; `polycrack generate` writes the specimen)",
      [](P& p) -> ConfigField { return &p.specimen.dimensions; }},
@@ -66,11 +66,12 @@ const ConfigKey kKeys[] = {
      [](P& p) -> ConfigField { return &p.specimen.depth; }, kEveryKind, kSpace},
     {"specimen.notch_depth", "m", nonNegative(kMaxLength), "<= height - 2 x particle_size",
      "depth a0 of the bending beam's notch, cut at mid-span from the bottom face (the lattice trimmed to the "
-     "notched outline); 0 = unnotched",
-     [](P& p) -> ConfigField { return &p.specimen.notchDepth; }, kBending, kPlane},
-    {"specimen.notch_width", "m", nonNegative(kMaxLength), "< loading.span",
+     "notched outline; 3D: the cells of the slot removed, no bond across the mid-span plane below a0); 0 = "
+     "unnotched",
+     [](P& p) -> ConfigField { return &p.specimen.notchDepth; }, kBending},
+    {"specimen.notch_width", "m", nonNegative(kMaxLength), "< loading.span; 3D: >= particle_size",
      "width of the bending beam's notch; 0 = one particle size",
-     [](P& p) -> ConfigField { return &p.specimen.notchWidth; }, kBending, kPlane},
+     [](P& p) -> ConfigField { return &p.specimen.notchWidth; }, kBending},
     {"specimen.thickness", "m", positive(kMaxLength), "", "thickness d of the 2D body (out of plane)",
      [](P& p) -> ConfigField { return &p.specimen.thickness; }, kEveryKind, kPlane},
     {"specimen.outline", "m", between(-kMaxLength, kMaxLength),
@@ -258,8 +259,9 @@ const ConfigKey kKeys[] = {
      "bending: the distance S of the two supports, centred on the notch; 0 = 0.8 x specimen.width",
      [](P& p) -> ConfigField { return &p.loading.span; }, kBending},
     {"loading.roller_radius", "m", nonNegative(kMaxLength), "",
-     "bending: the radius of the supports and of the loading nose (rigid half-cylinders); 0 = 2 x particle_size",
-     [](P& p) -> ConfigField { return &p.loading.rollerRadius; }, kBending},
+     "bending: the radius of the supports and of the loading nose (rigid half-cylinders); 0 = 2 x particle_size "
+     "(3D: flat strips one particle size wide)",
+     [](P& p) -> ConfigField { return &p.loading.rollerRadius; }, kBending, kPlane},
     {"loading.displacement_path", "m", nonNegative(kMaxLength), "each target <= run.max_displacement",
      "travel targets [d1, d2, ...] of the moving body, reached in turn at loading.velocity (a target below the "
      "travel unloads); after the last the test loads on to its end; the biaxial test's servos keep their law",
@@ -364,7 +366,9 @@ std::span<const ConfigKey> configKeys() { return kKeys; }
 
 bool ConfigKey::appliesTo(const SimulationParameters& p) const {
   if (!appliesToDimensions(p.specimen.dimensions)) return false;
-  if (p.specimen.dimensions == 3 && section() == "specimen") return appliesToShape(p.specimen.shape);
+  if (p.specimen.dimensions == 3 && section() == "specimen") {
+    return appliesToShape(p.specimen.shape) && (!bendingOnly() || appliesTo(p.test.kind));
+  }
   return appliesTo(p.test.kind);
 }
 

@@ -56,8 +56,11 @@ struct ConfigKey {
   bool appliesTo(TestKind kind) const { return (kinds & kindBit(kind)) != 0; }
   bool appliesToDimensions(int specimenDimensions) const { return (dimensions & dimensionBit(specimenDimensions)) != 0; }
   // In 3D a [specimen] key applies to the outline's shape (width and depth to the box, diameter
-  // to the cylinder) and not to a test kind.
+  // to the cylinder) and not to a test kind (but for bendingOnly() keys).
   bool appliesToShape(SpecimenShape shape) const;
+  // A [specimen] key of the bending beam alone (its notch): in 3D it applies to the bending test's
+  // box, and to no other test.
+  bool bendingOnly() const { return kinds == kindBit(TestKind::Bending); }
   // Applies to the dimension of `p`, and to its test kind or (3D [specimen] keys) its shape: the
   // keys written and described.
   bool appliesTo(const SimulationParameters& p) const;

@@ -448,16 +448,38 @@ void checkConfinement(SimulationParameters& p, const Provenance& from) {
 
 // The 3D specimen: the box width x height x depth or the cylinder diameter x height; the keys of
 // the other shape refused; the particle size against the smallest extent and the cell count.
+// The bending beam of either dimension: the supports inside it, the notch between them and at
+// least two particles of ligament above the notch; in 3D a notch at least one particle size wide
+// (specimen3d/notch3d: a narrower slot holds almost no cell centroid, and the crack mouth gauge's
+// two groups would be one column of cells).
+void checkBendingBeam(const SimulationParameters& p, const Provenance& from) {
+  auto failKey = [&](const ConfigKey& key, const std::string& allowed) {
+    failValue(from.origin(&key), key, shorten(formatKeyValue(key, p)), allowed, from.defaultNote(&key));
+  };
+  const double a = p.specimen.particleSize;
+  const double span = p.loading.span > 0.0 ? p.loading.span : 0.8 * p.specimen.width;
+  if (!(p.loading.span <= p.specimen.width)) {
+    failKey(keyNamed("loading.span"), "must be <= " + formatRoundTrip(p.specimen.width) + " m, the beam's length (specimen.width)");
+  }
+  if (!(p.specimen.notchDepth <= p.specimen.height - 2.0 * a)) {
+    failKey(keyNamed("specimen.notch_depth"),
+            "must be <= " + formatRoundTrip(p.specimen.height - 2.0 * a) +
+                " m, the beam's depth less two particle sizes (a ligament the lattice resolves)");
+  }
+  if (!(p.specimen.notchWidth < span)) {
+    failKey(keyNamed("specimen.notch_width"), "must be < " + formatRoundTrip(span) + " m, the span between the supports");
+  }
+  if (p.specimen.dimensions == 3 && p.specimen.notchWidth > 0.0 && p.specimen.notchWidth < a) {
+    failKey(keyNamed("specimen.notch_width"), "must be >= " + formatRoundTrip(a) +
+                          " m, the particle size, in 3D (the notch's slot removes the cells whose centroid lies in it)");
+  }
+}
+
 void checkRules3D(SimulationParameters& p, const Provenance& from) {
   auto failKey = [&](const ConfigKey& key, const std::string& allowed) {
     failValue(from.origin(&key), key, shorten(formatKeyValue(key, p)), allowed, from.defaultNote(&key));
   };
   const TestKind kind = p.test.kind;
-  if (kind == TestKind::Bending) {
-    failKey(keyNamed("test.kind"),
-            "must be \"compression\", \"biaxial\", \"triaxial\", \"brazilian\" or \"tension\" for "
-            "specimen.dimensions = 3 (the tests of the 3D specimen so far)");
-  }
   const std::string shape(valueName(p.specimen.shape));
   // The Brazilian test's cylinder lies between its strips with its axis along z (specimen3d/outline
   // CylinderAxis::Z); specimen.height is its length.
@@ -478,6 +500,10 @@ void checkRules3D(SimulationParameters& p, const Provenance& from) {
     failKey(keyNamed("specimen.shape"), "must be \"box\" for test.kind = \"" + std::string(testKindName(kind)) +
                                             "\" (its lateral platens press on the box's faces)");
   }
+  if (kind == TestKind::Bending && p.specimen.shape != SpecimenShape::Box) {
+    failKey(keyNamed("specimen.shape"), "must be \"box\" for test.kind = \"bending\" (the notched prism on its "
+                                        "supports)");
+  }
   for (const ConfigKey& key : configKeys()) {
     if (from.given(&key) && key.section() == "specimen" && !key.appliesToShape(p.specimen.shape)) {
       fail(from.origin(&key) + ": " + std::string(key.name) + " has no meaning for specimen.shape = \"" + shape +
@@ -485,7 +511,8 @@ void checkRules3D(SimulationParameters& p, const Provenance& from) {
     }
   }
   for (const ConfigKey& key : configKeys()) {
-    if (from.given(&key) && key.section() != "specimen" && !key.appliesTo(p.test.kind)) {
+    const bool kindKey = key.section() != "specimen" || key.bendingOnly();
+    if (from.given(&key) && kindKey && !key.appliesTo(p.test.kind)) {
       fail(from.origin(&key) + ": " + std::string(key.name) + " does not apply to test.kind = \"" +
            std::string(testKindName(kind)) + "\" (docs/config.md lists the keys of each test)");
     }
@@ -533,6 +560,7 @@ void checkRules3D(SimulationParameters& p, const Provenance& from) {
                   cells, kMaxLatticeCells3D, std::cbrt(box.x * box.y * box.z / kMaxLatticeCells3D) * 1.001);
     failKey(sizeKey, text);
   }
+  if (kind == TestKind::Bending) checkBendingBeam(p, from);
 }
 
 void checkRules(SimulationParameters& p, const Provenance& from) {
@@ -629,22 +657,7 @@ void checkRules(SimulationParameters& p, const Provenance& from) {
             "must be < " + formatRoundTrip(0.5 * p.specimen.height) + " m, half the specimen height");
   }
 
-  if (p.test.kind == TestKind::Bending) {
-    // The beam: supports inside it, the notch between them and at least two particles of
-    // ligament above the notch.
-    const double span = p.loading.span > 0.0 ? p.loading.span : 0.8 * p.specimen.width;
-    if (!(p.loading.span <= p.specimen.width)) {
-      failKey(keyNamed("loading.span"), "must be <= " + formatRoundTrip(p.specimen.width) + " m, the beam's length (specimen.width)");
-    }
-    if (!(p.specimen.notchDepth <= p.specimen.height - 2.0 * a)) {
-      failKey(keyNamed("specimen.notch_depth"),
-              "must be <= " + formatRoundTrip(p.specimen.height - 2.0 * a) +
-                  " m, the beam's depth less two particle sizes (a ligament the lattice resolves)");
-    }
-    if (!(p.specimen.notchWidth < span)) {
-      failKey(keyNamed("specimen.notch_width"), "must be < " + formatRoundTrip(span) + " m, the span between the supports");
-    }
-  }
+  if (p.test.kind == TestKind::Bending) checkBendingBeam(p, from);
 
   // The tension test's grips glue their particles to the grip bodies (infinite mass, the grip's
   // velocity): a body force on a particle of no mass has no meaning, so it runs without gravity.

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "polycrack/core/binary_stream.hpp"
+#include "polycrack/experiments/bending.hpp"
 #include "polycrack/experiments/biaxial.hpp"
 #include "polycrack/experiments/brazilian.hpp"
 #include "polycrack/experiments/tension.hpp"
@@ -193,6 +194,7 @@ std::vector<RigBody3DSpec> tensionGrips3D(const SimulationParameters& parameters
 std::vector<Channel> rig3DChannels(TestKind kind, BondFailure failure) {
   std::vector<Channel> channels = kind == TestKind::Brazilian ? brazilian3DChannels()
                                  : kind == TestKind::Tension ? tension3DChannels()
+                                 : kind == TestKind::Bending ? bendingChannels()
                                                              : compression3DChannels();
   if (multiaxialKind3D(kind)) {
     channels.push_back({channel::kStressX, "(force of lateral_x_low + lateral_x_high) / 2 / (height * depth), "
@@ -210,6 +212,7 @@ std::vector<Channel> rig3DChannels(TestKind kind, BondFailure failure) {
 std::vector<RigBody3DSpec> rigBodies3D(const SimulationParameters& parameters, const Specimen3D& specimen) {
   if (parameters.test.kind == TestKind::Brazilian) return brazilianStrips3D(parameters, specimen);
   if (parameters.test.kind == TestKind::Tension) return tensionGrips3D(parameters, specimen);
+  if (parameters.test.kind == TestKind::Bending) return bendingRig3D(parameters, specimen);
   return multiaxialKind3D(parameters.test.kind) ? multiaxialPlatens3D(parameters, specimen)
                                                 : compressionPlatens3D(parameters, specimen);
 }
@@ -265,6 +268,12 @@ Compression3DTest::Compression3DTest(const SimulationParameters& parameters, con
     }
     tensionGaugeLength_ = meanComponent(x, tensionBands_[1], 1) - meanComponent(x, tensionBands_[0], 1);
   }
+  if (bending()) {
+    span_ = supportSpan(parameters);
+    ligament_ = height_ - parameters.specimen.notchDepth;
+    beamWidth_ = size.z;
+    mouth_ = crackMouthGauge3D(parameters, specimen, system_);
+  }
   row_.resize(series_.channelCount());
   breaks_.reserve(system_.constants.bondRest.size());
   computeForces3D(system_);
@@ -277,6 +286,7 @@ const char* Compression3DTest::kind() const {
     case TestKind::Triaxial: return "triaxial";
     case TestKind::Brazilian: return "brazilian";
     case TestKind::Tension: return "tension";
+    case TestKind::Bending: return "bending";
     default: return "compression";
   }
 }
@@ -386,7 +396,9 @@ bool Compression3DTest::advance() {
       bodyWork_ -= dot(0.5 * (reactionBefore[b] + x.bodies[b].reaction), x.bodies[b].position - positionBefore[b]);
     }
     // the loads, compression positive; the grips' pulls, tension positive
-    const double upper = sign * x.bodies[kUpper].reaction.y, lower = -sign * x.bodies[kLower].reaction.y;
+    // (the bending test: the nose's, and the two supports' summed)
+    const double upper = sign * x.bodies[kUpper].reaction.y;
+    const double lower = -sign * (x.bodies[kLower].reaction.y + (bending() ? x.bodies[kRightSupport3D].reaction.y : 0.0));
     upperSum += upper;
     lowerSum += lower;
     // the lateral platens' axial forces F = -R . axis, compressive positive
@@ -420,6 +432,23 @@ bool Compression3DTest::advance() {
                              loadUpper,
                              loadLower,
                              centreStress()};
+    std::copy(std::begin(values), std::end(values), row_.begin());
+    return endRow();
+  }
+  if (bending()) {
+    // In the order of bendingChannels(): the flexural stress 3 P S / (2 b (h - a0)^2).
+    const double values[] = {x.time,
+                             displacement,
+                             load,
+                             3.0 * load * span_ / (2.0 * beamWidth_ * ligament_ * ligament_),
+                             displacement,
+                             crackMouthOpening3D(system_, mouth_),
+                             static_cast<double>(x.breaks.size()),
+                             kineticEnergy(),
+                             contacts,
+                             static_cast<double>(x.step),
+                             loadUpper,
+                             loadLower};
     std::copy(std::begin(values), std::end(values), row_.begin());
     return endRow();
   }
@@ -514,6 +543,15 @@ void Compression3DTest::startAxialLoading() {
   if (std::abs(series_.last(channel::kStressX) - p) > tolerance) return;
   if (zConfined && std::abs(series_.last(channel::kStressZ) - p) > tolerance) return;
   upper.velocity = {0.0, -parameters_.loading.velocity, 0.0};
+}
+
+double Compression3DTest::fractureEnergy(double* tail) const {
+  std::vector<double> deflection(series_.rowCount()), load(series_.rowCount());
+  for (std::size_t r = 0; r < series_.rowCount(); ++r) {
+    deflection[r] = series_.at(r, channel::kDeflection);
+    load[r] = series_.at(r, channel::kLoad);
+  }
+  return polycrack::fractureEnergy(deflection, load, beamWidth_ * ligament_, tail);
 }
 
 std::uint64_t Compression3DTest::modelFingerprint() const { return system3DFingerprint(system_); }

@@ -8,7 +8,9 @@
 // "brazilian" the cylinder lying along z between two strips along its generatrix (docs/tests.md,
 // "Brazilian splitting in 3D"), the plane Brazilian test's channels; with "tension" the box or
 // cylinder whose end zones are glued to two grips (sim3d/ RigBody3DSpec::gripped), the lower one
-// fixed, the upper one moving up, the plane tension test's channels; run in output intervals by the
+// fixed, the upper one moving up, the plane tension test's channels; with "bending" the notched
+// prism on two supports under a nose (experiments3d/bending3d, docs/tests.md "Bending in 3D"),
+// the plane bending test's channels; run in output intervals by the
 // run policy every test shares (experiments/test_run.hpp: the peak, the collapse, the strain
 // limit, max_displacement, max_steps), with the stability guards of the plane rig (non-finite
 // state, runaway kinetic energy, an overlap deeper than a quarter of the smaller particle). Its
@@ -20,6 +22,7 @@
 #include <vector>
 
 #include "polycrack/experiments/test_run.hpp"
+#include "polycrack/experiments3d/bending3d.hpp"
 #include "polycrack/model/parameters.hpp"
 #include "polycrack/model/series.hpp"
 #include "polycrack/sim3d/system3d.hpp"
@@ -60,8 +63,11 @@ std::vector<Channel> brazilian3DChannels();
 // between the free length's quarter points.
 std::vector<Channel> tension3DChannels();
 // The channels of the 3D test of `kind`: the compression's, then for biaxial and triaxial the
-// lateral stresses stress_x_Pa and stress_z_Pa; the Brazilian and the tension test's own; then
-// under the failure surface damaged_bonds.
+// lateral stresses stress_x_Pa and stress_z_Pa; the Brazilian and the tension test's own; the
+// bending test's the plane one's (experiments/bending bendingChannels: time_s, displacement_m,
+// load_N, stress_Pa = 3 P S / (2 b (h - a0)^2), deflection_m, cmod_m, broken_bars,
+// kinetic_energy_J, contacts, step, load_nose_N, load_supports_N); then under the failure surface
+// damaged_bonds.
 std::vector<Channel> rig3DChannels(TestKind kind, BondFailure failure = BondFailure::Paper);
 // The Brazilian test's strips on the cylinder lying along z (specimen3d/outline CylinderAxis::Z),
 // named lower_strip and upper_strip (indices kLowerPlaten3D, kUpperPlaten3D; axes +y and -y):
@@ -77,7 +83,8 @@ std::vector<RigBody3DSpec> brazilianStrips3D(const SimulationParameters& paramet
 // SpecimenError when a grip holds no particle.
 std::vector<RigBody3DSpec> tensionGrips3D(const SimulationParameters& parameters, const Specimen3D& specimen);
 // The bodies of the 3D test of parameters.test.kind: compressionPlatens3D, the multiaxial rig
-// (experiments3d/multiaxial3d multiaxialPlatens3D), brazilianStrips3D or tensionGrips3D.
+// (experiments3d/multiaxial3d multiaxialPlatens3D), brazilianStrips3D, tensionGrips3D or the
+// bending rig (experiments3d/bending3d bendingRig3D).
 std::vector<RigBody3DSpec> rigBodies3D(const SimulationParameters& parameters, const Specimen3D& specimen);
 
 // A bond broken in the run, with the test's load at its step.
@@ -100,7 +107,8 @@ class Compression3DTest final : public TestRun {
 
   bool advance() override;
   const SimulationParameters& parameters() const override { return parameters_; }
-  const char* kind() const override;  // test.kind: "compression", "biaxial", "triaxial", "brazilian", "tension"
+  // test.kind: "compression", "biaxial", "triaxial", "brazilian", "tension", "bending"
+  const char* kind() const override;
   int dimensions() const override { return 3; }
   TestCounts counts() const override;
   EndReason endReason() const override { return endReason_; }
@@ -120,6 +128,16 @@ class Compression3DTest final : public TestRun {
   double loadedArea() const { return area_; }  // the cross-section, outline volume / height [m^2]
   bool brazilian() const { return parameters_.test.kind == TestKind::Brazilian; }
   bool tension() const { return parameters_.test.kind == TestKind::Tension; }
+  bool bending() const { return parameters_.test.kind == TestKind::Bending; }
+  // The bending test (0 in the others): the span S, the ligament h - a0 and the prism's width b [m].
+  double span() const { return span_; }
+  double ligament() const { return ligament_; }
+  double beamWidth() const { return beamWidth_; }
+  const CrackMouthGauge3D& crackMouthGauge() const { return mouth_; }
+  // The bending test's fracture energy of the rows so far (RILEM 50-FMC, experiments/bending
+  // fractureEnergy): G_F = W / (b (h - a0)), W the work of load_N over deflection_m [J/m^2];
+  // `tail` receives the estimate of the work beyond the last row over the same area.
+  double fractureEnergy(double* tail) const;
   // The tension test: the length between the grips' zones, H - 2 g [m] (0 in the other tests).
   double freeLength() const { return freeLength_; }
   // The Brazilian test: the bonds whose face centroid lies in the central half of the loaded
@@ -174,6 +192,9 @@ class Compression3DTest final : public TestRun {
   double freeLength_ = 0.0;
   std::vector<std::uint32_t> tensionBands_[2];
   double tensionGaugeLength_ = 0.0;
+  // The bending test: S, h - a0, b [m] and the crack mouth gauge.
+  double span_ = 0.0, ligament_ = 0.0, beamWidth_ = 0.0;
+  CrackMouthGauge3D mouth_;
   std::vector<Quaternion> initialOrientation_;
   // state
   PeakWatch watch_;

@@ -40,6 +40,18 @@ nlohmann::json makeSummary3D(const Compression3DTest& test, const RunFigures& fi
     j["length_m"] = outline.hi.z - outline.lo.z;
     return j;
   }
+  if (test.bending()) {
+    // the flexural strength 3 P S / (2 b (h - a0)^2) is strength_Pa, cmod_at_peak_m by its channel
+    double tail = 0.0;
+    const double energy = test.fractureEnergy(&tail);
+    j["fracture_energy_J_m2"] = numberOrNull(energy);
+    j["fracture_energy_tail_J_m2"] = numberOrNull(tail);
+    j["ligament_m"] = test.ligament();
+    j["span_m"] = test.span();
+    j["width_m"] = test.beamWidth();
+    j["height_m"] = test.specimenHeight();
+    return j;
+  }
   j["area_m2"] = test.loadedArea();
   j["height_m"] = test.specimenHeight();
   if (test.tension()) {

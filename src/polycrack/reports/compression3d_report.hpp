@@ -9,7 +9,10 @@
 //                 elastic_strain_ratio, elastic_fit_rows; the specimen's cross-section; the
 //                 Brazilian test's: its cylinder's diameter_m and length_m instead (strength_Pa is
 //                 its f_ct,sp); the tension test's: the cross-section, height and free_length_m
-//                 between the grips, no elastic fit
+//                 between the grips, no elastic fit; the bending test's: fracture_energy_J_m2
+//                 and fracture_energy_tail_J_m2 (experiments/bending fractureEnergy over b (h -
+//                 a0)), ligament_m, span_m, width_m (b) and height_m (strength_Pa is the
+//                 flexural strength, cmod_at_peak_m the CMOD at the peak), no elastic fit
 //   vtk/          particles_NNNNNN.vtu (the polyhedra as placed, with displacement, velocity,
 //                 rotation angle and damage) collected in vtk/run.pvd
 // Every file is written to a temporary name and renamed (formats/atomic_file).

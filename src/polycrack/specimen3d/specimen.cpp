@@ -3,6 +3,7 @@
 #include "polycrack/geometry3d/convex_polyhedron.hpp"
 #include "polycrack/specimen/generator.hpp"
 #include "polycrack/specimen3d/lattice.hpp"
+#include "polycrack/specimen3d/notch3d.hpp"
 
 namespace polycrack {
 
@@ -36,6 +37,25 @@ Specimen3D generateSpecimen3D(const SpecimenParameters& p) {
     s.volume[c] = m.volume;
     s.centroid[c] = m.centroid;
     s.inertia[c] = m.inertia;
+  }
+  if (p.notchDepth > 0.0 && p.shape == SpecimenShape::Box) {
+    // the bending prism's notch (specimen3d/notch3d.hpp): the slot's cells removed, the seam's bonds not made
+    const Notch3D notch = notch3D(p);
+    std::vector<std::uint8_t> removed(count, 0);
+    for (std::size_t c = 0; c < count; ++c) removed[c] = notch.inSlot(s.centroid[c]) ? 1 : 0;
+    std::vector<std::int32_t> newIndex;
+    s.cells = removeCells(s.cells, removed, &newIndex);
+    std::size_t kept = 0;
+    for (std::size_t c = 0; c < count; ++c) {
+      if (removed[c] != 0) continue;
+      s.generators[kept] = s.generators[c], s.volume[kept] = s.volume[c];
+      s.centroid[kept] = s.centroid[c], s.inertia[kept] = s.inertia[c];
+      ++kept;
+    }
+    s.generators.resize(kept), s.volume.resize(kept), s.centroid.resize(kept), s.inertia.resize(kept);
+    s.bonds = faceBonds(s.cells, p.particleSize);
+    removeBondsAcrossNotch(notch, s.centroid, &s.bonds);
+    return s;
   }
   s.bonds = faceBonds(s.cells, p.particleSize);
   return s;

@@ -31,7 +31,8 @@ Outline3D specimenOutline3D(const SpecimenParameters& parameters);
 
 // Generates the specimen of specimen.dimensions = 3: the lattice over the outline's bounding box
 // (specimen3d/lattice.hpp; the points strictly inside the outline kept, in draw order), the cells
-// (specimen3d/cells.hpp), the mass properties of each (geometry3d massProperties), the bonds.
+// (specimen3d/cells.hpp), the mass properties of each (geometry3d massProperties), the bonds; with
+// specimen.notch_depth > 0 (the bending prism) the notch cut from the box (specimen3d/notch3d.hpp).
 // Bit-reproducible from the seed; serial. Throws SpecimenError (no point inside the outline, a
 // cell beyond the polyhedron's capacity, an inconsistent tessellation).
 Specimen3D generateSpecimen3D(const SpecimenParameters& parameters);
