@@ -2,6 +2,7 @@
 // Reading a run directory's outputs in tests.
 #include <gtest/gtest.h>
 
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -65,6 +66,33 @@ inline RunReport runConfigText(const char* name, const char* text, const std::fi
   request.overrides = std::move(overrides);
   hooks.control.plots = false;
   return runConfig(request, hooks);
+}
+
+// Hooks that stop a run after its row `row` as SIGINT stops the command line: the stop flag raised
+// in onRow, the run ends after that row with a checkpoint (status kRunInterrupted). One run at a
+// time: the flag is shared by every hooks this returns.
+inline RunHooks stopAfterRow(std::size_t row) {
+  static volatile std::sig_atomic_t stop = 0;
+  stop = 0;
+  RunHooks hooks;
+  hooks.control.stop = &stop;
+  hooks.control.onRow = [row](const TestRun& test) {
+    if (test.series().rowCount() == row) stop = 1;
+  };
+  return hooks;
+}
+
+// Resumes the interrupted run in `cut` from its checkpoint on `threads` threads (no plots) and
+// expects its series.csv and breaks.csv to be the uninterrupted run's in `whole`, byte for byte.
+inline void expectResumedAsUninterrupted(const std::filesystem::path& cut, const std::filesystem::path& whole,
+                                         int threads) {
+  RunHooks quiet;
+  quiet.control.plots = false;
+  const RunReport resumed = resumeRun(cut, threads, quiet);
+  ASSERT_EQ(resumed.status, kRunDone) << resumed.error;
+  for (const char* file : {"series.csv", "breaks.csv"}) {
+    EXPECT_EQ(readFileText(cut / file), readFileText(whole / file)) << file;
+  }
 }
 
 // A CSV of numbers with a header line (series.csv, breaks.csv), its columns by name.

@@ -11,7 +11,9 @@
 
 namespace polycrack {
 
-double bendingStripWidth3D(const SimulationParameters& parameters) { return parameters.specimen.particleSize; }
+double bendingStripWidth3D(const SimulationParameters& parameters) {
+  return parameters.specimen.particleSize;
+}
 
 std::vector<RigBody3DSpec> bendingRig3D(const SimulationParameters& parameters, const Specimen3D& specimen) {
   const std::vector<RigBody3DSpec> platens = compressionPlatens3D(parameters, specimen);
@@ -39,6 +41,7 @@ CrackMouthGauge3D crackMouthGauge3D(const SimulationParameters& parameters, cons
   const SpecimenParameters& p = parameters.specimen;
   const double a = p.particleSize, xMid = 0.5 * (specimen.outline.lo.x + specimen.outline.hi.x);
   const double halfMouth = 0.5 * (p.notchDepth > 0.0 ? notchWidth(p) : a), bottom = specimen.outline.lo.y;
+  const double zMid = 0.5 * (specimen.outline.lo.z + specimen.outline.hi.z);
   CrackMouthGauge3D gauge;
   const System3DState& x = system.state;
   for (int side = 0; side < 2; ++side) {
@@ -48,7 +51,7 @@ CrackMouthGauge3D crackMouthGauge3D(const SimulationParameters& parameters, cons
       const double outward = side == 0 ? edge - c.x : c.x - edge;  // >= 0 outside the slot
       if (!(outward >= 0.0 && outward < a && c.y < bottom + a)) continue;
       gauge.particles[side].push_back(i);
-      gauge.offset[side].push_back(rotateInverse(x.orientation[i], Vec3{edge, bottom, c.z} - c));
+      gauge.offset[side].push_back(rotateInverse(x.orientation[i], Vec3{edge, bottom, zMid} - c));
     }
     if (gauge.particles[side].empty()) {
       throw SpecimenError(std::string("3D bending prism: no particle centroid within a particle size (") +
@@ -71,7 +74,8 @@ Vec3 crackMouthPoint3D(const System3D& system, const CrackMouthGauge3D& gauge, i
 }
 
 double crackMouthOpening3D(const System3D& system, const CrackMouthGauge3D& gauge) {
-  return length(crackMouthPoint3D(system, gauge, 1) - crackMouthPoint3D(system, gauge, 0)) - gauge.initialLength;
+  return length(crackMouthPoint3D(system, gauge, 1) - crackMouthPoint3D(system, gauge, 0)) -
+         gauge.initialLength;
 }
 
 SimulationParameters bendingPrism3DParameters(const SimulationParameters& base, const BendingPrism3D& prism) {

@@ -36,25 +36,27 @@ std::vector<RigBody3DSpec> bendingRig3D(const SimulationParameters& parameters, 
 // soffit): its two knife edges are the lines along z at the notch's lower corners, x = L/2 -+ w/2,
 // y = 0 (without a notch, one particle size apart about mid-span). Each is read as the mean of a
 // group's material points: the particles whose initial centroid lies within a of the edge on its
-// side, outside the slot and below y = a, each carrying the point of the edge at its own centroid's
-// z, moved rigidly with it. CMOD = |p_R - p_L| - |p_R0 - p_L0| of the two means: a rigid motion
-// of the prism opens nothing, and a sliding mouth opens by the distance.
+// side, outside the slot and below y = a, each carrying the edge's point at mid-width (z = b/2),
+// moved rigidly with it (the group's rigid motion at that point). CMOD = |p_R - p_L| -
+// |p_R0 - p_L0| of the two means: a rigid motion of the prism opens nothing, and a sliding mouth
+// opens by the distance.
 struct CrackMouthGauge3D {
   std::vector<std::uint32_t> particles[2];  // left, right
-  std::vector<Vec3> offset[2];              // each point less the centroid, in the particle's principal frame [m]
-  double initialLength = 0.0;               // |p_R0 - p_L0| [m]
+  std::vector<Vec3> offset[2];  // each point less the centroid, in the particle's principal frame [m]
+  double initialLength = 0.0;   // |p_R0 - p_L0| [m]
 };
 // Throws SpecimenError when a group holds no particle.
 CrackMouthGauge3D crackMouthGauge3D(const SimulationParameters& parameters, const Specimen3D& specimen,
                                     const System3D& system);
-Vec3 crackMouthPoint3D(const System3D& system, const CrackMouthGauge3D& gauge, int side);  // side 0 left, 1 right
-double crackMouthOpening3D(const System3D& system, const CrackMouthGauge3D& gauge);       // [m]
+// A knife edge's point, side 0 the left, 1 the right [m]; the opening [m].
+Vec3 crackMouthPoint3D(const System3D& system, const CrackMouthGauge3D& gauge, int side);
+double crackMouthOpening3D(const System3D& system, const CrackMouthGauge3D& gauge);
 
 // A notched bending prism for a base config (a calibration's G_F in 3D): `base` with the box of
 // h = depthParticles a deep, L = 4 h long, b = h wide, a0 = h / 5, w = a, S = 0.8 L (the plane
 // calibration's beam, studies/calibration bendingTestParameters), the nose at `velocity`, the end
-// at endLoadFraction of the peak or a deflection of maxDeflection h; the material, the bonds, a,
-// the disorder, the seed, the friction, the run's time step safety and threads are kept.
+// at endLoadFraction of the peak or a deflection of maxDeflection h; the rest of `base` (the
+// parameters of a 3D config: its dampers are the reader's 3D defaults) is kept, a among them.
 struct BendingPrism3D {
   double depthParticles = 5.0;    // h / a [-], >= 4 (a ligament of 4 cells)
   double velocity = 0.05;         // the nose's [m/s]

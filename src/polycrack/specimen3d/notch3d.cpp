@@ -12,9 +12,7 @@ bool Notch3D::crossedBelowTip(Vec3 a, Vec3 b) const {
   return y < tip;
 }
 
-Notch3D notch3D(const SpecimenParameters& p) {
-  return {0.5 * p.width, 0.5 * notchWidth(p), p.notchDepth};
-}
+Notch3D notch3D(const SpecimenParameters& p) { return {0.5 * p.width, 0.5 * notchWidth(p), p.notchDepth}; }
 
 CellComplex removeCells(const CellComplex& cells, const std::vector<std::uint8_t>& removed,
                         std::vector<std::int32_t>* newIndex) {
@@ -28,8 +26,10 @@ CellComplex removeCells(const CellComplex& cells, const std::vector<std::uint8_t
   std::vector<std::int32_t> vertexIndex(cells.vertices.size(), -1);
   for (int c = 0; c < count; ++c) {
     if (removed[static_cast<std::size_t>(c)] != 0) continue;
-    for (int f = cells.cellFaceBegin[static_cast<std::size_t>(c)]; f < cells.cellFaceBegin[static_cast<std::size_t>(c) + 1]; ++f) {
-      for (int k = cells.faceCornerBegin[static_cast<std::size_t>(f)]; k < cells.faceCornerBegin[static_cast<std::size_t>(f) + 1]; ++k) {
+    for (int f = cells.cellFaceBegin[static_cast<std::size_t>(c)];
+         f < cells.cellFaceBegin[static_cast<std::size_t>(c) + 1]; ++f) {
+      for (int k = cells.faceCornerBegin[static_cast<std::size_t>(f)];
+           k < cells.faceCornerBegin[static_cast<std::size_t>(f) + 1]; ++k) {
         vertexIndex[static_cast<std::size_t>(cells.corners[static_cast<std::size_t>(k)])] = 0;
       }
     }
@@ -46,12 +46,18 @@ CellComplex removeCells(const CellComplex& cells, const std::vector<std::uint8_t
   out.faceCornerBegin.push_back(0);
   for (int c = 0; c < count; ++c) {
     if (removed[static_cast<std::size_t>(c)] != 0) continue;
-    for (int f = cells.cellFaceBegin[static_cast<std::size_t>(c)]; f < cells.cellFaceBegin[static_cast<std::size_t>(c) + 1]; ++f) {
+    for (int f = cells.cellFaceBegin[static_cast<std::size_t>(c)];
+         f < cells.cellFaceBegin[static_cast<std::size_t>(c) + 1]; ++f) {
       const std::int32_t j = cells.faceNeighbour[static_cast<std::size_t>(f)];
       faceIndex[static_cast<std::size_t>(f)] = static_cast<std::int32_t>(out.faceNeighbour.size());
-      out.faceNeighbour.push_back(j < 0 ? j : ((*newIndex)[static_cast<std::size_t>(j)] >= 0 ? (*newIndex)[static_cast<std::size_t>(j)] : -1 - kNotchOutlineFace));
-      for (int k = cells.faceCornerBegin[static_cast<std::size_t>(f)]; k < cells.faceCornerBegin[static_cast<std::size_t>(f) + 1]; ++k) {
-        out.corners.push_back(vertexIndex[static_cast<std::size_t>(cells.corners[static_cast<std::size_t>(k)])]);
+      out.faceNeighbour.push_back(j < 0 ? j
+                                        : ((*newIndex)[static_cast<std::size_t>(j)] >= 0
+                                               ? (*newIndex)[static_cast<std::size_t>(j)]
+                                               : -1 - kNotchOutlineFace));
+      for (int k = cells.faceCornerBegin[static_cast<std::size_t>(f)];
+           k < cells.faceCornerBegin[static_cast<std::size_t>(f) + 1]; ++k) {
+        out.corners.push_back(
+            vertexIndex[static_cast<std::size_t>(cells.corners[static_cast<std::size_t>(k)])]);
       }
       out.faceCornerBegin.push_back(static_cast<std::int32_t>(out.corners.size()));
     }
@@ -61,7 +67,8 @@ CellComplex removeCells(const CellComplex& cells, const std::vector<std::uint8_t
   for (int f = 0; f < cells.faceCount(); ++f) {
     const std::int32_t g = faceIndex[static_cast<std::size_t>(f)];
     if (g < 0 || out.faceNeighbour[static_cast<std::size_t>(g)] < 0) continue;
-    out.faceTwin[static_cast<std::size_t>(g)] = faceIndex[static_cast<std::size_t>(cells.faceTwin[static_cast<std::size_t>(f)])];
+    out.faceTwin[static_cast<std::size_t>(g)] =
+        faceIndex[static_cast<std::size_t>(cells.faceTwin[static_cast<std::size_t>(f)])];
   }
   return out;
 }
@@ -70,7 +77,8 @@ void removeBondsAcrossNotch(const Notch3D& notch, const std::vector<Vec3>& centr
   FaceBonds& b = *bonds;
   std::size_t kept = 0;
   for (std::size_t k = 0; k < b.size(); ++k) {
-    const Vec3 first = centroid[static_cast<std::size_t>(b.cellA[k])], second = centroid[static_cast<std::size_t>(b.cellB[k])];
+    const Vec3 first = centroid[static_cast<std::size_t>(b.cellA[k])],
+               second = centroid[static_cast<std::size_t>(b.cellB[k])];
     if (notch.crossedBelowTip(first, second)) continue;
     b.cellA[kept] = b.cellA[k], b.cellB[kept] = b.cellB[k], b.faceA[kept] = b.faceA[k];
     b.area[kept] = b.area[k], b.centroid[kept] = b.centroid[k], b.normal[kept] = b.normal[k];

@@ -31,7 +31,9 @@ struct Notch3D {
   double midSpan = 0.0;    // x of the mid-span plane, L / 2 [m]
   double halfWidth = 0.0;  // w / 2 [m]
   double tip = 0.0;        // y of the notch tip, a0 above the bottom face [m]
-  bool inSlot(Vec3 point) const { return point.x > midSpan - halfWidth && point.x < midSpan + halfWidth && point.y < tip; }
+  bool inSlot(Vec3 point) const {
+    return point.x > midSpan - halfWidth && point.x < midSpan + halfWidth && point.y < tip;
+  }
   // Whether the segment from a to b crosses the plane x = midSpan below the tip (the seam rule).
   bool crossedBelowTip(Vec3 a, Vec3 b) const;
 };
