@@ -81,19 +81,21 @@ inline RunHooks stopAfterRow(std::size_t row) {
   return hooks;
 }
 
-// Resumes the interrupted run in `cut` on one thread, without plots, to its end: it must end as
-// done, and write the series.csv and breaks.csv of the uninterrupted run in `whole` byte for byte.
-// The cut must have fallen after the first break of `whole` and before its last.
-inline RunReport expectResumesAsTheWholeRun(const std::filesystem::path& cut, const std::filesystem::path& whole) {
+// Resumes the interrupted run in `cut` on `threads` threads, without plots, to its end: it must end
+// as done, and write the series.csv and breaks.csv of the uninterrupted run in `whole` byte for
+// byte. The cut must have fallen after the first break of `whole` and before its last.
+inline RunReport expectResumesAsTheWholeRun(const std::filesystem::path& cut, const std::filesystem::path& whole,
+                                            int threads = 1) {
   const std::size_t cutBreaks = readFileLines(cut / "breaks.csv").size();
   EXPECT_GT(cutBreaks, 1u) << "the cut falls after the first breaks";
   EXPECT_LT(cutBreaks, readFileLines(whole / "breaks.csv").size()) << "and before the last";
   RunHooks quiet;
   quiet.control.plots = false;
-  const RunReport resumed = resumeRun(cut, 1, quiet);
+  const RunReport resumed = resumeRun(cut, threads, quiet);
   EXPECT_EQ(resumed.status, kRunDone) << resumed.error;
-  EXPECT_EQ(readFileText(cut / "series.csv"), readFileText(whole / "series.csv"));
-  EXPECT_EQ(readFileText(cut / "breaks.csv"), readFileText(whole / "breaks.csv"));
+  for (const char* file : {"series.csv", "breaks.csv"}) {
+    EXPECT_EQ(readFileText(cut / file), readFileText(whole / file)) << file;
+  }
   return resumed;
 }
 
