@@ -198,9 +198,7 @@ py::dict calibrateConfig(const py::object& config, const py::object& targets, co
   request.options.tolerance = tolerance;
   request.options.maxEvaluations = maxEvaluations;
   request.options.seedCount = seeds;
-  request.options.tests.compressionSide = testSize;
-  request.options.tests.discDiameter = 1.5 * testSize;
-  request.options.tests.beamDepth = 0.5 * testSize;
+  request.testSize = testSize;
   request.plots = plots;
   CalibrationSearchReport report;
   {
@@ -679,7 +677,7 @@ PYBIND11_MODULE(polycrack, m) {
 
   m.def("calibrate", &calibrateConfig, py::arg("config"), py::kw_only(), py::arg("targets") = py::none(),
         py::arg("concrete_class") = "", py::arg("out"), py::arg("set") = std::vector<std::string>{}, py::arg("threads") = 0,
-        py::arg("tolerance") = 0.05, py::arg("max_evaluations") = 40, py::arg("seeds") = 3, py::arg("test_size") = 20,
+        py::arg("tolerance") = 0.05, py::arg("max_evaluations") = 40, py::arg("seeds") = 3, py::arg("test_size") = 0,
         py::arg("plots") = true,
         "Searches the bond law's parameters of a config (a TOML file's path, or a dict of sections) that meet\n"
         "`targets` ({name: value}, SI units: f_c, f_t, f_ct_sp, E, ratio, eps_c1) or the mean values of\n"

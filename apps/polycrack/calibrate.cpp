@@ -31,14 +31,14 @@ class CalibrationProgress {
  public:
   explicit CalibrationProgress(bool quiet) : quiet_(quiet) {}
 
-  void operator()(const char* testName, const LabTest& test) {
+  void operator()(const char* testName, const TestRun& test) {
     if (quiet_) return;
     if (testName != current_) {
       if (reporter_) reporter_->finish();
       current_ = testName;
-      const System& s = test.system();
+      const TestCounts counts = test.counts();
       std::printf("%s test: %zu particles, %zu bonds, dt = %.4g s, platen at %.4g m/s, one row per %lld steps\n",
-                  testName, static_cast<std::size_t>(s.particleCount()), s.bonds.size(), s.timeStep, test.parameters().loading.velocity,
+                  testName, counts.particles, counts.bonds, counts.timeStep, test.parameters().loading.velocity,
                   static_cast<long long>(test.series().at(0, channel::kStep)));
       std::fflush(stdout);
       reporter_.emplace(ProgressReporter::detectMode(false));
@@ -72,9 +72,7 @@ int calibrateToTarget(const RunOptions& o, const CalibrationTargetOptions& t) {
   request.options.tolerance = t.tolerance;
   request.options.maxEvaluations = t.maxEvaluations;
   request.options.seedCount = t.seeds;
-  request.options.tests.compressionSide = t.testSize;
-  request.options.tests.discDiameter = 1.5 * t.testSize;
-  request.options.tests.beamDepth = 0.5 * t.testSize;
+  request.testSize = t.testSize;
   request.plots = !o.noPlots;
 
   CalibrationSearchHooks hooks;
@@ -129,8 +127,23 @@ int calibrateToTarget(const RunOptions& o, const CalibrationTargetOptions& t) {
 int calibrateMaterial(const RunOptions& o, const CalibrationTargetOptions& target) {
   if (target.search()) return calibrateToTarget(o, target);
   SimulationParameters parameters;
-  if (!loadInput(o, &parameters, nullptr)) return kExitBadInput;
-  if (parameters.bonds.model == BondModel::None) {
+  RunRequest input;
+  input.config = o.config;
+  input.overrides = o.overrides;
+  std::string error;
+  if (!loadRunParameters(input, &parameters, &error)) {
+    std::fprintf(stderr, "polycrack: %s\n", error.c_str());
+    return kExitBadInput;
+  }
+  const int dimensions = parameters.specimen.dimensions;
+  const CalibrationOptions options = calibrationTestSizes(dimensions, target.testSize);
+  try {
+    checkCalibrationTestSizes(options);
+  } catch (const TargetError& e) {
+    std::fprintf(stderr, "polycrack: %s\n", e.what());
+    return kExitBadInput;
+  }
+  if (dimensions == 2 && parameters.bonds.model == BondModel::None) {
     std::fprintf(stderr, "polycrack: %s: bonds.model = \"none\": calibrate needs cohesive bonds (\"bar\" or \"beam\"); "
                  "a packing without bonds has no tensile strength to measure\n", o.config.c_str());
     return kExitBadInput;
@@ -144,19 +157,20 @@ int calibrateMaterial(const RunOptions& o, const CalibrationTargetOptions& targe
     return kExitBadInput;
   }
 
-  const CalibrationOptions options;
   if (!o.quiet) {
+    const std::string bonds = dimensions == 3 ? "3D " + std::string(valueName(parameters.bonds.model3d)) +
+                                                    (parameters.bonds.failure == BondFailure::Surface ? ", failure surface" : "")
+                                              : std::string(bondModelName(parameters.bonds.model));
     std::printf("calibrating %s: particle size %.4g mm, disorder %.3g, seed %llu, %s, %d thread%s\n", o.config.c_str(),
                 1e3 * parameters.specimen.particleSize, parameters.specimen.disorder,
-                static_cast<unsigned long long>(parameters.specimen.seed),
-                std::string(bondModelName(parameters.bonds.model)).c_str(), threads, threads == 1 ? "" : "s");
+                static_cast<unsigned long long>(parameters.specimen.seed), bonds.c_str(), threads, threads == 1 ? "" : "s");
     std::fflush(stdout);
   }
   CalibrationProgress progress(o.quiet);
   const auto start = std::chrono::steady_clock::now();
   CalibrationResult result;
   try {
-    result = calibrate(parameters, options, [&](const char* name, const LabTest& test) { progress(name, test); });
+    result = calibrate(parameters, options, [&](const char* name, const TestRun& test) { progress(name, test); });
   } catch (const SpecimenError& e) {
     progress.finish();
     std::fprintf(stderr, "polycrack: %s: a calibration specimen: %s\n", o.config.c_str(), e.what());
@@ -168,9 +182,16 @@ int calibrateMaterial(const RunOptions& o, const CalibrationTargetOptions& targe
 
   if (!o.quiet) {
     std::printf("%s", calibrationTable(result).c_str());
-    std::printf("wall time %.1f s (compression %.1f s, Brazilian %.1f s); outputs: %s/{calibration.json,"
-                "calibration_compression.csv,calibration_brazilian.csv}\n",
-                wallSeconds, result.compression.wallSeconds, result.brazilian.wallSeconds, dir.c_str());
+    if (dimensions == 3) {
+      std::printf("wall time %.1f s (compression %.1f s, Brazilian %.1f s, tension %.1f s); outputs: %s/{calibration.json,"
+                  "calibration_compression.csv,calibration_brazilian.csv,calibration_tension.csv}\n",
+                  wallSeconds, result.compression.wallSeconds, result.brazilian.wallSeconds, result.tension.wallSeconds,
+                  dir.c_str());
+    } else {
+      std::printf("wall time %.1f s (compression %.1f s, Brazilian %.1f s); outputs: %s/{calibration.json,"
+                  "calibration_compression.csv,calibration_brazilian.csv}\n",
+                  wallSeconds, result.compression.wallSeconds, result.brazilian.wallSeconds, dir.c_str());
+    }
     std::fflush(stdout);  // the table before the warnings
   }
   const std::vector<CalibrationVerdict> verdicts = calibrationVerdicts(result);

@@ -53,7 +53,8 @@ struct CalibrationTargetOptions {
   double tolerance = 0.05;    // --tolerance: relative miss allowed on every target [-]
   int maxEvaluations = 40;    // --max-evaluations
   int seeds = 3;              // --seeds: lattices per evaluation
-  int testSize = 20;          // --test-size: the compression square's side / a (the disc 1.5 times it)
+  int testSize = 0;           // --test-size: the compression square's (cube's) side / a, the disc 1.5 times it;
+                              // 0: the dimension's default (studies/calibration calibrationTestSizes: 20, 3D 8)
   bool search() const { return !targets.empty() || !concreteClass.empty(); }
 };
 // `polycrack calibrate CONFIG`: the virtual laboratory tests (calibrate.cpp, docs/calibration.md),

@@ -78,9 +78,9 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 10000));
   calibrateCommand->add_option("--seeds", calibrationTarget.seeds, "lattices per evaluation (default 3)")->check(CLI::Range(3, 100));
   calibrateCommand->add_option("--test-size", calibrationTarget.testSize,
-                               "search: the compression square's side in particle sizes, the disc 1.5 times it, "
-                               "the G_F beam's depth half of it (default 20)")
-      ->check(CLI::Range(8, 100));
+                               "the compression square's (3D: cube's) side in particle sizes, the disc (cylinder) 1.5 "
+                               "times it, the G_F beam's depth half of it (default 20; 3D 8; at least 8, 3D 6)")
+      ->check(CLI::Range(1, 100));
 
   EnsembleOptions ensemble;
   CLI::App* ensembleCommand = addEnsembleCommand(app, ensemble);

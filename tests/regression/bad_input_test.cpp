@@ -203,7 +203,14 @@ const BadInput kCases[] = {
     {"EmissionIn3D", k3DBox + "[emission]\nb_window = 20\n", Args{"check", "bad.toml"}, "emission.b_window has no meaning for specimen.dimensions = 3"},
     {"BarsIn3D", k3DBox + "[bonds]\nmodel = \"bar\"\n", {}, "bonds.model has no meaning for specimen.dimensions = 3"},
     {"Bond3DIn2D", "[bonds]\nmodel_3d = \"timoshenko\"\n", {}, "bonds.model_3d has no meaning for specimen.dimensions = 2"},
-    {"Calibrate3D", k3DBox, Args{"calibrate", "bad.toml", "--out", "out"}, "`polycrack calibrate` and polycrack.calibrate do not run a 3D config yet"},
+    // calibrate on a 3D config: a G_F target (no 3D bending test yet), a specimen below the 3D
+    // minimum, a strain ratio the rigid-body-spring facet has no key for
+    {"CalibrateFractureEnergy3D", k3DBox, Args{"calibrate", "bad.toml", "--out", "out", "--target", "G_F=140"}, "--target G_F: specimen.dimensions = 3: the 3D notched bending test that measures G_F is not there yet"},
+    {"CalibrateFractureEnergyWithOthers3D", k3DBox, Args{"calibrate", "bad.toml", "--out", "out", "--target", "f_c=38e6,G_F=140"}, "--target G_F: specimen.dimensions = 3"},
+    {"CalibrateSmallCube3D", k3DBox, Args{"calibrate", "bad.toml", "--out", "out", "--target", "f_c=38e6", "--test-size", "5"}, "--test-size 5: must be >= 6 particle sizes for specimen.dimensions = 3"},
+    {"MeasureSmallCube3D", k3DBox, Args{"calibrate", "bad.toml", "--out", "out", "--test-size", "5"}, "--test-size 5: must be >= 6 particle sizes for specimen.dimensions = 3"},
+    {"CalibrateRatioOfFacets3D", k3DBox, Args{"calibrate", "bad.toml", "--out", "out", "--target", "ratio=0.2"}, "--target ratio: bonds.model_3d = \"rigid_body_spring\" has no parameter for the strain ratio"},
+    {"CalibrateSmallSquare", "[specimen]\n", Args{"calibrate", "bad.toml", "--out", "out", "--target", "f_c=38e6", "--test-size", "7"}, "--test-size 7: must be >= 8 particle sizes"},
     {"ForesightIn3D", k3DBox, Args{"ensemble", "bad.toml", "--seeds", "1-2", "--out", "out", "--foresight-load", "0.8"}, "--foresight-load: the foresight study replays the plane model"},
     // calibrate to a target: every refusal before anything runs or DIR is made
     {"CalibrateUnknownTarget", "[specimen]\n", Args{"calibrate", "bad.toml", "--out", "out", "--target", "fc=38e6"}, "--target: unknown target 'fc' (the targets are f_c, f_t, f_ct_sp, E, G_F, ratio, eps_c1)"},

@@ -17,8 +17,8 @@
 //  - checkpoints: a run interrupted after its first breaks (the front end's stop flag, status 130)
 //    and resumed from DIR/checkpoint.bin on another thread count (run/run_request resumeRun, as
 //    `polycrack resume`) writes the uninterrupted run's series.csv, breaks.csv and vtk/run.pvd
-//    byte for byte; a resume of the completed run has nothing to do; a plane-only front end
-//    (calibration) refuses the 3D checkpoint with one line;
+//    byte for byte; a resume of the completed run has nothing to do; a step that needs a plane
+//    specimen refuses the 3D checkpoint with one line;
 //  - under the failure surface: the damaged_bonds channel, and the resume bit for bit.
 #include <gtest/gtest.h>
 
@@ -288,13 +288,13 @@ TEST(Compression3DRun, ResumesFromItsCheckpointBitForBitOnAnotherThreadCount) {
   ASSERT_GT(lines(cut / "breaks.csv").size(), 1u) << "the cut falls after the first breaks";
   ASSERT_LT(lines(cut / "breaks.csv").size(), wholeBreaks.size()) << "and before the last";
 
-  // A plane-only front end (calibration) refuses the 3D checkpoint with one line.
+  // A step that needs a plane specimen refuses the 3D checkpoint with one line.
   Checkpoint checkpoint;
   SimulationParameters parameters;
   Specimen specimen;
   std::string error;
   EXPECT_FALSE(loadCheckpointInput(cut / kCheckpointFileName, &checkpoint, &parameters, &specimen, &error));
-  EXPECT_NE(error.find("`polycrack calibrate` and polycrack.calibrate do not run a 3D config yet"), std::string::npos)
+  EXPECT_NE(error.find("specimen.dimensions = 3: this step needs a plane specimen"), std::string::npos)
       << error;
 
   RunHooks quiet;

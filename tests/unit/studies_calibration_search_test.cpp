@@ -226,5 +226,149 @@ TEST(CalibrationSearch, ContinuedSearchGivesTheSameResult) {
   EXPECT_EQ(fresh.history.size(), whole.history.size());
 }
 
+
+// A 3D config (specimen.dimensions = 3): the same keys under the 3D bond law (bonds.model_3d,
+// bonds.failure): the surface's strengths, the paper's limits, the Timoshenko face bond's Poisson
+// ratio; G_F refused with why, the rigid-body-spring facet's strain ratio refused.
+SimulationParameters base3D(BondFailure failure, BondModel3D model = BondModel3D::RigidBodySpring) {
+  SimulationParameters p;
+  p.specimen.dimensions = 3;
+  p.bonds.failure = failure;
+  p.bonds.model3d = model;
+  p.bonds.surface.tensileStrength = 8e6;
+  p.bonds.surface.shearStrength = 2.16e7;
+  return p;
+}
+
+std::string planMessage(const SimulationParameters& p, std::vector<Target> t) {
+  try {
+    planCalibrationSearch(p, t, 3);
+  } catch (const TargetError& e) {
+    return e.what();
+  }
+  return "(accepted)";
+}
+
+TEST(CalibrationPlan3D, TheThreeDBondLawNamesTheParameters) {
+  const std::vector<Target> strengths{{TargetQuantity::YoungsModulus, 33e9},
+                                      {TargetQuantity::CompressiveStrength, 38e6},
+                                      {TargetQuantity::TensileStrength, 2.9e6}};
+  const CalibrationSearchPlan surface = planCalibrationSearch(base3D(BondFailure::Surface), strengths, 3);
+  ASSERT_EQ(surface.parameters.size(), 3u);
+  EXPECT_EQ(surface.parameters[0].name, "bonds.stiffness");
+  EXPECT_EQ(surface.parameters[1].name, "bonds.shear_strength");
+  EXPECT_EQ(surface.parameters[2].name, "bonds.tensile_strength");
+  EXPECT_DOUBLE_EQ(surface.parameters[2].lowest, 8e5);
+  EXPECT_DOUBLE_EQ(surface.parameters[2].highest, 8e7);
+
+  const CalibrationSearchPlan paper = planCalibrationSearch(base3D(BondFailure::Paper), strengths, 3);
+  ASSERT_EQ(paper.parameters.size(), 3u);
+  EXPECT_EQ(paper.parameters[1].name, "bonds.max_rotation");
+  EXPECT_EQ(paper.parameters[2].name, "bonds.max_strain");
+
+  // the splitting strength moves the tensile strength too; the ratio needs the Timoshenko face bond
+  const CalibrationSearchPlan timoshenko = planCalibrationSearch(
+      base3D(BondFailure::Surface, BondModel3D::Timoshenko),
+      {{TargetQuantity::SplittingStrength, 3.2e6}, {TargetQuantity::StrainRatio, 0.2}}, 3);
+  ASSERT_EQ(timoshenko.parameters.size(), 2u);
+  EXPECT_EQ(timoshenko.parameters[0].name, "bonds.tensile_strength");
+  EXPECT_EQ(timoshenko.parameters[1].name, "bonds.poisson_ratio");
+
+  EXPECT_NE(planMessage(base3D(BondFailure::Surface), {{TargetQuantity::StrainRatio, 0.2}})
+                .find("--target ratio: bonds.model_3d = \"rigid_body_spring\" has no parameter for the strain ratio"),
+            std::string::npos);
+  const std::string gf = planMessage(base3D(BondFailure::Surface),
+                                     {{TargetQuantity::CompressiveStrength, 38e6}, {TargetQuantity::FractureEnergy, 140}});
+  EXPECT_NE(gf.find("--target G_F: specimen.dimensions = 3: the 3D notched bending test that measures G_F is not there yet"),
+            std::string::npos) << gf;
+  // the plane config with the same bonds moves bonds.fracture_energy for it
+  SimulationParameters plane = base3D(BondFailure::Surface);
+  plane.specimen.dimensions = 2;
+  EXPECT_EQ(planMessage(plane, {{TargetQuantity::FractureEnergy, 140}}), "(accepted)");
+}
+
+TEST(CalibrationPlan3D, TestSizesOfTheDimensionAndTheirMinimum) {
+  const CalibrationOptions plane = calibrationTestSizes(2, 0), cube = calibrationTestSizes(3, 0);
+  EXPECT_EQ(plane.compressionSide, 20.0);
+  EXPECT_EQ(plane.discDiameter, 30.0);
+  EXPECT_EQ(plane.beamDepth, 10.0);
+  EXPECT_EQ(cube.dimensions, 3);
+  EXPECT_EQ(cube.compressionSide, 8.0);
+  EXPECT_EQ(cube.discDiameter, 12.0);
+  const auto message = [](const CalibrationOptions& o) -> std::string {
+    try {
+      checkCalibrationTestSizes(o);
+    } catch (const TargetError& e) {
+      return e.what();
+    }
+    return "(accepted)";
+  };
+  EXPECT_EQ(message(cube), "(accepted)");
+  EXPECT_EQ(message(calibrationTestSizes(3, 6)), "(accepted)");
+  EXPECT_EQ(message(calibrationTestSizes(3, 5)).rfind("--test-size 5: must be >= 6 particle sizes for specimen.dimensions = 3", 0), 0u);
+  EXPECT_EQ(message(calibrationTestSizes(2, 6)), "--test-size 6: must be >= 8 particle sizes") << "the plane's minimum stays 8";
+}
+
+// A closed-form 3D surface material: E = 0.74 E0 (the rigid-body-spring lattice's (2 + 3 alpha) /
+// (4 + alpha) at alpha 0.25), f_c from both strengths (the shear strength and, through the
+// friction-free part of the surface, the tensile one), f_t = 0.69 t; seed scatter +-1 %.
+SearchEvaluation closedForm3D(const CalibrationSearchPlan& plan, const std::vector<double>& values) {
+  double e0 = 17.5e9, s = 2.16e7, t = 8e6;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (plan.parameters[i].kind == SearchParameterKind::BondStiffness) e0 = values[i];
+    if (plan.parameters[i].kind == SearchParameterKind::ShearStrength) s = values[i];
+    if (plan.parameters[i].kind == SearchParameterKind::TensileStrength) t = values[i];
+  }
+  SearchEvaluation e;
+  e.values = values;
+  for (const Target& target : plan.targets) {
+    double v = 0.0;
+    if (target.quantity == TargetQuantity::YoungsModulus) v = 0.74 * e0;
+    if (target.quantity == TargetQuantity::CompressiveStrength) v = 0.9 * s + 0.9 * t;
+    if (target.quantity == TargetQuantity::TensileStrength) v = 0.69 * t;
+    e.perSeed.push_back({0.99 * v, v, 1.01 * v});
+  }
+  summariseEvaluation(plan.targets, &e);
+  return e;
+}
+
+// Known parameters (E0 25 GPa, s 40 MPa, t 4 MPa) give the targets; the search from the 3D
+// surface material's values recovers them (each within 5 % of the known value, the targets within
+// the tolerance), and a search interrupted after 4 evaluations and continued gives the same history.
+TEST(CalibrationSearch3D, RecoversKnownParametersAndContinuesToTheSameResult) {
+  const SimulationParameters base = base3D(BondFailure::Surface);
+  const double e0 = 25e9, s = 40e6, t = 4e6;
+  const std::vector<Target> targets{{TargetQuantity::YoungsModulus, 0.74 * e0},
+                                    {TargetQuantity::CompressiveStrength, 0.9 * s + 0.9 * t},
+                                    {TargetQuantity::TensileStrength, 0.69 * t}};
+  const CalibrationSearchPlan plan = planCalibrationSearch(base, targets, 3);
+  CalibrationSearchOptions options;
+  options.maxEvaluations = 80;
+  options.tolerance = 0.01;
+  const auto model = [&](const std::vector<double>& v) { return closedForm3D(plan, v); };
+  const CalibrationSearchResult whole = searchCalibration(plan, options, {}, model, nullptr);
+  ASSERT_TRUE(whole.converged) << whole.stopReason;
+  const std::vector<double>& found = whole.history[whole.best].values;
+  EXPECT_NEAR(found[0] / e0, 1.0, 0.05);
+  EXPECT_NEAR(found[1] / s, 1.0, 0.05);
+  EXPECT_NEAR(found[2] / t, 1.0, 0.05);
+  const SimulationParameters calibrated = applySearchParameters(base, plan, found);
+  EXPECT_EQ(calibrated.bonds.surface.shearStrength, found[1]);
+  EXPECT_EQ(calibrated.bonds.surface.tensileStrength, found[2]);
+  EXPECT_EQ(calibrated.specimen.dimensions, 3);
+  ASSERT_GT(whole.history.size(), 5u);
+
+  std::vector<SearchEvaluation> recorded;
+  CalibrationSearchOptions interrupted = options;
+  interrupted.maxEvaluations = 4;
+  searchCalibration(plan, interrupted, {}, model, [&](const std::vector<SearchEvaluation>& h) { recorded = h; });
+  ASSERT_EQ(recorded.size(), 4u);
+  const CalibrationSearchResult continued = searchCalibration(plan, options, recorded, model, nullptr);
+  EXPECT_EQ(continued.replayed, 4u);
+  ASSERT_EQ(continued.history.size(), whole.history.size());
+  for (std::size_t k = 0; k < whole.history.size(); ++k) EXPECT_EQ(continued.history[k].values, whole.history[k].values) << k;
+  EXPECT_EQ(continued.best, whole.best);
+}
+
 }  // namespace
 }  // namespace polycrack

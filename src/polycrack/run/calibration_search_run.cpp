@@ -8,6 +8,7 @@
 #include "polycrack/reports/calibration_search_report.hpp"
 #include "polycrack/reports/plot_process.hpp"
 #include "polycrack/specimen/generator.hpp"
+#include "polycrack/studies/calibration3d.hpp"
 
 namespace polycrack {
 namespace fs = std::filesystem;
@@ -17,12 +18,14 @@ namespace {
 // is a target where the config's bond law has a parameter for it (bonds.failure = "surface":
 // bonds.fracture_energy); bars and the paper's rule break their bonds at once, so their G_F
 // follows from the strengths and the class's is noted instead (`not_measured`), with no bending
-// beam in the evaluations. Throws TargetError.
+// beam in the evaluations. In 3D the class's G_F is noted so too, with why (kFractureEnergy3DMissing:
+// no 3D bending test yet). Throws TargetError.
 std::vector<Target> requestedTargets(const CalibrationSearchRequest& request, const SimulationParameters& config,
                                      nlohmann::json* extra, std::vector<std::string>* notes) {
   if (!request.targets.empty()) return parseTargets(request.targets);
   const ConcreteClass c = concreteClass(request.concreteClass);
-  const bool surface = config.bonds.model == BondModel::Beam && config.bonds.failure == BondFailure::Surface;
+  const bool threeD = config.specimen.dimensions == 3;
+  const bool surface = !threeD && config.bonds.model == BondModel::Beam && config.bonds.failure == BondFailure::Surface;
   std::vector<Target> targets;
   for (const Target& target : concreteClassTargets(c)) {
     if (surface || target.quantity != TargetQuantity::FractureEnergy) targets.push_back(target);
@@ -37,10 +40,17 @@ std::vector<Target> requestedTargets(const CalibrationSearchRequest& request, co
                        {"source", "fib Model Code 2010, section 5.1 (mean values; E_ci for quartzite aggregate)"}};
   if (!surface) {
     (*extra)["not_measured"] = {"G_F"};
-    char line[300];
-    std::snprintf(line, sizeof line, "G_F = %.1f N/m of %s is not a target: the config's bond law breaks its bonds at once, "
-                  "with no fracture energy to move (bonds.failure = \"surface\" makes it one)", c.fractureEnergy, c.name.c_str());
+    char line[500];
+    if (threeD) {
+      std::snprintf(line, sizeof line, "G_F = %.1f N/m of %s is not a target: specimen.dimensions = 3: %s", c.fractureEnergy,
+                    c.name.c_str(), kFractureEnergy3DMissing);
+    } else {
+      std::snprintf(line, sizeof line, "G_F = %.1f N/m of %s is not a target: the config's bond law breaks its bonds at "
+                    "once, with no fracture energy to move (bonds.failure = \"surface\" makes it one)", c.fractureEnergy,
+                    c.name.c_str());
+    }
     notes->emplace_back(line);
+    (*extra)["notes"] = *notes;
   }
   return targets;
 }
@@ -70,22 +80,23 @@ CalibrationSearchReport runCalibrationSearch(const CalibrationSearchRequest& req
   const std::string source = request.config.config.string();
   nlohmann::json extra = nlohmann::json::object();
   SimulationParameters config;
+  CalibrationSearchOptions options = request.options;
   try {
     checkTargetRequest(request);
     std::string error;
-    if (!loadRunInput(request.config, &config, nullptr, &error)) return refuse(error);
+    if (!loadRunParameters(request.config, &config, &error)) return refuse(error);
     const std::vector<Target> targets = requestedTargets(request, config, &extra, &report.notes);
-    if (config.bonds.model == BondModel::None) {
+    if (config.specimen.dimensions == 2 && config.bonds.model == BondModel::None) {
       return refuse(source + ": bonds.model = \"none\": calibrate needs cohesive bonds (\"bar\" or \"beam\"); a packing "
                     "without bonds has no tensile strength to measure");
     }
-    checkSearchOptions(request.options);
-    report.plan = planCalibrationSearch(config, targets, request.options.seedCount);
+    options.tests = calibrationTestSizes(config.specimen.dimensions, request.testSize);
+    checkSearchOptions(options);
+    report.plan = planCalibrationSearch(config, targets, options.seedCount);
   } catch (const TargetError& e) {
     return refuse(e.what());
   }
   const CalibrationSearchPlan& plan = report.plan;
-  const CalibrationSearchOptions& options = request.options;
   const nlohmann::json input = calibrationSearchInput(plan, options, parametersToJson(config));
   SimulationParameters parameters = config;  // the tests' threads; config (and calibrated.toml) keep the file's
   const int threads = applyThreads(parameters, request.config.threads);

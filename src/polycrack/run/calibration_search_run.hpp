@@ -20,7 +20,8 @@ struct CalibrationSearchRequest {
   RunRequest config;          // config (file or text) and overrides; its out and threads are used
   std::string targets;        // "name=value,..." in SI units; empty: none
   std::string concreteClass;  // "C30/37"; empty: none (exactly one of the two is given)
-  CalibrationSearchOptions options;
+  CalibrationSearchOptions options;  // its `tests` are set from testSize and the config's dimension
+  int testSize = 0;           // --test-size N (0: the dimension's default): studies/calibration calibrationTestSizes
   bool plots = true;          // draw the pictures (scripts/plot_calibration.py)
 };
 

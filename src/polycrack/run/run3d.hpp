@@ -4,8 +4,8 @@
 // RunSession over this test's RunArtifacts) and the writers of reports/run_directory and
 // reports/compression3d_report, with its checkpoints and `polycrack resume` (checkpoint/checkpoint,
 // section "TS3D"); Python's polycrack.Test steps it through the same artifacts, and an
-// ensemble's realisations are such runs. Not yet: calibration (it refuses a 3D config,
-// kNo3DFrontEndMessage).
+// ensemble's realisations are such runs; calibration runs its own 3D virtual tests
+// (studies/calibration3d).
 #include <cstdint>
 #include <filesystem>
 #include <memory>

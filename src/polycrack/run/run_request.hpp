@@ -50,13 +50,15 @@ RunReport runConfig(const RunRequest& request, const RunHooks& hooks);
 // Continues the interrupted run in `dir` from its checkpoint, bit for bit.
 RunReport resumeRun(const std::filesystem::path& dir, int threads, const RunHooks& hooks);
 
-// What the front ends that need a plane specimen answer for a valid config of specimen.dimensions
-// = 3 (status 2): runConfig (`polycrack run`, Python's polycrack.run), `polycrack check`,
-// resumeRun (`polycrack resume`), ensembles and Python's polycrack.Test run the 3D compression
-// (run/run3d); calibration does not yet.
+// What a step that needs a plane specimen answers for a valid config of specimen.dimensions = 3
+// (status 2). Every front end takes a 3D config to its own 3D path before it: runConfig (`polycrack
+// run`, Python's polycrack.run), `polycrack check`, resumeRun (`polycrack resume`), ensembles and
+// Python's polycrack.Test run the 3D tests (run/run3d), calibration its 3D virtual tests
+// (studies/calibration3d).
 inline constexpr std::string_view kNo3DFrontEndMessage =
-    "specimen.dimensions = 3: `polycrack calibrate` and polycrack.calibrate do not run a 3D config yet "
-    "(`polycrack run`, `check`, `resume`, `ensemble`, polycrack.run and polycrack.Test do)";
+    "specimen.dimensions = 3: this step needs a plane specimen (specimen.dimensions = 2); the front ends take "
+    "a 3D config to their 3D path (`polycrack run`, `check`, `resume`, `ensemble`, `calibrate`, polycrack.run, "
+    "polycrack.Test, polycrack.calibrate)";
 
 // The parameters of a config (a file, or request.configText) with overrides, of either dimension.
 // Returns false with *error set (the config's own message).

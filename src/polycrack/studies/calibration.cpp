@@ -11,6 +11,7 @@
 #include "polycrack/experiments/bending.hpp"
 #include "polycrack/core/assert.hpp"
 #include "polycrack/sim/system_builder.hpp"
+#include "polycrack/studies/calibration3d.hpp"
 #include "polycrack/sim/time_step.hpp"
 #include "polycrack/specimen/generator.hpp"
 #include "polycrack/specimen/outline.hpp"
@@ -31,6 +32,16 @@ SimulationParameters virtualTestBase(const SimulationParameters& base, const Cal
 }
 
 }  // namespace
+
+CalibrationOptions calibrationTestSizes(int dimensions, int testSize) {
+  CalibrationOptions o;
+  const double n = testSize > 0 ? testSize : (dimensions == 3 ? kDefaultTestSize3D : kDefaultTestSize);
+  o.dimensions = dimensions;
+  o.compressionSide = n;
+  o.discDiameter = 1.5 * n;
+  o.beamDepth = 0.5 * n;
+  return o;
+}
 
 SimulationParameters compressionTestParameters(const SimulationParameters& base, const CalibrationOptions& options) {
   POLYCRACK_ASSERT(options.compressionSide >= 8.0, "compression specimen of at least 8 particle sizes");
@@ -199,12 +210,30 @@ ElasticFit fitElastic(const Series& series, double area, double peakStress, doub
   return fit;
 }
 
+void measureCompression(double area, double density, CalibrationResult* result) {
+  const VirtualTestRun& c = result->compression;
+  const CalibrationOptions& o = result->options;
+  if (!c.series.empty()) {
+    result->compressiveStrength = c.peakLoad / area;
+    result->elastic = fitElastic(c.series, area, result->compressiveStrength, o.elasticLow, o.elasticHigh);
+    result->strainAtPeak = c.atPeak(channel::kStrainLong);
+    result->strainAtPeakPlaten = c.atPeak(channel::kStrainLongPlaten);
+  }
+  result->compressionTransitTimes = transitTimes(c, result->elastic.youngsModulus, density);
+}
+
+double transitTimes(const VirtualTestRun& run, double youngsModulus, double density) {
+  const double waveSpeed = std::sqrt(youngsModulus / density);  // NaN if no E
+  return run.series.empty() ? ElasticFit::kNaN : run.atPeak(channel::kTime) / (run.height / waveSpeed);
+}
+
 double brazilianTensileStrength(double peakLoad, double diameter, double thickness) {
   return 2.0 * peakLoad / (std::numbers::pi * diameter * thickness);
 }
 
 CalibrationResult calibrate(const SimulationParameters& parameters, const CalibrationOptions& options,
                             const CalibrationObserver& observer) {
+  if (parameters.specimen.dimensions == 3) return calibrate3D(parameters, options, observer);
   CalibrationResult result;
   result.options = options;
   result.strainRate = strainRate(parameters);
@@ -219,18 +248,7 @@ CalibrationResult calibrate(const SimulationParameters& parameters, const Calibr
 
   result.compression = runVirtualTest(compressionTestParameters(parameters, options), options, observe("compression"));
   const VirtualTestRun& c = result.compression;
-  if (!c.series.empty()) {
-    const double area = c.width * result.thickness;
-    result.compressiveStrength = c.peakLoad / area;
-    result.elastic = fitElastic(c.series, area, result.compressiveStrength, options.elasticLow, options.elasticHigh);
-    result.strainAtPeak = c.atPeak(channel::kStrainLong);
-    result.strainAtPeakPlaten = c.atPeak(channel::kStrainLongPlaten);
-  }
-  const double waveSpeed = std::sqrt(result.elastic.youngsModulus / parameters.material.density);  // NaN if no E
-  const auto transitTimes = [waveSpeed](const VirtualTestRun& run) {
-    return run.series.empty() ? ElasticFit::kNaN : run.atPeak(channel::kTime) / (run.height / waveSpeed);
-  };
-  result.compressionTransitTimes = transitTimes(c);
+  measureCompression(c.width * result.thickness, parameters.material.density, &result);
   if (c.endReason == EndReason::Unstable) return result;
 
   result.brazilian = runVirtualTest(brazilianTestParameters(parameters, options), options, observe("brazilian"));
@@ -246,7 +264,7 @@ CalibrationResult calibrate(const SimulationParameters& parameters, const Calibr
     }
     result.brazilianCentralBreakFraction = total > 0 ? static_cast<double>(central) / static_cast<double>(total) : 0.0;
   }
-  result.brazilianTransitTimes = transitTimes(b);
+  result.brazilianTransitTimes = transitTimes(b, result.elastic.youngsModulus, parameters.material.density);
   return result;
 }
 
@@ -254,8 +272,15 @@ std::vector<CalibrationVerdict> calibrationVerdicts(const CalibrationResult& res
   using Kind = CalibrationVerdict::Kind;
   std::vector<CalibrationVerdict> verdicts;
   char line[400];
-  for (const auto& [name, transits] : {std::pair{"compression", result.compressionTransitTimes},
-                                       std::pair{"brazilian", result.brazilianTransitTimes}}) {
+  std::vector<std::pair<const char*, double>> transitTimes{{"compression", result.compressionTransitTimes},
+                                                          {"brazilian", result.brazilianTransitTimes}};
+  std::vector<std::pair<const char*, const VirtualTestRun*>> runs{{"compression", &result.compression},
+                                                                  {"brazilian", &result.brazilian}};
+  if (result.dimensions == 3) {
+    transitTimes.emplace_back("tension", result.tensionTransitTimes);
+    runs.emplace_back("tension", &result.tension);
+  }
+  for (const auto& [name, transits] : transitTimes) {
     if (transits < CalibrationResult::kMinTransitTimes) {
       std::snprintf(line, sizeof line, "the %s test is not quasi-static: its peak came after %.1f transit times of the "
                     "elastic wave (fewer than %.0f): lower loading.velocity", name, transits,
@@ -263,7 +288,7 @@ std::vector<CalibrationVerdict> calibrationVerdicts(const CalibrationResult& res
       verdicts.push_back({Kind::NotQuasiStatic, name, line});
     }
   }
-  for (const auto& [name, run] : {std::pair{"compression", &result.compression}, std::pair{"brazilian", &result.brazilian}}) {
+  for (const auto& [name, run] : runs) {
     if (run->endReason == EndReason::Unstable) {
       verdicts.push_back({Kind::Unstable, name, "unstable simulation in the " + std::string(name) + " test: " + run->instability});
       return verdicts;

@@ -13,7 +13,9 @@
 //      particle size wide (the proportions of examples/bending.toml), run until the load has
 //      fallen to 5 % of its peak: G_F = W / (d (h - a0)) (RILEM TC 50-FMC 1985).
 // The strain rate is that of the config's own test (loading.velocity / specimen.height), so the
-// platen speed scales with each specimen's height. No I/O (reports/calibration_report writes it).
+// platen speed scales with each specimen's height. A config of specimen.dimensions = 3 runs the 3D
+// virtual tests of studies/calibration3d instead (a cube, a lying cylinder, a prism between grips).
+// No I/O (reports/calibration_report writes it).
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -26,8 +28,9 @@
 namespace polycrack {
 
 struct CalibrationOptions {
-  double compressionSide = 20.0;   // side of the square compression specimen / a [-] (>= 8)
-  double discDiameter = 30.0;      // Brazilian disc diameter D / a [-] (>= 10)
+  int dimensions = 2;              // of the config: 2 the plane tests, 3 those of studies/calibration3d [-]
+  double compressionSide = 20.0;   // side of the square (3D: cube) compression specimen / a [-] (>= 8; 3D >= 6)
+  double discDiameter = 30.0;      // Brazilian disc (3D: cylinder) diameter D / a [-] (>= 10; 3D >= 9)
   double beamDepth = 10.0;         // depth h of the notched bending beam / a [-] (>= 4)
   double flatWidth = 0.1;          // width of each loading flat / D [-] (0, 0.5); 0.1: 2 alpha = 11.5 deg
   int discSides = 128;             // sides of the polygon that stands for the circle [-]
@@ -37,6 +40,15 @@ struct CalibrationOptions {
   double elasticLow = 0.1;         // elastic window: stress from elasticLow * peak stress ...
   double elasticHigh = 0.4;        // ... to elasticHigh * peak stress, and before the first break [-]
 };
+
+// `polycrack calibrate --test-size N` (0: the dimension's default, kDefaultTestSize or
+// kDefaultTestSize3D): the compression specimen's side N, the disc's (cylinder's) diameter 1.5 N,
+// the bending beam's depth N / 2, in particle sizes; the rest the defaults.
+inline constexpr int kDefaultTestSize = 20;
+inline constexpr int kDefaultTestSize3D = 8;
+inline constexpr int kMinTestSize = 8;    // the plane's square: its band gauges, the beam's depth of 4
+inline constexpr int kMinTestSize3D = 6;  // the cube: two band gauges of 2 a and two cells between them
+CalibrationOptions calibrationTestSizes(int dimensions, int testSize);
 
 // One virtual test as it ran. Its load and its peak are those of every run (the channel load_N of
 // experiments/lab_test.hpp): the load of a row is the interval mean of the two platens' mean
@@ -78,6 +90,7 @@ struct ElasticFit {
 
 struct CalibrationResult {
   CalibrationOptions options;
+  int dimensions = 2;                 // 3: the 3D tests (studies/calibration3d), with `tension`
   double strainRate = 0.0;            // nominal, of the config's test [1/s]
   VirtualTestRun compression;
   VirtualTestRun brazilian;
@@ -91,7 +104,14 @@ struct CalibrationResult {
   // (vertical) diameter, where the splitting stress is highest: near 1 for a valid splitting
   // test, low when the disc crushes under the flats first [-].
   double brazilianCentralBreakFraction = 0.0;
-  double thickness = 0.0;             // d [m]
+  double thickness = 0.0;             // d [m]; 3D: the cube's depth (z)
+  // 3D only (studies/calibration3d): the direct tension test of a prism between glued grips, its
+  // f_t = peak load / section (MC2010's f_ctm is the direct tensile strength), the cylinder's length.
+  VirtualTestRun tension;
+  double directTensileStrength = ElasticFit::kNaN;  // [Pa]
+  double tensionArea = 0.0;                         // the prism's section [m^2]
+  double cylinderLength = 0.0;                      // the Brazilian cylinder's length L along z [m]
+  double tensionTransitTimes = ElasticFit::kNaN;    // [-]
   std::int64_t maxSteps = 0;          // run.max_steps of the tests [-]
   // Time to the peak over the time an elastic wave takes to cross the specimen, height /
   // sqrt(E / rho), with E of the compression test: a test is quasi-static when this is large
@@ -100,7 +120,8 @@ struct CalibrationResult {
   double compressionTransitTimes = ElasticFit::kNaN;
   double brazilianTransitTimes = ElasticFit::kNaN;
   bool unstable() const {
-    return compression.endReason == EndReason::Unstable || brazilian.endReason == EndReason::Unstable;
+    return compression.endReason == EndReason::Unstable || brazilian.endReason == EndReason::Unstable ||
+           tension.endReason == EndReason::Unstable;
   }
 };
 
@@ -132,13 +153,21 @@ VirtualTestRun runVirtualTest(SimulationParameters parameters, const Calibration
 // modulus up to 40 % of the strength).
 ElasticFit fitElastic(const Series& series, double area, double peakStress, double low, double high);
 
+// The compression test's measures in *result from result->compression, its section `area` [m^2]
+// and the density [kg/m^3]: f_c = peak load / area, the elastic fit, the strains at the peak, the
+// transit times to the peak.
+void measureCompression(double area, double density, CalibrationResult* result);
+// A test's time to its peak over the time an elastic wave takes to cross its height,
+// height / sqrt(E / rho); NaN without rows or without E [-].
+double transitTimes(const VirtualTestRun& run, double youngsModulus, double density);
+
 // Splitting tensile strength of a disc (ASTM C496, ISRM 1978): f_t = 2 P / (pi D d) [Pa].
 double brazilianTensileStrength(double peakLoad, double diameter, double thickness);
 
 // Both tests and the evaluation. `observer(testName, test)` is called after every series row
-// ("compression", then "brazilian"); the Brazilian test is skipped when the compression test
-// became unstable.
-using CalibrationObserver = std::function<void(const char* testName, const LabTest&)>;
+// ("compression", then "brazilian"; in 3D then "tension"); a test is skipped when one before it
+// became unstable. A config of specimen.dimensions = 3 runs calibrate3D (studies/calibration3d).
+using CalibrationObserver = std::function<void(const char* testName, const TestRun&)>;
 CalibrationResult calibrate(const SimulationParameters& parameters, const CalibrationOptions& options,
                             const CalibrationObserver& observer);
 
@@ -161,12 +190,12 @@ FractureEnergyTest measureFractureEnergy(const SimulationParameters& parameters,
 //   Unstable: a test became unstable (the calibration failed; nothing after it is judged);
 //   PeakNotReached: a test ended (max_steps, or no failure by options.maxStrain) before the load
 //                   fell to endLoadFraction of its peak, so its strength is a lower bound.
-// In that order: the quasi-static verdicts of both tests, then per test (compression, Brazilian)
-// an instability or an unreached peak.
+// In that order: the quasi-static verdicts of the tests, then per test (compression, Brazilian, in
+// 3D tension) an instability or an unreached peak.
 struct CalibrationVerdict {
   enum class Kind { NotQuasiStatic, Unstable, PeakNotReached };
   Kind kind = Kind::NotQuasiStatic;
-  std::string test;     // "compression" or "brazilian"
+  std::string test;     // "compression", "brazilian" or "tension"
   std::string message;  // one line, what it means and what to change
 };
 std::vector<CalibrationVerdict> calibrationVerdicts(const CalibrationResult& result);

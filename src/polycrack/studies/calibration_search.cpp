@@ -10,6 +10,7 @@
 #include <limits>
 
 #include "polycrack/core/assert.hpp"
+#include "polycrack/studies/calibration3d.hpp"
 
 namespace polycrack {
 namespace {
@@ -29,6 +30,9 @@ double measured(const CalibrationResult& r, TargetQuantity quantity) {
   switch (quantity) {
     case TargetQuantity::CompressiveStrength: return r.compression.series.empty() ? kNaN : r.compressiveStrength;
     case TargetQuantity::TensileStrength:
+      // 3D: the direct tension test (the plane has none on its virtual bench: the Brazilian disc's)
+      if (r.dimensions == 3) return r.tension.series.empty() ? kNaN : r.directTensileStrength;
+      return r.brazilian.series.empty() ? kNaN : r.tensileStrength;
     case TargetQuantity::SplittingStrength: return r.brazilian.series.empty() ? kNaN : r.tensileStrength;
     case TargetQuantity::YoungsModulus: return r.elastic.youngsModulus;
     case TargetQuantity::StrainRatio: return r.elastic.poissonRatio;
@@ -49,12 +53,58 @@ double fromScaled(const SearchParameter& p, double x) {
 
 }  // namespace
 
+namespace {
+
+// The parameter of a 3D config's bond law (bonds.model_3d, bonds.failure) for a target:
+// E -> bonds.stiffness; ratio -> bonds.poisson_ratio of the Timoshenko face bond (the
+// rigid-body-spring facet's shear ratio alpha is no key: refused); f_c -> bonds.shear_strength
+// (surface) or bonds.max_rotation (the paper's rule: bending and twist); f_t, f_ct_sp ->
+// bonds.tensile_strength (surface) or bonds.max_strain; G_F refused (kFractureEnergy3DMissing);
+// eps_c1 none. Appends to *parameters; throws TargetError.
+void planParameter3D(const BondParameters& bonds, const Target& t, std::vector<SearchParameter>* parameters) {
+  const bool surface = bonds.failure == BondFailure::Surface;
+  const bool timoshenko = bonds.model3d == BondModel3D::Timoshenko;
+  switch (t.quantity) {
+    case TargetQuantity::YoungsModulus:
+      parameters->push_back(logParameter(SearchParameterKind::BondStiffness, "bonds.stiffness", "Pa", bonds.stiffness, t.quantity));
+      break;
+    case TargetQuantity::StrainRatio:
+      if (!timoshenko) {
+        throw TargetError("--target ratio: bonds.model_3d = \"rigid_body_spring\" has no parameter for the strain ratio "
+                          "(its facet's shear ratio is fixed; calibrate moves bonds.poisson_ratio of bonds.model_3d = "
+                          "\"timoshenko\")");
+      }
+      parameters->push_back({SearchParameterKind::BondPoissonRatio, "bonds.poisson_ratio", "-", bonds.poissonRatio,
+                             std::min(-0.95, bonds.poissonRatio), std::max(0.45, bonds.poissonRatio), false, t.quantity});
+      break;
+    case TargetQuantity::CompressiveStrength:
+      parameters->push_back(surface ? logParameter(SearchParameterKind::ShearStrength, "bonds.shear_strength", "Pa",
+                                                   bonds.surface.shearStrength, t.quantity)
+                                    : logParameter(SearchParameterKind::MaxRotation, "bonds.max_rotation", "rad",
+                                                   bonds.maxRotation, t.quantity));
+      break;
+    case TargetQuantity::TensileStrength:
+    case TargetQuantity::SplittingStrength:
+      parameters->push_back(surface ? logParameter(SearchParameterKind::TensileStrength, "bonds.tensile_strength", "Pa",
+                                                   bonds.surface.tensileStrength, t.quantity)
+                                    : logParameter(SearchParameterKind::MaxStrain, "bonds.max_strain", "-",
+                                                   bonds.maxStrain, t.quantity));
+      break;
+    case TargetQuantity::FractureEnergy:
+      throw TargetError(std::string("--target G_F: specimen.dimensions = 3: ") + kFractureEnergy3DMissing);
+    case TargetQuantity::StrainAtPeak: break;  // follows from f_c and E
+  }
+}
+
+}  // namespace
+
 CalibrationSearchPlan planCalibrationSearch(const SimulationParameters& base, const std::vector<Target>& targets,
                                             int seedCount) {
   POLYCRACK_ASSERT(seedCount >= 1, "at least one seed");
   CalibrationSearchPlan plan;
   plan.targets = targets;
   const BondParameters& bonds = base.bonds;
+  const bool threeD = base.specimen.dimensions == 3;
   const bool beams = bonds.model == BondModel::Beam;
   const bool surface = beams && bonds.failure == BondFailure::Surface;
   const auto bondLaw = [&] {
@@ -62,6 +112,10 @@ CalibrationSearchPlan planCalibrationSearch(const SimulationParameters& base, co
            (surface ? ", bonds.failure = \"surface\"" : "");
   };
   for (const Target& t : targets) {
+    if (threeD) {
+      planParameter3D(bonds, t, &plan.parameters);
+      continue;
+    }
     switch (t.quantity) {
       case TargetQuantity::YoungsModulus:
         plan.parameters.push_back(logParameter(SearchParameterKind::BondStiffness, "bonds.stiffness", "Pa", bonds.stiffness, t.quantity));
@@ -131,9 +185,26 @@ void checkSearchOptions(const CalibrationSearchOptions& options) {
   if (!(options.tolerance >= 1e-4 && options.tolerance <= 0.5)) refuse("--tolerance", options.tolerance, "must be in [0.0001, 0.5]");
   if (options.maxEvaluations < 1) refuse("--max-evaluations", options.maxEvaluations, "must be >= 1");
   if (options.seedCount < 3) refuse("--seeds", options.seedCount, "must be >= 3 (a mean and a scatter)");
-  if (!(options.tests.compressionSide >= 8.0)) refuse("--test-size", options.tests.compressionSide, "must be >= 8 particle sizes");
-  if (!(options.tests.discDiameter >= 10.0)) refuse("disc diameter", options.tests.discDiameter, "must be >= 10 particle sizes");
-  if (!(options.tests.beamDepth >= 4.0)) refuse("beam depth", options.tests.beamDepth, "must be >= 4 particle sizes");
+  checkCalibrationTestSizes(options.tests);
+}
+
+void checkCalibrationTestSizes(const CalibrationOptions& tests) {
+  char line[200];
+  const auto refuse = [&line](const char* option, double value, const char* allowed) {
+    std::snprintf(line, sizeof line, "%s %g: %s", option, value, allowed);
+    throw TargetError(line);
+  };
+  if (tests.dimensions == 3) {
+    if (!(tests.compressionSide >= kMinTestSize3D)) {
+      refuse("--test-size", tests.compressionSide, "must be >= 6 particle sizes for specimen.dimensions = 3 (the cube's "
+             "side: two band gauges 2 a deep and two cells between them)");
+    }
+    if (!(tests.discDiameter >= 1.5 * kMinTestSize3D)) refuse("cylinder diameter", tests.discDiameter, "must be >= 9 particle sizes");
+    return;
+  }
+  if (!(tests.compressionSide >= kMinTestSize)) refuse("--test-size", tests.compressionSide, "must be >= 8 particle sizes");
+  if (!(tests.discDiameter >= 10.0)) refuse("disc diameter", tests.discDiameter, "must be >= 10 particle sizes");
+  if (!(tests.beamDepth >= 4.0)) refuse("beam depth", tests.beamDepth, "must be >= 4 particle sizes");
 }
 
 SimulationParameters applySearchParameters(const SimulationParameters& base, const CalibrationSearchPlan& plan,
@@ -219,13 +290,14 @@ SearchEvaluation measureSearchPoint(const SimulationParameters& base, const Cali
   for (std::size_t s = 0; s < plan.seeds.size(); ++s) {
     SimulationParameters p = material;
     p.specimen.seed = plan.seeds[s];
-    const CalibrationResult r = calibrate(p, tests, [&](const char* name, const LabTest& test) {
+    const CalibrationResult r = calibrate(p, tests, [&](const char* name, const TestRun& test) {
       if (observer) observer(s, name, test);
     });
     e.unstable = e.unstable || r.unstable();
     for (const CalibrationVerdict& v : calibrationVerdicts(r)) addVerdict(v.test + ": " + calibrationVerdictName(v.kind));
     double energy = kNaN;
     if (bending && !r.unstable()) {
+      POLYCRACK_ASSERT(p.specimen.dimensions == 2, "G_F of a 3D config is refused by the plan (kFractureEnergy3DMissing)");
       const FractureEnergyTest beam = measureFractureEnergy(p, tests, [&](const LabTest& test) {
         if (observer) observer(s, "bending", test);
       });

@@ -2,7 +2,9 @@
 // The inverse problem of calibration: micro parameters of the bond law that make the virtual
 // tests of studies/calibration reproduce the targets of a concrete (studies/calibration_targets,
 // docs/calibration.md "Calibration to a target").
-//   - The plan names the parameters that move, one per target, from the config's bond law:
+//   - The plan names the parameters that move, one per target, from the config's bond law (a 3D
+//     config's: bonds.model_3d and bonds.failure, the same keys; G_F refused until the 3D bending
+//     test lands, studies/calibration3d kFractureEnergy3DMissing):
 //     E -> bonds.stiffness (material.contact_stiffness scaled with it, k / E_b kept);
 //     ratio -> bonds.poisson_ratio (Timoshenko beams);
 //     f_c -> bonds.max_rotation (paper rule) or bonds.shear_strength (failure surface);
@@ -92,9 +94,13 @@ inline constexpr double kLargeTail = 0.1;      // missing tail / G_F above which
 bool measuresFractureEnergy(const CalibrationSearchPlan& plan);  // objective term of a target that was not measured
 
 // Refuses options out of their ranges (TargetError naming the option as the command line spells
-// it): tolerance in [1e-4, 0.5], maxEvaluations >= 1, seedCount >= 3, the compression square's
-// side >= 8 particle sizes, the disc's diameter >= 10 and the beam's depth >= 4.
+// it): tolerance in [1e-4, 0.5], maxEvaluations >= 1, seedCount >= 3, and the tests' sizes
+// (checkCalibrationTestSizes).
 void checkSearchOptions(const CalibrationSearchOptions& options);
+// The tests' sizes in particle sizes: the plane's square side >= kMinTestSize (8), the disc's
+// diameter >= 10 and the beam's depth >= 4; in 3D (tests.dimensions = 3) the cube's side >=
+// kMinTestSize3D (6) and the cylinder's diameter >= 9. Throws TargetError.
+void checkCalibrationTestSizes(const CalibrationOptions& tests);
 
 // The mean, std and objective of an evaluation from its perSeed values.
 void summariseEvaluation(const std::vector<Target>& targets, SearchEvaluation* evaluation);
@@ -105,7 +111,7 @@ bool withinTolerance(const std::vector<Target>& targets, const SearchEvaluation&
 // Measures `values` with the virtual tests (both tests on every seed, and the bending beam when
 // the plan has G_F; observer's testName "bending"). `observer(seedIndex,
 // testName, test)` after every series row (may be empty).
-using SearchObserver = std::function<void(std::size_t seedIndex, const char* testName, const LabTest&)>;
+using SearchObserver = std::function<void(std::size_t seedIndex, const char* testName, const TestRun&)>;
 SearchEvaluation measureSearchPoint(const SimulationParameters& base, const CalibrationSearchPlan& plan,
                                     const std::vector<double>& values, const CalibrationOptions& tests,
                                     const SearchObserver& observer);

@@ -1,0 +1,168 @@
+// Calibration of a 3D config (studies/calibration3d, docs/calibration.md "In 3D"):
+//  - the three 3D virtual tests of one small material (5 mm cells, a cube of 6 cells a side, the
+//    cylinder 9 cells across, the prism 4.5 x 4.5 x 12 cells; frictionless platens, low break
+//    limits): the cube's E and strain ratio are the rigid-body-spring lattice's (the closed form
+//    of tests/regression/compression3d_run_slow_test.cpp: E = E_n (2 + 3 alpha') / (4 + alpha'),
+//    nu = (1 - alpha') / (4 + alpha'), E_n = E0 + k, alpha' = alpha E0 / E_n), f_t is the tension
+//    series' peak load over the prism's section, f_ct,sp the Brazilian series' 2 P / (pi D L), the
+//    cylinder splits along its loaded plane, and the grips move at a tenth of the strain rate;
+//  - `polycrack calibrate --class C30/37` of a 3D config: the class's G_F is left out and said so,
+//    calibration.json has the search's keys, calibrated.toml runs with `polycrack run`, and a
+//    search stopped after one evaluation and continued gives the uninterrupted one's history and
+//    calibrated.toml.
+// About 40 s for the first (one seed at 8 / s), 2 minutes for the second (4 evaluations of 3 seeds
+// at 33 / s): `slow`.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <numbers>
+
+#include <nlohmann/json.hpp>
+
+#include "polycrack/config/config.hpp"
+#include "polycrack/studies/calibration3d.hpp"
+#include "support/process.hpp"
+#include "support/run_outputs.hpp"
+#include "support/temp_dir.hpp"
+
+namespace polycrack {
+namespace {
+namespace fs = std::filesystem;
+
+const char* kMaterial3D = R"(
+[specimen]
+dimensions = 3
+width = 0.03
+height = 0.03
+depth = 0.03
+particle_size = 0.005
+seed = 4
+[bonds]
+stiffness = 1.75e10
+max_strain = 0.0005
+max_rotation = 0.0005
+[material]
+contact_stiffness = 4.375e9
+normal_damping = 1e5
+tangential_damping = 1e5
+[loading]
+velocity = 0.25
+platen_friction = 0.0
+[run]
+time_step_safety = 0.5
+max_displacement = 3.6e-5
+[output]
+every = 25
+vtk_every = 0
+)";
+
+double seriesPeak(const Series& s, const char* name) {
+  double peak = 0.0;
+  for (std::size_t r = 0; r < s.rowCount(); ++r) peak = std::max(peak, s.at(r, name));
+  return peak;
+}
+
+TEST(Calibrate3D, VirtualTestsMeasureTheLatticesModulusAndTheTensionPeakOverItsSection) {
+  const SimulationParameters p = parseConfig(kMaterial3D, "material3d.toml", {});
+  const CalibrationOptions options = calibrationTestSizes(3, 6);
+  const CalibrationResult r = calibrate(p, options, nullptr);
+  ASSERT_EQ(r.dimensions, 3);
+  ASSERT_FALSE(r.unstable());
+
+  const double e0 = 1.75e10, k = 4.375e9, alpha = 0.25;
+  const double en = e0 + k, alphaEffective = alpha * e0 / en;
+  const double modulus = en * (2.0 + 3.0 * alphaEffective) / (4.0 + alphaEffective);
+  const double poisson = (1.0 - alphaEffective) / (4.0 + alphaEffective);
+  std::printf("3D calibration: E %.4g Pa (lattice %.4g), ratio %.3f (lattice %.3f), f_c %.4g, f_t %.4g, f_ct_sp %.4g Pa\n",
+              r.elastic.youngsModulus, modulus, r.elastic.poissonRatio, poisson, r.compressiveStrength,
+              r.directTensileStrength, r.tensileStrength);
+  ASSERT_GE(r.elastic.rows, 4u);
+  // 10 %: as the 3D run's own test (cut cells at the faces; a wave of a few per cent at 8 / s).
+  // Measured 0.978 and 0.200.
+  EXPECT_NEAR(r.elastic.youngsModulus / modulus, 1.0, 0.10);
+  EXPECT_NEAR(r.elastic.poissonRatio, poisson, 0.03);
+  EXPECT_TRUE(r.compression.peakReached());
+
+  // Direct tension: the peak of the series' load over the prism's section (4.5 a)^2.
+  const double a = 0.005, section = (4.5 * a) * (4.5 * a);
+  ASSERT_TRUE(r.tension.peakReached());
+  EXPECT_NEAR(r.tensionArea / section, 1.0, 1e-12);
+  EXPECT_NEAR(r.directTensileStrength / (seriesPeak(r.tension.series, channel::kLoad) / section), 1.0, 1e-12);
+  EXPECT_GT(r.directTensileStrength, 0.0);
+  EXPECT_NEAR(r.tension.platenVelocity / (kTensionRateFactor * (0.25 / 0.03) * 12.0 * a), 1.0, 1e-12)
+      << "the grips at a tenth of the config's strain rate over the prism's height";
+  EXPECT_NEAR(r.compression.platenVelocity / ((0.25 / 0.03) * 6.0 * a), 1.0, 1e-12);
+
+  // The Brazilian cylinder: D = 9 a, L = D / 3; f_ct,sp = 2 P_max / (pi D L); split along its loaded plane.
+  const double diameter = 9.0 * a, length = diameter / 3.0;
+  ASSERT_TRUE(r.brazilian.peakReached());
+  EXPECT_NEAR(r.tensileStrength / (2.0 * seriesPeak(r.brazilian.series, channel::kLoad) / (std::numbers::pi * diameter * length)),
+              1.0, 1e-12);
+  EXPECT_GE(r.brazilianCentralBreakFraction, 0.5) << "measured 0.88";
+}
+
+nlohmann::json evaluations(nlohmann::json record) {
+  for (nlohmann::json& e : record["history"]) e.erase("wall_s");
+  return record["history"];
+}
+
+std::vector<std::string> classArgs(const std::string& out, int maxEvaluations) {
+  return {"calibrate", "fast3d.toml", "--out", out, "--quiet", "--threads", "1", "--no-plots", "--test-size", "6",
+          "--class", "C30/37", "--max-evaluations", std::to_string(maxEvaluations)};
+}
+
+TEST(Calibrate3D, ClassSearchWritesAConfigThatRunsAndContinuesAfterAnInterruption) {
+  testing::TempDir work("calibrate3d", "class");
+  // the material above at 33 / s: four times fewer steps
+  std::string text = kMaterial3D;
+  text.replace(text.find("velocity = 0.25"), 15, "velocity = 1.0");
+  std::ofstream(work.path() / "fast3d.toml") << text;
+
+  const testing::ProcessResult search = testing::runPolycrack(classArgs("found", 2), work.path());
+  ASSERT_EQ(search.status, 0) << search.err;
+  EXPECT_NE(search.err.find("note: G_F = 140.5 N/m of C30/37 is not a target: specimen.dimensions = 3: the 3D notched "
+                            "bending test that measures G_F is not there yet"),
+            std::string::npos)
+      << search.err;
+  const nlohmann::json found = testing::readJsonFile(work.path() / "found" / "calibration.json");
+  for (const char* key : {"targets", "achieved", "std", "seeds", "parameters", "converged", "evaluations", "history",
+                          "class", "not_measured", "notes"}) {
+    EXPECT_TRUE(found.contains(key)) << key;
+  }
+  EXPECT_FALSE(found["targets"].contains("G_F"));
+  EXPECT_TRUE(found["targets"].contains("f_t"));
+  EXPECT_EQ(found["not_measured"], nlohmann::json({"G_F"}));
+  EXPECT_EQ(found["evaluations"].get<std::size_t>(), 2u);
+  EXPECT_EQ(found["seeds"], nlohmann::json({4, 5, 6}));
+  ASSERT_EQ(found["parameters"].size(), 3u);
+  EXPECT_EQ(found["parameters"][0]["name"], "bonds.max_rotation");  // f_c under the paper's rule
+  EXPECT_EQ(found["parameters"][1]["name"], "bonds.max_strain");    // f_t
+  EXPECT_EQ(found["parameters"][2]["name"], "bonds.stiffness");     // E
+  for (const char* target : {"f_c", "f_t", "E", "eps_c1"}) {
+    EXPECT_TRUE(found["achieved"][target].is_number()) << target << " measured on every seed";
+  }
+
+  // calibrated.toml: the 3D config with the found parameters, run as it is.
+  const SimulationParameters calibrated = loadConfig(work.path() / "found" / "calibrated.toml", {});
+  EXPECT_EQ(calibrated.specimen.dimensions, 3);
+  EXPECT_EQ(calibrated.bonds.maxRotation, found["parameters"][0]["value"].get<double>());
+  const testing::ProcessResult run = testing::runPolycrack(
+      {"run", "found/calibrated.toml", "--out", "run", "--quiet", "--no-plots", "--threads", "1"}, work.path());
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(testing::readJsonFile(work.path() / "run" / "summary.json")["dimensions"], 3);
+
+  // Stopped after one evaluation, then continued: the same evaluations and calibrated.toml.
+  ASSERT_EQ(testing::runPolycrack(classArgs("again", 1), work.path()).status, 0);
+  const testing::ProcessResult second = testing::runPolycrack(classArgs("again", 2), work.path());
+  ASSERT_EQ(second.status, 0) << second.err;
+  const nlohmann::json again = testing::readJsonFile(work.path() / "again" / "calibration.json");
+  EXPECT_EQ(evaluations(again), evaluations(found));
+  EXPECT_EQ(again["parameters"], found["parameters"]);
+  EXPECT_EQ(testing::readTextFile(work.path() / "again" / "calibrated.toml"),
+            testing::readTextFile(work.path() / "found" / "calibrated.toml"));
+}
+
+}  // namespace
+}  // namespace polycrack
