@@ -434,6 +434,34 @@ def test_calibrate_returns_what_the_program_writes(tmp_path):
     assert without_wall_times(program) == without_wall_times(record)
 
 
+# A 3D material of 5 mm cells at 33 /s on the smallest 3D specimens (test_size 6): about 30 s an evaluation.
+CALIBRATION_3D = {"specimen": {"dimensions": 3, "width": 0.03, "height": 0.03, "depth": 0.03, "particle_size": 0.005,
+                               "seed": 4},
+                  "bonds": {"max_strain": 0.0005, "max_rotation": 0.0005},
+                  "material": {"normal_damping": 1e5, "tangential_damping": 1e5},
+                  "loading": {"velocity": 1.0, "platen_friction": 0.0},
+                  "run": {"max_displacement": 3.6e-5}}
+
+
+def test_calibrate_runs_a_3d_config(tmp_path):
+    """polycrack.calibrate of a 3D config: the 3D virtual tests, calibration.json as a dict with f_t of the
+    direct tension test among the achieved values; a G_F target and a cube below 6 cells are refused."""
+    record = polycrack.calibrate(CALIBRATION_3D, targets={"f_c": 30e6, "f_t": 2.9e6}, out=tmp_path / "py",
+                                 threads=1, max_evaluations=1, test_size=6, plots=False)
+    with open(tmp_path / "py" / "calibration.json") as f:
+        assert record == json.load(f)
+    assert record["evaluations"] == 1
+    assert [p["name"] for p in record["parameters"]] == ["bonds.max_rotation", "bonds.max_strain"]
+    assert record["achieved"]["f_t"] > 0 and record["achieved"]["f_c"] > 0
+    assert record["input"]["tests"]["compression_side"] == 6
+    assert (tmp_path / "py" / "calibrated.toml").exists()
+    with pytest.raises(polycrack.ConfigError, match="--target G_F: specimen.dimensions = 3"):
+        polycrack.calibrate(CALIBRATION_3D, targets={"G_F": 140.0}, out=tmp_path / "gf")
+    with pytest.raises(polycrack.ConfigError, match="--test-size 5: must be >= 6 particle sizes"):
+        polycrack.calibrate(CALIBRATION_3D, targets={"f_c": 30e6}, out=tmp_path / "small", test_size=5)
+    assert not (tmp_path / "gf").exists() and not (tmp_path / "small").exists()
+
+
 def test_calibrate_bad_targets_raise_the_programs_message(tmp_path):
     with pytest.raises(polycrack.ConfigError, match="unknown target 'fc'"):
         polycrack.calibrate(CALIBRATION, targets={"fc": 38e6}, out=tmp_path / "a")

@@ -65,7 +65,7 @@ double seriesPeak(const Series& s, const char* name) {
 }
 
 TEST(Calibrate3D, VirtualTestsMeasureTheLatticesModulusAndTheTensionPeakOverItsSection) {
-  const SimulationParameters p = parseConfig(kMaterial3D, "material3d.toml", {});
+  const SimulationParameters p = parseConfig(kMaterial3D, "material3d.toml", {"run.threads=1"});
   const CalibrationOptions options = calibrationTestSizes(3, 6);
   const CalibrationResult r = calibrate(p, options, nullptr);
   ASSERT_EQ(r.dimensions, 3);
