@@ -11,8 +11,12 @@
 namespace polycrack {
 namespace {
 
-// Nominal strain rate of the config's own test [1/s]: platen speed over specimen height.
-double strainRate(const SimulationParameters& base) { return base.loading.velocity / base.specimen.height; }
+// Nominal strain rate of the config's own test [1/s]: platen speed over the specimen's height, the
+// diameter of a Brazilian config's lying cylinder (whose `height` is its length along z).
+double strainRate(const SimulationParameters& base) {
+  const SpecimenParameters& s = base.specimen;
+  return base.loading.velocity / (s.disc ? s.diameter : s.height);
+}
 
 // What every 3D virtual test changes in the config: the test, a box or cylinder of its own, the
 // speed at the config's strain rate over `height`, the end criteria of the plane tests.

@@ -2,7 +2,8 @@
 // The virtual tests of a 3D config (specimen.dimensions = 3; docs/calibration.md "In 3D"): the 3D
 // tests of experiments3d/compression3d on specimens of their own, with the config's material,
 // bond law (bonds.model_3d, bonds.failure), particle size a, disorder, seed, platen friction,
-// damping and time step safety, at the config's strain rate (loading.velocity / specimen.height):
+// damping and time step safety, at the config's strain rate (loading.velocity / specimen.height;
+// over specimen.diameter for a Brazilian config's cylinder):
 //   1. compression of a cube of side N a (N = CalibrationOptions::compressionSide) between the
 //      platens: E and the strain ratio from the band gauges (fitElastic over the elastic window,
 //      as the plane's square), f_c = peak load / section, eps_c1 from the band gauge at the peak;

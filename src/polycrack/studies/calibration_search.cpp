@@ -30,7 +30,7 @@ double measured(const CalibrationResult& r, TargetQuantity quantity) {
   switch (quantity) {
     case TargetQuantity::CompressiveStrength: return r.compression.series.empty() ? kNaN : r.compressiveStrength;
     case TargetQuantity::TensileStrength:
-      // 3D: the direct tension test (the plane has none on its virtual bench: the Brazilian disc's)
+      // 3D: the direct tension test's; the plane runs none and takes its Brazilian disc's
       if (r.dimensions == 3) return r.tension.series.empty() ? kNaN : r.directTensileStrength;
       return r.brazilian.series.empty() ? kNaN : r.tensileStrength;
     case TargetQuantity::SplittingStrength: return r.brazilian.series.empty() ? kNaN : r.tensileStrength;
@@ -50,10 +50,6 @@ double fromScaled(const SearchParameter& p, double x) {
   const double value = p.logScaled ? p.initial * std::exp(x) : p.initial + kLinearScale * x;
   return std::clamp(value, p.lowest, p.highest);
 }
-
-}  // namespace
-
-namespace {
 
 // The parameter of a 3D config's bond law (bonds.model_3d, bonds.failure) for a target:
 // E -> bonds.stiffness; ratio -> bonds.poisson_ratio of the Timoshenko face bond (the
