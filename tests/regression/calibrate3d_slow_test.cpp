@@ -10,8 +10,8 @@
 //    calibration.json has the search's keys, calibrated.toml runs with `polycrack run`, and a
 //    search stopped after one evaluation and continued gives the uninterrupted one's history and
 //    calibrated.toml.
-// About 40 s for the first (one seed at 8 / s), 2 minutes for the second (4 evaluations of 3 seeds
-// at 33 / s): `slow`.
+// About 40 s for the first (one seed at 8 / s), 4 minutes for the second (4 evaluations of 3 seeds
+// at 33 / s) on one core: `slow`.
 #include <gtest/gtest.h>
 
 #include <algorithm>
