@@ -41,8 +41,8 @@ inline constexpr double kTensionRateFactor = 0.1;
 // bending test (experiments3d), measureFractureEnergy3D beside calibrate3D takes its place and
 // measureSearchPoint calls it as it calls the plane's measureFractureEnergy.
 inline constexpr const char* kFractureEnergy3DMissing =
-    "the 3D notched bending test that measures G_F is not there yet (calibrate a 3D material's G_F on "
-    "its plane config, specimen.dimensions = 2, with bonds.failure = \"surface\")";
+    "the 3D notched bending test that measures G_F is not there yet (experiments3d has no bending test; "
+    "the other targets run)";
 
 // The config of each 3D virtual test: `base` with its specimen, test.kind, platen (strip, grip)
 // speed, end criteria; gravity off. output.every is left for runVirtualTest3D to set.
