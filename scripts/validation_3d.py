@@ -12,7 +12,8 @@ particle size). One thread per run, --jobs runs at a time.
   cylinder_dry_sK   examples/cylinder3d.toml at 100 x 200 mm, dry platens, 1 m/s (5 / s), seeds 1-3
   tension           a prism 100 x 200 x 100 mm between glued grips 2 a deep, 0.1 m/s
   brazilian         examples/brazilian3d.toml (D 100 mm, L 50 mm, strips 10 mm, 0.5 m/s)
-  bending           examples/bending3d.toml (a notched prism in three-point bending), when present
+  bending           examples/bending3d.toml as a beam of 100 x 100 x 400 mm, span 320 mm, notch
+                    20 mm (RILEM TC 50-FMC's proportions), 0.25 m/s: G_F
   triaxial_0.1      examples/triaxial3d.toml at a confining pressure of 0.1 f_c (f_c of
   triaxial_0.2        cube_greased_s1, the same platens), and 0.2 f_c
   biaxial_0.5       examples/triaxial3d.toml as test.kind = "biaxial", sigma_x / sigma_y = 0.5
@@ -117,8 +118,12 @@ def cases(quick):
                 "sets": ["specimen.width=0.1", "specimen.depth=0.1", "specimen.height=0.2", "loading.velocity=0.1",
                          "run.max_displacement=0.0001", "loading.grip_length=0.0"]})
     out.append({"name": "brazilian", "example": "brazilian3d.toml", "sets": []})
-    if os.path.isfile(os.path.join(ROOT, "examples", "bending3d.toml")):
-        out.append({"name": "bending", "example": "bending3d.toml", "sets": []})
+    # The notched beam of RILEM TC 50-FMC's proportions at the material's cells: h = b = 100 mm
+    # (8 cells), L = 4 h, S = 3.2 h, a0 = h / 5, the slot one cell wide; the nose at 0.25 m/s.
+    out.append({"name": "bending", "example": "bending3d.toml",
+                "sets": ["specimen.width=0.4", "specimen.height=0.1", "specimen.depth=0.1", "specimen.notch_depth=0.02",
+                         "specimen.notch_width=0.0125", "loading.span=0.32", "loading.velocity=0.25",
+                         "run.max_displacement=0.001"]})
     out.append({"name": "biaxial_1.0", "example": "triaxial3d.toml",
                 "sets": ['test.kind="biaxial"', "loading.lateral_pressure=0", "loading.stress_ratio=1.0"]
                 + _platens(GREASED) + last_frame})
