@@ -85,15 +85,22 @@ TEST(Validation3D, PointsVerdictsAndWallTimesFromTheCases) {
             21.0);
   // not finished: left out of the points and the times
   writeCase(cases, "cylinder_dry_s2", {{"strength_Pa", 1e9}, {"end_reason", "running"}}, 99.0);
-  const testing::ProcessResult r = testing::runExecutable(
-      {"/usr/bin/python3", POLYCRACK_SOURCE_DIR "/scripts/validate", "--suite", "3d", "--plots-only", "--out",
-       work.path().string(), "--images", (work.path() / "images").string()},
-      work.path());
-  ASSERT_EQ(r.status, 0) << r.err;
-  std::ifstream in(out / "validation_3d.json");
-  const nlohmann::json table = nlohmann::json::parse(in);
+  // The suite on what is there: its table, its points by name.
+  nlohmann::json table;
   std::map<std::string, nlohmann::json> pt;
-  for (const nlohmann::json& x : table["points"]) pt[x["point"].get<std::string>()] = x;
+  const auto rerun = [&] {
+    const testing::ProcessResult r = testing::runExecutable(
+        {"/usr/bin/python3", POLYCRACK_SOURCE_DIR "/scripts/validate", "--suite", "3d", "--plots-only", "--out",
+         work.path().string(), "--images", (work.path() / "images").string()},
+        work.path());
+    ASSERT_EQ(r.status, 0) << r.err;
+    std::ifstream in(out / "validation_3d.json");
+    table = nlohmann::json::parse(in);
+    pt.clear();
+    for (const nlohmann::json& x : table["points"]) pt[x["point"].get<std::string>()] = x;
+  };
+  rerun();
+  ASSERT_FALSE(pt.empty());
   const auto expectPoint = [&](const std::string& name, double measured, double expected, const char* verdict) {
     ASSERT_TRUE(pt.count(name)) << name;
     EXPECT_NEAR(pt[name]["measured"].get<double>(), measured, 1e-12 * std::abs(measured)) << name;
@@ -134,17 +141,6 @@ TEST(Validation3D, PointsVerdictsAndWallTimesFromTheCases) {
            << number(g1) << "," << number(0.5 * p) << "," << number(0.5 * p) << ",-0.001\n"
            << number(g1 + 3.8 * 1.2 * p) << "," << number(1.1 * p) << "," << number(1.3 * p) << ",-0.002\n"
            << number((1.0 - drop) * (g1 + 3.8 * 1.2 * p)) << "," << number(p) << "," << number(p) << ",-0.003\n";
-  };
-  const auto rerun = [&] {
-    const testing::ProcessResult again = testing::runExecutable(
-        {"/usr/bin/python3", POLYCRACK_SOURCE_DIR "/scripts/validate", "--suite", "3d", "--plots-only", "--out",
-         work.path().string(), "--images", (work.path() / "images").string()},
-        work.path());
-    EXPECT_EQ(again.status, 0) << again.err;
-    std::ifstream in2(out / "validation_3d.json");
-    const nlohmann::json table2 = nlohmann::json::parse(in2);
-    pt.clear();
-    for (const nlohmann::json& x : table2["points"]) pt[x["point"].get<std::string>()] = x;
   };
   confinedSeries(0.10);
   rerun();
