@@ -135,10 +135,7 @@ RunHooks terminalHooks(Terminal& t, const fs::path& dir, bool plots) {
       std::fprintf(stderr, "polycrack: unstable simulation: %s (the last good state, step %lld, is in %s/ and in %s)\n",
                    figures.message.c_str(), steps, dir.c_str(), checkpointFile.c_str());
     }
-    if (outcome.status == kExitInterrupted && !t.quiet && test.dimensions() == 3) {
-      std::fprintf(stderr, "polycrack: stopped at step %lld; outputs in %s/ (a 3D run has no checkpoint yet)\n", steps,
-                   dir.c_str());
-    } else if (outcome.status == kExitInterrupted && !t.quiet) {
+    if (outcome.status == kExitInterrupted && !t.quiet) {
       std::fprintf(stderr, "polycrack: stopped at step %lld; checkpoint %s; continue with: polycrack resume %s\n", steps,
                    checkpointFile.c_str(), dir.c_str());
     }

@@ -139,6 +139,25 @@ TEST_F(Interrupt, SigintTwiceThenResumeGivesTheUninterruptedOutputs) {
   expectSameAsReference("run");
 }
 
+// A 3D run stopped by SIGINT says where its checkpoint is and how to continue, as a plane one
+// does, and the resume finishes it (the 3D cube of 64 cells, 25 mm, at 1 m/s to 3 per mille,
+// checkpoints every 2 rows).
+TEST_F(Interrupt, A3DRunStoppedBySigintTellsHowToContinueAndResumes) {
+  std::ofstream(work_ / "cube3d.toml") << "[specimen]\ndimensions = 3\nwidth = 0.1\nheight = 0.1\ndepth = 0.1\n"
+                                          "particle_size = 0.025\n[loading]\nvelocity = 1.0\n[run]\n"
+                                          "max_displacement = 0.0003\n[output]\nevery = 10\nvtk_every = 0\n"
+                                          "checkpoint_every = 2\n";
+  const fs::path checkpoint = work_ / "run3d" / "checkpoint.bin";
+  ASSERT_EQ(signalWhen({"run", "cube3d.toml", "--out", "run3d", "--no-plots"}, [&] { return fs::exists(checkpoint); },
+                       SIGINT),
+            130);
+  const std::string err = readTextFile(work_ / "stderr.txt");
+  EXPECT_NE(err.find("continue with: polycrack resume run3d"), std::string::npos) << err;
+  const testing::ProcessResult resumed = runPolycrack({"resume", "run3d", "--quiet", "--no-plots"}, work_);
+  EXPECT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_EQ(readJson(work_ / "run3d" / "summary.json")["end_reason"], "max_displacement");
+}
+
 TEST_F(Interrupt, SigtermThenResumeWithOtherThreadCountGivesTheUninterruptedOutputs) {
   runReference();
   ASSERT_EQ(interruptRun(SIGTERM), 130);
