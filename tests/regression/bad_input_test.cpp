@@ -212,7 +212,7 @@ const BadInput kCases[] = {
     {"Bond3DIn2D", "[bonds]\nmodel_3d = \"timoshenko\"\n", {}, "bonds.model_3d has no meaning for specimen.dimensions = 2"},
     // calibrate on a 3D config: a G_F target (no 3D bending test yet), a specimen below the 3D
     // minimum, a strain ratio the rigid-body-spring facet has no key for
-    {"CalibrateFractureEnergy3D", k3DBox, Args{"calibrate", "bad.toml", "--out", "out", "--target", "G_F=140"}, "--target G_F: specimen.dimensions = 3: the 3D notched bending test that measures G_F is not there yet"},
+    {"CalibrateFractureEnergy3D", k3DBox, Args{"calibrate", "bad.toml", "--out", "out", "--target", "G_F=140"}, "--target G_F: specimen.dimensions = 3: the 3D calibration does not run the notched bending test"},
     {"CalibrateFractureEnergyWithOthers3D", k3DBox, Args{"calibrate", "bad.toml", "--out", "out", "--target", "f_c=38e6,G_F=140"}, "--target G_F: specimen.dimensions = 3"},
     {"CalibrateSmallCube3D", k3DBox, Args{"calibrate", "bad.toml", "--out", "out", "--target", "f_c=38e6", "--test-size", "5"}, "--test-size 5: must be >= 6 particle sizes for specimen.dimensions = 3"},
     {"MeasureSmallCube3D", k3DBox, Args{"calibrate", "bad.toml", "--out", "out", "--test-size", "5"}, "--test-size 5: must be >= 6 particle sizes for specimen.dimensions = 3"},

@@ -122,8 +122,8 @@ TEST(Calibrate3D, ClassSearchWritesAConfigThatRunsAndContinuesAfterAnInterruptio
 
   const testing::ProcessResult search = testing::runPolycrack(classArgs("found", 2), work.path());
   ASSERT_EQ(search.status, 0) << search.err;
-  EXPECT_NE(search.err.find("note: G_F = 140.5 N/m of C30/37 is not a target: specimen.dimensions = 3: the 3D notched "
-                            "bending test that measures G_F is not there yet"),
+  EXPECT_NE(search.err.find("note: G_F = 140.5 N/m of C30/37 is not a target: specimen.dimensions = 3: the 3D "
+                            "calibration does not run the notched bending test"),
             std::string::npos)
       << search.err;
   const nlohmann::json found = testing::readJsonFile(work.path() / "found" / "calibration.json");

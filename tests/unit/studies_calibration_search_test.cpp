@@ -279,7 +279,7 @@ TEST(CalibrationPlan3D, TheThreeDBondLawNamesTheParameters) {
             std::string::npos);
   const std::string gf = planMessage(base3D(BondFailure::Surface),
                                      {{TargetQuantity::CompressiveStrength, 38e6}, {TargetQuantity::FractureEnergy, 140}});
-  EXPECT_NE(gf.find("--target G_F: specimen.dimensions = 3: the 3D notched bending test that measures G_F is not there yet"),
+  EXPECT_NE(gf.find("--target G_F: specimen.dimensions = 3: the 3D calibration does not run the notched bending test"),
             std::string::npos) << gf;
   // the plane config with the same bonds moves bonds.fracture_energy for it
   SimulationParameters plane = base3D(BondFailure::Surface);

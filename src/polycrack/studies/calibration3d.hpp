@@ -37,12 +37,13 @@ inline constexpr double kTensionRateFactor = 0.1;
 
 // The one place where the 3D notched bending beam will plug in: while this is non-empty, a G_F
 // target on a 3D config is refused with it (calibration_search planCalibrationSearch) and a
-// class's G_F is left out of the targets with it (run/calibration_search_run). With the 3D
-// bending test (experiments3d), measureFractureEnergy3D beside calibrate3D takes its place and
-// measureSearchPoint calls it as it calls the plane's measureFractureEnergy.
+// class's G_F is left out of the targets with it (run/calibration_search_run). The seam of the 3D
+// bending test (experiments3d/bending3d bendingPrism3DParameters): a measureFractureEnergy3D
+// beside calibrate3D takes its place, and measureSearchPoint calls it as it calls the plane's
+// measureFractureEnergy.
 inline constexpr const char* kFractureEnergy3DMissing =
-    "the 3D notched bending test that measures G_F is not there yet (experiments3d has no bending test; "
-    "the other targets run)";
+    "the 3D calibration does not run the notched bending test that measures G_F yet (`polycrack run` "
+    "runs it: examples/bending3d.toml); the other targets run";
 
 // The config of each 3D virtual test: `base` with its specimen, test.kind, platen (strip, grip)
 // speed, end criteria; gravity off. output.every is left for runVirtualTest3D to set.
