@@ -446,8 +446,6 @@ void checkConfinement(SimulationParameters& p, const Provenance& from) {
   }
 }
 
-// The 3D specimen: the box width x height x depth or the cylinder diameter x height; the keys of
-// the other shape refused; the particle size against the smallest extent and the cell count.
 // The bending beam of either dimension: the supports inside it, the notch between them and at
 // least two particles of ligament above the notch; in 3D a notch at least one particle size wide
 // (specimen3d/notch3d: a narrower slot holds almost no cell centroid, and the crack mouth gauge's
@@ -475,6 +473,8 @@ void checkBendingBeam(const SimulationParameters& p, const Provenance& from) {
   }
 }
 
+// The 3D specimen: the box width x height x depth or the cylinder diameter x height; the keys of
+// the other shape refused; the particle size against the smallest extent and the cell count.
 void checkRules3D(SimulationParameters& p, const Provenance& from) {
   auto failKey = [&](const ConfigKey& key, const std::string& allowed) {
     failValue(from.origin(&key), key, shorten(formatKeyValue(key, p)), allowed, from.defaultNote(&key));
