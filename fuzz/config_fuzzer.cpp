@@ -45,7 +45,10 @@ void buildAndStep(polycrack::SimulationParameters p) {
   }
 }
 
-// Generates the 3D specimen of an accepted config: its cells' volumes sum to the outline's.
+// Generates the 3D specimen of an accepted config: its cells' volumes sum to the outline's; with a
+// bending prism's notch (specimen3d/notch3d: the cells whose centroid lies in the slot removed),
+// to at most the outline's and at least the outline's less the slot widened by two cells on each
+// side and deepened by two, (w + 4 a) (a0 + 2 a) b, which holds every removed cell.
 void generate3D(const polycrack::SimulationParameters& p) {
   const polycrack::SpecimenParameters& s = p.specimen;
   const bool cylinder = s.shape == polycrack::SpecimenShape::Cylinder;
@@ -57,7 +60,12 @@ void generate3D(const polycrack::SimulationParameters& p) {
     const polycrack::Specimen3D specimen = polycrack::generateSpecimen3D(s);
     double volume = 0.0;
     for (double v : specimen.volume) volume += v;
-    if (!(std::abs(volume / specimen.outline.volume() - 1.0) < 1e-9)) std::abort();
+    const double outline = specimen.outline.volume();
+    const bool notched = s.notchDepth > 0.0 && !cylinder;
+    if (!notched && !(std::abs(volume / outline - 1.0) < 1e-9)) std::abort();
+    const double a = s.particleSize;
+    const double slot = (s.notchWidth + 4.0 * a) * (s.notchDepth + 2.0 * a) * z;
+    if (notched && !(volume <= outline * (1.0 + 1e-9) && volume >= outline - slot)) std::abort();
   } catch (const polycrack::SpecimenError& e) {
     expectOneLine(e);
   }
